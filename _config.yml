@@ -33,7 +33,12 @@ latex:
   latex_documents:
     targetname: wecode.tex
 
+bibtex_bibfiles:
+  - book/references.bib
+
 sphinx:
+  extra_extensions:
+    - sphinx_exercise
   local_extensions:
     wecode_book: book/_ext
   config:

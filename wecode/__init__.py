@@ -9,6 +9,8 @@ equation is findable by its number::
     >>> round(float(f(7.0, 3)), 4)
     0.5433
 """
+from ._errors import NoSolutionError  # noqa: F401
+from . import constants  # noqa: F401
 from ._registry import (Equation, RegistryError, catalogue, equation,  # noqa: F401
                         equation_info, implements)
 from . import hawt, vawt, mechanics, vibrations, beams, loads, hinge_spring  # noqa: F401
@@ -22,7 +24,7 @@ from . import derivations, errata, figures  # noqa: F401
 
 __version__ = "0.1.0"
 
-__all__ = (["Equation", "RegistryError", "catalogue", "equation", "equation_info",
+__all__ = (["NoSolutionError", "constants", "Equation", "RegistryError", "catalogue", "equation", "equation_info",
             "implements", "derivations", "errata", "figures", "vawt"]
            + hawt.__all__ + mechanics.__all__ + vibrations.__all__ + beams.__all__
            + loads.__all__ + hinge_spring.__all__)

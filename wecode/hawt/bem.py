@@ -51,6 +51,7 @@ from typing import Sequence
 import numpy as np
 
 from .._registry import implements
+from .._roots import illinois as _illinois
 from .._validation import as_float_array, check_positive, check_range, scalar_or_array
 
 __all__ = ["local_solidity", "required_lift_coefficient", "relative_wind_angle",
@@ -1147,43 +1148,6 @@ def _design_lift_coefficient(foil):
     except ValueError:          # no table point with C_l > 0: a section without lift
         return np.nan
     return cl if cl > 0 else np.nan
-
-
-def _illinois(f, lo, hi, flo, fhi, n_iter, ftol=1e-13):
-    """Safeguarded regula falsi (Illinois variant) on brackets [lo, hi], all at once.
-
-    ``f(x, sel)`` evaluates the function at ``x`` for the brackets ``sel`` (indices).  The
-    bracket is kept at every step, so a sign change is never lost; a bisection step is taken
-    when the secant point is not finite or not inside the bracket.  A bracket is finished when
-    |f| ≤ ``ftol`` or it has shrunk to rounding; only the unfinished ones are evaluated.
-    """
-    lo, hi, flo, fhi = (np.array(v, float) for v in (lo, hi, flo, fhi))
-    side = np.zeros(lo.shape, int)
-    x = 0.5 * (lo + hi)
-    sel = np.flatnonzero(hi - lo > 4e-16 * np.maximum(1.0, np.abs(hi)))
-    for _ in range(n_iter):
-        if sel.size == 0:
-            break
-        l, h, fl, fh = lo[sel], hi[sel], flo[sel], fhi[sel]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            xs = h - fh * (h - l) / (fh - fl)
-        bad = ~np.isfinite(xs) | (xs <= l) | (xs >= h)
-        xs = np.where(bad, 0.5 * (l + h), xs)
-        fx = f(xs, sel)
-        x[sel] = xs
-        left = np.sign(fx) == np.sign(fl)              # root in [x, hi]
-        sd = side[sel]
-        # Illinois: halve the retained end's value when the same end is kept twice
-        fh = np.where(left & (sd == 1), 0.5 * fh, fh)
-        fl = np.where(~left & (sd == -1), 0.5 * fl, fl)
-        lo[sel] = np.where(left, xs, l)
-        flo[sel] = np.where(left, fx, fl)
-        hi[sel] = np.where(left, h, xs)
-        fhi[sel] = np.where(left, fh, fx)
-        side[sel] = np.where(left, 1, -1)
-        going = (np.abs(fx) > ftol) & (hi[sel] - lo[sel] > 4e-16 * np.maximum(1.0, np.abs(xs)))
-        sel = sel[going]
-    return x
 
 
 def optimum_relative_wind_angle_np(local_tsr):
