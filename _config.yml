@@ -47,6 +47,16 @@ sphinx:
     nb_execution_show_tb: true
     nb_merge_streams: true
     html_static_path: ["book/_static"]
+    # Layout for any screen and for print (display math scrolls in its own box, code fits the
+    # column, print wraps code); see the comments in the files.
+    html_css_files: ["wecode.css"]
+    html_js_files: ["wecode.js"]
+    # Figures carry their own numbers in the caption ("Figure 3.33", "Figure W3.1"); Sphinx's
+    # automatic "Fig. N" (numfig is forced on by sphinx-exercise, which numbers exercises with
+    # it) is printed as nothing ("%.0s" formats the number as an empty string) and hidden by
+    # wecode.css.  Cross-reference figures by label with explicit text: [Figure 3.33](fig-3-33).
+    numfig_format:
+      figure: "%.0s"
     mathjax_path: "mathjax/tex-mml-chtml.js"
     mathjax3_config:
       tex:
@@ -54,4 +64,9 @@ sphinx:
     html_context:
       default_mode: light
     html_show_sourcelink: false
-    suppress_warnings: []
+    # myst-parser 3 warns "No footnote definitions found" for every {footcite} (it looks only
+    # for Markdown footnote definitions; sphinxcontrib-bibtex makes the footnotes itself in
+    # {footbibliography}).  A footcite without an entry still fails (bibtex's own warning).
+    suppress_warnings: ["myst.footnote"]
+    # ... and it would end such a page with a transition (a docutils error).
+    myst_footnote_transition: false

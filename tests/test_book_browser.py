@@ -180,3 +180,111 @@ def test_internal_links_resolve(page):
             if urllib.parse.unquote(url.fragment) not in cache[target]:
                 broken.append(href)
     assert not broken, f"broken internal links: {broken[:10]}"
+
+
+# --- Layout: nothing cut off, nothing wider than the column -------------------------------
+# One page load serves both widths: 1280 px (the browser window) and a 390 px phone (Chrome's
+# device-metrics emulation).  Hidden content (closed dropdowns, toggled solutions) is opened
+# first, so that solutions are measured too.
+
+_OPEN_HIDDEN = """
+document.querySelectorAll('details').forEach(d => { d.open = true; });
+document.querySelectorAll('.toggle-hidden').forEach(e => e.classList.remove('toggle-hidden'));
+document.querySelectorAll('button.toggle-button').forEach(b => {
+  const t = document.getElementById(b.dataset.target || '');
+  if (t) { t.classList.remove('toggle-hidden'); }
+});
+"""
+
+_CLIPPED_MATH = """
+// A display equation is clipped if any box that clips it (an element with overflow-x other
+// than visible, from the equation's own container outwards, and finally the viewport) hides
+// part of it: content left of such a box can never be shown (boxes do not scroll to negative
+// offsets), content right of it only if the box scrolls that far.  Once the equation sits
+// inside a scroll box that reaches all of it, the outer boxes need only show that scroll box.
+const out = [];
+for (const c of document.querySelectorAll('mjx-container[display="true"]')) {
+  if (!c.getClientRects().length) continue;            // not rendered (e.g. print-only)
+  const math = c.querySelector('mjx-math') || c;
+  let left = Infinity, right = -Infinity;
+  for (const el of [math, ...math.querySelectorAll('mjx-mtable, mjx-mtd, mjx-mrow, mjx-labels')]) {
+    const r = el.getBoundingClientRect();
+    if (r.width === 0) continue;
+    left = Math.min(left, r.left); right = Math.max(right, r.right);
+  }
+  let why = null;
+  for (let el = c; el && el !== document.documentElement && !why; el = el.parentElement) {
+    const ov = getComputedStyle(el).overflowX;
+    if (ov === 'visible') continue;
+    const r = el.getBoundingClientRect();
+    const inner = r.left + el.clientLeft;
+    if (left < inner - 1) { why = 'left of ' + el.tagName.toLowerCase(); break; }
+    if (right > inner + el.clientWidth + 1) {
+      const scrolls = ov === 'auto' || ov === 'scroll';
+      if (!scrolls || right > inner - el.scrollLeft + el.scrollWidth + 1) {
+        why = 'right of ' + el.tagName.toLowerCase(); break;
+      }
+    }
+    if (ov === 'auto' || ov === 'scroll') { left = r.left; right = r.right; }
+  }
+  const view = document.documentElement.clientWidth;
+  if (!why && left < -1) why = 'left of the page';
+  if (!why && right > view + 1) why = 'right of the page';
+  if (why) {
+    const label = (c.closest('.math') || c).id || (c.textContent || '').slice(0, 40);
+    out.push({eq: label, clipped: why});
+  }
+}
+return out;
+"""
+
+_WIDE_CODE = """
+// A code cell or printed output is too wide if its text does not fit the block (it scrolls
+// sideways) or the block itself sticks out of the page's article column.
+const out = [];
+const col = (document.querySelector('article.bd-article') || document.body).getBoundingClientRect();
+for (const pre of document.querySelectorAll('article pre')) {
+  if (!pre.getClientRects().length) continue;
+  const r = pre.getBoundingClientRect();
+  if (pre.scrollWidth > pre.clientWidth + 1 || r.right > col.right + 1) {
+    const line = (pre.textContent || '').split('\\n')
+      .reduce((a, b) => (b.length > a.length ? b : a), '');
+    out.push({over: pre.scrollWidth - pre.clientWidth, line: line.slice(0, 100)});
+  }
+}
+return out;
+"""
+
+
+def _load_for_layout(browser, page):
+    browser.get(page.as_uri())
+    state = browser.execute_async_script(_WAIT_FOR_MATHJAX)
+    assert not str(state).startswith(("error", "mathjax did not")), state
+    browser.execute_script(_OPEN_HIDDEN)
+
+
+@pytest.mark.parametrize("page", CONTENT_PAGES,
+                         ids=[p.relative_to(HTML).as_posix() for p in CONTENT_PAGES])
+def test_page_fits_the_column(browser, page):
+    """No display equation clipped at 1280 px or at 390 px; no code or output block wider
+    than its column at 1280 px."""
+    _load_for_layout(browser, page)
+    problems = []
+    wide = browser.execute_script(_WIDE_CODE)
+    if wide:
+        problems.append(f"{len(wide)} code/output blocks wider than the column at 1280 px, "
+                        f"e.g. {wide[:3]}")
+    clipped = browser.execute_script(_CLIPPED_MATH)
+    if clipped:
+        problems.append(f"{len(clipped)} display equations clipped at 1280 px: {clipped}")
+    try:
+        browser.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                                {"width": 390, "height": 844, "deviceScaleFactor": 1,
+                                 "mobile": True})
+        browser.execute_script("return document.body.offsetWidth")  # force a layout
+        clipped = browser.execute_script(_CLIPPED_MATH)
+    finally:
+        browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+    if clipped:
+        problems.append(f"{len(clipped)} display equations clipped at 390 px: {clipped}")
+    assert not problems, "; ".join(problems)
