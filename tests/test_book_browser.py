@@ -288,3 +288,37 @@ def test_page_fits_the_column(browser, page):
     if clipped:
         problems.append(f"{len(clipped)} display equations clipped at 390 px: {clipped}")
     assert not problems, "; ".join(problems)
+
+
+# --- Exercises: solutions hidden until the reader opens them --------------------------------
+
+_SOLUTIONS = """
+const out = [];
+const shown = el => !!el && el.getClientRects().length > 0 && el.offsetHeight > 0;
+for (const sol of document.querySelectorAll('div.solution')) {
+  const body = sol.querySelector(':scope > section, :scope > :not(.admonition-title)');
+  const before = shown(body);
+  const title = sol.querySelector('.admonition-title');
+  if (title) title.click();
+  out.push({id: sol.id, hidden_before: !before, shown_after: shown(body),
+            code: !!sol.querySelector('.cell_input pre'),
+            output: !!sol.querySelector('.cell_output')});
+}
+return out;
+"""
+
+SOLUTION_PAGES = [p for p in CONTENT_PAGES if 'class="solution' in p.read_text("utf-8")]
+
+
+@pytest.mark.parametrize("page", SOLUTION_PAGES,
+                         ids=[p.relative_to(HTML).as_posix() for p in SOLUTION_PAGES])
+def test_solutions_hidden_until_opened(browser, page):
+    """Every worked solution is a dropdown: hidden when the page loads, shown when its title
+    is clicked, and it carries executed code (a code cell and its output)."""
+    browser.get(page.as_uri())
+    browser.execute_async_script(_WAIT_FOR_MATHJAX)
+    got = browser.execute_script(_SOLUTIONS)
+    assert got, "no solutions found"
+    bad = [s for s in got if not (s["hidden_before"] and s["shown_after"] and s["code"]
+                                  and s["output"])]
+    assert not bad, f"solutions not hidden-then-shown with executed code: {bad}"

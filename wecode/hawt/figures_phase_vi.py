@@ -94,7 +94,8 @@ def figure_3_13_s809_polars():
               ("410", "FAST inboard, stall delay at r/R 0.41", dict(color="C0", ls="--")),
               ("185", "FAST inboard, stall delay at r/R 0.185", dict(color="C0", ls=":"))]
     osu = nrel_phase_vi_polar("osu")
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9.0, 4.4))
+    # Stacked, so that each panel is readable at the width of a book column.
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7.0, 7.6), sharex=True)
     for key, label, style in tables:
         t = nrel_phase_vi_polar(key)
         t = t[(t["alpha_deg"] >= -10) & (t["alpha_deg"] <= 60)]
@@ -104,11 +105,11 @@ def figure_3_13_s809_polars():
     ax2.plot(osu["alpha_deg"], osu["cd"], "k.", ms=6, label="OSU measured points")
     for ax, name in ((ax1, "Lift coefficient, $C_l$"), (ax2, "Drag coefficient, $C_d$")):
         ax.set_xlim(-10, 60)
-        ax.set_xlabel("Angle of attack, α (°)")
         ax.set_ylabel(name)
         ax.grid(True, alpha=0.3)
         ax.axvspan(-10, 26.2, color="0.93", zorder=-1)
-    ax2.legend(loc="upper left", fontsize=8)
+    ax2.set_xlabel("Angle of attack, α (°)")
+    ax2.legend(loc="upper left", fontsize=9)
     ax1.set_title("Shaded: range of the OSU measurements", fontsize=9)
     fig.tight_layout()
     return fig

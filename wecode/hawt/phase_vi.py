@@ -416,8 +416,9 @@ PHASE_VI_MODELS = {
                          "fixed-point"),
 }
 
-#: The spread of the nineteen blind predictions at 7 m/s that the book quotes (Section 3.13.5):
-#: 25 % to 175 % of the measured torque.
+#: The spread at 7 m/s that the textbook quotes (Section 3.13.5) for the low-speed shaft torque
+#: predicted by the nine aeroelastic codes of its Figure 3.35 (a subset of the nineteen blind
+#: predictions): 25 % to 175 % of the measured torque.
 BOOK_SPREAD_7MS_PERCENT = (25.0, 175.0)
 
 

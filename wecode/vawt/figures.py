@@ -285,15 +285,16 @@ def figure_3_14_induction_azimuth(solidity=0.15, tsrs=(2.0, 3.0, 4.0, 5.0), stal
     solidity : float, default 0.15
     tsrs : sequence of float, default (2, 3, 4, 5)
     stall_deg : float, default 12
-        Stall angle of the right-hand panel's airfoil [deg].
+        Stall angle of the lower panel's airfoil [deg].
 
     Returns
     -------
     matplotlib.figure.Figure
     """
     lam = np.asarray(tsrs, float)
-    fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.2), sharey=True,
-                             gridspec_kw={"wspace": 0.12})
+    # Stacked, so that each panel is readable at the width of a book column.
+    fig, axes = plt.subplots(2, 1, figsize=(7.0, 7.4), sharex=True,
+                             gridspec_kw={"hspace": 0.18})
     for ax, stall in zip(axes, (None, stall_deg)):
         airfoil = SymmetricLinearAirfoil(2 * np.pi, 0.01, stall_deg=stall)
         m = multiple_streamtube(lam, solidity, airfoil, n_tubes=72, errors="flag")
@@ -303,16 +304,16 @@ def figure_3_14_induction_azimuth(solidity=0.15, tsrs=(2.0, 3.0, 4.0, 5.0), stal
                     label=f"λ = {lam[j]:g}")
             ax.axhline(s.a[j], color=color, lw=1, ls="--")
         ax.axhline(0.5, color="k", lw=0.8, ls=":")
-        ax.set_xlabel("Stream tube azimuth φ [deg]")
+        ax.set_ylabel("Induction factor, a")
+        ax.set_ylim(0, 0.55)
         ax.set_xlim(-90, 90)
         ax.set_xticks(np.arange(-90, 91, 30))
         ax.grid(True, alpha=0.3)
         ax.set_title(("linear lift, no stall" if stall is None else f"stall at {stall:g}°")
                      + f", σ = {solidity:g}", fontsize=10)
-    axes[0].set_ylabel("Induction factor, a")
-    axes[0].set_ylim(0, 0.55)
-    axes[0].legend(fontsize=8, loc="upper left")
-    axes[1].text(0, 0.51, "a = 1/2", ha="center", fontsize=8)
+    axes[1].set_xlabel("Stream tube azimuth φ [deg]")
+    axes[0].legend(fontsize=9, loc="upper left", ncol=2)
+    axes[1].text(0, 0.51, "a = 1/2", ha="center", fontsize=9)
     return fig
 
 
@@ -326,7 +327,7 @@ def figure_3_14_closed_form_error(stall_deg=12.0, n_tsr=89, n_solidity=27):
     Parameters
     ----------
     stall_deg : float, default 12
-        Stall angle of the right-hand panel's airfoil [deg].
+        Stall angle of the lower panel's airfoil [deg].
     n_tsr, n_solidity : int, default 89 and 27
         Grid points in λ (1 to 12) and σ (0.02 to 0.4).
 
@@ -337,8 +338,9 @@ def figure_3_14_closed_form_error(stall_deg=12.0, n_tsr=89, n_solidity=27):
     lam = np.linspace(1.0, 12.0, n_tsr)
     sig = np.linspace(0.02, 0.4, n_solidity)
     levels = np.array([-0.2, -0.1, -0.05, -0.02, -0.01, 0.01, 0.02, 0.05, 0.1, 0.2])
-    fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.4), sharey=True,
-                             gridspec_kw={"wspace": 0.08})
+    # Stacked, so that each panel is readable at the width of a book column.
+    fig, axes = plt.subplots(2, 1, figsize=(7.0, 8.0), sharex=True,
+                             gridspec_kw={"hspace": 0.15})
     for ax, stall in zip(axes, (None, stall_deg)):
         airfoil = SymmetricLinearAirfoil(2 * np.pi, 0.01, stall_deg=stall)
         err = np.full((sig.size, lam.size), np.nan)
@@ -352,10 +354,10 @@ def figure_3_14_closed_form_error(stall_deg=12.0, n_tsr=89, n_solidity=27):
         ax.plot(lam, 8 / (2 * np.pi * lam), color="k", ls="--", lw=1)
         ax.text(7.5, 8 / (2 * np.pi * 7.5) + 0.015, "(3.170): a = 1/2", fontsize=9)
         ax.set_ylim(sig[0], sig[-1])
-        ax.set_xlabel("Tip speed ratio, λ")
+        ax.set_ylabel("Solidity, σ = Bc/R")
         ax.set_title("linear lift, no stall" if stall is None else f"stall at {stall:g}°",
                      fontsize=10)
-    axes[0].set_ylabel("Solidity, σ = Bc/R")
+    axes[1].set_xlabel("Tip speed ratio, λ")
     cb = fig.colorbar(cs, ax=axes, shrink=0.9, pad=0.02)
     cb.set_label("$C_P$(3.173) − $C_P$(single stream tube); black: ±0.01")
     return fig
