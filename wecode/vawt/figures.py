@@ -293,8 +293,7 @@ def figure_3_14_induction_azimuth(solidity=0.15, tsrs=(2.0, 3.0, 4.0, 5.0), stal
     """
     lam = np.asarray(tsrs, float)
     # Stacked, so that each panel is readable at the width of a book column.
-    fig, axes = plt.subplots(2, 1, figsize=(7.0, 7.4), sharex=True,
-                             gridspec_kw={"hspace": 0.18})
+    fig, axes = plt.subplots(2, 1, figsize=(7.0, 7.8), gridspec_kw={"hspace": 0.35})
     for ax, stall in zip(axes, (None, stall_deg)):
         airfoil = SymmetricLinearAirfoil(2 * np.pi, 0.01, stall_deg=stall)
         m = multiple_streamtube(lam, solidity, airfoil, n_tubes=72, errors="flag")
@@ -306,12 +305,12 @@ def figure_3_14_induction_azimuth(solidity=0.15, tsrs=(2.0, 3.0, 4.0, 5.0), stal
         ax.axhline(0.5, color="k", lw=0.8, ls=":")
         ax.set_ylabel("Induction factor, a")
         ax.set_ylim(0, 0.55)
+        ax.set_xlabel("Stream tube azimuth φ [deg]")
         ax.set_xlim(-90, 90)
         ax.set_xticks(np.arange(-90, 91, 30))
         ax.grid(True, alpha=0.3)
         ax.set_title(("linear lift, no stall" if stall is None else f"stall at {stall:g}°")
                      + f", σ = {solidity:g}", fontsize=10)
-    axes[1].set_xlabel("Stream tube azimuth φ [deg]")
     axes[0].legend(fontsize=9, loc="upper left", ncol=2)
     axes[1].text(0, 0.51, "a = 1/2", ha="center", fontsize=9)
     return fig
@@ -339,8 +338,7 @@ def figure_3_14_closed_form_error(stall_deg=12.0, n_tsr=89, n_solidity=27):
     sig = np.linspace(0.02, 0.4, n_solidity)
     levels = np.array([-0.2, -0.1, -0.05, -0.02, -0.01, 0.01, 0.02, 0.05, 0.1, 0.2])
     # Stacked, so that each panel is readable at the width of a book column.
-    fig, axes = plt.subplots(2, 1, figsize=(7.0, 8.0), sharex=True,
-                             gridspec_kw={"hspace": 0.15})
+    fig, axes = plt.subplots(2, 1, figsize=(7.0, 8.4), gridspec_kw={"hspace": 0.3})
     for ax, stall in zip(axes, (None, stall_deg)):
         airfoil = SymmetricLinearAirfoil(2 * np.pi, 0.01, stall_deg=stall)
         err = np.full((sig.size, lam.size), np.nan)
@@ -355,9 +353,9 @@ def figure_3_14_closed_form_error(stall_deg=12.0, n_tsr=89, n_solidity=27):
         ax.text(7.5, 8 / (2 * np.pi * 7.5) + 0.015, "(3.170): a = 1/2", fontsize=9)
         ax.set_ylim(sig[0], sig[-1])
         ax.set_ylabel("Solidity, σ = Bc/R")
+        ax.set_xlabel("Tip speed ratio, λ")
         ax.set_title("linear lift, no stall" if stall is None else f"stall at {stall:g}°",
                      fontsize=10)
-    axes[1].set_xlabel("Tip speed ratio, λ")
     cb = fig.colorbar(cs, ax=axes, shrink=0.9, pad=0.02)
     cb.set_label("$C_P$(3.173) − $C_P$(single stream tube); black: ±0.01")
     return fig
