@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["bisect_brackets", "illinois"]
+__all__ = ["bisect_brackets", "illinois", "sign_change_cells", "scan_refine"]
 
 
 def bisect_brackets(f, lo, hi, n_iter, f_lo=None):
@@ -76,3 +76,79 @@ def illinois(f, lo, hi, flo, fhi, n_iter, ftol=1e-13):
         going = (np.abs(fx) > ftol) & (hi[sel] - lo[sel] > 4e-16 * np.maximum(1.0, np.abs(xs)))
         sel = sel[going]
     return x
+
+
+def sign_change_cells(values, allowed=None):
+    """Cells [j, j+1] of a tabulated function where it changes sign, row by row.
+
+    A cell counts when one end is ≤ 0 and the other ≥ 0 (so a zero at a grid point is found);
+    a non-finite end never counts.
+
+    Parameters
+    ----------
+    values : array_like, shape (..., m)
+        The function on a grid (last axis).
+    allowed : array_like of bool, shape (..., m), optional
+        Where a root may be accepted: a cell counts only if ``allowed`` holds at one end.
+
+    Returns
+    -------
+    numpy.ndarray of bool, shape (..., m - 1)
+    """
+    v = np.where(np.isfinite(values), values, np.nan)
+    neg = v <= 0
+    pos = v >= 0
+    cells = (neg[..., :-1] & pos[..., 1:]) | (pos[..., :-1] & neg[..., 1:])
+    if allowed is not None:
+        cells &= allowed[..., :-1] | allowed[..., 1:]
+    return cells
+
+
+def scan_refine(f, accept, grid, values, cells, from_top=True, n_try=4, n_iter=60):
+    """Refine, row by row, the first acceptable root among a tabulated function's sign changes.
+
+    Each row's sign-change cells are tried in order (the largest x first when ``from_top``,
+    else the smallest), at most ``n_try`` per row; each is refined by :func:`illinois` and
+    kept if ``accept`` says so (a sign change across a jump is not a root).  Only the rows
+    still without a root go on to their next cell.
+
+    Parameters
+    ----------
+    f : callable
+        ``f(x, rows)``: the function at ``x`` (1-D) for the rows ``rows`` (indices).
+    accept : callable
+        ``accept(x, rows)``: bool array, True where ``x`` is a root to keep.
+    grid : numpy.ndarray, shape (m,)
+        The grid, increasing.
+    values : numpy.ndarray, shape (n, m)
+        The function on the grid.
+    cells : numpy.ndarray of bool, shape (n, m - 1)
+        Candidate cells (:func:`sign_change_cells`).
+
+    Returns
+    -------
+    root : numpy.ndarray
+        The accepted root of each row, NaN where none.
+    found : numpy.ndarray of bool
+    cell : numpy.ndarray of int
+        The cell of each accepted root, −1 where none.
+    """
+    n, m1 = cells.shape
+    root = np.full(n, np.nan)
+    cell_out = np.full(n, -1)
+    cells = cells.copy()
+    rows = np.flatnonzero(cells.any(axis=1))
+    for _ in range(n_try):
+        if rows.size == 0:
+            break
+        sub = cells[rows]
+        cell = (m1 - 1 - np.argmax(sub[:, ::-1], axis=1)) if from_top else np.argmax(sub, axis=1)
+        x = illinois(lambda xs, sel, r=rows: f(xs, r[sel]), grid[cell], grid[cell + 1],
+                     values[rows, cell], values[rows, cell + 1], n_iter)
+        ok = accept(x, rows)
+        root[rows[ok]] = x[ok]
+        cell_out[rows[ok]] = cell[ok]
+        cells[rows, cell] = False
+        rows = rows[~ok]
+        rows = rows[cells[rows].any(axis=1)]
+    return root, cell_out >= 0, cell_out

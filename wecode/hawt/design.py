@@ -18,6 +18,7 @@ import pandas as pd
 
 from .._registry import implements
 from .._validation import as_float_array, check_positive, check_range
+from ._bem_kernel import optimum_phi
 
 __all__ = ["local_speed_ratio", "optimum_relative_wind_angle", "optimum_chord",
            "twist_from_section_pitch", "section_pitch", "linear_chord", "linear_twist",
@@ -108,8 +109,7 @@ def optimum_relative_wind_angle(local_tsr):
     numpy.ndarray
         φ [rad].
     """
-    lr = check_range("local_tsr", local_tsr, 0.0)
-    return 2.0 / 3.0 * np.arctan2(1.0, lr)
+    return optimum_phi(check_range("local_tsr", local_tsr, 0.0))
 
 
 @implements("3.112", "Chord of the optimum blade",

@@ -195,18 +195,19 @@ def simplified_element(airfoil: LinearAirfoil, local_tsr, solidity, section_pitc
 
 
 def simplified_rotor_solution(rotor, lam, pitch, tip_loss):
-    """φ [rad] and converged flags of every element of ``rotor`` by the simplified method."""
-    foils = {id(a): a for a in rotor.airfoils.items}
-    if not all(isinstance(a, LinearAirfoil) for a in foils.values()):
-        raise ValueError("method='simplified' needs LinearAirfoil airfoils")
+    """φ [rad] and converged flags of every element of ``rotor`` by the simplified method.
+
+    ``lam`` and ``pitch`` are flat arrays of operating points; the result has shape
+    (n_operating_points, n_elements).  Elements without a real root keep the φ of zero
+    induction and are flagged.
+    """
     lr = lam[:, None] * rotor.r_over_R[None, :]
     tp = rotor.twist_deg[None, :] + pitch[:, None]
     sig = np.broadcast_to(rotor.solidity[None, :], lr.shape)
     x = np.broadcast_to(rotor.r_over_R[None, :], lr.shape)
     phi = np.empty(lr.shape)
     conv = np.empty(lr.shape, bool)
-    for foil_id, foil in foils.items():
-        idx = np.array([i for i, a in enumerate(rotor.airfoils.items) if id(a) == foil_id])
+    for foil, idx in rotor.airfoils.linear_groups():
         res = simplified_element(foil, lr[:, idx], sig[:, idx], tp[:, idx], rotor.blades,
                                  x[:, idx], tip_loss)
         ok = res["converged"]

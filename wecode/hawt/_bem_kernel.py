@@ -1,0 +1,332 @@
+"""Internals of the blade element momentum solver (private to ``wecode.hawt``).
+
+One element kernel, :func:`element_state`, turns a trial angle of the relative wind φ and the
+element/operating-point data into the element state (residual, a, a′, F, α, C_l, C_d, C_n,
+C_t) by the book's Method 2 relations (3.128)-(3.133).  Everything that uses those relations
+calls it: the bracketed solver (its scan tables and its refinement), the hand-over of Method 1
+and of the simplified method to Method 2, the fixed-point reference and the assembly of the
+solution.  The λ-free part, :func:`element_terms`, is what the scan tabulates once per element
+and blade pitch (for a C_P–λ curve the scan then costs one multiply-add per grid point).
+
+The residual (Ning 2014, written without division by 1 − a or cos φ)
+
+.. math:: R(\\varphi) = \\frac{\\sin\\varphi}{1-a(\\varphi)}
+          - \\frac{\\cos\\varphi - q\\,C_{t,i}}{\\lambda_r},
+          \\qquad q = \\frac{\\sigma'}{4F\\sin\\varphi},
+
+is zero exactly where the velocity triangle (3.127) holds with a and a′ of (3.131)/(3.132)
+and (3.133).  :mod:`wecode.hawt.bem` documents the root choice (the largest φ).
+
+References
+----------
+Manwell, J. F., McGowan, J. G., Rogers, A. L. (2009) *Wind Energy Explained*, 2nd ed., Wiley,
+Section 3.10.1.3.  Ning, S. A. (2014) A simple solution method for the blade element momentum
+equations with guaranteed convergence. *Wind Energy* 17, 1327-1345.  Buhl, M. L. (2005) A new
+empirical relationship between thrust coefficient and induction factor for the turbulent
+windmill state. NREL/TP-500-36834.
+"""
+from __future__ import annotations
+
+import dataclasses
+import enum
+
+import numpy as np
+
+#: Local thrust coefficient above which (3.132) replaces (3.131).
+HIGH_THRUST_SWITCH = 0.96
+_SWITCH_TOL = 1e-2
+_EPS = 1e-6          # as CCBlade: the residual is singular at φ = 0 itself
+
+
+def _values(record):
+    """The fields of a dataclass record, in order (not copied, unlike ``astuple``)."""
+    return [getattr(record, f.name) for f in dataclasses.fields(record)]
+
+
+class Branch(enum.IntEnum):
+    """Which relation gives a at a trial φ (the mode of the element kernel)."""
+
+    PHYSICAL = 0         #: momentum (3.131) where C_T,r ≤ 0.96 and a ≤ 1/2
+    HIGH_THRUST = 1      #: the high-thrust relation ((3.132) or Buhl's) where self-consistent
+    MOMENTUM = 2         #: momentum (3.131), any a (continued beyond its range)
+    AUTO = 3             #: whichever applies (momentum where it holds, else high thrust)
+    PROPELLER_BRAKE = 4  #: φ < 0, a > 1: momentum C_T = 4Fa(a − 1) (CCBlade; not in the book)
+
+
+class Method(enum.IntEnum):
+    """Solution method of an element, as reported in ``BEMSolution.method``."""
+
+    METHOD1 = 1
+    METHOD2 = 2
+
+
+@dataclasses.dataclass(frozen=True)
+class Options:
+    """Solver options shared by every method (see ``Rotor.solve``)."""
+
+    tip_loss: bool = True
+    induction_drag: bool = False
+    high_induction: str = "buhl"
+
+
+@dataclasses.dataclass(frozen=True)
+class Points:
+    """Flat element-operating-point data: λ_r, section pitch θ [deg], σ′, r/R, element index."""
+
+    lr: np.ndarray
+    theta: np.ndarray
+    sig: np.ndarray
+    x: np.ndarray
+    el: np.ndarray
+
+    def take(self, idx):
+        """The points ``idx`` (as a column, so that they broadcast against trial φ rows)."""
+        return Points(*(v[idx, None] for v in _values(self)))
+
+
+@dataclasses.dataclass(frozen=True)
+class ElementState:
+    """Element state at a trial φ (every field broadcast to φ's shape)."""
+
+    residual: np.ndarray    #: R(φ); NaN where the branch is not defined
+    scale: np.ndarray       #: |first| + |second| (the residual's size, for the tolerance)
+    valid: np.ndarray       #: True where a root is a solution of the chosen branch
+    a: np.ndarray           #: axial induction factor [-]
+    a_prime: np.ndarray     #: angular induction factor (3.133) [-]
+    F: np.ndarray           #: tip loss factor (3.128) [-]
+    alpha_deg: np.ndarray   #: angle of attack (3.129) [deg]
+    cl: np.ndarray          #: lift coefficient [-]
+    cd: np.ndarray          #: drag coefficient [-]
+    cn: np.ndarray          #: C_l cos φ + C_d sin φ [-]
+    ct: np.ndarray          #: C_l sin φ − C_d cos φ [-]
+    high: np.ndarray        #: True where the high-thrust relation gives a
+
+
+def phi_grid():
+    """Scan grid of φ [rad]: windmill range (0, π/2] dense near 0, then the fallbacks."""
+    k = np.arange(1, 37)
+    # quadratic spacing resolves small φ (high λ_r); 1° steps to 60°, 2° above.  Two roots
+    # closer than the spacing can be missed (the solver then returns the next one down).
+    windmill = np.unique(np.concatenate([[_EPS], 0.5 * np.pi * (k / 36.0) ** 2,
+                                         np.radians(np.arange(1.0, 60.0, 1.0)),
+                                         np.radians(np.arange(60.0, 90.0, 2.0))]))
+    brake = np.concatenate([[-_EPS], -0.25 * np.pi * (np.arange(1, 25) / 24.0) ** 2])
+    upper = 0.5 * np.pi + (0.5 * np.pi - 1e-3) * np.arange(1, 25) / 24.0
+    return windmill, brake, upper
+
+
+def tip_loss(b, x, phi):
+    """Prandtl's factor (3.120) without input checks; |sin φ| so that φ < 0 works too."""
+    s = np.abs(np.sin(phi))
+    num = 0.5 * b * (1.0 - x)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        f = np.where(num > 0, num / (x * s), 0.0)   # 0/0 at the tip -> 0 (F = 0)
+    return 2.0 / np.pi * np.arccos(np.exp(-f))
+
+
+def optimum_phi(local_tsr):
+    """(3.111) φ = (2/3) atan(1/λ_r) [rad] without input checks (shared with ``design``)."""
+    return 2.0 / 3.0 * np.arctan2(1.0, local_tsr)
+
+
+# ------------------------------------------------------------------ high-thrust relations
+
+def momentum_branch_valid(k, ct_low, high_induction):
+    """Where (3.131) holds under the high-induction switch, ``k = σ'C_n/(4F sin²φ)``.
+
+    Book: C_T,r ≤ 0.96 within ``_SWITCH_TOL`` (the printed branches do not meet exactly, and
+    (3.130) carries drag that (3.131) leaves out); Buhl: a ≤ 0.4, i.e. k ≤ 0.4/0.6.
+    """
+    if high_induction == "book":
+        return ct_low <= HIGH_THRUST_SWITCH + _SWITCH_TOL
+    return k <= (0.4 / 0.6)
+
+
+def high_thrust_branch(K, F, high_induction):
+    """(a, defined, valid) of the high-thrust branch at ``K = σ'C_n/sin²φ``.
+
+    a solves K(1 − a)² = C_T(a) with (3.132) (``"book"``: valid where C_T,r > 0.96 within
+    ``_SWITCH_TOL``) or Buhl's relation (valid where a ≥ 0.4).
+    """
+    if high_induction == "book":
+        a_h, ok = _glauert_root(K, F)
+        return a_h, ok, ok & (K * (1.0 - a_h) ** 2 > HIGH_THRUST_SWITCH - _SWITCH_TOL)
+    a_h, ok = _buhl_root(K, F)
+    return a_h, ok, ok & (a_h >= 0.4)
+
+
+def _glauert_root(K, F):
+    """a with K(1-a)² = C_T and a = (1/F)[0.143 + √(0.0203 - 0.6427(0.889 - C_T))] (3.132).
+
+    Eliminating C_T gives a quadratic in a; on [0.143/F, 1) at most one root.
+    """
+    A = F * F - 0.6427 * K
+    Bq = -0.286 * F + 2.0 * 0.6427 * K
+    C = 0.143**2 - 0.0203 + 0.6427 * 0.889 - 0.6427 * K
+    with np.errstate(divide="ignore", invalid="ignore"):
+        disc = Bq * Bq - 4.0 * A * C
+        sq = np.sqrt(np.maximum(disc, 0.0))
+        lin = np.abs(A) < 1e-14
+        r1 = np.where(lin, -C / Bq, (-Bq + sq) / (2.0 * A))
+        r2 = np.where(lin, np.nan, (-Bq - sq) / (2.0 * A))
+    lo = 0.143 / F
+    ok1 = (disc >= 0) & (r1 >= lo) & (r1 < 1.0)
+    ok2 = (disc >= 0) & (r2 >= lo) & (r2 < 1.0)
+    a = np.where(ok1, r1, np.where(ok2, r2, 0.0))
+    return a, ok1 | ok2
+
+
+def _buhl_root(K, F):
+    """Root a < 1 of K(1-a)² = 8/9 + (4F - 40/9)a + (50/9 - 4F)a² (Buhl 2005).
+
+    Continued below a = 0.4 so that the residual has no artificial end.  The quadratic
+    equals 2 at a = 1 whatever K and F; the branch root is 2C/(−B − √D), finite as A → 0.
+    """
+    A = 50.0 / 9.0 - 4.0 * F - K
+    Bq = 4.0 * F - 40.0 / 9.0 + 2.0 * K
+    C = 8.0 / 9.0 - K
+    disc = Bq * Bq - 4.0 * A * C
+    with np.errstate(divide="ignore", invalid="ignore"):
+        a = 2.0 * C / (-Bq - np.sqrt(np.maximum(disc, 0.0)))
+    ok = (disc >= 0) & np.isfinite(a) & (a < 1.0)
+    return np.where(ok, a, 0.0), ok
+
+
+def buhl_a_from_ct(ct, F):
+    """a from Buhl's C_T(a) = 8/9 + (4F − 40/9)a + (50/9 − 4F)a² (the root ≥ 0.4)."""
+    A = 50.0 / 9.0 - 4.0 * F
+    Bq = 4.0 * F - 40.0 / 9.0
+    C = 8.0 / 9.0 - ct
+    disc = np.maximum(Bq * Bq - 4.0 * A * C, 0.0)
+    return (-Bq + np.sqrt(disc)) / (2.0 * A)
+
+
+# ------------------------------------------------------------------ the element kernel
+
+@dataclasses.dataclass(frozen=True)
+class Terms:
+    """The λ-free part of the element state at φ: R = first − num/λ_r."""
+
+    first: np.ndarray      #: sin φ/(1 − a) of the branch
+    num: np.ndarray        #: cos φ − q C_t,i  (so that cos φ/(λ_r(1 + a′)) = num/λ_r)
+    valid: np.ndarray
+    defined: np.ndarray
+    a: np.ndarray
+    kp: np.ndarray         #: q C_t,i/cos φ (a′ = kp/(1 − kp))
+    F: np.ndarray
+    alpha_deg: np.ndarray
+    cl: np.ndarray
+    cd: np.ndarray
+    cn: np.ndarray
+    ct: np.ndarray
+    high: np.ndarray
+
+
+def element_terms(phi, pts, branch, opts, foils, blades):
+    """The λ-free element relations at ``phi`` (broadcast against ``pts``), Eqs. (3.128)-(3.133).
+
+    Parameters
+    ----------
+    phi : numpy.ndarray
+        Trial φ [rad].
+    pts : Points
+        Element data (λ_r is not used).
+    branch : Branch or array of Branch
+        Relation for a (scalar, or broadcast against ``phi``).
+    opts : Options
+    foils : wecode.hawt.bem._Airfoils
+    blades : float
+        B.
+
+    Returns
+    -------
+    Terms
+    """
+    alpha = np.degrees(phi) - pts.theta                         # (3.129)
+    cl, cd = foils(alpha, pts.el)
+    s, c = np.sin(phi), np.cos(phi)
+    F = tip_loss(blades, pts.x, phi) if opts.tip_loss else np.ones(np.shape(phi))  # (3.128)
+    Fs = np.where(F > 0, F, 1.0)          # F = 0 (tip node) is handled by the caller
+    cn = cl * c + cd * s
+    cT = cl * s - cd * c
+    cn_i = cn if opts.induction_drag else cl * c
+    cT_i = cT if opts.induction_drag else cl * s
+    q = pts.sig / (4.0 * Fs * s)          # σ'/(4F sin φ)
+    k = q * cn_i / s                      # a = k/(1 + k), (3.131)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        kp = q * cT_i / c                 # 1/(1 + a') = 1 − kp, (3.133)
+        if np.ndim(branch) == 0 and branch in (_MOMENTUM, _HIGH):
+            first, a, valid, defined, high = _one_branch(int(branch), s, k, q, cn, cn_i, Fs,
+                                                         pts.sig, opts.high_induction)
+        else:
+            first, a, valid, defined, high = _any_branch(np.asarray(branch), s, k, q, cn,
+                                                         cn_i, Fs, pts.sig,
+                                                         opts.high_induction)
+    return Terms(first=first, num=c - q * cT_i, valid=valid, defined=defined, a=a, kp=kp, F=F,
+                 alpha_deg=alpha, cl=cl, cd=cd, cn=cn, ct=cT, high=high)
+
+
+_MOMENTUM, _HIGH, _AUTO, _BRAKE = (int(Branch.MOMENTUM), int(Branch.HIGH_THRUST),
+                                   int(Branch.AUTO), int(Branch.PROPELLER_BRAKE))
+
+
+def _one_branch(branch, s, k, q, cn, cn_i, Fs, sig, high_induction):
+    """(first, a, valid, defined, high) of the momentum or the high-thrust branch alone."""
+    if branch == _MOMENTUM:
+        ct_low = sig * cn / (s * s * (1.0 + k) ** 2) if high_induction == "book" else None
+        return (s + q * cn_i, k / (1.0 + k), momentum_branch_valid(k, ct_low, high_induction),
+                True, False)
+    a_h, ok, high_ok = high_thrust_branch(sig * cn / (s * s), Fs, high_induction)
+    return s / (1.0 - a_h), a_h, high_ok, ok, True
+
+
+def _any_branch(br, s, k, q, cn, cn_i, Fs, sig, high_induction):
+    """(first, a, valid, defined, high) for a branch per entry (Branch codes in ``br``)."""
+    ct_low = sig * cn / (s * s * (1.0 + k) ** 2)      # (3.130) at the momentum a
+    low_ok = momentum_branch_valid(k, ct_low, high_induction)
+    a_low = k / (1.0 + k)
+    first_low = s + q * cn_i              # sin φ/(1 − a) = sin φ (1 + k)
+    a_h, ok, high_ok = high_thrust_branch(sig * cn / (s * s), Fs, high_induction)
+    first_high = s / (1.0 - a_h)
+    use_high = (br == _HIGH) | ((br == _AUTO) & ~low_ok & high_ok)
+    first = np.where(use_high, first_high, first_low)
+    a = np.where(use_high, a_h, a_low)
+    if np.any(br == _BRAKE):
+        brake = br == _BRAKE
+        a = np.where(brake, np.where(k > 1.0, k / (k - 1.0), 0.0), a)
+        first = np.where(brake, np.where(k > 1.0, s * (1.0 - k), s), first)
+    valid = np.select([br == int(Branch.PHYSICAL), br == _HIGH, br == _MOMENTUM],
+                      [low_ok & (a_low <= 0.5), high_ok, low_ok], True)
+    return first, a, valid, np.where(br == _HIGH, ok, True), use_high
+
+
+def element_state(phi, pts, branch, opts, foils, blades) -> ElementState:
+    """The element state at a trial φ: the one residual-and-outputs kernel of the solver.
+
+    Parameters
+    ----------
+    phi : numpy.ndarray
+        Trial angle of the relative wind φ [rad], broadcast against ``pts``.
+    pts : Points
+        λ_r, section pitch θ_p,i [deg], σ′, r/R and element index.
+    branch : Branch or array of Branch
+        Relation for a (see :class:`Branch`).
+    opts : Options
+    foils : wecode.hawt.bem._Airfoils
+    blades : float
+
+    Returns
+    -------
+    ElementState
+        ``residual`` is zero where (3.127) holds with a from (3.131)/(3.132) and a′ from
+        (3.133); outside the branch's range it is continued (``valid`` says where a root of it
+        solves the chosen branch), NaN where the branch is undefined.
+    """
+    t = element_terms(phi, pts, branch, opts, foils, blades)
+    second = t.num / pts.lr
+    with np.errstate(divide="ignore", invalid="ignore"):
+        a_prime = t.kp / (1.0 - t.kp)
+    return ElementState(residual=np.where(t.defined, t.first - second, np.nan),
+                        scale=np.abs(t.first) + np.abs(second), valid=t.valid, a=t.a,
+                        a_prime=a_prime, F=t.F, alpha_deg=t.alpha_deg, cl=t.cl, cd=t.cd,
+                        cn=t.cn, ct=t.ct, high=t.high)
