@@ -120,8 +120,9 @@ def scan_refine(f, accept, grid, values, cells, from_top=True, n_try=4, n_iter=6
         ``accept(x, rows)``: bool array, True where ``x`` is a root to keep.
     grid : numpy.ndarray, shape (m,)
         The grid, increasing.
-    values : numpy.ndarray, shape (n, m)
-        The function on the grid.
+    values : numpy.ndarray, shape (n, m), or callable
+        The function on the grid, or ``values(rows, cell) -> (f(grid[cell]),
+        f(grid[cell + 1]))`` for the rows ``rows``.
     cells : numpy.ndarray of bool, shape (n, m - 1)
         Candidate cells (:func:`sign_change_cells`).
 
@@ -136,19 +137,22 @@ def scan_refine(f, accept, grid, values, cells, from_top=True, n_try=4, n_iter=6
     n, m1 = cells.shape
     root = np.full(n, np.nan)
     cell_out = np.full(n, -1)
-    cells = cells.copy()
-    rows = np.flatnonzero(cells.any(axis=1))
+    rows = np.arange(n)
+    sub = cells
     for _ in range(n_try):
+        cell = (m1 - 1 - np.argmax(sub[:, ::-1], axis=1)) if from_top else np.argmax(sub, axis=1)
+        has = sub[np.arange(rows.size), cell]
+        rows, cell = rows[has], cell[has]
         if rows.size == 0:
             break
-        sub = cells[rows]
-        cell = (m1 - 1 - np.argmax(sub[:, ::-1], axis=1)) if from_top else np.argmax(sub, axis=1)
+        f_lo, f_hi = (values(rows, cell) if callable(values) else
+                      (values[rows, cell], values[rows, cell + 1]))
         x = illinois(lambda xs, sel, r=rows: f(xs, r[sel]), grid[cell], grid[cell + 1],
-                     values[rows, cell], values[rows, cell + 1], n_iter)
+                     f_lo, f_hi, n_iter)
         ok = accept(x, rows)
         root[rows[ok]] = x[ok]
         cell_out[rows[ok]] = cell[ok]
-        cells[rows, cell] = False
-        rows = rows[~ok]
-        rows = rows[cells[rows].any(axis=1)]
+        rows, cell = rows[~ok], cell[~ok]
+        sub = cells[rows]                  # a copy: the tried cells are struck off
+        sub[np.arange(rows.size), cell] = False
     return root, cell_out >= 0, cell_out

@@ -300,6 +300,23 @@ def _any_branch(br, s, k, q, cn, cn_i, Fs, sig, high_induction):
     return first, a, valid, np.where(br == _HIGH, ok, True), use_high
 
 
+def element_residual(phi, pts, branch, opts, foils, blades):
+    """R(φ) of :func:`element_state` alone (the root search's inner loop).
+
+    For the momentum branch only the terms of R are formed; other branches go through
+    :func:`element_state`.
+    """
+    if not (np.ndim(branch) == 0 and branch == _MOMENTUM):
+        return element_state(phi, pts, branch, opts, foils, blades).residual
+    cl, cd = foils(np.degrees(phi) - pts.theta, pts.el)
+    s, c = np.sin(phi), np.cos(phi)
+    F = tip_loss(blades, pts.x, phi) if opts.tip_loss else 1.0
+    q = pts.sig / (4.0 * np.where(F > 0, F, 1.0) * s)
+    cn_i = cl * c + cd * s if opts.induction_drag else cl * c
+    cT_i = cl * s - cd * c if opts.induction_drag else cl * s
+    return (s + q * cn_i) - (c - q * cT_i) / pts.lr
+
+
 def element_state(phi, pts, branch, opts, foils, blades) -> ElementState:
     """The element state at a trial φ: the one residual-and-outputs kernel of the solver.
 

@@ -13,7 +13,7 @@ import numpy as np
 
 from .._roots import scan_refine, sign_change_cells
 from ._bem_kernel import (HIGH_THRUST_SWITCH, _values, Branch, Method, Options, Points, buhl_a_from_ct,
-                          element_state, element_terms, optimum_phi, phi_grid, tip_loss)
+                          element_residual, element_state, element_terms, optimum_phi, phi_grid, tip_loss)
 
 #: Element-operating points solved together (sized so the scan tables stay in cache).
 BLOCK_POINTS = 8192
@@ -47,42 +47,53 @@ def _flat(P):
 
 
 def _tables(rotor, pitch, branch, opts):
-    """λ-free kernel terms on the windmill grid per (distinct pitch, element); inverse index."""
+    """λ-free kernel terms on the windmill grid per (distinct pitch, element).
+
+    Returns (terms with rows (pitch, element) flattened, allowed, first table row of every
+    flat point): ``allowed`` marks the grid cells where a root may be accepted (the branch
+    defined and finite at both ends, its condition holding at one end at least).
+    """
     u, inv = np.unique(pitch, return_inverse=True)
     T = Points(lr=None, theta=rotor.twist_deg[None, :, None] + u[:, None, None],
                sig=rotor.solidity[None, :, None], x=rotor.r_over_R[None, :, None],
                el=np.arange(rotor.n_elements)[None, :, None])
     t = element_terms(_WINDMILL[None, None, :], T, branch, opts, rotor.airfoils, rotor.blades)
     shape = (u.size, rotor.n_elements, _WINDMILL.size)
-    t = type(t)(*(np.broadcast_to(v, shape) for v in _values(t)))
-    return t, inv.ravel().repeat(rotor.n_elements)    # table of every flat point
-
-
-def _grid_residual(tab, P, rows, branch):
-    """The branch's residual on the φ grid for the flat points ``rows``, from its table."""
-    t, u = tab
-    first, num, defined = t.first, t.num, t.defined
-    if first.shape[0] == 1:                 # one blade pitch: index by element only
-        idx = (P.el[rows],)
-        first, num, defined = first[0], num[0], defined[0]
-    else:
-        idx = (u[rows], P.el[rows])
-    with np.errstate(divide="ignore", invalid="ignore"):
-        R = first[idx] - num[idx] * (1.0 / P.lr[rows, None])
-    if branch != Branch.MOMENTUM:
-        R[~defined[idx]] = np.nan
-    return R, idx
+    t = type(t)(*(np.broadcast_to(v, shape).reshape(-1, shape[-1]) for v in _values(t)))
+    ok = t.defined & np.isfinite(t.first) & np.isfinite(t.num)
+    allowed = ok[:, :-1] & ok[:, 1:] & (t.valid[:, :-1] | t.valid[:, 1:])
+    return t, allowed, (inv.ravel() * rotor.n_elements).repeat(rotor.n_elements)
 
 
 def _branch_roots(rotor, P, rows, tab, branch, opts):
     """Largest-φ root of one branch for the flat points ``rows`` from the tabulated terms.
 
-    Returns (root, found, cell, R) with R the residual on the grid (for the points without
-    a root, whose φ is then the grid point of least |R|).
+    The sign of the residual R = first − num/λ_r on the grid is found from the table (one
+    comparison per grid point); R itself is evaluated only at the ends of the cells refined.
+    Returns (root, found, cell, R(rows_without_root) on the grid).
     """
-    R, idx = _grid_residual(tab, P, rows, branch)
-    valid = tab[0].valid[0] if len(idx) == 1 else tab[0].valid
-    cells = sign_change_cells(R, valid[idx])
+    t, allowed, tab_of = tab
+    tr = tab_of[rows] + P.el[rows]                        # table row of every point
+    y = 1.0 / P.lr[rows]
+    n_el, G = int(P.el.max(initial=0)) + 1, t.first.shape[1]
+    if rows.size == P.lr.size:        # every point: tables broadcast per operating point
+        u = tab_of[::n_el] // n_el
+        shape = (u.size, n_el, G)
+        first, num = t.first.reshape(-1, n_el, G), t.num.reshape(-1, n_el, G)
+        alw = allowed.reshape(-1, n_el, G - 1)
+        if first.shape[0] > 1:
+            first, num, alw = first[u], num[u], alw[u]
+        le = first <= num * y.reshape(shape[:2] + (1,))  # R ≤ 0 on the grid
+        cells = ((le[..., :-1] != le[..., 1:]) & alw).reshape(-1, G - 1)
+    else:
+        le = t.first[tr] <= t.num[tr] * y[:, None]
+        cells = (le[:, :-1] != le[:, 1:]) & allowed[tr]
+    del le
+
+    def ends(r, cell):
+        j, yr = tr[r], y[r]
+        return (t.first[j, cell] - t.num[j, cell] * yr,
+                t.first[j, cell + 1] - t.num[j, cell + 1] * yr)
 
     def state(x, sel):
         return element_state(x[:, None], P.take(rows[sel]), branch, opts, rotor.airfoils,
@@ -93,19 +104,23 @@ def _branch_roots(rotor, P, rows, tab, branch, opts):
         return ((np.abs(st.residual[:, 0]) <= 1e-9 * np.maximum(st.scale[:, 0], 1.0))
                 & st.valid[:, 0])
 
-    root, found, cell = scan_refine(lambda x, sel: state(x, sel).residual[:, 0], accept,
-                                    _WINDMILL, R, cells)
+    root, found, cell = scan_refine(
+        lambda x, sel: element_residual(x[:, None], P.take(rows[sel]), branch, opts,
+                                        rotor.airfoils, rotor.blades)[:, 0],
+        accept, _WINDMILL, ends, cells)
+    miss = ~found
+    with np.errstate(divide="ignore", invalid="ignore"):
+        R = np.where(t.defined[tr[miss]], t.first[tr[miss]] - t.num[tr[miss]] * y[miss, None],
+                     np.nan)
     return root, found, cell, R
 
 
 def _last_valid_cell(tab, P, rows):
-    """The highest grid cell where the branch's condition holds at one end (−1: none)."""
-    t, u = tab
-    v = t.valid.reshape(-1, t.valid.shape[-1])
-    last = np.where(v.any(axis=1), v.shape[1] - 1 - np.argmax(v[:, ::-1], axis=1), -1)
-    last = np.minimum(last, v.shape[1] - 2)
-    return last[u[rows] * P.el.max(initial=0) + u[rows] + P.el[rows]] if t.valid.shape[0] > 1 \
-        else last[P.el[rows]]
+    """The highest grid cell where a root of the branch may be accepted (−1: none)."""
+    t, allowed, tab_of = tab
+    last = np.where(allowed.any(axis=1),
+                    allowed.shape[1] - 1 - np.argmax(allowed[:, ::-1], axis=1), -1)
+    return last[tab_of[rows] + P.el[rows]]
 
 
 def _fallback(rotor, P, rows, opts):
@@ -156,10 +171,9 @@ def bracketed(rotor, lam, pitch, opts, need=None):
     phi[rows] = phi_m
     conv[rows] = ok_m
     if not ok_m.all():      # no root: the grid point of least |R|, never NaN
-        absR = np.abs(R_m[~ok_m])
+        absR = np.abs(R_m)
         absR[np.isnan(absR)] = np.inf
         phi[rows[~ok_m]] = _WINDMILL[np.argmin(absR, axis=1)]
-    del R_m
     tab_h = _tables(rotor, pitch, Branch.HIGH_THRUST, opts)
     top = _last_valid_cell(tab_h, P, rows)
     hi_rows = np.flatnonzero((top >= 0) & (~ok_m | (top >= cell_m)))
@@ -188,8 +202,8 @@ def method1(rotor, lam, pitch, opts, max_iter=50, tol=1e-11):
     """
     P = _flat(points(rotor, lam, pitch))
     shape = (lam.size, rotor.n_elements)
-    t, inv = _tables(rotor, pitch, Branch.MOMENTUM, Options(opts.tip_loss, False, "buhl"))
-    cl_grid = t.cl[inv, P.el]
+    t, _, tab_of = _tables(rotor, pitch, Branch.MOMENTUM, Options(opts.tip_loss, False, "buhl"))
+    cl_grid = t.cl[tab_of + P.el]
     s, c = np.sin(_WINDMILL), np.cos(_WINDMILL)
     lr, sig = P.lr[:, None], P.sig[:, None]
     phi = optimum_phi(P.lr)                                           # (3.121)
