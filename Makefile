@@ -51,7 +51,10 @@ notebooks: install
 test: install chromium book
 	WECODE_REQUIRE_BOOK=1 $(PY) -m pytest -q tests --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
 
+# CCBlade (WISDEM 4.2.9, without its dependencies) for benchmarks/bench_ccblade.py.
 benchmarks: install
+	$(PY) -c "import importlib.util, sys; sys.exit(importlib.util.find_spec('wisdem') is None)" \
+	  || $(PY) -m pip install --quiet --no-deps wisdem==4.2.9
 	$(PY) benchmarks/run.py
 
 # After an intended change: re-execute the classroom notebooks and store their new outputs.

@@ -19,7 +19,7 @@ import time
 import numpy as np
 
 import wecode
-from wecode.hawt.bem import _phi_grid
+from wecode.hawt._bem_kernel import phi_grid as _phi_grid
 from wecode.hawt.figures import example_design
 
 REQUIRED_RATIO = 50.0
@@ -125,7 +125,7 @@ def _solve_element(lr, sig, theta, x, B, xs, cls, cds, grid):
 
 
 def scalar_cp(rotor, tsr, pitch):
-    foil = rotor.airfoils.items[0]
+    foil = rotor.airfoils.foil(0)
     xs, cls, cds = list(foil.alpha_deg), list(foil._cl), list(foil._cd)
     grid = list(_phi_grid()[0])
     out = []

@@ -17,13 +17,16 @@ imported as ``wisdem.ccblade.ccblade`` through a stub ``wisdem`` package, so tha
 own ``__init__`` (which needs the whole of WISDEM's dependencies) does not run.
 
 ``run()`` also reports the flat-memory and linear-cost figures of issue 12: the extra memory
-(tracemalloc peak) of a 100 000-point Phase VI λ × pitch map, and the time per element-point
-at 100 000 points over that at 1 000.
+of a 100 000-point Phase VI λ × pitch map (growth of the peak resident set, and the
+tracemalloc peak of a tenth of it), and the time per element-point at 100 000 points over that
+at 1 000.  Times are process (CPU) times, best of repeated runs: on a shared machine they are
+far less noisy than wall-clock times, and both solvers are single-threaded.
 """
 from __future__ import annotations
 
 import importlib.util
 import pathlib
+import resource
 import statistics
 import sys
 import time
@@ -141,15 +144,22 @@ def memory_and_scaling(points=100_000, small=1_000):
     rotor.cp(ts[:50], ps[:50])                      # warm up
     t_small, _, _ = _best(lambda: rotor.cp(ts, ps), 3)
     tb, pb = grid(points)
-    tracemalloc.start()
+    rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     t0 = time.process_time()
     cp = rotor.cp(tb, pb)
     t_big = time.process_time() - t0
+    rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    assert np.isfinite(cp).all()
+    # tracemalloc on a tenth of the map: numpy's own allocations, peak over the call
+    tracemalloc.start()
+    rotor.cp(tb[::10], pb[::10])
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
-    assert np.isfinite(cp).all()
-    return {"map_points": int(tb.size), "map_extra_memory_MB": peak / 1e6,
-            "map_seconds": t_big,
+    return {"map_points": int(tb.size), "map_seconds": t_big,
+            "map_peak_rss_growth_MB": (rss1 - rss0) / 1e3,
+            "map_tenth_tracemalloc_peak_MB": peak / 1e6,
+            "us_per_element_point_1000": t_small / (ts.size * rotor.n_elements) * 1e6,
+            "us_per_element_point_100000": t_big / (tb.size * rotor.n_elements) * 1e6,
             "scaling_ratio": (t_big / tb.size) / (t_small / ts.size)}
 
 

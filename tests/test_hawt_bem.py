@@ -6,6 +6,17 @@ from scipy import optimize
 
 import wecode
 from wecode.derivations import method1_relations
+from wecode.hawt import _bem_kernel as kernel
+
+
+def _kernel_state(rotor, element, phi, local_tsr, section_pitch_deg, branch, tip_loss=True,
+                  high_induction="buhl"):
+    """The documented element kernel of the solver at trial φ (1-D) for one element."""
+    pts = kernel.Points(lr=np.asarray(local_tsr, float), theta=np.asarray(section_pitch_deg, float),
+                        sig=rotor.solidity[element], x=rotor.r_over_R[element],
+                        el=np.asarray(element))
+    return kernel.element_state(phi, pts, branch, kernel.Options(tip_loss, False, high_induction),
+                                rotor.airfoils, rotor.blades)
 
 
 # ----------------------------------------------------------------- fixtures
@@ -149,10 +160,9 @@ def test_high_thrust_branch_meets_momentum_and_reaches_ct_2():
     with pytest.raises(ValueError, match="ct_local"):
         wecode.axial_induction_high_thrust(0.5)
     # Buhl's relation (the solver's default) is (3.132) at F = 1 to the printed digits
-    from wecode.hawt.bem import _buhl_a_from_ct
     ct = np.linspace(0.97, 2.0, 30)
-    np.testing.assert_allclose(_buhl_a_from_ct(ct, 1.0), wecode.axial_induction_high_thrust(ct),
-                               atol=3e-4)
+    np.testing.assert_allclose(kernel.buhl_a_from_ct(ct, 1.0),
+                               wecode.axial_induction_high_thrust(ct), atol=3e-4)
 
 
 def test_book_switch_has_no_windmill_solution_at_the_design_tip():
@@ -164,15 +174,14 @@ def test_book_switch_has_no_windmill_solution_at_the_design_tip():
     assert sol.propeller_brake[-1] and not sol.propeller_brake[:-1].any()
     sub = wecode.Rotor(rotor.radius, 3, rotor.r[-1:], rotor.chord[-1:], rotor.twist_deg[-1:],
                        rotor.airfoil)
-    phi = np.linspace(1e-6, np.pi / 2, 100001)[None, None, :]
-    lr = np.array([[[sol.local_tsr[-1]]]])
-    theta = np.array([[[rotor.twist_deg[-1] + tip]]])
-    for mode in (2, 1):
-        st = sub._state(phi, lr, theta, True, False, mode, "book")
-        R = st["resid"][0, 0]
+    phi = np.linspace(1e-6, np.pi / 2, 100001)
+    for branch in (kernel.Branch.MOMENTUM, kernel.Branch.HIGH_THRUST):
+        st = _kernel_state(sub, 0, phi, sol.local_tsr[-1], rotor.twist_deg[-1] + tip, branch,
+                           high_induction="book")
+        R = st.residual
         ok = np.isfinite(R[1:]) & np.isfinite(R[:-1])
         cross = ok & (np.sign(R[1:]) != np.sign(R[:-1]))
-        assert not (cross & st["valid"][0, 0, 1:] & st["valid"][0, 0, :-1]).any()
+        assert not (cross & st.valid[1:] & st.valid[:-1]).any()
     # Buhl's form (the default) solves it in the windmill state
     buhl = rotor.solve(7.0, tip)
     assert not buhl.propeller_brake.any() and buhl.converged.all()
@@ -308,20 +317,19 @@ def test_naive_bracket_finds_the_spurious_root():
     foil = wecode.naca4415_wf1_airfoil()
     rotor = wecode.Rotor(5.0, 3, [3.5], [0.25], [2.0], foil, hub_radius=0.5)
     lam = 7.0
-    lr = np.array([[[lam * 0.7]]])
-    theta = np.array([[[2.0]]])
-    phi = np.linspace(1e-4, np.pi / 2, 200001)[None, None, :]
-    st = rotor._state(phi, lr, theta, False, False, mode=2)
-    res = st["resid"][0, 0]
+    phi = np.linspace(1e-4, np.pi / 2, 200001)
+    st = _kernel_state(rotor, 0, phi, lam * 0.7, 2.0, kernel.Branch.MOMENTUM, tip_loss=False,
+                       high_induction="book")
+    res = st.residual
     cross = np.flatnonzero(np.sign(res[1:]) != np.sign(res[:-1]))
     assert cross.size == 2
-    a_at = st["a"][0, 0, cross]
+    a_at = st.a[cross]
     naive = a_at[0]       # first sign change from small phi: what a naive bracket finds
     assert naive > 0.9
     sol = rotor.solve(lam, 0.0, tip_loss=False)
     assert sol.converged.all() and sol.a[0] < 0.3
     assert sol.a[0] == pytest.approx(a_at[1], abs=1e-3)
-    assert sol.phi_deg[0] == pytest.approx(np.degrees(phi[0, 0, cross[1]]), abs=1e-2)
+    assert sol.phi_deg[0] == pytest.approx(np.degrees(phi[cross[1]]), abs=1e-2)
     fp = rotor.solve(lam, 0.0, tip_loss=False, method="fixed_point")
     assert fp.a[0] == pytest.approx(sol.a[0], abs=1e-9)
 
@@ -405,13 +413,21 @@ def test_tip_node_and_hub_are_handled():
 
 def test_loads_are_dimensional_cp():
     rotor, tip = _design_rotor()
-    out = rotor.loads(np.array([6.0, 8.0]), 100.0, tip, rho=1.2)
     U = np.array([6.0, 8.0])
+    out = rotor.operating_point(U, 100.0, tip, air_density=1.2)
     omega = 100 * 2 * np.pi / 60
-    np.testing.assert_allclose(out["tsr"], omega * 5 / U)
-    np.testing.assert_allclose(out["power"], out["cp"] * 0.5 * 1.2 * np.pi * 25 * U**3)
-    np.testing.assert_allclose(out["torque"] * omega, out["power"])
-    assert np.all(out["thrust"] > 0)
+    np.testing.assert_allclose(out.tsr, omega * 5 / U)
+    np.testing.assert_allclose(out.power, out.cp * 0.5 * 1.2 * np.pi * 25 * U**3)
+    np.testing.assert_allclose(out.torque * omega, out.power)
+    np.testing.assert_allclose(out.cp, rotor.cp(omega * 5 / U, tip, formula="torque"),
+                               rtol=1e-12)
+    assert np.all(out.thrust > 0) and out.converged.all()
+    # the deprecated spellings still work, and warn
+    with pytest.deprecated_call():
+        old = rotor.loads(U, 100.0, tip, rho=1.2)
+    with pytest.deprecated_call():
+        drag = rotor.operating_point(U, 100.0, tip, rho=1.2, induction_drag=True)
+    np.testing.assert_allclose(old["torque"], drag.torque, rtol=1e-12)
 
 
 def test_shapes_scalar_and_arrays(s809_rotor):

@@ -71,9 +71,9 @@ def test_designed_blade_runs_at_the_design_angle_of_attack():
     np.testing.assert_allclose(sol.alpha_deg, dp.alpha_deg, atol=1e-8)
     # (3.119) and (3.129) are inverse to each other on the solution
     np.testing.assert_allclose(
-        wecode.relative_wind_angle(sol.alpha_deg, rotor.twist_deg, tip_pitch), sol.phi_deg)
+        wecode.relative_wind_angle_deg(sol.alpha_deg, rotor.twist_deg, tip_pitch), sol.phi_deg)
     np.testing.assert_allclose(
-        wecode.angle_of_attack(sol.phi_deg, rotor.twist_deg, tip_pitch), sol.alpha_deg)
+        wecode.angle_of_attack_deg(sol.phi_deg, rotor.twist_deg, tip_pitch), sol.alpha_deg)
 
 
 def test_optimum_rotor_has_glauert_induction_and_cp_below_references():

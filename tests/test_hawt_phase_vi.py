@@ -67,11 +67,12 @@ def test_torque_times_rotor_speed_is_the_solver_power(standard):
     # the book's sum (3.134) of the same solution agrees to its discretisation (<1 %)
     frame = standard.operating_points(u, RPM, air_density=RHO)
     np.testing.assert_allclose(frame["cp_3_134"], frame["cp"], rtol=1e-2)
-    # the dimensional loads of the solver module (its own conversion) agree
+    # with either high-induction relation, the torque is the solver's C_P dimensionalised
     for mode in ("book", "buhl"):
         q_mode = standard.torque(u, RPM, air_density=RHO, high_induction=mode)
-        loads = standard.loads(u, RPM, rho=RHO, induction_drag=False, high_induction=mode)
-        np.testing.assert_allclose(q_mode, loads["torque"], rtol=1e-10)
+        cp_mode = standard.cp(tsr, formula="torque", high_induction=mode)
+        np.testing.assert_allclose(q_mode * omega, cp_mode * 0.5 * RHO * np.pi
+                                   * standard.radius ** 2 * u ** 3, rtol=1e-10)
 
 
 def test_torque_matches_angular_momentum_balance(standard):

@@ -21,6 +21,7 @@ from .beams import *  # noqa: F401,F403
 from .loads import *  # noqa: F401,F403
 from .hinge_spring import *  # noqa: F401,F403
 from . import derivations, errata, figures  # noqa: F401
+from .hawt import relative_wind_angle, angle_of_attack  # noqa: F401,E402  (deprecated aliases)
 
 __version__ = "0.1.0"
 

@@ -20,3 +20,6 @@ from .shaft_torque import *  # noqa: F401,F403,E402
 from . import viterna as _viterna, phase_vi as _phase_vi, shaft_torque as _shaft_torque  # noqa: E402
 
 __all__ += list(_viterna.__all__) + list(_phase_vi.__all__) + list(_shaft_torque.__all__)
+# Deprecated names (one release; not in __all__): see CHANGELOG.md.
+from .bem import relative_wind_angle, angle_of_attack  # noqa: F401,E402
+from .shaft_torque import rotor_operating_points, rotor_torque, rotor_power  # noqa: F401,E402

@@ -348,7 +348,7 @@ def nrel_phase_vi(polars: str = "fast"):
     Returns
     -------
     wecode.Rotor
-        Use ``rotor.torque(wind_speed, 71.9)`` for the low-speed shaft torque [N·m].
+        Use ``rotor.operating_point(wind_speed, 71.9)`` for the torque [N·m], power and thrust.
     """
     facts = _facts()
     blade = nrel_phase_vi_blade("fast")
@@ -421,7 +421,7 @@ PHASE_VI_MODELS = {
 BOOK_SPREAD_7MS_PERCENT = (25.0, 175.0)
 
 
-_SOLVER_METHODS = {"robust": 2, "fixed-point": "fixed_point"}
+_SOLVER_METHODS = {"robust": "bracketed", "fixed-point": "fixed_point"}
 
 
 def phase_vi_predictions(wind_speed=None, rotor_speed_rpm=71.9, air_density=1.246,
@@ -454,9 +454,8 @@ def phase_vi_predictions(wind_speed=None, rotor_speed_rpm=71.9, air_density=1.24
             raise ValueError(f"unknown model {key!r}; choose from {sorted(PHASE_VI_MODELS)}")
         label, polars, tip_loss, solver = PHASE_VI_MODELS[key]
         rotor = rotors.setdefault(polars, nrel_phase_vi(polars))
-        from .shaft_torque import rotor_operating_points
-        f = rotor_operating_points(rotor, u, rotor_speed_rpm, 0.0, air_density,
-                                   method=_SOLVER_METHODS[solver], tip_loss=tip_loss)
+        f = rotor.operating_point(u, rotor_speed_rpm, 0.0, air_density,
+                                  method=_SOLVER_METHODS[solver], tip_loss=tip_loss).to_frame()
         f.insert(0, "label", label)
         f.insert(0, "model", key)
         frames.append(f)
