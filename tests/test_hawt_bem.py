@@ -512,3 +512,68 @@ def test_fixed_point_starts_on_sections_without_lift():
     assert fp.high_induction[:, -1].any()
     np.testing.assert_array_equal(fp.high_induction, ref.high_induction)
     np.testing.assert_allclose(fp.cp, ref.cp, rtol=1e-8)
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    (dict(method=3), "method"), (dict(method="Method2"), "method"), (dict(method=True), "method"),
+    (dict(high_induction="glauert"), "high_induction"),
+    (dict(max_iter=10), "max_iter"), (dict(relaxation=0.5), "relaxation"),
+    (dict(method="method1", max_iter=10), "max_iter"),
+    (dict(method="fixed_point", max_iter=0), "max_iter"),
+    (dict(method="fixed_point", relaxation=1.5), "relaxation"),
+    (dict(method="method1", induction_drag=True), "induction_drag"),
+    (dict(method="simplified"), "LinearAirfoil"),
+])
+def test_options_are_checked_before_solving(s809_rotor, kwargs, name):
+    rotor, tip = s809_rotor
+    calls = []
+    import wecode.hawt._bem_solve as solvers
+    original = dict(solvers.SOLVERS)
+    try:
+        for key, f in original.items():
+            solvers.SOLVERS[key] = lambda *a, f=f, **k: calls.append(1) or f(*a, **k)
+        with pytest.raises(ValueError, match=name):
+            rotor.solve(np.linspace(2, 12, 50), tip, **kwargs)
+    finally:
+        solvers.SOLVERS.update(original)
+    assert not calls          # raised before any solving
+
+
+def test_method_names_and_aliases_agree(s809_rotor):
+    rotor, tip = s809_rotor
+    tsr = np.array([4.0, 7.0, 10.0])
+    np.testing.assert_array_equal(rotor.solve(tsr, tip, method=2).a,
+                                  rotor.solve(tsr, tip, method="bracketed").a)
+    np.testing.assert_array_equal(rotor.solve(tsr, tip, method=1).a,
+                                  rotor.solve(tsr, tip, method="method1").a)
+
+
+def test_results_are_frozen_and_scalars_are_floats(s809_rotor):
+    import dataclasses
+    rotor, tip = s809_rotor
+    sol = rotor.solve(7.0, tip)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        sol.cp = 0.0
+    op = rotor.operating_point(8.0, 100.0, tip)
+    assert all(type(getattr(op, f)) is float for f in ("tsr", "torque", "power", "thrust",
+                                                         "cp", "ct"))
+    assert op.converged is True and op.unconverged_elements == 0
+    assert op.torque == pytest.approx(rotor.torque(8.0, 100.0, tip))
+    assert op.power == pytest.approx(rotor.power(8.0, 100.0, tip))
+    frame = rotor.operating_points([8.0, 9.0], 100.0, tip)
+    assert list(frame["torque_Nm"]) == pytest.approx(list(rotor.torque([8.0, 9.0], 100.0, tip)))
+    # the methods belong to the class itself: nothing is attached at import time
+    for name in ("torque", "power", "operating_points", "operating_point"):
+        assert name in vars(wecode.Rotor)
+
+
+def test_deprecated_names_warn_and_agree(s809_rotor):
+    rotor, tip = s809_rotor
+    with pytest.deprecated_call():
+        q = wecode.hawt.rotor_torque(rotor, 8.0, 100.0, tip)
+    assert q == pytest.approx(rotor.torque(8.0, 100.0, tip))
+    with pytest.deprecated_call():
+        assert wecode.relative_wind_angle(5.0, 2.0, 1.0) == wecode.relative_wind_angle_deg(5.0, 2.0, 1.0)
+    with pytest.deprecated_call():
+        assert wecode.angle_of_attack(8.0, 2.0, 1.0) == wecode.angle_of_attack_deg(8.0, 2.0, 1.0)
+    assert "relative_wind_angle" not in wecode.__all__ and "angle_of_attack" not in wecode.hawt.__all__

@@ -198,43 +198,54 @@ def method1(rotor, lam, pitch, opts, max_iter=50, tol=1e-11):
 
     The airfoil's C_l on the φ grid is tabulated once per blade pitch and element; each
     iteration scans C_l − (3.117) at the current F and refines the right-hand (largest φ)
-    intersection.
+    intersection, for the elements whose φ has not settled yet.
     """
     P = _flat(points(rotor, lam, pitch))
     shape = (lam.size, rotor.n_elements)
     t, _, tab_of = _tables(rotor, pitch, Branch.MOMENTUM, Options(opts.tip_loss, False, "buhl"))
-    cl_grid = t.cl[tab_of + P.el]
-    s, c = np.sin(_WINDMILL), np.cos(_WINDMILL)
-    lr, sig = P.lr[:, None], P.sig[:, None]
     phi = optimum_phi(P.lr)                                           # (3.121)
-    found = np.zeros(phi.size, bool)
+    conv = np.zeros(phi.size, bool)
+    active = np.arange(phi.size)
     for _ in range(max_iter):
-        F = tip_loss(rotor.blades, P.x, phi) if opts.tip_loss else np.ones(phi.size)  # (3.122)
-        req = 4.0 * F[:, None] * s * (c - lr * s) / (sig * (s + lr * c))             # (3.117)
-        R = cl_grid - req
-
-        def resid(x, rows, F=F):
-            pts = P.take(rows)
-            cl, _ = rotor.airfoils(np.degrees(x[:, None]) - pts.theta, pts.el)
-            sx, cx = np.sin(x[:, None]), np.cos(x[:, None])
-            req = 4.0 * F[rows, None] * sx * (cx - pts.lr * sx) / (pts.sig * (sx + pts.lr * cx))
-            return cl[:, 0] - req[:, 0], np.abs(cl[:, 0]) + np.abs(req[:, 0])
-
-        def accept(x, rows, resid=resid):
-            r, scale = resid(x, rows)
-            return np.abs(r) <= 1e-9 * np.maximum(scale, 1.0)
-
-        new, found, _ = scan_refine(lambda x, rows, resid=resid: resid(x, rows)[0], accept,
-                                    _WINDMILL, R, sign_change_cells(R))
-        new = np.where(found, new, _WINDMILL[np.argmin(np.where(np.isnan(R), np.inf,
-                                                                np.abs(R)), axis=1)])
-        step = np.abs(new - phi)
-        phi = new
-        if np.all(step[found] < tol):                                 # (3.123)
+        new, found = _method1_step(rotor, P, active, phi[active], t.cl[tab_of[active]
+                                                                      + P.el[active]], opts)
+        step = np.abs(new - phi[active])
+        phi[active] = new
+        done = found & (step < tol)                                   # (3.123)
+        conv[active] = done
+        active = active[~done]
+        if not found[~done].any():
             break
-    conv = found & (step < tol)
     return Raw(phi.reshape(shape), conv.reshape(shape), np.full(shape, Branch.MOMENTUM),
                np.full(shape, Method.METHOD1))
+
+
+def _method1_step(rotor, P, rows, phi, cl_grid, opts):
+    """One step of Method 1 for the points ``rows``: F at ``phi`` (3.122), then the largest-φ
+    intersection of C_l(α) with (3.117); the grid point of least |R| where there is none."""
+    F = tip_loss(rotor.blades, P.x[rows], phi) if opts.tip_loss else np.ones(rows.size)
+    s, c = np.sin(_WINDMILL), np.cos(_WINDMILL)
+    lr, sig = P.lr[rows, None], P.sig[rows, None]
+    R = cl_grid - 4.0 * F[:, None] * s * (c - lr * s) / (sig * (s + lr * c))      # (3.117)
+
+    def resid(x, sel):
+        pts = P.take(rows[sel])
+        cl, _ = rotor.airfoils(np.degrees(x[:, None]) - pts.theta, pts.el)
+        sx, cx = np.sin(x[:, None]), np.cos(x[:, None])
+        req = 4.0 * F[sel, None] * sx * (cx - pts.lr * sx) / (pts.sig * (sx + pts.lr * cx))
+        return cl[:, 0] - req[:, 0], np.abs(cl[:, 0]) + np.abs(req[:, 0])
+
+    def accept(x, sel):
+        r, scale = resid(x, sel)
+        return np.abs(r) <= 1e-9 * np.maximum(scale, 1.0)
+
+    new, found, _ = scan_refine(lambda x, sel: resid(x, sel)[0], accept, _WINDMILL, R,
+                                sign_change_cells(R))
+    if not found.all():
+        absR = np.abs(R[~found])
+        absR[np.isnan(absR)] = np.inf
+        new[~found] = _WINDMILL[np.argmin(absR, axis=1)]
+    return new, found
 
 
 def fixed_point(rotor, lam, pitch, opts, max_iter=2000, tol=1e-10, relaxation=1.0):

@@ -4,8 +4,8 @@ Element relations of the book (Methods 1 and 2, the Prandtl tip loss factor, the
 coefficient with the high-induction branch, the power coefficient sum) as small vectorised
 functions, and :class:`Rotor`, which solves every element at every operating point at once.
 
-The production solver (``method=2``) solves one residual in the angle of the relative wind φ
-for every element, the way CCBlade does (Ning 2014): for a trial φ the angle of attack, the
+The production solver (``method="bracketed"``, alias ``2``) solves one residual in the angle of
+the relative wind φ for every element, the way CCBlade does (Ning 2014): for a trial φ the angle of attack, the
 airfoil coefficients, the tip loss factor and the induction factors follow from the book's
 Method 2 update formulas (3.128)-(3.133), and
 
@@ -23,8 +23,9 @@ R can have more than one root.  As φ → 0 the pure momentum relation (3.131) d
 R → +∞, so below the physical root R turns negative and comes back: a second, spurious root
 with a close to 1 (the turbulent-wake state that momentum theory cannot describe).  A naive
 solver that brackets from small φ finds it.  The solver scans a grid of φ over (0, π/2] for
-every element (one pass gives the residuals of the momentum branch and of the high-thrust
-branch), tries the sign changes from the **largest φ** down (the root of least induction; at
+every element (R = A(φ) − B(φ)/λ_r with A, B tabulated once per element and blade pitch, so
+the scan of a whole sweep is one comparison per grid point), tries the sign changes of the
+momentum branch and of the high-thrust branch from the **largest φ** down (the root of least induction; at
 φ = π/2, a = 0 and R = 1 > 0), refines each by a safeguarded regula falsi (Illinois), and
 accepts it only if the residual is zero to tolerance there (a sign change at a jump is not a
 root) and the branch's condition holds.  Of the two branches the solution of larger φ is
@@ -34,6 +35,11 @@ taken.  Elements with no windmill solution are tried in the propeller brake rang
 The high-thrust relation is Buhl's (2005) form of (3.132) by default (identical at F = 1, and
 continuous with momentum theory for every F); ``high_induction="book"`` uses (3.132) as
 printed, whose branches do not meet for F < 0.96 (see the errata).
+
+The residual and every element output come from one kernel,
+``element_state`` of the private module ``_bem_kernel``; the methods live in ``_bem_solve``,
+which solves sweeps in blocks of operating points so that
+memory stays flat.  :meth:`Rotor.operating_point` gives the dimensional outputs.
 
 References
 ----------
@@ -771,7 +777,7 @@ class Rotor:
             Rotor speed [rpm], > 0 (broadcast against ``wind_speed``).
         pitch_deg : array_like, default 0
             Blade pitch θ_p,0 [deg] (broadcast too).
-        air_density : array_like, default :data:`wecode.constants.AIR_DENSITY`
+        air_density : array_like, default ``wecode.constants.AIR_DENSITY``
             ρ [kg/m³], > 0 (broadcast too).
         method, tip_loss, high_induction
             As for :meth:`solve`.

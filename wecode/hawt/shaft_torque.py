@@ -2,7 +2,7 @@
 
 The rotor's dimensional outputs are :meth:`wecode.Rotor.operating_point` (wind speed, rotor
 speed and pitch in; tip speed ratio, torque, power, thrust, C_P, C_T and convergence out, as
-a :class:`wecode.hawt.bem.OperatingPoint` with ``to_frame()``), with the thin shortcuts
+a ``wecode.OperatingPoint`` with ``to_frame()``), with the thin shortcuts
 ``rotor.torque(...)``, ``rotor.power(...)`` and ``rotor.operating_points(...)``:
 
 .. math::
