@@ -12,7 +12,7 @@ def test_linear_lift_slope_and_intercept_by_finite_differences():
     # The WF-1 fit of Sec. 3.11: C_l = 0.368 + 0.0942 alpha (alpha in degrees).
     foil = wecode.naca4415_wf1_airfoil()
     alpha = np.linspace(-4.0, 14.0, 37)
-    cl = wecode.linear_lift_coefficient(alpha, foil.cl0, foil.cl_alpha)
+    cl = wecode.linear_lift_coefficient(alpha, foil.cl0, foil.cl_alpha_per_deg)
     np.testing.assert_allclose(np.diff(cl) / np.diff(alpha), 0.0942, rtol=1e-12)
     assert wecode.linear_lift_coefficient(0.0, 0.368, 0.0942) == pytest.approx(0.368)
     # zero lift angle: C_l changes sign there
@@ -87,7 +87,7 @@ def test_bad_airfoil_tables(kwargs, name):
 
 
 def test_bad_linear_airfoil():
-    with pytest.raises(ValueError, match="cl_alpha"):
+    with pytest.raises(ValueError, match="cl_alpha_per_deg"):
         wecode.LinearAirfoil(0.3, 0.0, 0.01)
     with pytest.raises(ValueError, match="cd0"):
         wecode.LinearAirfoil(0.3, 0.1, np.nan)

@@ -112,7 +112,7 @@ def test_linear_airfoil_runs_in_both_models():
 def test_closed_forms_take_a_symmetric_linear_airfoil_and_refuse_a_cambered_one():
     lin = wecode.LinearAirfoil(0.0, 0.1, 0.012)   # 0.1 per degree
     perf = vawt.closed_form_performance(LAM, SIGMA, lin)
-    assert perf.cl_alpha == pytest.approx(0.1 * 180 / np.pi, rel=1e-14)
+    assert perf.cl_alpha_per_rad == pytest.approx(0.1 * 180 / np.pi, rel=1e-14)
     assert perf.cd0 == 0.012
     # the same numbers as the closed-form functions with the slope per radian
     np.testing.assert_allclose(perf.a, vawt.high_tsr_induction(LAM, SIGMA, 0.1 * 180 / np.pi))
@@ -140,11 +140,11 @@ def test_symmetric_linear_airfoil_is_a_linear_airfoil():
     af = vawt.SymmetricLinearAirfoil(5.5, 0.02, stall_deg=12.0)
     assert isinstance(af, wecode.LinearAirfoil)
     assert af.cl0 == 0.0 and af.cl_alpha_per_rad == 5.5
-    assert af.cl_alpha == pytest.approx(5.5 * np.pi / 180, rel=1e-15)
+    assert af.cl_alpha_per_deg == pytest.approx(5.5 * np.pi / 180, rel=1e-15)
     below = np.array([-11.0, -3.0, 0.0, 6.0, 11.9])
     # below stall it is the HAWT fit (3.137)-(3.138) with C_l,0 = 0 and constant drag
     np.testing.assert_allclose(af.cl(below), wecode.linear_lift_coefficient(below, 0.0,
-                                                                            af.cl_alpha),
+                                                                            af.cl_alpha_per_deg),
                                rtol=1e-14, atol=1e-16)
     np.testing.assert_allclose(af.cd(below), wecode.quadratic_drag_coefficient(below, 0.02,
                                                                                0.0, 0.0))

@@ -24,14 +24,14 @@ def test_linear_airfoil_and_its_linearisation():
     cla, cd0 = vawt.linearize_airfoil(table)
     assert cla == pytest.approx(5.7, rel=1e-12) and cd0 == pytest.approx(0.012, rel=1e-12)
     test_alpha = np.radians([-7.0, -1.0, 0.0, 3.5, 9.0])
-    np.testing.assert_allclose(vawt.linear_lift_coefficient(test_alpha, cla),
+    np.testing.assert_allclose(vawt.symmetric_lift_coefficient(test_alpha, cla),
                                table.cl(np.degrees(test_alpha)), rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(vawt.constant_drag_coefficient(test_alpha, cd0),
                                table.cd(np.degrees(test_alpha)), rtol=1e-12)
     # (3.165) and (3.171) are the HAWT fit (3.137)-(3.138), in degrees, with C_l,0 = 0 and
     # C_d,alpha1 = C_d,alpha2 = 0: an independent implementation
     deg = np.degrees(test_alpha)
-    np.testing.assert_allclose(vawt.linear_lift_coefficient(test_alpha, 5.7),
+    np.testing.assert_allclose(vawt.symmetric_lift_coefficient(test_alpha, 5.7),
                                wecode.linear_lift_coefficient(deg, 0.0, 5.7 * np.pi / 180),
                                rtol=1e-13, atol=1e-16)
     np.testing.assert_allclose(vawt.constant_drag_coefficient(test_alpha, 0.012),
@@ -39,7 +39,7 @@ def test_linear_airfoil_and_its_linearisation():
     # the wecode class is that airfoil below stall
     af = vawt.SymmetricLinearAirfoil(5.7, 0.012, stall_deg=11.0)
     np.testing.assert_allclose(af.cl(np.degrees(test_alpha)),
-                               vawt.linear_lift_coefficient(test_alpha, 5.7), rtol=1e-12)
+                               vawt.symmetric_lift_coefficient(test_alpha, 5.7), rtol=1e-12)
 
 
 def test_induction_derivation_steps_follow():
@@ -189,7 +189,7 @@ def test_optimum_without_drag_is_betz_and_with_drag_maximises_3_173():
 def test_closed_form_performance_requires_a_symmetric_airfoil():
     perf = vawt.closed_form_performance(np.array([6.0, 8.0]), 0.1,
                                         vawt.SymmetricLinearAirfoil(5.5, 0.01, stall_deg=12))
-    assert perf.cl_alpha == pytest.approx(5.5) and perf.cd0 == pytest.approx(0.01)
+    assert perf.cl_alpha_per_rad == pytest.approx(5.5) and perf.cd0 == pytest.approx(0.01)
     cambered = wecode.Airfoil([-10, 0, 10], [-0.8, 0.3, 1.4], [0.01, 0.01, 0.02])
     with pytest.raises(ValueError, match="symmetric"):
         vawt.closed_form_performance(4.0, 0.1, cambered)

@@ -95,7 +95,7 @@ def figure_3_34(tsr=None):
 def example_design(linearize=False):
     """The worked example of Section 3.10: λ = 7, B = 3, R = 5 m, hub 0.5 m, 20 elements,
     S809 (FAST table), designed by :func:`wecode.design_rotor`."""
-    from .airfoil import s809_airfoil
+    from .phase_vi import s809_airfoil
     from .design import design_rotor
     return design_rotor(7.0, 3, 5.0, s809_airfoil(), n_elements=20, hub_radius=0.5,
                         linearize=linearize, span=(2.5, 4.5) if linearize else None)

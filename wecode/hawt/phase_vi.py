@@ -39,11 +39,11 @@ import numpy as np
 import pandas as pd
 
 from .._validation import check_positive
-from .airfoil import check_polar
+from ..airfoils import Airfoil, check_airfoil, check_polar
 from .viterna import extend_polar_viterna
 
 __all__ = ["POLAR_TREATMENTS", "phase_vi_data_path", "read_polar_csv", "nrel_phase_vi_facts",
-           "nrel_phase_vi_blade", "nrel_phase_vi_polar", "nrel_phase_vi_airfoil",
+           "nrel_phase_vi_blade", "nrel_phase_vi_polar", "nrel_phase_vi_airfoil", "s809_airfoil",
            "nrel_phase_vi_airfoils",
            "nrel_phase_vi", "nrel_phase_vi_measured", "unsteady_time_scales",
            "PHASE_VI_MODELS", "BOOK_SPREAD_7MS_PERCENT", "phase_vi_predictions",
@@ -260,12 +260,6 @@ def nrel_phase_vi_polar(name: str) -> pd.DataFrame:
     return read_polar_csv(phase_vi_data_path(files[key]))
 
 
-def _hawt():
-    # Airfoil and Rotor belong to the Section 3.10 modules; looked up when needed
-    from .. import hawt
-    return hawt
-
-
 def nrel_phase_vi_airfoil(name: str):
     """One table of :func:`nrel_phase_vi_polar` as a :class:`wecode.Airfoil`.
 
@@ -282,8 +276,20 @@ def nrel_phase_vi_airfoil(name: str):
     """
     table = nrel_phase_vi_polar(name)
     key = str(name).lower()
-    return _hawt().Airfoil(table["alpha_deg"].to_numpy(), table["cl"].to_numpy(),
-                           table["cd"].to_numpy(), name=_AIRFOIL_NAMES.get(key, key))
+    return Airfoil(table["alpha_deg"].to_numpy(), table["cl"].to_numpy(),
+                   table["cd"].to_numpy(), name=_AIRFOIL_NAMES.get(key, key))
+
+
+def s809_airfoil() -> Airfoil:
+    """S809 table of the FAST/AeroDyn model of the NREL Phase VI rotor (−180° to 180°).
+
+    OSU measurements at Re = 0.75e6 (NREL/TP-442-7817 Appendix B) extended beyond stall by the
+    Viterna method, as distributed with FAST (CertTest/UAE_VI, ``Mod_S809_Outboard.dat``).  It is
+    the Phase VI outboard table, ``wecode.nrel_phase_vi_airfoil("outboard")``, read from
+    ``wecode/data/nrel_phase_vi/s809_outboard.csv`` (provenance in that folder's
+    ``PROVENANCE.md``).  A model input, not a measurement.
+    """
+    return nrel_phase_vi_airfoil("outboard")
 
 
 def nrel_phase_vi_airfoils(polars: str = "fast") -> list:
@@ -301,9 +307,8 @@ def nrel_phase_vi_airfoils(polars: str = "fast") -> list:
         21 airfoils (the same object for elements that share a table).
     """
     custom = not isinstance(polars, str)
-    if custom and not (hasattr(polars, "cl") and hasattr(polars, "cd")):
-        raise ValueError("polars must be one of "
-                         f"{sorted(POLAR_TREATMENTS)} or an airfoil with cl() and cd()")
+    if custom:
+        check_airfoil(polars, "polars (not one of the POLAR_TREATMENTS names)")
     if not custom and polars not in POLAR_TREATMENTS:
         raise ValueError(f"polars must be one of {sorted(POLAR_TREATMENTS)}, got {polars!r}")
     blade = nrel_phase_vi_blade("fast")
@@ -352,7 +357,8 @@ def nrel_phase_vi(polars: str = "fast"):
     """
     facts = _facts()
     blade = nrel_phase_vi_blade("fast")
-    return _hawt().Rotor(radius=facts["tip_radius_m"], blades=facts["blades"],
+    from .bem import Rotor
+    return Rotor(radius=facts["tip_radius_m"], blades=facts["blades"],
                          r=blade["r_m"].to_numpy(), chord=blade["chord_m"].to_numpy(),
                          twist_deg=blade["section_pitch_deg"].to_numpy(),
                          airfoil=nrel_phase_vi_airfoils(polars),

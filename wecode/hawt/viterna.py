@@ -53,7 +53,7 @@ import numpy as np
 import pandas as pd
 
 from .._validation import as_float_array, check_positive, check_range
-from .airfoil import check_polar
+from ..airfoils import check_polar
 
 __all__ = ["viterna_cd_max", "viterna_coefficients", "viterna_lift_drag",
            "extend_polar_viterna"]

@@ -4,11 +4,12 @@ The straight-blade rotor of de Vries's single stream tube analysis (3.146)-(3.16
 tip speed ratio closed forms (3.165)-(3.174), and the multiple stream tube theory
 (3.175)-(3.178).  Entry points: :func:`single_streamtube` and :func:`multiple_streamtube`,
 vectorised over the tip speed ratio; airfoils are any object with ``cl(alpha_deg)`` and
-``cd(alpha_deg)``: the HAWT code's table ``wecode.Airfoil`` and linear fit
-``wecode.LinearAirfoil``, or :class:`SymmetricLinearAirfoil` (a ``LinearAirfoil`` with
-C_l,0 = 0 and optional stall).
+``cd(alpha_deg)`` (:class:`wecode.airfoils.AirfoilLike`): the table ``wecode.Airfoil`` and the
+linear fit ``wecode.LinearAirfoil`` of :mod:`wecode.airfoils`, or :class:`SymmetricLinearAirfoil`
+(a ``LinearAirfoil`` with C_l,0 = 0 and optional stall).
 """
 from .airfoils import *  # noqa: F401,F403
+from .airfoils import linear_lift_coefficient  # noqa: F401  (deprecated alias, not in __all__)
 from .single_tube import *  # noqa: F401,F403
 from .closed_forms import *  # noqa: F401,F403
 from .multiple_tube import *  # noqa: F401,F403

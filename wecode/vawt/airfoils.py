@@ -2,7 +2,7 @@
 
 The stream tube solvers accept **any** object with two methods ``cl(alpha_deg)`` and
 ``cd(alpha_deg)`` that take a numpy array of angles of attack in degrees and return arrays of the
-same shape: the table airfoil ``wecode.Airfoil`` and ``wecode.LinearAirfoil`` of the HAWT code,
+same shape: the table airfoil ``wecode.Airfoil`` and ``wecode.LinearAirfoil`` of :mod:`wecode.airfoils`,
 or the class below.  The closed forms (3.165)-(3.174) need a symmetric airfoil with a linear lift
 curve and constant drag; :class:`SymmetricLinearAirfoil` is that airfoil (a
 ``wecode.LinearAirfoil`` with C_l,0 = 0, given its slope per radian, optionally with stall), and
@@ -23,22 +23,24 @@ import numpy as np
 from .._registry import implements
 from .._validation import (as_float_array, check_nonnegative, check_positive, check_range,
                            scalar_or_array)
-from ..hawt.airfoil import LinearAirfoil
+from .._deprecation import deprecated_alias, renamed_keyword
+from ..airfoils import LinearAirfoil, check_airfoil
 
-__all__ = ["SymmetricLinearAirfoil", "linear_lift_coefficient", "constant_drag_coefficient",
-           "linearize_airfoil", "check_airfoil"]
+__all__ = ["SymmetricLinearAirfoil", "symmetric_lift_coefficient",
+           "constant_drag_coefficient", "linearize_airfoil", "check_airfoil"]
 
 
 @implements("3.165", "Lift coefficient of a symmetric airfoil below stall (linear lift curve)",
             r"C_l = C_{l,\alpha}\,\alpha")
-def linear_lift_coefficient(alpha, cl_alpha):
+@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
+def symmetric_lift_coefficient(alpha, cl_alpha_per_rad):
     r"""Lift coefficient of a symmetric airfoil below stall, Eq. (3.165): :math:`C_l = C_{l,\alpha}\alpha`.
 
     Parameters
     ----------
     alpha : array_like
         Angle of attack α [rad].
-    cl_alpha : array_like
+    cl_alpha_per_rad : array_like
         Slope of the lift curve C_l,α [1/rad], > 0 (thin-airfoil theory: 2π).
 
     Returns
@@ -47,7 +49,7 @@ def linear_lift_coefficient(alpha, cl_alpha):
         C_l [-].
     """
     alpha = as_float_array("alpha", alpha)
-    slope = check_positive("cl_alpha", cl_alpha)
+    slope = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
     result = slope * alpha
     return scalar_or_array(result)
 
@@ -101,7 +103,7 @@ class SymmetricLinearAirfoil(LinearAirfoil):
     -----
     ``cl`` and ``cd`` take angles in degrees (numpy arrays, any shape) as the HAWT airfoils do.
     Angles beyond ±180° are wrapped.  As for every :class:`wecode.LinearAirfoil`,
-    ``cl_alpha`` is the slope per degree and ``cl_alpha_per_rad`` the slope per radian.
+    ``cl_alpha_per_deg`` is the slope per degree and ``cl_alpha_per_rad`` the slope per radian.
     """
 
     symmetric = True
@@ -145,7 +147,7 @@ class SymmetricLinearAirfoil(LinearAirfoil):
         # C_l,0 + C_l,α α of LinearAirfoil with C_l,0 = 0, written out: this is the solvers'
         # innermost call, and the parent's argument checks would double its cost
         if self.stall_deg is None:
-            return alpha * self.cl_alpha
+            return alpha * self.cl_alpha_per_deg
         rad = alpha * (np.pi / 180.0)
         return np.where(self._stalled(alpha), np.sin(2.0 * rad), self._slope_per_rad * rad)
 
@@ -168,15 +170,6 @@ class SymmetricLinearAirfoil(LinearAirfoil):
             return np.full(alpha.shape, self.cd0)
         rad = alpha * (np.pi / 180.0)
         return np.where(self._stalled(alpha), self.cd0 + 2.0 * np.sin(rad) ** 2, self.cd0)
-
-
-def check_airfoil(airfoil):
-    """Check that ``airfoil`` has callable ``cl(alpha_deg)`` and ``cd(alpha_deg)``; ``TypeError`` if not."""
-    for name in ("cl", "cd"):
-        if not callable(getattr(airfoil, name, None)):
-            raise TypeError(f"airfoil must have a method {name}(alpha_deg) taking angles of attack "
-                            f"in degrees; got {type(airfoil).__name__} without it")
-    return airfoil
 
 
 def linearize_airfoil(airfoil, alpha_max_deg=4.0, tol=1e-3):
@@ -255,3 +248,8 @@ def _linear_fit_parameters(airfoil, amax, tol):
             f"closed forms take constant drag (3.171) and use C_d,0 = {airfoil.cd0:.3g}",
             UserWarning, stacklevel=3)
     return float(airfoil.cl_alpha_per_rad), float(airfoil.cd0)
+
+
+#: Deprecated: the name of (3.165) before it was told apart from the cambered fit (3.137),
+#: ``wecode.linear_lift_coefficient`` (α in degrees, slope per degree).
+linear_lift_coefficient = deprecated_alias(symmetric_lift_coefficient, "linear_lift_coefficient")

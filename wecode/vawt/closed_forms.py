@@ -26,6 +26,7 @@ import warnings
 
 import numpy as np
 
+from .._deprecation import renamed_keyword
 from .._registry import implements
 from .._validation import check_nonnegative, check_positive, check_range
 from . import _common
@@ -41,10 +42,10 @@ __all__ = ["small_angle_induction_integral", "expanded_induction_integral",
 _ret = _common.scalar_or_array
 
 
-def _inputs(y, solidity, cl_alpha, n_azimuth):
+def _inputs(y, solidity, cl_alpha_per_rad, n_azimuth):
     y = check_positive("y", y)
     sigma = check_positive("solidity", solidity)
-    cla = check_positive("cl_alpha", cl_alpha)
+    cla = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
     phi = _common.periodic_azimuth(_common.check_count("n_azimuth", n_azimuth, 8))
     y, sigma, cla = np.broadcast_arrays(y, sigma, cla)
     return y[..., None], sigma, cla[..., None], phi
@@ -54,7 +55,8 @@ def _inputs(y, solidity, cl_alpha, n_azimuth):
             r"\frac{1}{1-a} = 1 + \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}"
             r"\left\{(y+\sin\varphi)^2+\cos^2\varphi\right\}C_{l,\alpha}\,\alpha\cos\varphi\,"
             r"d\varphi,\quad \alpha = \frac{\cos\varphi}{y}")
-def small_angle_induction_integral(y, solidity, cl_alpha, n_azimuth=64):
+@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
+def small_angle_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):
     r"""1/(1−a) from (3.157) with C_l = C_l,α α and cos(φ+α) ≈ cos φ, Eq. (3.166).
 
     .. math:: \frac{1}{1-a} = 1 + \frac18\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}
@@ -71,7 +73,7 @@ def small_angle_induction_integral(y, solidity, cl_alpha, n_azimuth=64):
         λ/(1−a) [-], > 0.
     solidity : array_like
         σ = Bc/R [-], > 0.
-    cl_alpha : array_like
+    cl_alpha_per_rad : array_like
         C_l,α [1/rad], > 0.
     n_azimuth : int, default 64
 
@@ -80,7 +82,7 @@ def small_angle_induction_integral(y, solidity, cl_alpha, n_azimuth=64):
     numpy.ndarray or float
         1/(1−a) [-].
     """
-    y, sigma, cla, phi = _inputs(y, solidity, cl_alpha, n_azimuth)
+    y, sigma, cla, phi = _inputs(y, solidity, cl_alpha_per_rad, n_azimuth)
     alpha = np.cos(phi) / y
     integrand = ((y + np.sin(phi)) ** 2 + np.cos(phi) ** 2) * cla * alpha * np.cos(phi)
     return _ret(1.0 + sigma / 8.0 * np.mean(integrand, axis=-1))
@@ -90,7 +92,8 @@ def small_angle_induction_integral(y, solidity, cl_alpha, n_azimuth=64):
             r"\frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac{1}{\pi}\int_0^{2\pi}"
             r"\left\{y^2 + 2y\sin\varphi + \sin^2\varphi + \cos^2\varphi\right\}C_{l,\alpha}"
             r"\frac{1}{y}\cos^2\varphi\,d\varphi")
-def expanded_induction_integral(y, solidity, cl_alpha, n_azimuth=64):
+@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
+def expanded_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):
     r"""1/(1−a) in the expanded form (3.167), by quadrature.
 
     .. math:: \frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac1\pi\int_0^{2\pi}
@@ -99,7 +102,7 @@ def expanded_induction_integral(y, solidity, cl_alpha, n_azimuth=64):
 
     Parameters and return as in :func:`small_angle_induction_integral`.
     """
-    y, sigma, cla, phi = _inputs(y, solidity, cl_alpha, n_azimuth)
+    y, sigma, cla, phi = _inputs(y, solidity, cl_alpha_per_rad, n_azimuth)
     s, c = np.sin(phi), np.cos(phi)
     integrand = (y**2 + 2 * y * s + s**2 + c**2) * cla / y * c**2
     return _ret(1.0 + sigma / 16.0 * 2.0 * np.mean(integrand, axis=-1))
@@ -108,7 +111,8 @@ def expanded_induction_integral(y, solidity, cl_alpha, n_azimuth=64):
 @implements("3.168", "The bracket of (3.167) reduced with sin² + cos² = 1",
             r"\frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac{1}{\pi}\int_0^{2\pi}"
             r"\left\{y + 2\sin\varphi + \frac{1}{y}\right\}C_{l,\alpha}\cos^2\varphi\,d\varphi")
-def reduced_induction_integral(y, solidity, cl_alpha, n_azimuth=64):
+@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
+def reduced_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):
     r"""1/(1−a) in the form (3.168), by quadrature.
 
     .. math:: \frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac1\pi\int_0^{2\pi}
@@ -117,7 +121,7 @@ def reduced_induction_integral(y, solidity, cl_alpha, n_azimuth=64):
 
     Parameters and return as in :func:`small_angle_induction_integral`.
     """
-    y, sigma, cla, phi = _inputs(y, solidity, cl_alpha, n_azimuth)
+    y, sigma, cla, phi = _inputs(y, solidity, cl_alpha_per_rad, n_azimuth)
     integrand = (y + 2 * np.sin(phi) + 1 / y) * cla * np.cos(phi) ** 2
     return _ret(1.0 + sigma / 16.0 * 2.0 * np.mean(integrand, axis=-1))
 
@@ -125,7 +129,8 @@ def reduced_induction_integral(y, solidity, cl_alpha, n_azimuth=64):
 @implements("3.169", "Single stream tube induction after the integration (and for y >> 1)",
             r"\frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\left(y + \frac{1}{y}\right)"
             r"\approx 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\,y")
-def induction_closed_form(y, solidity, cl_alpha, high_tsr=False):
+@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
+def induction_closed_form(y, solidity, cl_alpha_per_rad, high_tsr=False):
     r"""1/(1−a) after integrating (3.168), Eq. (3.169).
 
     .. math:: \frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\left(y + \frac1y\right)
@@ -137,7 +142,7 @@ def induction_closed_form(y, solidity, cl_alpha, high_tsr=False):
         λ/(1−a) [-], > 0.
     solidity : array_like
         σ = Bc/R [-], > 0.
-    cl_alpha : array_like
+    cl_alpha_per_rad : array_like
         C_l,α [1/rad], > 0.
     high_tsr : bool, default False
         False: the first (exact) form with y + 1/y; True: the approximate form with y alone.
@@ -149,7 +154,7 @@ def induction_closed_form(y, solidity, cl_alpha, high_tsr=False):
     """
     y = check_positive("y", y)
     sigma = check_positive("solidity", solidity)
-    cla = check_positive("cl_alpha", cl_alpha)
+    cla = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
     return _ret(1.0 + sigma * cla / 16.0 * (y if high_tsr else y + 1.0 / y))
 
 
@@ -162,7 +167,8 @@ def _warn_if_heavily_loaded(a, where):
 
 @implements("3.170", "High tip speed ratio induction factor of the single stream tube",
             r"a \approx \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\lambda")
-def high_tsr_induction(tsr, solidity, cl_alpha):
+@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
+def high_tsr_induction(tsr, solidity, cl_alpha_per_rad):
     r"""Closed-form induction factor at high λ, Eq. (3.170).
 
     .. math:: a \approx \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\,\lambda
@@ -176,7 +182,7 @@ def high_tsr_induction(tsr, solidity, cl_alpha):
         λ [-], > 0.
     solidity : array_like
         σ = Bc/R [-], > 0.
-    cl_alpha : array_like
+    cl_alpha_per_rad : array_like
         C_l,α [1/rad], > 0.
 
     Returns
@@ -191,7 +197,7 @@ def high_tsr_induction(tsr, solidity, cl_alpha):
     """
     lam = check_positive("tsr", tsr)
     sigma = check_positive("solidity", solidity)
-    cla = check_positive("cl_alpha", cl_alpha)
+    cla = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
     a = sigma * cla * lam / 16.0
     _warn_if_heavily_loaded(a, "high_tsr_induction")
     return _ret(a)
@@ -201,7 +207,8 @@ def high_tsr_induction(tsr, solidity, cl_alpha):
             "small angles (corrected: 1/4, not 1/(4π))",
             r"C_P = \frac{1}{4}\frac{Bc}{R}\frac{C_{l,\alpha}}{\lambda}(1-a)^4(y^2+1)"
             r" - \frac{1}{2}\frac{Bc}{R}C_{d,0}\,\lambda(1-a)^2(y^2+1)")
-def small_angle_power_coefficient(tsr, a, solidity, cl_alpha, cd0):
+@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
+def small_angle_power_coefficient(tsr, a, solidity, cl_alpha_per_rad, cd0):
     r"""Power coefficient from (3.164) with (3.165), (3.171) and small angles, Eq. (3.172) corrected.
 
     .. math:: C_P = \frac14\frac{Bc}{R}\frac{C_{l,\alpha}}{\lambda}(1-a)^4(y^2+1)
@@ -219,7 +226,7 @@ def small_angle_power_coefficient(tsr, a, solidity, cl_alpha, cd0):
         Induction factor [-], < 1.
     solidity : array_like
         σ = Bc/R [-], > 0.
-    cl_alpha : array_like
+    cl_alpha_per_rad : array_like
         C_l,α [1/rad], > 0.
     cd0 : array_like
         C_d,0 [-], ≥ 0.
@@ -232,7 +239,7 @@ def small_angle_power_coefficient(tsr, a, solidity, cl_alpha, cd0):
     lam = check_positive("tsr", tsr)
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     sigma = check_positive("solidity", solidity)
-    cla = check_positive("cl_alpha", cl_alpha)
+    cla = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
     cd0 = check_nonnegative("cd0", cd0)
     y = lam / (1.0 - a)
     return _ret(0.25 * sigma * cla / lam * (1 - a) ** 4 * (y**2 + 1)
@@ -284,7 +291,8 @@ class ClosedFormOptimum:
 
 @implements("3.174", "Maximum power coefficient of the closed form (Betz limit without drag)",
             r"C_{P,\max} = \frac{16}{27} = 0.5926 \quad (C_{d,0} = 0,\ a = 1/3)")
-def closed_form_optimum(solidity, cl_alpha, cd0=0.0):
+@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
+def closed_form_optimum(solidity, cl_alpha_per_rad, cd0=0.0):
     r"""Optimum of (3.173) with a from (3.170); without drag, Eq. (3.174).
 
     With k = σC_l,α/16, a = kλ and :math:`C_P(\lambda) = 4k\lambda(1-k\lambda)^2 -
@@ -300,7 +308,7 @@ def closed_form_optimum(solidity, cl_alpha, cd0=0.0):
     ----------
     solidity : float
         σ = Bc/R [-], > 0.
-    cl_alpha : float
+    cl_alpha_per_rad : float
         C_l,α [1/rad], > 0.
     cd0 : float, default 0
         C_d,0 [-], ≥ 0.
@@ -310,7 +318,7 @@ def closed_form_optimum(solidity, cl_alpha, cd0=0.0):
     ClosedFormOptimum
     """
     sigma = float(check_positive("solidity", solidity))
-    cla = float(check_positive("cl_alpha", cl_alpha))
+    cla = float(check_positive("cl_alpha_per_rad", cl_alpha_per_rad))
     cd0 = float(check_nonnegative("cd0", cd0))
     k = sigma * cla / 16.0
     c_over_k = 1.5 * sigma * cd0 / k**3
@@ -328,8 +336,15 @@ class ClosedFormPerformance:
     tsr: np.ndarray      #: λ [-]
     a: np.ndarray        #: induction factor (3.170) [-]
     cp: np.ndarray       #: power coefficient (3.173) [-]
-    cl_alpha: float      #: lift slope used [1/rad]
+    cl_alpha_per_rad: float  #: lift slope used [1/rad]
     cd0: float           #: drag coefficient used [-]
+
+    @property
+    def cl_alpha(self) -> float:
+        """Deprecated: the lift slope [1/rad], now :attr:`cl_alpha_per_rad`."""
+        warnings.warn("ClosedFormPerformance.cl_alpha is deprecated; use cl_alpha_per_rad",
+                      DeprecationWarning, stacklevel=2)
+        return self.cl_alpha_per_rad
 
 
 def closed_form_performance(tsr, solidity, airfoil):

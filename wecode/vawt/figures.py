@@ -204,11 +204,11 @@ def figure_3_38(n_tubes=12, highlight=8):
     return fig
 
 
-def _closed_form_cp(lam, sigma, cd0, cl_alpha=2 * np.pi):
+def _closed_form_cp(lam, sigma, cd0, cl_alpha_per_rad=2 * np.pi):
     """(3.173) with (3.170) where a < 1/2, NaN elsewhere (the closed form does not hold there)."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)
-        a = high_tsr_induction(lam, sigma, cl_alpha)
+        a = high_tsr_induction(lam, sigma, cl_alpha_per_rad)
     ok = a < 0.5
     cp = np.full(np.shape(lam), np.nan)
     cp[ok] = high_tsr_power_coefficient(a[ok], lam[ok], sigma, cd0)
