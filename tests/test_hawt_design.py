@@ -60,11 +60,11 @@ def test_designed_blade_runs_at_the_design_angle_of_attack():
     blade = wecode.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
     tip_pitch = blade.attrs["tip_pitch_deg"]
     # (3.113) with (3.114): twist = phi - alpha_design - tip pitch, zero at the tip
-    tw = wecode.twist_from_section_pitch(wecode.section_pitch(blade.phi_deg, dp.alpha_deg),
+    tw = wecode.twist_from_section_pitch_deg(wecode.section_pitch_deg(blade.phi_deg, dp.alpha_deg),
                                          tip_pitch)
     np.testing.assert_allclose(tw, blade.twist_deg)
     phi_tip = np.degrees(wecode.optimum_relative_wind_angle(7.0))
-    assert wecode.section_pitch(phi_tip, dp.alpha_deg) - tip_pitch == pytest.approx(0.0)
+    assert wecode.section_pitch_deg(phi_tip, dp.alpha_deg) - tip_pitch == pytest.approx(0.0)
     rotor = wecode.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5)
     sol = rotor.solve(7.0, tip_pitch, tip_loss=False)
     assert sol.converged.all()
@@ -107,7 +107,7 @@ def test_linearised_blade_recovers_a_linear_blade_and_fits_the_optimum():
     fit = wecode.linearize_blade(lin, span=(0.0, R))
     assert (fit.a1, fit.b1, fit.a2) == pytest.approx((-0.05, 0.9, 1.7))
     np.testing.assert_allclose(wecode.linear_chord(r, fit.a1, fit.b1), lin["chord"])
-    np.testing.assert_allclose(wecode.linear_twist(r, R, fit.a2), lin["twist_deg"])
+    np.testing.assert_allclose(wecode.linear_twist_deg(r, R, fit.a2), lin["twist_deg"])
     # on the real optimum blade the fit is the least-squares line over the outer half
     fit = wecode.linearize_blade(blade)
     sel = blade.r >= 0.5 * R

@@ -115,7 +115,7 @@ def test_torque_coefficient_form_and_dimensions():
     u, r = np.array([6.0, 9.0, 12.0]), np.array([12.0, 35.0, 60.0])
     lam = np.array([4.0, 7.0, 10.0])
     cq = wecode.torque_coefficient(16 / 27, lam)
-    np.testing.assert_allclose(wecode.rotor_torque(cq, u, r),
+    np.testing.assert_allclose(wecode.torque_from_coefficient(cq, u, r),
                                wecode.ideal_rotor_torque(u, r, lam * u / r), rtol=1e-14)
     assert any(e.number == "4.45" for e in ERRATA)
 

@@ -138,9 +138,9 @@ def test_torque_and_power_chain_reproduces_3_162():
     ft = vawt.tangential_force_per_length(vawt.relative_velocity(phi, omega * radius, u, a),
                                           chord, alpha, DRAG.cl(np.degrees(alpha)),
                                           DRAG.cd(np.degrees(alpha)))
-    torque = vawt.rotor_torque(ft, radius, height, blades)
+    torque = vawt.torque_from_tangential_force(ft, radius, height, blades)
     p_from_torque = vawt.mean_power(omega, torque)
-    p = vawt.rotor_power(omega, radius, height, blades, chord, u, a, DRAG, n_azimuth=n)
+    p = vawt.straight_blade_power(omega, radius, height, blades, chord, u, a, DRAG, n_azimuth=n)
     assert p_from_torque == pytest.approx(p, rel=1e-12)
     assert p_from_torque / (blades * height * np.mean(ft) * omega) == pytest.approx(radius)
     cp = vawt.power_coefficient_from_power(p, radius, height, u)

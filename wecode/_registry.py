@@ -25,28 +25,13 @@ import re
 from typing import Callable, Iterator
 
 __all__ = ["Equation", "RegistryError", "implements", "equation", "equation_info",
-           "catalogue", "track_calls"]
+           "catalogue", "track_calls", "equation_sort_key"]
 
-# (first, last, section number, section title) -- from the headings of the seed.
-_SECTIONS = [
-    ("3.110", "3.116", "3.10.1.2", "Define the blade shape"),
-    ("3.117", "3.136", "3.10.1.3", "Calculate rotor performance and modify blade design"),
-    ("3.137", "3.144", "3.11", "Simplified HAWT rotor performance calculation procedure"),
-    ("3.145", "3.145", "3.12", "Effect of drag and blade number on optimum performance"),
-    ("3.146", "3.174", "3.14.2.1", "Single stream tube analysis"),
-    ("3.175", "3.178", "3.14.2.2", "Multiple stream tube momentum theory"),
-    ("4.1", "4.3", "4.3.1.2", "Bending of cantilevered beams"),
-    ("4.4", "4.9", "4.3.1.3", "Rigid body planar rotation"),
-    ("4.10", "4.11", "4.3.1.4", "Gears and gear ratios"),
-    ("4.12", "4.14", "4.3.1.5", "Gyroscopic motion"),
-    ("4.15", "4.28", "4.3.2.1", "Single degree of freedom systems"),
-    ("4.29", "4.38", "4.3.2.2", "Vibration of cantilevered beams"),
-    ("4.39", "4.39", "4.4.1.1", "Thrust"),
-    ("4.40", "4.47", "4.4.1.2", "Bending moments and stresses"),
-    ("4.48", "4.61", "4.4.2.4", "Development of flapping blade model"),
-    ("4.62", "4.75", "4.4.2.5", "Derivation of flapping equation of motion (free)"),
-    ("4.76", "4.76", "4.4.2.6", "Equations of motion (forced)"),
-]
+def _sections() -> tuple:
+    # (first, last, section number, section title), from the headings of the seed; each topic
+    # declares its own (``SECTIONS`` in wecode/<topic>/__init__.py)
+    from ._topics import sections
+    return sections()
 
 
 def _numbers() -> list[str]:
@@ -56,7 +41,8 @@ def _numbers() -> list[str]:
     return nums
 
 
-def _key(number: str) -> tuple[int, int, str]:
+def equation_sort_key(number: str) -> tuple[int, int, str]:
+    """Sort key of an equation number: ``"4.33a"`` → ``(4, 33, "a")``; ValueError if malformed."""
     m = re.fullmatch(r"(\d+)\.(\d+)([ab]?)", number)
     if m is None:
         raise ValueError(f"equation number must look like '3.145' or '4.33a', got {number!r}")
@@ -64,9 +50,9 @@ def _key(number: str) -> tuple[int, int, str]:
 
 
 def _section_of(number: str) -> tuple[str, str]:
-    k = _key(number)[:2]
-    for first, last, sec, title in _SECTIONS:
-        if _key(first)[:2] <= k <= _key(last)[:2]:
+    k = equation_sort_key(number)[:2]
+    for first, last, sec, title in _sections():
+        if equation_sort_key(first)[:2] <= k <= equation_sort_key(last)[:2]:
             return sec, title
     raise KeyError(number)
 
@@ -139,8 +125,9 @@ def implements(number: str, title: str, latex: str) -> Callable[[Callable], Call
                 return func(*args, **kwargs)
             wrapper.__wecode_equations__ = []
         wrapper.__wecode_equations__.append(number)
-        section, section_title = _section_of(number)
-        _IMPLEMENTED[number] = Equation(number, section, section_title, title, latex, wrapper)
+        # the section is looked up when the record is first asked for (the topics declare
+        # their sections, and they may still be importing now)
+        _IMPLEMENTED[number] = Equation(number, "", "", title, latex, wrapper)
         return wrapper
 
     return decorate
@@ -162,7 +149,11 @@ def equation_info(number: str) -> Equation:
     _import_all()
     number = str(number).strip().strip("()")
     if number in _IMPLEMENTED:
-        return _IMPLEMENTED[number]
+        eq = _IMPLEMENTED[number]
+        if not eq.section:
+            sec, title = _section_of(number)
+            eq = _IMPLEMENTED[number] = dataclasses.replace(eq, section=sec, section_title=title)
+        return eq
     if number not in CATALOGUE:
         raise KeyError(
             f"no equation {number!r} in the seed: wecode covers 3.110-3.178, 4.1-4.32, "

@@ -1,9 +1,80 @@
-"""Root finding shared by the topics: bisection and safeguarded regula falsi on many brackets at once."""
+"""Root finding shared by the topics: scan for sign changes, then refine, on many brackets at once.
+
+* :func:`scan_brackets` finds the first (or last) sign changes of a function sampled on a grid,
+  for every row of a batch at once;
+* :func:`bisect_brackets` (plain bisection, a fixed number of halvings) and :func:`illinois`
+  (safeguarded regula falsi, superlinear) refine the brackets it returns;
+* :func:`first_root` is the two together: the first root of ``f`` in [lo, hi], element-wise.
+
+Used by the BEM solver (Illinois), the VAWT stream tube solvers (first root), the cantilever
+frequency equation, the ideal-rotor check and Myklestad's natural frequencies.
+"""
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import numpy as np
 
-__all__ = ["bisect_brackets", "illinois"]
+__all__ = ["Brackets", "sign_changes", "scan_brackets", "bisect_brackets", "illinois",
+           "first_root"]
+
+
+class Brackets(NamedTuple):
+    """Brackets of sign changes found by :func:`scan_brackets`, shape ``batch + (n_roots,)``."""
+
+    lo: np.ndarray      #: left ends
+    hi: np.ndarray      #: right ends
+    f_lo: np.ndarray    #: f at the left ends
+    f_hi: np.ndarray    #: f at the right ends
+    count: np.ndarray   #: number of sign changes found in each row (shape ``batch``)
+
+
+def sign_changes(fs, axis=-1):
+    """True for each grid interval of ``fs`` (along ``axis``) that holds a root.
+
+    An interval holds a root where f changes sign across it (strictly) or where f is zero at its
+    left end; NaN never counts.  The result has one entry fewer than ``fs`` along ``axis``.
+    """
+    f = np.moveaxis(np.asarray(fs, dtype=float), axis, -1)
+    left, right = f[..., :-1], f[..., 1:]
+    change = (left == 0.0) | (np.sign(left) * np.sign(right) < 0)
+    return np.moveaxis(change, -1, axis)
+
+
+def scan_brackets(xs, fs, n_roots=1, *, last=False, axis=-1):
+    """Brackets of the first (or last) ``n_roots`` roots of a sampled function, row by row.
+
+    Parameters
+    ----------
+    xs, fs : array_like
+        Grid points and f there (broadcastable); the grid runs along ``axis``, increasing, and
+        every other axis is a batch axis (one root search per batch entry).
+    n_roots : int
+        How many roots to bracket per batch entry.
+    last : bool
+        Bracket the last ``n_roots`` roots instead of the first (in increasing order either way).
+    axis : int
+        The grid axis.
+
+    Returns
+    -------
+    Brackets
+        ``lo``, ``hi``, ``f_lo``, ``f_hi`` with shape ``batch + (n_roots,)`` and ``count``, the
+        number of roots found in each batch entry.  Where ``count < n_roots`` the missing
+        brackets are meaningless (the caller checks ``count``).
+    """
+    xs, fs = np.broadcast_arrays(np.asarray(xs, dtype=float), np.asarray(fs, dtype=float))
+    xs, fs = np.moveaxis(xs, axis, -1), np.moveaxis(fs, axis, -1)
+    change = sign_changes(fs)
+    cum = np.cumsum(change, axis=-1)
+    count = cum[..., -1] if cum.shape[-1] else np.zeros(cum.shape[:-1], int)
+    j = np.arange(1, n_roots + 1)
+    target = (count[..., None] - n_roots + j) if last else np.broadcast_to(j, count.shape + j.shape)
+    target = np.maximum(target, 1)
+    # index of the interval where the running count first reaches each target
+    k = np.argmax(cum[..., None, :] >= target[..., :, None], axis=-1)
+    take = lambda a, off: np.take_along_axis(a, k + off, axis=-1)  # noqa: E731
+    return Brackets(take(xs, 0), take(xs, 1), take(fs, 0), take(fs, 1), count)
 
 
 def bisect_brackets(f, lo, hi, n_iter, f_lo=None):
@@ -41,18 +112,19 @@ def bisect_brackets(f, lo, hi, n_iter, f_lo=None):
     return 0.5 * (lo + hi)
 
 
-def illinois(f, lo, hi, flo, fhi, n_iter, ftol=1e-13):
+def illinois(f, lo, hi, flo, fhi, n_iter, ftol=1e-13, rel_width=4e-16):
     """Safeguarded regula falsi (Illinois variant) on brackets [lo, hi], all at once.
 
-    ``f(x, sel)`` evaluates the function at ``x`` for the brackets ``sel`` (indices).  The
-    bracket is kept at every step, so a sign change is never lost; a bisection step is taken
-    when the secant point is not finite or not inside the bracket.  A bracket is finished when
-    |f| ≤ ``ftol`` or it has shrunk to rounding; only the unfinished ones are evaluated.
+    ``f(x, sel)`` evaluates the function at ``x`` for the brackets ``sel`` (indices into the
+    flattened brackets).  The bracket is kept at every step, so a sign change is never lost; a
+    bisection step is taken when the secant point is not finite or not inside the bracket.  A
+    bracket is finished when |f| ≤ ``ftol`` or its width is below ``rel_width`` × max(1, |x|)
+    (rounding, by default); only the unfinished ones are evaluated.
     """
     lo, hi, flo, fhi = (np.array(v, float) for v in (lo, hi, flo, fhi))
     side = np.zeros(lo.shape, int)
     x = 0.5 * (lo + hi)
-    sel = np.flatnonzero(hi - lo > 4e-16 * np.maximum(1.0, np.abs(hi)))
+    sel = np.flatnonzero(hi - lo > rel_width * np.maximum(1.0, np.abs(hi)))
     for _ in range(n_iter):
         if sel.size == 0:
             break
@@ -73,6 +145,32 @@ def illinois(f, lo, hi, flo, fhi, n_iter, ftol=1e-13):
         hi[sel] = np.where(left, h, xs)
         fhi[sel] = np.where(left, fh, fx)
         side[sel] = np.where(left, 1, -1)
-        going = (np.abs(fx) > ftol) & (hi[sel] - lo[sel] > 4e-16 * np.maximum(1.0, np.abs(xs)))
+        going = ((np.abs(fx) > ftol)
+                 & (hi[sel] - lo[sel] > rel_width * np.maximum(1.0, np.abs(xs))))
         sel = sel[going]
     return x
+
+
+def first_root(f, lo, hi, n_scan=10, n_iter=55):
+    """First root of ``f`` in [lo, hi], for all elements at once: a scan, then bisection.
+
+    ``f`` maps an array of x (shape ``(k,) + lo.shape`` or ``lo.shape``) to residuals of the
+    same shape.  The interval is scanned on ``n_scan`` equal steps from ``lo``
+    (:func:`scan_brackets`); the first step with a root is then bisected ``n_iter`` times
+    (:func:`bisect_brackets`), or taken as is where f is zero at its left end.
+
+    Returns
+    -------
+    x : numpy.ndarray
+        Root where found, NaN elsewhere.
+    found : numpy.ndarray of bool
+    """
+    lo = np.asarray(lo, float)
+    hi = np.asarray(hi, float)
+    t = np.linspace(0.0, 1.0, n_scan + 1).reshape((-1,) + (1,) * lo.ndim)
+    xs = lo + t * (hi - lo)
+    b = scan_brackets(xs, f(xs), axis=0)
+    a, bb, fa = b.lo[..., 0], b.hi[..., 0], b.f_lo[..., 0]
+    found = b.count > 0
+    x = np.where(fa == 0.0, a, bisect_brackets(f, a, bb, n_iter, f_lo=fa))
+    return np.where(found, x, np.nan), found

@@ -6,12 +6,8 @@ Each topic keeps its entries in ``wecode/<topic>/errata.py`` as a list ``ERRATA`
 from __future__ import annotations
 
 import dataclasses
-import importlib
 
 __all__ = ["Erratum", "all_errata"]
-
-_TOPICS = ("hawt", "vawt", "mechanics", "vibrations", "beams", "loads", "hinge_spring")
-
 
 @dataclasses.dataclass(frozen=True)
 class Erratum:
@@ -40,15 +36,8 @@ class Erratum:
 
 def all_errata() -> list[Erratum]:
     """Every erratum of every topic, in equation order."""
-    from ._registry import _key
+    from ._registry import equation_sort_key
+    from ._topics import topic_submodules
 
-    entries: list[Erratum] = []
-    for topic in _TOPICS:
-        try:
-            mod = importlib.import_module(f"wecode.{topic}.errata")
-        except ModuleNotFoundError as exc:
-            if exc.name != f"wecode.{topic}.errata":
-                raise
-            continue
-        entries.extend(mod.ERRATA)
-    return sorted(entries, key=lambda e: _key(e.number))
+    entries: list[Erratum] = [e for mod in topic_submodules("errata") for e in mod.ERRATA]
+    return sorted(entries, key=lambda e: equation_sort_key(e.number))

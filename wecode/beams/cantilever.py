@@ -21,6 +21,7 @@ import numpy as np
 
 from .._registry import implements
 from .._roots import bisect_brackets
+from ._common import check_n_modes
 from .._validation import as_float_array, check_positive, check_range, scalar_or_array
 
 __all__ = ["cantilever_frequency_equation", "cantilever_beta_l", "cantilever_mode_shape",
@@ -28,14 +29,6 @@ __all__ = ["cantilever_frequency_equation", "cantilever_beta_l", "cantilever_mod
 
 #: The constants (βL)_i² for the first three modes as quoted in the text after (4.32).
 BOOK_BETA_L_SQUARED = (3.52, 22.4, 61.7)
-
-
-def _check_n_modes(n_modes) -> int:
-    if isinstance(n_modes, bool) or not isinstance(n_modes, (int, np.integer)):
-        raise ValueError(f"n_modes must be an integer >= 1, got {n_modes!r}")
-    if n_modes < 1:
-        raise ValueError(f"n_modes must be an integer >= 1, got {n_modes}")
-    return int(n_modes)
 
 
 def cantilever_frequency_equation(beta_l):
@@ -86,7 +79,7 @@ def cantilever_beta_l(n_modes):
     ----------
     Manwell et al. (2009), Eq. (4.32); Blevins (1979), Table 8-1.
     """
-    n = _check_n_modes(n_modes)
+    n = check_n_modes(n_modes)
     k = np.arange(1, n + 1, dtype=float)
     # bracket width pi * 2**-80: far below double precision
     return bisect_brackets(_scaled_frequency_equation, (k - 1.0) * np.pi, k * np.pi, 80)

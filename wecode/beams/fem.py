@@ -18,10 +18,11 @@ centrifugally stiffened beams. *J. Applied Mechanics* 49, 197-202.
 from __future__ import annotations
 
 import numpy as np
-from scipy import linalg
-
+from .._lazy import lazy_module
 from .._validation import check_nonnegative, check_positive, check_same_length
-from .cantilever import _check_n_modes
+from ._common import check_n_modes
+
+linalg = lazy_module("scipy.linalg")  # imported at first use
 
 __all__ = ["fem_beam_frequencies"]
 
@@ -55,11 +56,11 @@ def fem_beam_frequencies(EI, mass_per_length, length, n_elements=20, rotor_speed
     ei = np.atleast_1d(check_positive("EI", EI))
     rho = np.atleast_1d(check_positive("mass_per_length", mass_per_length))
     L = float(check_positive("length", length))
-    ne = max(ei.size, rho.size, _check_n_modes(n_elements) if ei.size == rho.size == 1 else 1)
+    ne = max(ei.size, rho.size, check_n_modes(n_elements) if ei.size == rho.size == 1 else 1)
     ei = np.full(ne, ei[0]) if ei.size == 1 else ei
     rho = np.full(ne, rho[0]) if rho.size == 1 else rho
     check_same_length(EI=ei, mass_per_length=rho)
-    n = _check_n_modes(n_modes)
+    n = check_n_modes(n_modes)
     if n > 2 * ne:
         raise ValueError(f"n_modes = {n} exceeds the {2 * ne} degrees of freedom")
     om = float(check_nonnegative("rotor_speed", rotor_speed))

@@ -41,14 +41,25 @@ import dataclasses
 
 import numpy as np
 
+from .._errors import NoSolutionError
 from .._registry import implements
+from .._roots import illinois, scan_brackets
 from .._validation import check_nonnegative, check_positive, check_same_length, scalar_or_array
-from .cantilever import _check_n_modes, cantilever_beta_l
+from ._common import check_n_modes
+from .cantilever import cantilever_beta_l
 
-__all__ = ["uniform_beam_stations", "tapered_beam_stations", "station_radii",
+__all__ = ["MyklestadConvergenceError", "uniform_beam_stations", "tapered_beam_stations",
+           "station_radii",
            "centrifugal_tension", "myklestad_transfer", "MyklestadTransfer",
            "myklestad_sequence", "MyklestadSequence", "myklestad_residual",
            "myklestad_frequencies", "myklestad_modes", "MyklestadModes"]
+
+
+class MyklestadConvergenceError(NoSolutionError):
+    """The Myklestad search could not bracket or separate the natural frequencies.
+
+    A :class:`wecode.NoSolutionError`, hence a ``RuntimeError`` (what it raised before).
+    """
 
 
 # ----------------------------------------------------------------------------- input checks
@@ -149,7 +160,7 @@ def tapered_beam_stations(length, mass_per_length_root, mass_per_length_tip, EI_
 
 def _check_n_modes_like(name, value) -> int:
     try:
-        return _check_n_modes(value)
+        return check_n_modes(value)
     except ValueError:
         raise ValueError(f"{name} must be an integer >= 1, got {value!r}") from None
 
@@ -447,42 +458,24 @@ def _determinant(omega, co):
     return y1 * t2 - y2 * t1
 
 
-def _first_brackets(omega, delta, n_modes):
-    """Indices k of the first n_modes sign changes delta[:, k] -> delta[:, k+1], per row."""
-    change = np.signbit(delta[:, 1:]) != np.signbit(delta[:, :-1])
-    count = np.cumsum(change, axis=1)
-    found = count[:, -1] if count.shape[1] else np.zeros(len(delta), int)
-    idx = np.stack([np.argmax(count >= j + 1, axis=1) for j in range(n_modes)], axis=1)
-    return idx, found
+def _refine(det, brackets, rtol):
+    """Natural frequencies (R, J) inside ``brackets`` of the determinant, by Illinois.
 
-
-def _refine(det, lo, hi, f_lo, f_hi, rtol, n_sub=32, max_pass=40):
-    """Shrink brackets [lo, hi] (arrays (R, J)) around the sign change of ``det``.
-
-    Each pass evaluates ``n_sub - 1`` interior points of every bracket in one call and keeps
-    the sub-interval with the sign change, until the relative width is below sqrt(rtol); the
-    root is then the linear interpolation inside it, whose error is of order width² (the
-    determinant is smooth), i.e. of order rtol.
+    ``det`` evaluates an (R, K) array of trial frequencies (row r at rotor speed r); each
+    Illinois step evaluates one trial per unfinished bracket, in one call.  A bracket is done
+    when its width is below ``rtol`` relative: the smooth determinant makes the secant point
+    far closer to the root than that.
     """
-    t = np.linspace(0.0, 1.0, n_sub + 1)[1:-1]
-    for _ in range(max_pass):
-        width = hi - lo
-        if np.all(width <= np.sqrt(rtol) * hi):
-            break
-        pts = lo[..., None] + width[..., None] * t                      # (R, J, n_sub-1)
-        R, J, P = pts.shape
-        vals = det(pts.reshape(R, J * P)).reshape(R, J, P)
-        vals = np.concatenate([f_lo[..., None], vals, f_hi[..., None]], axis=-1)
-        grid = np.concatenate([lo[..., None], pts, hi[..., None]], axis=-1)
-        change = np.signbit(vals[..., 1:]) != np.signbit(vals[..., :-1])
-        k = np.argmax(change, axis=-1)[..., None]        # first sub-interval with the change
-        lo, hi = (np.take_along_axis(grid, k + j, -1)[..., 0] for j in (0, 1))
-        f_lo, f_hi = (np.take_along_axis(vals, k + j, -1)[..., 0] for j in (0, 1))
-    else:
-        raise RuntimeError("myklestad_frequencies: root refinement did not converge")
-    with np.errstate(divide="ignore", invalid="ignore"):
-        root = lo - f_lo * (hi - lo) / (f_hi - f_lo)
-    return np.where(np.isfinite(root) & (root >= lo) & (root <= hi), root, 0.5 * (lo + hi))
+    shape = brackets.lo.shape
+    trial = 0.5 * (brackets.lo + brackets.hi)
+
+    def f(x, sel):
+        omega = trial.copy()
+        omega.ravel()[sel] = x
+        return det(omega).ravel()[sel]
+
+    return illinois(f, brackets.lo.ravel(), brackets.hi.ravel(), brackets.f_lo.ravel(),
+                    brackets.f_hi.ravel(), 200, ftol=0.0, rel_width=max(rtol, 4e-16)).reshape(shape)
 
 
 def _initial_upper_bound(m, ei, ln, rotor_speed, n_modes):
@@ -514,31 +507,26 @@ def _solve(m, ei, ln, rotor_speed, n_modes, hub_radius, rtol, det=None, n_grid=N
     # One sweep of the grid and each refinement pass evaluate about a thousand trial
     # frequencies at once: few sequential sweeps over the stations, each fully vectorised.
     n_grid = max(1024, 64 * n_modes) if n_grid is None else n_grid
-    n_sub = max(32, 1024 // n_modes)
     for _refinement in range(4):
         t = np.linspace(0.0, 1.0, n_grid + 1)
         for _expansion in range(60):
             omega = upper[:, None] * t
             delta = det(omega)
-            idx, found = _first_brackets(omega, delta, n_modes)
-            short = found < n_modes
+            brackets = scan_brackets(omega, delta, n_modes)
+            short = brackets.count < n_modes
             if not short.any():
                 break
             upper = np.where(short, 2.0 * upper, upper)
         else:
-            raise RuntimeError(f"myklestad_frequencies: could not bracket {n_modes} natural "
+            raise MyklestadConvergenceError(f"myklestad_frequencies: could not bracket {n_modes} natural "
                                f"frequencies below {upper.max():.3g} rad/s")
-        lo = np.take_along_axis(omega, idx, 1)
-        hi = np.take_along_axis(omega, idx + 1, 1)
-        f_lo = np.take_along_axis(delta, idx, 1)
-        f_hi = np.take_along_axis(delta, idx + 1, 1)
-        freqs = _refine(det, lo, hi, f_lo, f_hi, rtol, n_sub)
+        freqs = _refine(det, brackets, rtol)
         shapes, slopes = _shapes(freqs, co)
         if np.array_equal(_node_counts(shapes), np.broadcast_to(np.arange(n_modes),
                                                                  freqs.shape)):
             return freqs, shapes, slopes
         n_grid *= 4   # a mode shape with the wrong number of nodes: a root was skipped
-    raise RuntimeError("myklestad_frequencies: could not separate the natural frequencies "
+    raise MyklestadConvergenceError("myklestad_frequencies: could not separate the natural frequencies "
                        "(mode shapes do not have 0, 1, 2, ... nodes); check the input")
 
 
@@ -606,8 +594,9 @@ def myklestad_frequencies(masses, EI, lengths, rotor_speed=0.0, n_modes=3, *,
     ------
     ValueError
         Bad input (names the parameter), or n_modes larger than the number of masses.
-    RuntimeError
-        If the requested number of modes cannot be bracketed.
+    MyklestadConvergenceError
+        (a :class:`wecode.NoSolutionError`, so a ``RuntimeError``) if the requested number of
+        modes cannot be bracketed or separated.
 
     Notes
     -----
@@ -617,7 +606,7 @@ def myklestad_frequencies(masses, EI, lengths, rotor_speed=0.0, n_modes=3, *,
     order in the spacing without rotation, first order with it).
     """
     m, ei, ln = _beam_arrays(masses, EI, lengths)
-    n = _check_n_modes(n_modes)
+    n = check_n_modes(n_modes)
     omega_r = check_nonnegative("rotor_speed", rotor_speed)
     r0 = float(check_nonnegative("hub_radius", hub_radius))
     rtol = float(check_positive("rtol", rtol))

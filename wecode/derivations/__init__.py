@@ -1,19 +1,16 @@
 """sympy derivations of the book's closed forms.
 
 Each function returns the derived expressions (sympy objects, in a small dataclass or dict)
-so that the book can show them and the tests can assert them.  One module per topic.
+so that the book can show them and the tests can assert them.  One module per topic, named in
+that topic's ``DERIVATIONS``.  Importing this package imports sympy, so ``import wecode`` does
+not: ``wecode.derivations`` is loaded on first access.
 """
-from . import (betz, simplified_method, vawt, mechanics, vibrations, beams, loads,
-               hinge_spring)
+import importlib as _importlib
 
-_MODULES = (betz, simplified_method, vawt, mechanics, vibrations, beams, loads, hinge_spring)
-from .betz import *  # noqa: F401,F403
-from .simplified_method import *  # noqa: F401,F403
-from .vawt import *  # noqa: F401,F403
-from .mechanics import *  # noqa: F401,F403
-from .vibrations import *  # noqa: F401,F403
-from .beams import *  # noqa: F401,F403
-from .loads import *  # noqa: F401,F403
-from .hinge_spring import *  # noqa: F401,F403
+from .._lazy import export as _export
+from .._topics import derivation_modules as _derivation_modules
 
-__all__ = [name for mod in _MODULES for name in mod.__all__]
+_MODULES = tuple(_importlib.import_module(f"{__name__}.{name}") for name in _derivation_modules())
+globals().update({mod.__name__.rsplit(".", 1)[1]: mod for mod in _MODULES})
+
+__all__ = _export(globals(), _MODULES)

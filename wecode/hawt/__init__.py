@@ -1,22 +1,24 @@
-"""Aerodynamics of horizontal axis wind turbine rotors: Sections 3.10-3.13 of the book."""
-from .drag_and_blade_number import *  # noqa: F401,F403
-from . import drag_and_blade_number as _dbn
-from .airfoil import *  # noqa: F401,F403
-from . import airfoil as _airfoil
-from .design import *  # noqa: F401,F403
-from . import design as _design
-from .bem import *  # noqa: F401,F403
-from . import bem as _bem
-from .simplified import *  # noqa: F401,F403
-from . import simplified as _simplified
+"""Aerodynamics of horizontal axis wind turbine rotors: Sections 3.10-3.13 of the book.
 
-__all__ = (list(_dbn.__all__) + list(_airfoil.__all__) + list(_design.__all__)
-           + list(_bem.__all__) + list(_simplified.__all__))
-# Section 3.13 (NREL Phase VI comparison): Viterna-Corrigan extrapolation, the packaged rotor
-# and measurements, dimensional torque and power (attached to wecode.Rotor).
-from .viterna import *  # noqa: F401,F403,E402
-from .phase_vi import *  # noqa: F401,F403,E402
-from .shaft_torque import *  # noqa: F401,F403,E402
-from . import viterna as _viterna, phase_vi as _phase_vi, shaft_torque as _shaft_torque  # noqa: E402
+Section 3.13 (NREL Phase VI comparison): Viterna-Corrigan extrapolation, the packaged rotor and
+measurements, dimensional torque and power (attached to wecode.Rotor).
+"""
+from .._lazy import export
+from . import drag_and_blade_number as _dbn, airfoil as _airfoil, design as _design
+from . import bem as _bem, simplified as _simplified
+from . import viterna as _viterna, phase_vi as _phase_vi, shaft_torque as _shaft_torque
 
-__all__ += list(_viterna.__all__) + list(_phase_vi.__all__) + list(_shaft_torque.__all__)
+#: The book's sections this topic implements: (first, last equation, section, title).
+SECTIONS = (
+    ("3.110", "3.116", "3.10.1.2", "Define the blade shape"),
+    ("3.117", "3.136", "3.10.1.3", "Calculate rotor performance and modify blade design"),
+    ("3.137", "3.144", "3.11", "Simplified HAWT rotor performance calculation procedure"),
+    ("3.145", "3.145", "3.12", "Effect of drag and blade number on optimum performance"),
+)
+#: Its modules of wecode.derivations.
+DERIVATIONS = ("betz", "simplified_method")
+#: Its public names are also wecode's.
+EXPORT = True
+
+__all__ = export(globals(), [_dbn, _airfoil, _design, _bem, _simplified, _viterna, _phase_vi,
+                             _shaft_torque])

@@ -12,23 +12,41 @@ Section 3.10.1 and Table 3.4.
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
-import pandas as pd
+from .._lazy import pandas as pd
 
+from .._deprecation import deprecated_alias
 from .._registry import implements
 from .._validation import as_float_array, check_positive, check_range
 
 __all__ = ["local_speed_ratio", "optimum_relative_wind_angle", "optimum_chord",
-           "twist_from_section_pitch", "section_pitch", "linear_chord", "linear_twist",
+           "twist_from_section_pitch_deg", "section_pitch_deg", "linear_chord",
+           "linear_twist_deg",
            "optimum_blade", "LinearBlade", "linearize_blade", "TABLE_3_4",
            "suggested_blade_number", "element_midpoints", "RotorDesign", "design_rotor"]
 
-#: Table 3.4 of the book: suggested blade number B for design tip speed ratio λ
-#: (λ = 1, 2, 3, 4 and > 4), as (B_min, B_max).
-TABLE_3_4 = pd.DataFrame(
-    {"tsr": ["1", "2", "3", "4", ">4"], "blades_min": [8, 6, 3, 3, 1],
-     "blades_max": [24, 12, 6, 4, 3]}).set_index("tsr")
+
+#: Public names built on first access (pandas is imported then), by ``__getattr__`` below.
+__lazy__ = ("TABLE_3_4",)
+
+
+@functools.lru_cache(maxsize=None)
+def _table_3_4():
+    # TABLE_3_4: Table 3.4 of the book, suggested blade number B for design tip speed ratio λ
+    # (λ = 1, 2, 3, 4 and > 4), as (B_min, B_max).
+    return pd.DataFrame(
+        {"tsr": ["1", "2", "3", "4", ">4"], "blades_min": [8, 6, 3, 3, 1],
+         "blades_max": [24, 12, 6, 4, 3]}).set_index("tsr")
+
+
+def __getattr__(name):
+    # PEP 562: TABLE_3_4 (a pandas DataFrame) is made at first use, so that importing wecode
+    # does not import pandas
+    if name == "TABLE_3_4":
+        return _table_3_4()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def suggested_blade_number(tsr) -> tuple[int, int]:
@@ -49,7 +67,7 @@ def suggested_blade_number(tsr) -> tuple[int, int]:
     """
     lam = float(check_range("tsr", tsr, 0.5))
     key = ">4" if lam > 4.5 else str(int(np.clip(np.round(lam), 1, 4)))
-    row = TABLE_3_4.loc[key]
+    row = _table_3_4().loc[key]
     return int(row["blades_min"]), int(row["blades_max"])
 
 
@@ -143,7 +161,7 @@ def optimum_chord(r, phi, blades, cl_design):
 
 
 @implements("3.113", "Twist relative to the tip", r"\theta_{T,i} = \theta_{p,i} - \theta_{p,0}")
-def twist_from_section_pitch(section_pitch_deg, tip_pitch_deg):
+def twist_from_section_pitch_deg(section_pitch_deg, tip_pitch_deg):
     r"""Twist :math:`\theta_T = \theta_p - \theta_{p,0}`, Eq. (3.113) [deg].
 
     Parameters
@@ -159,7 +177,7 @@ def twist_from_section_pitch(section_pitch_deg, tip_pitch_deg):
 
 @implements("3.114", "Section pitch from the relative wind angle and the design angle of attack",
             r"\theta_{p,i} = \varphi_i - \alpha_{\mathrm{design},i}")
-def section_pitch(phi_deg, alpha_design_deg):
+def section_pitch_deg(phi_deg, alpha_design_deg):
     r"""Section pitch :math:`\theta_p = \varphi - \alpha_{\mathrm{design}}`, Eq. (3.114) [deg].
 
     The book writes it as :math:`\varphi = \theta_p + \alpha_{\mathrm{design}}`.
@@ -175,7 +193,7 @@ def linear_chord(r, a1, b1):
 
 
 @implements("3.116", "Linear twist for fabrication", r"\theta_{T,i} = a_2 (R - r_i)")
-def linear_twist(r, radius, a2):
+def linear_twist_deg(r, radius, a2):
     """Linear twist :math:`\\theta_T = a_2(R - r)`, Eq. (3.116) [deg]; ``a2`` [deg/m]."""
     return a2 * (check_positive("radius", radius) - as_float_array("r", r))
 
@@ -224,9 +242,9 @@ def optimum_blade(tsr, blades, radius, r, cl_design, alpha_design_deg):
     lr = local_speed_ratio(lam, rr, R)
     phi = optimum_relative_wind_angle(lr)
     chord = optimum_chord(rr, phi, b, cl)
-    pitch = section_pitch(np.degrees(phi), ad)
+    pitch = section_pitch_deg(np.degrees(phi), ad)
     tip_pitch = float(np.degrees(optimum_relative_wind_angle(lam)) - ad[-1])
-    twist = twist_from_section_pitch(pitch, tip_pitch)
+    twist = twist_from_section_pitch_deg(pitch, tip_pitch)
     df = pd.DataFrame({"r": rr, "r_over_R": rr / R, "local_tsr": lr,
                        "phi_deg": np.degrees(phi), "chord": chord, "twist_deg": twist,
                        "pitch_deg": pitch, "solidity": b * chord / (2.0 * np.pi * rr),
@@ -252,7 +270,7 @@ class LinearBlade:
 
     def twist_deg(self, r):
         """Twist θ_T [deg] at radius ``r`` [m], Eq. (3.116)."""
-        return linear_twist(r, self.radius, self.a2)
+        return linear_twist_deg(r, self.radius, self.a2)
 
 
 def linearize_blade(blade, span=None) -> LinearBlade:
@@ -331,3 +349,11 @@ def design_rotor(tsr, blades, radius, airfoil, n_elements=20, hub_radius=0.0,
             raise ValueError("the linear chord is not positive over the blade; choose span")
     rotor = Rotor(radius, blades, r, chord, twist, airfoil, hub_radius=hub_radius)
     return RotorDesign(rotor, float(blade.attrs["tip_pitch_deg"]), blade, lin, float(tsr))
+
+
+__deprecated__ = ["twist_from_section_pitch", "section_pitch", "linear_twist"]
+# Deprecated names (one release): functions that return degrees end in ``_deg``.
+twist_from_section_pitch = deprecated_alias(twist_from_section_pitch_deg,
+                                            "twist_from_section_pitch")
+section_pitch = deprecated_alias(section_pitch_deg, "section_pitch")
+linear_twist = deprecated_alias(linear_twist_deg, "linear_twist")

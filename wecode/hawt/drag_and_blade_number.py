@@ -18,14 +18,13 @@ import warnings
 
 import numpy as np
 from .._registry import implements
+from ..constants import BETZ_LIMIT
 from .._roots import bisect_brackets
 from .._validation import check_positive, check_range, scalar_or_array
 
 __all__ = ["wilson_max_power_coefficient", "ideal_max_power_coefficient",
            "ideal_rotor_induction", "WILSON_VALIDITY", "BETZ_LIMIT"]
 
-#: The Betz limit, 16/27.
-BETZ_LIMIT = 16.0 / 27.0
 
 #: Stated validity of the fit (3.145): accurate to 0.5 % inside these ranges.
 WILSON_VALIDITY = {"tsr": (4.0, 20.0), "lift_to_drag": (25.0, np.inf), "blades": (1.0, 3.0)}

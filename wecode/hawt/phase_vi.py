@@ -36,7 +36,7 @@ import importlib.resources
 import pathlib
 
 import numpy as np
-import pandas as pd
+from .._lazy import pandas as pd
 
 from .._validation import check_positive
 from ..airfoils import Airfoil, check_airfoil, check_polar

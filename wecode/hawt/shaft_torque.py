@@ -17,7 +17,7 @@ for arrays of wind speed at once; this module lays its results out per operating
 from __future__ import annotations
 
 import numpy as np
-import pandas as pd
+from .._lazy import pandas as pd
 
 from .._validation import check_positive
 

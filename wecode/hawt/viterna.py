@@ -50,7 +50,7 @@ FAST certification test 10 airfoil tables, ``CertTest/UAE_VI/Airfoils/Mod_S809_O
 from __future__ import annotations
 
 import numpy as np
-import pandas as pd
+from .._lazy import pandas as pd
 
 from .._validation import as_float_array, check_positive, check_range
 from ..airfoils import check_polar

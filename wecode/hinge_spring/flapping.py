@@ -35,9 +35,9 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from .._registry import implements
+from ..constants import GRAVITY
 from .._validation import (as_float_array, check_nonnegative, check_positive,
                            check_positive_because, check_samples, scalar_or_array)
 
@@ -51,8 +51,6 @@ __all__ = ["GRAVITY", "nonrotating_flap_frequency", "flap_inertia",
            "yaw_gyroscopic_moment", "HingeSpringConstants", "hinge_spring_constants",
            "FlapResponse", "simulate_flapping"]
 
-#: Standard acceleration of gravity [m/s²].
-GRAVITY = 9.80665
 
 
 def _offset(e):
@@ -970,6 +968,8 @@ def simulate_flapping(beta0, rotor_speed, spring_term, offset_term=0.0, gravity_
         psi = psi0 + omega * t
         acc = accel(beta, psi, omega, k, eps, g) - 2.0 * q * omega * np.cos(psi)
         return np.concatenate([rate, acc])
+
+    from scipy.integrate import solve_ivp
 
     sol = solve_ivp(rhs, (0.0, t_final), np.concatenate([b0.ravel(), bd0.ravel()]),
                     method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)

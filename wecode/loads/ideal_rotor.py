@@ -18,7 +18,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._deprecation import deprecated_alias
 from .._registry import implements
+from ..constants import AIR_DENSITY, BETZ_LIMIT
 from .._validation import (as_float_array, check_nonnegative, check_positive,
                            check_positive_because, check_range, check_samples,
                            scalar_or_array)
@@ -26,16 +28,14 @@ from .._validation import (as_float_array, check_nonnegative, check_positive,
 __all__ = ["IDEAL_THRUST_COEFFICIENT", "IDEAL_POWER_COEFFICIENT", "AIR_DENSITY",
            "rotor_thrust", "root_flap_moment", "root_flap_moment_integral",
            "root_flap_stress", "root_flap_shear", "ideal_rotor_torque",
-           "torque_coefficient", "rotor_torque", "root_edgewise_moment",
+           "torque_coefficient", "torque_from_coefficient", "root_edgewise_moment",
            "ideal_tangential_force_per_length", "root_edgewise_shear",
            "ideal_rotor_loads"]
 
 #: Thrust coefficient of the ideal (Betz) rotor, 4a(1 - a) at a = 1/3.
 IDEAL_THRUST_COEFFICIENT = 8.0 / 9.0
-#: Power coefficient of the ideal (Betz) rotor, 16/27.
-IDEAL_POWER_COEFFICIENT = 16.0 / 27.0
-#: Default air density [kg/m³] (standard sea-level atmosphere, 15 °C).
-AIR_DENSITY = 1.225
+#: Power coefficient of the ideal (Betz) rotor, the Betz limit 16/27 (``wecode.constants``).
+IDEAL_POWER_COEFFICIENT = BETZ_LIMIT
 
 
 def _blades(blades):
@@ -263,7 +263,7 @@ def torque_coefficient(power_coefficient, tsr):
 
 @implements("4.45", "Rotor torque from the torque coefficient",
             r"Q = C_Q\,\tfrac12\rho\pi R^3 U^2")
-def rotor_torque(torque_coeff, wind_speed, radius, air_density=AIR_DENSITY):
+def torque_from_coefficient(torque_coeff, wind_speed, radius, air_density=AIR_DENSITY):
     r"""Rotor torque from the torque coefficient, Eq. (4.45) (corrected).
 
     .. math:: Q = C_Q\,\tfrac12\rho\pi R^3U^2, \qquad C_Q = C_P/\lambda
@@ -421,3 +421,8 @@ def ideal_rotor_loads(wind_speed, radius, tsr, blades, air_density=AIR_DENSITY):
             "torque_coefficient": torque_coefficient(IDEAL_POWER_COEFFICIENT, lam),
             "edgewise_moment": root_edgewise_moment(torque, b),
             "edgewise_shear": shear_z}
+
+
+__deprecated__ = ["rotor_torque"]
+# Deprecated name (one release): it hid the HAWT rotor's torque in ``wecode``'s namespace.
+rotor_torque = deprecated_alias(torque_from_coefficient, "rotor_torque")

@@ -8,14 +8,18 @@ vectorised over the tip speed ratio; airfoils are any object with ``cl(alpha_deg
 linear fit ``wecode.LinearAirfoil`` of :mod:`wecode.airfoils`, or :class:`SymmetricLinearAirfoil`
 (a ``LinearAirfoil`` with C_l,0 = 0 and optional stall).
 """
-from .airfoils import *  # noqa: F401,F403
-from .airfoils import linear_lift_coefficient  # noqa: F401  (deprecated alias, not in __all__)
-from .single_tube import *  # noqa: F401,F403
-from .closed_forms import *  # noqa: F401,F403
-from .multiple_tube import *  # noqa: F401,F403
-from .sandia import *  # noqa: F401,F403
+from .._lazy import export
 from . import airfoils as _af, single_tube as _st, closed_forms as _cf, multiple_tube as _mt
 from . import sandia as _sandia
 
-__all__ = list(_af.__all__) + list(_st.__all__) + list(_cf.__all__) + list(_mt.__all__) + list(
-    _sandia.__all__)
+#: The book's sections this topic implements: (first, last equation, section, title).
+SECTIONS = (
+    ("3.146", "3.174", "3.14.2.1", "Single stream tube analysis"),
+    ("3.175", "3.178", "3.14.2.2", "Multiple stream tube momentum theory"),
+)
+#: Its modules of wecode.derivations.
+DERIVATIONS = ("vawt",)
+#: Its public names stay under wecode.vawt (several share a name with the HAWT ones).
+EXPORT = False
+
+__all__ = export(globals(), [_af, _st, _cf, _mt, _sandia])

@@ -1,4 +1,4 @@
-"""Shared kernels of the VAWT models: unvalidated numpy kernels and the bracketed root finder.
+"""Shared kernels of the VAWT models: unvalidated numpy kernels, results and errors.
 
 Azimuth φ is measured, as in the book's Figure 3.36, between the blade's radius and the wind
 direction; the blade turns counter-clockwise seen from above with the wind from the left.  With
@@ -7,12 +7,15 @@ this convention the chordwise relative wind is ΩR + U(1−a) sin φ and the nor
 """
 from __future__ import annotations
 
+import dataclasses
 import warnings
 
 import numpy as np
 
-from .._roots import bisect_brackets
-from .._validation import scalar_or_array  # noqa: F401  (the package's return rule)
+from .._errors import NoSolutionError
+from .._roots import first_root  # noqa: F401  (the solvers' root search)
+from .._validation import check_positive, scalar_or_array  # noqa: F401  (the return rule)
+from ..airfoils import check_airfoil
 
 
 def w2(phi, tsr, a):
@@ -77,35 +80,6 @@ def check_count(name, value, minimum):
     return int(value)
 
 
-def first_root(f, lo, hi, n_scan=10, n_iter=55):
-    """First root of ``f`` in [lo, hi], for all elements at once.
-
-    ``f`` maps an array of x (shape ``(k,) + lo.shape`` or ``lo.shape``) to residuals of the same
-    shape.  The interval is scanned on ``n_scan`` equal steps from ``lo``; the first step whose ends
-    differ in sign (or whose lower end is a root) is then bisected ``n_iter`` times.
-
-    Returns
-    -------
-    x : numpy.ndarray
-        Root where found, NaN elsewhere.
-    found : numpy.ndarray of bool
-    """
-    lo = np.asarray(lo, float)
-    hi = np.asarray(hi, float)
-    t = np.linspace(0.0, 1.0, n_scan + 1).reshape((-1,) + (1,) * lo.ndim)
-    xs = lo + t * (hi - lo)
-    fs = f(xs)
-    change = (fs[:-1] == 0.0) | (np.sign(fs[:-1]) * np.sign(fs[1:]) < 0)
-    found = change.any(axis=0)
-    k = np.argmax(change, axis=0)
-    a = np.take_along_axis(xs, k[None], axis=0)[0]
-    b = np.take_along_axis(xs, (k + 1)[None], axis=0)[0]
-    fa = np.take_along_axis(fs, k[None], axis=0)[0]
-    exact = fa == 0.0
-    x = np.where(exact, a, bisect_brackets(f, a, b, n_iter, f_lo=fa))
-    return np.where(found, x, np.nan), found
-
-
 def largest_angle_of_attack(tsr, a):
     """Largest |α| [rad] over a revolution from (3.149): sin⁻¹((1−a)/λ), or π where λ ≤ 1 − a."""
     ratio = (1.0 - a) / tsr
@@ -133,3 +107,99 @@ def warn_if_table_too_narrow(airfoil, max_alpha_rad, tsr, where):
             f"of attack up to ±{need[bad].max():.3g} deg at tsr = {listed}; beyond the table the "
             "airfoil's end values are used (an approximation). Extend the table to ±180 deg, "
             "e.g. with wecode.extend_polar_viterna.", UserWarning, stacklevel=3)
+
+
+def tangential_integrand(phi, lam, a, airfoil):
+    """(U_rel/U)² (C_l sin α − C_d cos α) = r (C_l n − C_d s): the chordwise force on U².
+
+    s = λ + (1−a) sin φ and n = (1−a) cos φ are the chordwise and normal components of
+    U_rel/U, r its length, so sin α = n/r and cos α = s/r.
+    """
+    s = lam + (1.0 - a) * np.sin(phi)
+    n = (1.0 - a) * np.cos(phi)
+    cl, cd = coefficients(airfoil, np.arctan2(n, s))
+    return np.sqrt(s * s + n * n) * (cl * n - cd * s)
+
+
+# --------------------------------------------------------------------------- results and errors
+class NoMomentumSolutionError(NoSolutionError, ValueError):
+    """No induction factor a < 1/2 satisfies the momentum balance at some tip speed ratios.
+
+    A :class:`wecode.NoSolutionError` (so a ``RuntimeError``); also a ``ValueError``, which it
+    was before the package had one error hierarchy.
+
+    Attributes
+    ----------
+    tsr : numpy.ndarray
+        The tip speed ratios without a solution.
+    result : StreamtubeResult
+        The whole result, with ``converged`` False (and NaN) at those tip speed ratios.
+    """
+
+    def __init__(self, message, tsr, result):
+        super().__init__(message)
+        self.tsr = tsr
+        self.result = result
+
+
+@dataclasses.dataclass(frozen=True)
+class StreamtubeResult:
+    """Solution of a stream tube model over an array of tip speed ratios.
+
+    Attributes
+    ----------
+    model : str
+        ``"single"`` or ``"multiple"``.
+    tsr : numpy.ndarray
+        Tip speed ratios λ [-] as requested.
+    solidity : float
+        σ = Bc/R [-].
+    a : numpy.ndarray
+        Induction factor: shape of ``tsr`` (single stream tube), or ``(n_tubes,) + tsr.shape``
+        (multiple stream tube; row i is the tube at ``azimuth[i]``).
+    cp : numpy.ndarray
+        Power coefficient on the projected area 2RH, shape of ``tsr``.
+    converged : numpy.ndarray of bool
+        True where a solution with 0 ≤ a < 1/2 was found (in every tube); ``a`` and ``cp`` are
+        NaN where it is False (returned only with ``errors="flag"``).
+    azimuth : numpy.ndarray or None
+        Multiple stream tube: azimuth φ [rad] of each tube's centre, in (−π/2, π/2); the
+        blade crosses the tube there (downwind half) and at π − φ (upwind half).
+    """
+
+    model: str
+    tsr: np.ndarray
+    solidity: float
+    a: np.ndarray
+    cp: np.ndarray
+    converged: np.ndarray
+    azimuth: np.ndarray | None = None
+
+    @property
+    def ct(self):
+        """Thrust coefficient of momentum theory, 4a(1−a) (per tube for the multiple stream tube)."""
+        return 4.0 * self.a * (1.0 - self.a)
+
+
+def streamtube_inputs(tsr, solidity, airfoil, errors):
+    lam = check_positive("tsr", tsr)
+    sigma = check_positive("solidity", solidity)
+    if sigma.ndim:
+        raise ValueError("solidity must be a scalar (one rotor per call)")
+    check_airfoil(airfoil)
+    if errors not in ("raise", "flag"):
+        raise ValueError(f"errors must be 'raise' or 'flag', got {errors!r}")
+    return lam, float(sigma)
+
+
+def report_unconverged(result, errors, what):
+    if errors == "raise" and not np.all(result.converged):
+        bad = np.atleast_1d(result.tsr)[~np.atleast_1d(result.converged)]
+        listed = ", ".join(f"{x:.4g}" for x in bad[:8]) + (", ..." if bad.size > 8 else "")
+        raise NoMomentumSolutionError(
+            f"{result.model} stream tube, solidity {result.solidity:g}: no induction factor "
+            f"0 <= a < 1/2 {what} at tsr = {listed}. Momentum theory does not hold there "
+            "(the rotor is too heavily loaded, or the lift gives no thrust); pass errors='flag' "
+            "to get the other tip speed ratios with result.converged marking these.",
+            bad, result)
+    return result

@@ -14,6 +14,7 @@ import numpy as np
 from matplotlib.patches import Arc, FancyArrowPatch
 
 from .._figures import register_figure
+from ..constants import BETZ_LIMIT
 from .airfoils import SymmetricLinearAirfoil
 from .closed_forms import high_tsr_induction, high_tsr_power_coefficient
 from .multiple_tube import multiple_streamtube
@@ -258,7 +259,7 @@ def figure_3_14_cp_tsr(solidities=(0.1, 0.2, 0.3), cd0=0.01):
         # line style of its own would vanish under it
         ax.plot(lam, _closed_form_cp(lam, sigma, cd0), color=color, ls="none", marker="o",
                 mfc="none", ms=4.5, mew=1.1, markevery=(4, 10), zorder=3)
-    ax.axhline(16 / 27, color="k", lw=0.8, ls="-.")
+    ax.axhline(BETZ_LIMIT, color="k", lw=0.8, ls="-.")
     handles = [plt.Line2D([], [], color=c, lw=2, label=f"σ = Bc/R = {sg:g}")
                for sg, c in zip(solidities, colors)]
     handles += [plt.Line2D([], [], color="k", lw=2, label="single stream tube"),

@@ -22,12 +22,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._deprecation import deprecated_alias, renamed_keyword
 from .._registry import implements
 from .._validation import as_float_array, check_positive, check_range
 from . import _common
 from .airfoils import check_airfoil
-from .single_tube import (AIR_DENSITY, StreamtubeResult, _common_inputs, _report,
-                          _tangential_integrand)
+from ..constants import AIR_DENSITY
+from ._common import StreamtubeResult
 
 __all__ = ["streamtube_momentum_force", "streamtube_blade_force", "blade_pass_force_estimate",
            "streamtube_induction_term", "multiple_streamtube", "tube_azimuths",
@@ -49,8 +50,9 @@ def tube_azimuths(n_tubes=DEFAULT_N_TUBES):
 
 @implements("3.175", "Momentum force per unit height on one stream tube",
             r"\Delta\tilde F_D = R\cos(\varphi)\,\Delta\varphi\,\rho\,2a(1-a)U^2")
+@renamed_keyword("density", "air_density")
 def streamtube_momentum_force(azimuth, delta_azimuth, radius, wind_speed, a,
-                              density=AIR_DENSITY):
+                              air_density=AIR_DENSITY):
     r"""Momentum-theory force per unit height on the stream tube at azimuth φ, Eq. (3.175).
 
     .. math:: \Delta\tilde F_D = R\,|\cos\varphi|\,\Delta\varphi\;\rho\,2a(1-a)U^2
@@ -70,7 +72,7 @@ def streamtube_momentum_force(azimuth, delta_azimuth, radius, wind_speed, a,
         U [m/s], > 0.
     a : array_like
         The tube's induction factor [-], ≤ 1.
-    density : array_like, default 1.225
+    air_density : array_like, default 1.225
 
     Returns
     -------
@@ -82,7 +84,7 @@ def streamtube_momentum_force(azimuth, delta_azimuth, radius, wind_speed, a,
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = check_positive("density", density)
+    rho = check_positive("air_density", air_density)
     return _ret(r * np.abs(np.cos(phi)) * dphi * rho * 2.0 * a * (1.0 - a) * u**2)
 
 
@@ -96,8 +98,9 @@ def _pass_force(phi, u, lam, a, chord, airfoil, rho):
 @implements("3.176", "Blade-element force on one stream tube, two blade passes per revolution",
             r"\Delta\tilde F_D = 2\,\frac{B}{2\pi}\int_{\varphi}^{\varphi+\Delta\varphi}"
             r"\frac{1}{2}\rho U_{rel}^2 c\,C_l\cos(\varphi+\alpha)\,d\varphi")
+@renamed_keyword("density", "air_density")
 def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, chord, airfoil,
-                           density=AIR_DENSITY, n_gauss=8):
+                           air_density=AIR_DENSITY, n_gauss=8):
     r"""Mean blade force per unit height on one stream tube, Eq. (3.176).
 
     .. math:: \Delta\tilde F_D = 2\,\frac{B}{2\pi}\int_{\varphi}^{\varphi+\Delta\varphi}
@@ -124,7 +127,7 @@ def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, c
     chord : float
         c [m], > 0.
     airfoil : object with ``cl(alpha_deg)``, ``cd(alpha_deg)``
-    density : float, default 1.225
+    air_density : float, default 1.225
     n_gauss : int, default 8
 
     Returns
@@ -139,7 +142,7 @@ def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, c
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     b = float(check_positive("blades", blades))
     c = float(check_positive("chord", chord))
-    rho = float(check_positive("density", density))
+    rho = float(check_positive("air_density", air_density))
     check_airfoil(airfoil)
     x, w = np.polynomial.legendre.leggauss(_common.check_count("n_gauss", n_gauss, 1))
     phi, u, lam, a = (v[..., None] for v in np.broadcast_arrays(phi, u, lam, a))
@@ -152,8 +155,9 @@ def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, c
             r"\int_{\varphi}^{\varphi+\Delta\varphi}\frac{1}{2}\rho U_{rel}^2 c\,C_l"
             r"\cos(\varphi+\alpha)\,d\varphi \approx \frac{1}{2}\rho U_{rel}^2 c\,C_l"
             r"\cos(\varphi+\alpha)\,\Delta\varphi")
+@renamed_keyword("density", "air_density")
 def blade_pass_force_estimate(azimuth, delta_azimuth, wind_speed, tsr, a, chord, airfoil,
-                              density=AIR_DENSITY):
+                              air_density=AIR_DENSITY):
     r"""The integrand of (3.176) at φ times Δφ, Eq. (3.177).
 
     .. math:: \int_\varphi^{\varphi+\Delta\varphi}\frac12\rho U_{rel}^2 c\,C_l
@@ -171,7 +175,7 @@ def blade_pass_force_estimate(azimuth, delta_azimuth, wind_speed, tsr, a, chord,
     lam = check_positive("tsr", tsr)
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     c = check_positive("chord", chord)
-    rho = check_positive("density", density)
+    rho = check_positive("air_density", air_density)
     check_airfoil(airfoil)
     return _ret(_pass_force(phi, u, lam, a, c, airfoil, rho) * dphi)
 
@@ -291,7 +295,7 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
         If the airfoil is a table (has ``alpha_deg``, e.g. ``wecode.Airfoil``) that does not
         cover the angles of attack the blade sees at the solution (its end values are then used).
     """
-    lam, sigma = _common_inputs(tsr, solidity, airfoil, errors)
+    lam, sigma = _common.streamtube_inputs(tsr, solidity, airfoil, errors)
     phi, dphi = tube_azimuths(n_tubes)
     phi_b = phi.reshape(phi.shape + (1,) * lam.ndim)
 
@@ -305,8 +309,8 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
     if ok.any():
         a_ok = a[:, ok]
         lam_ok = lam[ok]
-        g = (_tangential_integrand(phi[:, None], lam_ok, a_ok, airfoil)
-             + _tangential_integrand(np.pi - phi[:, None], lam_ok, a_ok, airfoil))
+        g = (_common.tangential_integrand(phi[:, None], lam_ok, a_ok, airfoil)
+             + _common.tangential_integrand(np.pi - phi[:, None], lam_ok, a_ok, airfoil))
         cp[ok] = lam_ok * sigma / (4.0 * np.pi) * dphi * np.sum(g, axis=0)
         if getattr(airfoil, "alpha_deg", None) is not None:
             # largest |α| over the tubes' crossings, at each tube's own a
@@ -315,4 +319,4 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
             _common.warn_if_table_too_narrow(airfoil, np.max(np.abs(np.arctan2(n, s)), axis=0),
                                              lam_ok, "multiple_streamtube")
     result = StreamtubeResult("multiple", lam, sigma, a, cp, ok, azimuth=phi)
-    return _report(result, errors, "exists in every stream tube")
+    return _common.report_unconverged(result, errors, "exists in every stream tube")

@@ -22,22 +22,23 @@ import dataclasses
 
 import numpy as np
 
+from .._deprecation import deprecated_alias, renamed_keyword
 from .._registry import implements
+from ..constants import AIR_DENSITY
 from .._validation import as_float_array, check_nonnegative, check_positive, check_range
 from . import _common
+from ._common import NoMomentumSolutionError, StreamtubeResult
 from .airfoils import check_airfoil
 
 __all__ = ["relative_velocity", "relative_velocity_ratio", "relative_velocity_ratio_high_tsr",
            "angle_of_attack", "angle_of_attack_high_tsr", "velocity_change",
            "streamwise_force_from_momentum", "mass_flow_per_height", "momentum_streamwise_force",
            "blade_element_streamwise_force", "blade_element_induction_term", "induction_from_y",
-           "tsr_from_y", "mean_power", "tangential_force_per_length", "rotor_torque",
-           "rotor_power", "power_coefficient_from_power", "single_streamtube_power_coefficient",
+           "tsr_from_y", "mean_power", "tangential_force_per_length",
+           "torque_from_tangential_force", "straight_blade_power", "power_coefficient_from_power", "single_streamtube_power_coefficient",
            "single_streamtube", "StreamtubeResult", "NoMomentumSolutionError", "AIR_DENSITY",
            "DEFAULT_N_AZIMUTH"]
 
-#: Default air density [kg/m³].
-AIR_DENSITY = 1.225
 #: Default number of azimuth nodes of the periodic trapezoidal rule over one revolution.
 DEFAULT_N_AZIMUTH = 144
 
@@ -208,7 +209,8 @@ def streamwise_force_from_momentum(mass_flow, velocity_change):
 
 @implements("3.153", "Mass flow rate per unit height through the rotor",
             r"\dot{\tilde m} = \rho\,2R\,U(1-a)")
-def mass_flow_per_height(radius, wind_speed, a, density=AIR_DENSITY):
+@renamed_keyword("density", "air_density")
+def mass_flow_per_height(radius, wind_speed, a, air_density=AIR_DENSITY):
     r"""Mass flow per unit height through the rotor's width 2R, Eq. (3.153).
 
     .. math:: \dot{\tilde m} = \rho\,2R\,U(1-a)
@@ -221,7 +223,7 @@ def mass_flow_per_height(radius, wind_speed, a, density=AIR_DENSITY):
         U [m/s], > 0.
     a : array_like
         Induction factor [-], ≤ 1.
-    density : array_like, default 1.225
+    air_density : array_like, default 1.225
         Air density ρ [kg/m³], > 0.
 
     Returns
@@ -232,13 +234,14 @@ def mass_flow_per_height(radius, wind_speed, a, density=AIR_DENSITY):
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = check_positive("density", density)
+    rho = check_positive("air_density", air_density)
     return _ret(rho * 2.0 * r * u * (1.0 - a))
 
 
 @implements("3.154", "Streamwise force per unit height from momentum theory",
             r"\tilde F_D = 4R\rho\,a(1-a)U^2")
-def momentum_streamwise_force(radius, wind_speed, a, density=AIR_DENSITY):
+@renamed_keyword("density", "air_density")
+def momentum_streamwise_force(radius, wind_speed, a, air_density=AIR_DENSITY):
     r"""Momentum-theory force per unit height on the rotor, Eq. (3.154).
 
     .. math:: \tilde F_D = 4R\rho\,a(1-a)U^2
@@ -248,7 +251,7 @@ def momentum_streamwise_force(radius, wind_speed, a, density=AIR_DENSITY):
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = check_positive("density", density)
+    rho = check_positive("air_density", air_density)
     return _ret(4.0 * r * rho * a * (1.0 - a) * u**2)
 
 
@@ -264,18 +267,6 @@ def _thrust_integrand(phi, lam, a, airfoil):
     return _common.w2(phi, lam, a) * cl * np.cos(al + phi)
 
 
-def _tangential_integrand(phi, lam, a, airfoil):
-    """(U_rel/U)² (C_l sin α − C_d cos α) = r (C_l n − C_d s): the chordwise force on U².
-
-    s = λ + (1−a) sin φ and n = (1−a) cos φ are the chordwise and normal components of
-    U_rel/U, r its length, so sin α = n/r and cos α = s/r.
-    """
-    s = lam + (1.0 - a) * np.sin(phi)
-    n = (1.0 - a) * np.cos(phi)
-    cl, cd = _common.coefficients(airfoil, np.arctan2(n, s))
-    return np.sqrt(s * s + n * n) * (cl * n - cd * s)
-
-
 def _prepare(tsr, a, airfoil, n_azimuth):
     lam = check_positive("tsr", tsr)
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
@@ -289,8 +280,9 @@ def _prepare(tsr, a, airfoil, n_azimuth):
             "over a revolution",
             r"\tilde F_D = \frac{B}{2\pi}\int_0^{2\pi}\frac{1}{2}\rho U_{rel}^2 c\,C_l"
             r"\cos(\alpha+\varphi)\,d\varphi")
+@renamed_keyword("density", "air_density")
 def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
-                                   density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH):
+                                   air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Blade-element force per unit height in the wind direction, Eq. (3.155).
 
     .. math:: \tilde F_D = \frac{B}{2\pi}\int_0^{2\pi}\frac12\rho U_{rel}^2 c\,C_l
@@ -312,7 +304,7 @@ def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
     chord : float
         Chord c [m], > 0.
     airfoil : object with ``cl(alpha_deg)``, ``cd(alpha_deg)``
-    density : float, default 1.225
+    air_density : float, default 1.225
         ρ [kg/m³].
     n_azimuth : int, default 144
 
@@ -324,7 +316,7 @@ def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
     u = check_positive("wind_speed", wind_speed)
     b = check_positive("blades", blades)
     c = check_positive("chord", chord)
-    rho = check_positive("density", density)
+    rho = check_positive("air_density", air_density)
     lam, a, phi = _prepare(tsr, a, airfoil, n_azimuth)
     mean = _mean_over_revolution(_thrust_integrand(phi, lam, a, airfoil))
     return _ret(b * 0.5 * rho * u**2 * c * mean)
@@ -463,7 +455,8 @@ def mean_power(rotor_speed, torque):
 
 @implements("3.160", "Tangential (chordwise) force per unit length of blade",
             r"\tilde F_T = \frac{1}{2}\rho U_{rel}^2 c\,(C_l\sin\alpha - C_d\cos\alpha)")
-def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, density=AIR_DENSITY):
+@renamed_keyword("density", "air_density")
+def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_density=AIR_DENSITY):
     r"""Driving force per unit blade length, Eq. (3.160).
 
     .. math:: \tilde F_T = \frac12\rho U_{rel}^2 c\,(C_l\sin\alpha - C_d\cos\alpha)
@@ -478,7 +471,7 @@ def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, density=AI
         Angle of attack [rad].
     cl, cd : array_like
         Lift and drag coefficients at α [-].
-    density : array_like, default 1.225
+    air_density : array_like, default 1.225
         ρ [kg/m³].
 
     Returns
@@ -491,14 +484,14 @@ def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, density=AI
     al = as_float_array("alpha", alpha)
     cl = as_float_array("cl", cl)
     cd = as_float_array("cd", cd)
-    rho = check_positive("density", density)
+    rho = check_positive("air_density", air_density)
     return _ret(0.5 * rho * w**2 * c * (cl * np.sin(al) - cd * np.cos(al)))
 
 
 @implements("3.161", "Rotor torque from the tangential force of B blades of height H "
             "(corrected: the radius is missing in the print)",
             r"Q = B\,R\,H\,\tilde F_T")
-def rotor_torque(tangential_force, radius, height, blades):
+def torque_from_tangential_force(tangential_force, radius, height, blades):
     r"""Torque of B straight blades of height H at radius R, Eq. (3.161) corrected.
 
     .. math:: Q = B\,R\,H\,\tilde F_T
@@ -533,8 +526,9 @@ def rotor_torque(tangential_force, radius, height, blades):
 @implements("3.162", "Rotor power averaged over one revolution",
             r"P = \Omega R H\frac{Bc}{2\pi}\int_0^{2\pi}\frac{1}{2}\rho U_{rel}^2"
             r"(C_l\sin\alpha - C_d\cos\alpha)\,d\varphi")
-def rotor_power(rotor_speed, radius, height, blades, chord, wind_speed, a, airfoil,
-                density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH):
+@renamed_keyword("density", "air_density")
+def straight_blade_power(rotor_speed, radius, height, blades, chord, wind_speed, a, airfoil,
+                air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Power of a straight-blade rotor with a uniform induction factor, Eq. (3.162).
 
     .. math:: P = \Omega R H\frac{Bc}{2\pi}\int_0^{2\pi}\frac12\rho U_{rel}^2
@@ -555,7 +549,7 @@ def rotor_power(rotor_speed, radius, height, blades, chord, wind_speed, a, airfo
     a : array_like
         Induction factor [-], < 1.
     airfoil : object with ``cl(alpha_deg)``, ``cd(alpha_deg)``
-    density : float, default 1.225
+    air_density : float, default 1.225
     n_azimuth : int, default 144
 
     Returns
@@ -569,15 +563,16 @@ def rotor_power(rotor_speed, radius, height, blades, chord, wind_speed, a, airfo
     b = check_positive("blades", blades)
     c = check_positive("chord", chord)
     u = check_positive("wind_speed", wind_speed)
-    rho = check_positive("density", density)
+    rho = check_positive("air_density", air_density)
     lam, a, phi = _prepare(omega * r / u, a, airfoil, n_azimuth)
-    mean = _mean_over_revolution(_tangential_integrand(phi, lam, a, airfoil))
+    mean = _mean_over_revolution(_common.tangential_integrand(phi, lam, a, airfoil))
     return _ret(omega * r * h * b * c * 0.5 * rho * u**2 * mean)
 
 
 @implements("3.163", "Power coefficient on the projected area 2RH",
             r"C_P = \frac{P}{\frac{1}{2}\rho\,2RH\,U^3}")
-def power_coefficient_from_power(power, radius, height, wind_speed, density=AIR_DENSITY):
+@renamed_keyword("density", "air_density")
+def power_coefficient_from_power(power, radius, height, wind_speed, air_density=AIR_DENSITY):
     r"""Power coefficient on the projected (frontal) area 2RH, Eq. (3.163).
 
     .. math:: C_P = \frac{P}{\frac12\rho\,2RH\,U^3}
@@ -590,7 +585,7 @@ def power_coefficient_from_power(power, radius, height, wind_speed, density=AIR_
         R, H [m], > 0.
     wind_speed : array_like
         U [m/s], > 0.
-    density : array_like, default 1.225
+    air_density : array_like, default 1.225
 
     Returns
     -------
@@ -601,7 +596,7 @@ def power_coefficient_from_power(power, radius, height, wind_speed, density=AIR_
     r = check_positive("radius", radius)
     h = check_positive("height", height)
     u = check_positive("wind_speed", wind_speed)
-    rho = check_positive("density", density)
+    rho = check_positive("air_density", air_density)
     return _ret(p / (0.5 * rho * 2.0 * r * h * u**3))
 
 
@@ -636,91 +631,11 @@ def single_streamtube_power_coefficient(tsr, a, solidity, airfoil, n_azimuth=DEF
     """
     sigma = check_positive("solidity", solidity)
     lam, a, phi = _prepare(tsr, a, airfoil, n_azimuth)
-    mean = _mean_over_revolution(_tangential_integrand(phi, lam, a, airfoil))
+    mean = _mean_over_revolution(_common.tangential_integrand(phi, lam, a, airfoil))
     return _ret(lam[..., 0] * sigma / 2.0 * mean)
 
 
 # --------------------------------------------------------------------------- solver
-class NoMomentumSolutionError(ValueError):
-    """No induction factor a < 1/2 satisfies the momentum balance at some tip speed ratios.
-
-    Attributes
-    ----------
-    tsr : numpy.ndarray
-        The tip speed ratios without a solution.
-    result : StreamtubeResult
-        The whole result, with ``converged`` False (and NaN) at those tip speed ratios.
-    """
-
-    def __init__(self, message, tsr, result):
-        super().__init__(message)
-        self.tsr = tsr
-        self.result = result
-
-
-@dataclasses.dataclass(frozen=True)
-class StreamtubeResult:
-    """Solution of a stream tube model over an array of tip speed ratios.
-
-    Attributes
-    ----------
-    model : str
-        ``"single"`` or ``"multiple"``.
-    tsr : numpy.ndarray
-        Tip speed ratios λ [-] as requested.
-    solidity : float
-        σ = Bc/R [-].
-    a : numpy.ndarray
-        Induction factor: shape of ``tsr`` (single stream tube), or ``(n_tubes,) + tsr.shape``
-        (multiple stream tube; row i is the tube at ``azimuth[i]``).
-    cp : numpy.ndarray
-        Power coefficient on the projected area 2RH, shape of ``tsr``.
-    converged : numpy.ndarray of bool
-        True where a solution with 0 ≤ a < 1/2 was found (in every tube); ``a`` and ``cp`` are
-        NaN where it is False (returned only with ``errors="flag"``).
-    azimuth : numpy.ndarray or None
-        Multiple stream tube: azimuth φ [rad] of each tube's centre, in (−π/2, π/2); the
-        blade crosses the tube there (downwind half) and at π − φ (upwind half).
-    """
-
-    model: str
-    tsr: np.ndarray
-    solidity: float
-    a: np.ndarray
-    cp: np.ndarray
-    converged: np.ndarray
-    azimuth: np.ndarray | None = None
-
-    @property
-    def ct(self):
-        """Thrust coefficient of momentum theory, 4a(1−a) (per tube for the multiple stream tube)."""
-        return 4.0 * self.a * (1.0 - self.a)
-
-
-def _common_inputs(tsr, solidity, airfoil, errors):
-    lam = check_positive("tsr", tsr)
-    sigma = check_positive("solidity", solidity)
-    if sigma.ndim:
-        raise ValueError("solidity must be a scalar (one rotor per call)")
-    check_airfoil(airfoil)
-    if errors not in ("raise", "flag"):
-        raise ValueError(f"errors must be 'raise' or 'flag', got {errors!r}")
-    return lam, float(sigma)
-
-
-def _report(result, errors, what):
-    if errors == "raise" and not np.all(result.converged):
-        bad = np.atleast_1d(result.tsr)[~np.atleast_1d(result.converged)]
-        listed = ", ".join(f"{x:.4g}" for x in bad[:8]) + (", ..." if bad.size > 8 else "")
-        raise NoMomentumSolutionError(
-            f"{result.model} stream tube, solidity {result.solidity:g}: no induction factor "
-            f"0 <= a < 1/2 {what} at tsr = {listed}. Momentum theory does not hold there "
-            "(the rotor is too heavily loaded, or the lift gives no thrust); pass errors='flag' "
-            "to get the other tip speed ratios with result.converged marking these.",
-            bad, result)
-    return result
-
-
 def single_streamtube(tsr, solidity, airfoil, *, n_azimuth=DEFAULT_N_AZIMUTH, errors="raise"):
     r"""Solve the single stream tube model (3.157)-(3.158) and (3.164) at every tip speed ratio.
 
@@ -764,7 +679,7 @@ def single_streamtube(tsr, solidity, airfoil, *, n_azimuth=DEFAULT_N_AZIMUTH, er
         If the airfoil is a table (has ``alpha_deg``, e.g. ``wecode.Airfoil``) that does not
         cover the angles of attack the blade sees at the solution (its end values are then used).
     """
-    lam, sigma = _common_inputs(tsr, solidity, airfoil, errors)
+    lam, sigma = _common.streamtube_inputs(tsr, solidity, airfoil, errors)
     phi = _common.periodic_azimuth(_common.check_count("n_azimuth", n_azimuth, 8))
 
     sin_phi, cos_phi = np.sin(phi), np.cos(phi)
@@ -781,9 +696,15 @@ def single_streamtube(tsr, solidity, airfoil, *, n_azimuth=DEFAULT_N_AZIMUTH, er
     cp = np.full(lam.shape, np.nan)
     if found.any():
         cp[found] = lam[found] * sigma / 2.0 * _mean_over_revolution(
-            _tangential_integrand(phi, lam[found][:, None], a[found][:, None], airfoil))
+            _common.tangential_integrand(phi, lam[found][:, None], a[found][:, None], airfoil))
         _common.warn_if_table_too_narrow(
             airfoil, _common.largest_angle_of_attack(lam[found], a[found]), lam[found],
             "single_streamtube")
     result = StreamtubeResult("single", lam, sigma, a, cp, found)
-    return _report(result, errors, "exists")
+    return _common.report_unconverged(result, errors, "exists")
+
+
+__deprecated__ = ["rotor_torque", "rotor_power"]
+# Deprecated names (one release): they collided with the HAWT rotor's torque and power.
+rotor_torque = deprecated_alias(torque_from_tangential_force, "rotor_torque")
+rotor_power = deprecated_alias(straight_blade_power, "rotor_power")

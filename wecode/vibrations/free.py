@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._registry import implements
+from . import _common
 from .._validation import (as_float_array, broadcast, check_nonnegative, check_positive,
                           check_range, scalar_or_array)
 
@@ -40,33 +41,8 @@ def undamped_natural_frequency(mass, stiffness):
     numpy.ndarray or float
         ω_n [rad/s].
     """
-    m, k = _mass_and_stiffness(mass, stiffness)
+    m, k = _common.mass_and_stiffness(mass, stiffness)
     return scalar_or_array(np.sqrt(k / m))
-
-
-def _mass_and_stiffness(mass, stiffness, names=("mass", "stiffness")):
-    """Checked (> 0) and broadcast mass and stiffness (or polar inertia and torsional
-    stiffness, with ``names``)."""
-    m = check_positive(names[0], mass)
-    k = check_positive(names[1], stiffness)
-    return broadcast(**{names[0]: m, names[1]: k})
-
-
-def _initial_state(x0, v0, natural_frequency):
-    """Checked and broadcast initial displacement, velocity and natural frequency (> 0)."""
-    return broadcast(x0=as_float_array("x0", x0), v0=as_float_array("v0", v0),
-                     natural_frequency=check_positive("natural_frequency", natural_frequency))
-
-
-def _undamped_response(t, natural_frequency, initial, rate, names=("x0", "v0")):
-    """x₀ cos(ω_n t) + (ẋ₀/ω_n) sin(ω_n t), the free undamped response (4.17) and its
-    rotational analogue; ``names`` are the parameter names of the initial values."""
-    t = as_float_array("t", t)
-    x0 = as_float_array(names[0], initial)
-    v0 = as_float_array(names[1], rate)
-    t, wn, x0, v0 = broadcast(**{"t": t, "natural_frequency": natural_frequency,
-                                 names[0]: x0, names[1]: v0})
-    return scalar_or_array(x0 * np.cos(wn * t) + v0 / wn * np.sin(wn * t))
 
 
 @implements("4.15", "Equation of motion of an undamped mass on a spring", r"m\ddot{x} = -kx")
@@ -143,7 +119,7 @@ def undamped_free_response(t, mass, stiffness, x0, v0=0.0):
     numpy.ndarray or float
         x(t) [m], broadcast over the inputs.
     """
-    return _undamped_response(t, np.asarray(undamped_natural_frequency(mass, stiffness)), x0, v0)
+    return _common.undamped_response(t, np.asarray(undamped_natural_frequency(mass, stiffness)), x0, v0)
 
 
 @implements("4.18", "Free undamped response as a single sinusoid",
@@ -196,7 +172,7 @@ def free_vibration_amplitude(x0, v0, natural_frequency):
     numpy.ndarray or float
         C [m].
     """
-    x0, v0, wn = _initial_state(x0, v0, natural_frequency)
+    x0, v0, wn = _common.initial_state(x0, v0, natural_frequency)
     return scalar_or_array(np.hypot(x0, v0 / wn))
 
 
@@ -228,7 +204,7 @@ def free_vibration_phase(x0, v0, natural_frequency):
     numpy.ndarray or float
         φ [rad] in (−π, π].
     """
-    x0, v0, wn = _initial_state(x0, v0, natural_frequency)
+    x0, v0, wn = _common.initial_state(x0, v0, natural_frequency)
     return scalar_or_array(np.arctan2(x0 * wn, v0))
 
 
@@ -252,7 +228,7 @@ def critical_damping(mass, stiffness):
     numpy.ndarray or float
         c_c [N·s/m].
     """
-    m, k = _mass_and_stiffness(mass, stiffness)
+    m, k = _common.mass_and_stiffness(mass, stiffness)
     return scalar_or_array(2.0 * np.sqrt(k * m))
 
 

@@ -14,7 +14,7 @@ import numpy as np
 
 from .._registry import implements
 from .._validation import as_float_array, broadcast, scalar_or_array
-from .free import _mass_and_stiffness, _undamped_response
+from . import _common
 
 __all__ = ["torsional_acceleration", "torsional_natural_frequency", "torsional_free_response"]
 
@@ -43,7 +43,7 @@ def torsional_acceleration(angle, polar_inertia, torsional_stiffness):
         θ̈ [rad/s²].
     """
     th = as_float_array("angle", angle)
-    j, k = _mass_and_stiffness(polar_inertia, torsional_stiffness, _NAMES)
+    j, k = _common.mass_and_stiffness(polar_inertia, torsional_stiffness, _NAMES)
     th, j, k = broadcast(angle=th, polar_inertia=j, torsional_stiffness=k)
     return scalar_or_array(-k * th / j)
 
@@ -58,7 +58,7 @@ def torsional_natural_frequency(polar_inertia, torsional_stiffness):
     torsional_stiffness : array_like
         k_θ [N·m/rad], > 0.
     """
-    j, k = _mass_and_stiffness(polar_inertia, torsional_stiffness, _NAMES)
+    j, k = _common.mass_and_stiffness(polar_inertia, torsional_stiffness, _NAMES)
     return scalar_or_array(np.sqrt(k / j))
 
 
@@ -87,4 +87,4 @@ def torsional_free_response(t, polar_inertia, torsional_stiffness, angle0, rate0
         θ(t) [rad].
     """
     wn = np.asarray(torsional_natural_frequency(polar_inertia, torsional_stiffness))
-    return _undamped_response(t, wn, angle0, rate0, names=("angle0", "rate0"))
+    return _common.undamped_response(t, wn, angle0, rate0, names=("angle0", "rate0"))
