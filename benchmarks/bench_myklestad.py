@@ -15,7 +15,10 @@ import numpy as np
 import wecode
 from wecode.beams import myklestad as _mk
 
-REQUIRED_RATIO = 20.0
+# 10, not 20, since the refinement became Illinois (wecode._roots, issue 13): it needs ~5
+# determinant evaluations per root where the sub-grid passes took ~200, which made the scalar
+# baseline 2.5x faster while the vectorised time stayed the same (about 30 ms here).
+REQUIRED_RATIO = 10.0
 
 
 def _scalar_determinant_factory(co):

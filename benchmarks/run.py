@@ -2,7 +2,9 @@
 
 Each ``benchmarks/bench_<topic>.py`` defines ``run() -> dict`` that times wecode's vectorised
 code against a plain scalar loop of the same algorithm in the same process and returns at least
-``name``, ``ratio`` (baseline time / vectorised time) and ``required_ratio``.  Ratios, not
+``name``, ``ratio`` (baseline time / vectorised time) and ``required_ratio``; a benchmark
+that is not a speed-up (``bench_import.py``: the cost of ``import wecode`` against
+``import numpy, scipy``) also returns ``summary``, which is printed instead.  Ratios, not
 absolute times, are what the project asserts; absolute times are reported for information.
 """
 from __future__ import annotations
@@ -24,6 +26,9 @@ def main() -> int:
         result = mod.run()
         ok = result["ratio"] >= result["required_ratio"]
         failed += not ok
+        if "summary" in result:   # e.g. bench_import: a cost ratio, not a speed-up
+            print(f"{'ok  ' if ok else 'SLOW'} {result['name']}: {result['summary']}")
+            continue
         extras = ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
                            for k, v in result.items()
                            if k not in {"name", "ratio", "required_ratio"})

@@ -148,6 +148,18 @@ def test_ideal_rotor_induction_solves_its_equation():
     assert np.all((a >= 0.25) & (a < 1 / 3))
 
 
+def test_ideal_rotor_induction_closed_form_matches_bisection():
+    # independent check of the closed form a = cos φ/(1 + 2 cos φ): bisect the cubic
+    # λ_r² = (1-a)(4a-1)²/(1-3a) on [1/4, 1/3) (the documented kernel wecode._roots)
+    from wecode._roots import bisect_brackets
+
+    lr = np.concatenate([[0.0], np.geomspace(1e-3, 1e3, 61)])
+    lr2 = lr**2
+    a_bisect = bisect_brackets(lambda a: (1 - a) * (4 * a - 1) ** 2 / (1 - 3 * a) - lr2,
+                               np.full_like(lr, 0.25), np.full_like(lr, 1 / 3), 60)
+    np.testing.assert_allclose(wecode.ideal_rotor_induction(lr), a_bisect, rtol=0, atol=1e-15)
+
+
 @pytest.mark.parametrize("bad", [0.0, -2.0, np.nan, "x"])
 def test_ideal_rotor_bad_input(bad):
     with pytest.raises(ValueError, match="tsr"):

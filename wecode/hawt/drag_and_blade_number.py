@@ -19,7 +19,6 @@ import warnings
 import numpy as np
 from .._registry import implements
 from ..constants import BETZ_LIMIT
-from .._roots import bisect_brackets
 from .._validation import check_positive, check_range, scalar_or_array
 
 __all__ = ["wilson_max_power_coefficient", "ideal_max_power_coefficient",
@@ -95,17 +94,17 @@ def wilson_max_power_coefficient(tsr, blades, lift_to_drag=np.inf):
     return scalar_or_array(result)
 
 
-def _ideal_local_speed_ratio_squared(a):
-    """λ_r² of the optimum rotor with wake rotation as a function of a (1/4 ≤ a < 1/3)."""
-    return (1.0 - a) * (4.0 * a - 1.0) ** 2 / (1.0 - 3.0 * a)
-
-
 def ideal_rotor_induction(local_tsr):
     r"""Axial induction of the ideal rotor with wake rotation at local speed ratio λ_r.
 
-    Solves :math:`\lambda_r^2 = (1-a)(4a-1)^2/(1-3a)` for a in [1/4, 1/3) (Section 3.5 of the
-    book), where the left side rises monotonically from 0 at a = 1/4 to ∞ as a → 1/3.  The
-    root is found by bisection on all elements at once.
+    The root in [1/4, 1/3) of :math:`\lambda_r^2 = (1-a)(4a-1)^2/(1-3a)` (Section 3.5 of the
+    book) in closed form: with the relative wind angle of the optimum rotor,
+    Eq. (3.111), :math:`\varphi = \tfrac23\tan^{-1}(1/\lambda_r)`,
+
+    .. math:: a = \frac{\cos\varphi}{1 + 2\cos\varphi},
+
+    which runs from 1/4 at λ_r = 0 (φ = π/3) to 1/3 as λ_r → ∞ (φ → 0).  The tests check it
+    against a bisection of the cubic.
 
     Parameters
     ----------
@@ -117,10 +116,9 @@ def ideal_rotor_induction(local_tsr):
     numpy.ndarray
         a [-], same shape as ``local_tsr``.
     """
-    lr2 = check_range("local_tsr", local_tsr, 0.0) ** 2
-    # interval [1/4, 1/3) shrinks 2**-60: below double precision
-    return bisect_brackets(lambda a: _ideal_local_speed_ratio_squared(a) - lr2,
-                           np.full_like(lr2, 0.25), np.full_like(lr2, 1.0 / 3.0), 60)
+    lr = check_range("local_tsr", local_tsr, 0.0)
+    cos_phi = np.cos(2.0 / 3.0 * np.arctan2(1.0, lr))
+    return cos_phi / (1.0 + 2.0 * cos_phi)
 
 
 def ideal_max_power_coefficient(tsr):
