@@ -32,5 +32,6 @@ parts:
           - file: book/hinge_spring/4_4_2_hinge_spring_model
   - caption: "Reference"
     chapters:
+      - file: book/reference/nomenclature
       - file: book/equation_index
       - file: book/errata
