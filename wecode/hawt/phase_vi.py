@@ -32,7 +32,6 @@ commit 0badc8d0f429a02c671c3a97905703c88c528e28.
 from __future__ import annotations
 
 import functools
-import importlib.resources
 import pathlib
 
 import numpy as np
@@ -83,6 +82,8 @@ def phase_vi_data_path(name: str) -> pathlib.Path:
     FileNotFoundError
         If the file is not in the installed package, naming it.
     """
+    import importlib.resources   # here, not at import: it brings tempfile and random
+
     base = importlib.resources.files("wecode").joinpath(*_DATA_DIR)
     path = pathlib.Path(str(base.joinpath(name)))
     if not path.is_file():
