@@ -11,7 +11,7 @@ import dataclasses
 
 import numpy as np
 
-from .._roots import scan_refine, sign_change_cells
+from .._roots import scan_refine, sign_changes
 from ._bem_kernel import (HIGH_THRUST_SWITCH, _values, Branch, Method, Options, Points, buhl_a_from_ct,
                           element_residual, element_state, element_terms, optimum_phi, phi_grid, tip_loss)
 
@@ -139,7 +139,7 @@ def _fallback(rotor, P, rows, opts):
             return element_state(x, P.take(sub[sel]), br, opts, rotor.airfoils, rotor.blades)
 
         R = state(np.broadcast_to(grid, (sub.size, grid.size)), np.arange(sub.size))
-        cells = sign_change_cells(R.residual, np.broadcast_to(R.valid, R.residual.shape))
+        cells = sign_changes(R.residual) & _either_end(np.broadcast_to(R.valid, R.residual.shape))
 
         def accept(x, sel, state=state):
             st = state(x[:, None], sel)
@@ -150,6 +150,11 @@ def _fallback(rotor, P, rows, opts):
                                   accept, grid, R.residual, cells, from_top)
         phi[left[ok]], branch[left[ok]], done[left[ok]] = root[ok], br, True
     return phi, done, branch
+
+
+def _either_end(valid):
+    """Grid cells with ``valid`` at one end at least."""
+    return valid[..., :-1] | valid[..., 1:]
 
 
 def bracketed(rotor, lam, pitch, opts, need=None):
@@ -240,7 +245,7 @@ def _method1_step(rotor, P, rows, phi, cl_grid, opts):
         return np.abs(r) <= 1e-9 * np.maximum(scale, 1.0)
 
     new, found, _ = scan_refine(lambda x, sel: resid(x, sel)[0], accept, _WINDMILL, R,
-                                sign_change_cells(R))
+                                sign_changes(R))
     if not found.all():
         absR = np.abs(R[~found])
         absR[np.isnan(absR)] = np.inf

@@ -62,7 +62,7 @@ from .._registry import implements
 from .._validation import as_float_array, check_positive, check_range, scalar_or_array
 from ..constants import AIR_DENSITY
 from ._bem_kernel import HIGH_THRUST_SWITCH, Options, tip_loss
-from .airfoil import Airfoil, LinearAirfoil
+from ..airfoils import Airfoil, LinearAirfoil, check_airfoil
 
 __all__ = ["local_solidity", "required_lift_coefficient", "relative_wind_angle_deg",
            "tip_loss_factor", "axial_induction_final", "initial_axial_induction",
@@ -149,6 +149,7 @@ def angle_of_attack_deg(phi_deg, twist_deg, pitch_deg=0.0):
 
 relative_wind_angle = deprecated_alias(relative_wind_angle_deg, "relative_wind_angle")
 angle_of_attack = deprecated_alias(angle_of_attack_deg, "angle_of_attack")
+__deprecated__ = ["relative_wind_angle", "angle_of_attack"]
 
 
 @implements("3.120", "Prandtl tip loss factor",
@@ -384,8 +385,7 @@ class _Airfoils:
             raise ValueError(f"airfoil must be one object or one per element ({n}), "
                              f"got {len(items)}")
         for a in items:
-            if not (hasattr(a, "cl") and hasattr(a, "cd")):
-                raise ValueError("airfoil must have cl(alpha_deg) and cd(alpha_deg) methods")
+            check_airfoil(a, "airfoil")
         self._items = items
         uniq = {}
         for i, a in enumerate(items):
@@ -437,7 +437,7 @@ class _Airfoils:
         if type(a) is Airfoil:
             return np.interp(alpha, a.alpha_deg, a._cl), np.interp(alpha, a.alpha_deg, a._cd)
         if type(a) is LinearAirfoil:
-            return (a.cl0 + a.cl_alpha * alpha,
+            return (a.cl0 + a.cl_alpha_per_deg * alpha,
                     a.cd0 + a.cd_alpha1 * alpha + a.cd_alpha2 * alpha**2)
         return np.asarray(a.cl(alpha), float), np.asarray(a.cd(alpha), float)
 
