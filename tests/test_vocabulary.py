@@ -20,8 +20,8 @@ PACKAGE = pathlib.Path(wecode.__file__).parent
 # Names the BEM helper (issue 12) renames in wecode/hawt/bem.py, shaft_torque.py and
 # simplified.py; until that branch is merged they still break the rules checked here.
 # The lead removes this allow-list at the merge.
-_BEM_PENDING_COLLISIONS = {"angle_of_attack"}          # hawt: degrees -> angle_of_attack_deg
-_BEM_PENDING_AIR_DENSITY = {"Rotor.loads"}              # rho -> air_density
+_BEM_PENDING_COLLISIONS: set = set()   # (issue 12 merged: hawt angle_of_attack -> angle_of_attack_deg)
+_BEM_PENDING_AIR_DENSITY: set = set()  # (issue 12 merged: Rotor.loads rho -> air_density)
 
 
 def _all_modules():

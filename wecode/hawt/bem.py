@@ -826,18 +826,17 @@ class Rotor:
         return self.operating_point(wind_speed, rotor_speed_rpm, pitch_deg, air_density,
                                     **options).to_frame()
 
+    @renamed_keyword("rho", "air_density")
     def loads(self, wind_speed, rotor_speed_rpm, pitch_deg=0.0, air_density=AIR_DENSITY,
-              method="bracketed", tip_loss=True, induction_drag=True, high_induction="buhl",
-              rho=None):
+              method="bracketed", tip_loss=True, induction_drag=True, high_induction="buhl"):
         """Deprecated: use :meth:`operating_point` (whose ``induction_drag`` defaults to False).
 
         Returns the dict of the previous release: ``tsr``, ``torque``, ``power``, ``thrust``,
-        ``cp``, ``ct`` (flat arrays) and ``solution`` (the :class:`BEMSolution`); ``rho`` is
-        the previous name of ``air_density``.
+        ``cp``, ``ct`` (flat arrays) and ``solution`` (the :class:`BEMSolution`).
         """
+        # stacklevel 3: the caller, past the renamed_keyword wrapper
         warnings.warn("Rotor.loads is deprecated; use Rotor.operating_point (note its default "
-                      "induction_drag=False)", DeprecationWarning, stacklevel=2)
-        air_density = air_density if rho is None else rho
+                      "induction_drag=False)", DeprecationWarning, stacklevel=3)
         u = np.atleast_1d(check_positive("wind_speed", wind_speed))
         n = np.atleast_1d(check_positive("rotor_speed_rpm", rotor_speed_rpm))
         p = np.atleast_1d(as_float_array("pitch_deg", pitch_deg))

@@ -17,12 +17,7 @@ loads topic's coefficient conversions).
 """
 from __future__ import annotations
 
-<<<<<<< HEAD
 import warnings
-=======
-import numpy as np
-from .._lazy import pandas as pd
->>>>>>> main
 
 from .._deprecation import renamed_keyword
 from ..constants import AIR_DENSITY
