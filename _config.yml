@@ -54,4 +54,6 @@ sphinx:
     html_context:
       default_mode: light
     html_show_sourcelink: false
-    suppress_warnings: []
+    # myst-parser 3 warns "No footnote definitions found" for every {footcite} (the footnotes
+    # are made later, by sphinxcontrib-bibtex's {footbibliography}); they render correctly.
+    suppress_warnings: ["myst.footnote"]

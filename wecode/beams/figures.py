@@ -58,7 +58,7 @@ def figure_4_3_fan_plot(max_rpm: float = 60.0, n_speeds: int = 61, n_masses: int
     speed = rpm * 2.0 * np.pi / 60.0
     masses, ei, lengths = tapered_beam_stations(**EXAMPLE_BLADE, n_masses=n_masses)
     freqs_hz = myklestad_frequencies(masses, ei, lengths, speed, n_modes=3) / (2.0 * np.pi)
-    fig, ax = plt.subplots(figsize=(8.6, 4.8))
+    fig, ax = plt.subplots(figsize=(7.0, 5.2))
     for k, color in zip(range(3), ("C0", "C1", "C2")):
         ax.plot(rpm, freqs_hz[:, k], color=color, lw=2.2, label=f"Flap mode {k + 1}")
     for p, style in zip((1, 2, 3), (":", "--", "-.")):
@@ -80,7 +80,8 @@ def figure_4_3_fan_plot(max_rpm: float = 60.0, n_speeds: int = 61, n_masses: int
     ax.set_title("Rotating 20 m tapered blade: flapwise frequencies (Myklestad, "
                  f"{n_masses} stations)", fontsize=10)
     ax.grid(True, alpha=0.3)
-    # Outside the axes: inside, it would cover the curve of the third mode.
-    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=9, borderaxespad=0.0)
+    # Below the axes: inside, it would cover the curve of the third mode.
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), fontsize=9, ncol=4,
+              frameon=False)
     fig.tight_layout()
     return fig

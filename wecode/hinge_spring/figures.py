@@ -65,7 +65,7 @@ def figure_4_11(azimuth_deg=130.0, flap_deg=20.0, view=(16.0, -28.0)):
     ypp = -np.sin(psi) * xp + np.cos(psi) * yp
     blade = np.cos(beta) * xpp + np.sin(beta) * zp
     hub = np.zeros(3)
-    fig = plt.figure(figsize=(7.5, 6.5))
+    fig = plt.figure(figsize=(7.0, 6.2))
     ax = fig.add_subplot(projection="3d")
     # tower, rotor disc, upwind nacelle stub
     ax.plot([0, 0], [-0.55, -0.55], [-0.1, -2.2], color="0.55", lw=6, solid_capstyle="butt")
@@ -133,7 +133,7 @@ def figure_4_4_flap_azimuth(revolutions=6.0, rotor_speed=3.0):
              ("Spring: $\\omega_{NR}$ = 1.2 Ω, e = 0", spring, 0.0, 0.0),
              (f"Spring and offset e = {e:g}", spring, eps, 0.0),
              (f"Spring, offset and gravity (G = {g_term:.2f} s$^{{-2}}$)", spring, eps, g_term)]
-    fig, axes = plt.subplots(len(cases), 1, figsize=(9.0, 8.0), sharex=True, sharey=True)
+    fig, axes = plt.subplots(len(cases), 1, figsize=(7.0, 8.4), sharex=True, sharey=True)
     previous = None
     for ax, (label, k, ep, g) in zip(axes, cases):
         res = simulate_flapping(0.05, omega, k, ep, g, revolutions=revolutions,
@@ -190,7 +190,7 @@ def figure_4_4_frequency_vs_speed(match_speed=3.0, blade=None, n_stations=100):
     ritz = rotating_cantilever_flap_frequencies(b["bending_stiffness"], b["mass_per_length"],
                                                 b["length"], speeds)[:, 0]
     myk = _myklestad_curve(b, np.concatenate([[0.0, match_speed], speeds]), n_stations)
-    fig, ax = plt.subplots(figsize=(7.5, 4.8))
+    fig, ax = plt.subplots(figsize=(7.0, 4.8))
     (w_nr, w_r), reference = myk[:2], myk[2:]
     ax.plot(speeds, reference, color="k", lw=2.5,
             label=f"Elastic beam, Myklestad ({n_stations} masses)")

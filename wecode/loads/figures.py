@@ -32,7 +32,8 @@ def figure_4_4_ideal_rotor_loads(radii=(10.0, 20.0, 40.0), tsr=7.0, blades=3):
     u = np.linspace(3.0, 25.0, 100)
     radii = np.asarray(radii, float)
     loads = ideal_rotor_loads(u[:, None], radii[None, :], tsr, blades)
-    fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.2))
+    # Stacked, sharing the wind-speed axis, so that both panels read at the width of a page.
+    fig, axes = plt.subplots(2, 1, figsize=(7.0, 7.0), sharex=True)
     for j, r in enumerate(radii):
         axes[0].plot(u, loads["flap_moment"][:, j] / 1e6, lw=2, label=f"R = {r:g} m")
         axes[1].plot(u, loads["edgewise_moment"][:, j] / 1e6, lw=2, label=f"R = {r:g} m")
@@ -40,8 +41,8 @@ def figure_4_4_ideal_rotor_loads(radii=(10.0, 20.0, 40.0), tsr=7.0, blades=3):
     axes[1].set_ylabel("Root edgewise moment $M_\\zeta$ (MN m)")
     axes[0].set_title("Flapwise: $(T/B)\\,(2R/3)$", fontsize=10)
     axes[1].set_title(f"Edgewise: $Q/B$ at λ = {tsr:g}", fontsize=10)
+    axes[1].set_xlabel("Wind speed U (m/s)")
     for ax in axes:
-        ax.set_xlabel("Wind speed U (m/s)")
         ax.set_yscale("log")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=9)

@@ -22,7 +22,7 @@ def _shaft(ax, x0, x1, y, label):
 
 
 def _axes(width):
-    fig, ax = plt.subplots(figsize=(width, 2.8))
+    fig, ax = plt.subplots(figsize=(width, 0.4 * width))
     ax.set_aspect("equal")
     ax.axis("off")
     return fig, ax
@@ -42,7 +42,7 @@ def figure_4_1(speed_ratio_drawn=2.0):
     -------
     matplotlib.figure.Figure
     """
-    fig, ax = _axes(8.0)
+    fig, ax = _axes(7.0)
     r1 = 0.9
     r2 = r1 / speed_ratio_drawn
     y1, y2 = 0.0, -(r1 + r2)
@@ -71,7 +71,7 @@ def figure_4_2():
     -------
     matplotlib.figure.Figure
     """
-    fig, ax = _axes(8.0)
+    fig, ax = _axes(7.0)
     _disc(ax, 0.0, "$J_1$")
     _shaft(ax, 0.2, 3.0, 0.0, "$K_1$")
     ax.plot([3.0], [0.0], "o", color="0.25", ms=6)

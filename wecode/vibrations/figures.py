@@ -102,8 +102,9 @@ def figure_4_6(polar_inertia=2.0, torsional_stiffness=800.0, angle0=np.deg2rad(2
     """
     wn = torsional_natural_frequency(polar_inertia, torsional_stiffness)
     t = np.linspace(0.0, 3 * 2 * np.pi / wn, 600)
-    fig, (ax_d, ax_r) = plt.subplots(1, 2, figsize=(10.0, 3.8),
-                                     gridspec_kw={"width_ratios": [1.0, 1.25]})
+    # Stacked (diagram above, response below) so that both read at the width of a book page.
+    fig, (ax_d, ax_r) = plt.subplots(2, 1, figsize=(7.0, 6.6),
+                                     gridspec_kw={"height_ratios": [1.0, 1.05]})
     _draw_disc_on_shaft(ax_d)
     released = torsional_free_response(t, polar_inertia, torsional_stiffness, angle0)
     launched = torsional_free_response(t, polar_inertia, torsional_stiffness, 0.0, wn * angle0)
@@ -114,9 +115,9 @@ def figure_4_6(polar_inertia=2.0, torsional_stiffness=800.0, angle0=np.deg2rad(2
     ax_r.set_xlabel("Time, t [s]")
     ax_r.set_ylabel("Twist angle, θ [deg]")
     ax_r.set_title(f"Free response: J = {polar_inertia:g} kg·m², k$_θ$ = "
-                   f"{torsional_stiffness:g} N·m/rad, ω$_n$ = {wn:.1f} rad/s", fontsize=9)
+                   f"{torsional_stiffness:g} N·m/rad, ω$_n$ = {wn:.1f} rad/s", fontsize=10)
     ax_r.set_ylim(-1.7 * np.rad2deg(angle0), 1.7 * np.rad2deg(angle0))
     ax_r.grid(True, alpha=0.3)
-    ax_r.legend(fontsize=8, loc="upper center", ncol=2)
+    ax_r.legend(fontsize=9, loc="upper center", ncol=2)
     fig.tight_layout()
     return fig
