@@ -21,4 +21,16 @@ ERRATA = [
              "e, ε, G and frequencies; only I_b and K_β differ, by the factor 1 − e. wecode "
              "takes m_B as the mass of the part of the blade that flaps, which keeps (4.74) "
              "and G as printed."),
+    Erratum(
+        number="4.61",
+        printed=r"G = m_B r_g / I_b \quad (\text{in the sentence after (4.61)})",
+        correct=r"G = g\, m_B r_g / I_b",
+        shown_by="wecode.derivations.flapping_equation_derivation(): dividing (4.72) by I_b "
+                 "gives the gravity term g m_B r_g/I_b of (4.73); G cos ψ adds to Ω², so G "
+                 "must be a squared frequency (s⁻²), which m_B r_g/I_b (m⁻¹) is not "
+                 "(tests/test_hinge_spring_derivations.py::test_flapping_equation_4_70_to_4_73)",
+        note="The text extraction of the sentence that defines G reads 'G = m_B r_g/I_b', "
+             "without g. Whether the print or only the extraction lost the g cannot be told "
+             "from the extraction; wecode uses G = g m_B r_g/I_b, the only form consistent "
+             "with (4.72)."),
 ]
