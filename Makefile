@@ -10,7 +10,8 @@ MATHJAX := book/_static/mathjax/tex-mml-chtml.js
 export PYTHONPATH := $(CURDIR)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: all book test install unit notebooks chromium benchmarks pages clean refresh-notebooks
+.PHONY: all book test install unit notebooks chromium benchmarks pages clean refresh-notebooks \
+        student-notebooks lab
 
 all: test
 
@@ -57,6 +58,21 @@ benchmarks: install
 # After an intended change: re-execute the classroom notebooks and store their new outputs.
 refresh-notebooks: install
 	$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace notebooks/*.ipynb
+
+# Student copies of the classroom notebooks: the cells tagged `solution` removed (outputs of
+# the demonstrations kept). STUDENT_DIR may be overridden (tests/test_student_notebooks.py does).
+STUDENT_DIR ?= _build/student-notebooks
+student-notebooks: $(if $(filter no,$(INSTALL)),,$(STAMP))
+	rm -rf $(STUDENT_DIR) && mkdir -p $(STUDENT_DIR)
+	$(VENV)/bin/jupyter nbconvert --log-level=WARN --to notebook \
+	  --TagRemovePreprocessor.enabled=True \
+	  --TagRemovePreprocessor.remove_cell_tags='["solution"]' \
+	  --output-dir $(STUDENT_DIR) notebooks/*.ipynb
+
+# JupyterLab (the `notebooks` extra) on the classroom notebooks.
+lab: $(if $(filter no,$(INSTALL)),,$(STAMP))
+	$(if $(filter no,$(INSTALL)),,$(PY) -m pip install --quiet -c requirements/constraints.txt -e ".[notebooks]")
+	$(VENV)/bin/jupyter lab --notebook-dir=notebooks
 
 clean:
 	rm -rf _build .pytest_cache book/_static/mathjax book/equation_index.md book/errata.md

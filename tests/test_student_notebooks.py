@@ -1,0 +1,68 @@
+"""`make student-notebooks`: classroom notebooks without their solutions, and they still run.
+
+The target removes every cell tagged ``solution`` (nbconvert's TagRemovePreprocessor). This test
+runs the target into a temporary directory, checks that the solutions are gone and nothing else
+is, and executes every student copy (in parallel, one kernel per notebook) to show that no
+remaining cell depends on a removed one.  nbval checks the classroom copies themselves.
+"""
+import json
+import os
+import pathlib
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+VENV = pathlib.Path(sys.executable).resolve().parent.parent
+
+
+def _tags(cell):
+    return cell.get("metadata", {}).get("tags", [])
+
+
+@pytest.fixture(scope="module")
+def student_dir(tmp_path_factory):
+    out = tmp_path_factory.mktemp("student-notebooks")
+    subprocess.run(["make", "--no-print-directory", "student-notebooks", "INSTALL=no",
+                    f"VENV={VENV}", f"STUDENT_DIR={out}"], cwd=ROOT, check=True,
+                   capture_output=True, text=True)
+    return out
+
+
+def test_every_chapter_4_notebook_has_exercises_with_solutions():
+    for path in NOTEBOOKS:
+        if path.name.startswith("4_"):
+            cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+            solutions = [c for c in cells if "solution" in _tags(c)]
+            assert len(solutions) >= 3, path.name     # at least three exercises' answers
+
+
+def test_student_copies_lose_exactly_the_solution_cells(student_dir):
+    assert sorted(p.name for p in student_dir.glob("*.ipynb")) == [p.name for p in NOTEBOOKS]
+    for path in NOTEBOOKS:
+        classroom = json.loads(path.read_text(encoding="utf-8"))["cells"]
+        student = json.loads((student_dir / path.name).read_text(encoding="utf-8"))["cells"]
+        kept = [c["source"] for c in classroom if "solution" not in _tags(c)]
+        assert [c["source"] for c in student] == kept, path.name
+        assert not any("solution" in _tags(c) for c in student), path.name
+
+
+def _execute(path):
+    env = dict(os.environ, PYTHONPATH=str(ROOT), PYDEVD_DISABLE_FILE_VALIDATION="1",
+               MPLBACKEND="Agg")
+    done = subprocess.run([str(VENV / "bin" / "jupyter"), "nbconvert", "--to", "notebook",
+                           "--execute", "--ExecutePreprocessor.timeout=600",
+                           "--output-dir", str(path.parent / "executed"), str(path)],
+                          cwd=path.parent, env=env, capture_output=True, text=True)
+    return path.name, done.returncode, done.stderr[-3000:]
+
+
+def test_student_copies_execute_without_error(student_dir):
+    paths = sorted(student_dir.glob("*.ipynb"))
+    with ThreadPoolExecutor(max_workers=min(4, os.cpu_count() or 2)) as pool:
+        results = list(pool.map(_execute, paths))
+    failed = [f"{name}:\n{err}" for name, rc, err in results if rc != 0]
+    assert not failed, "\n\n".join(failed)
