@@ -57,3 +57,6 @@ sphinx:
     # myst-parser 3 warns "No footnote definitions found" for every {footcite} (the footnotes
     # are made later, by sphinxcontrib-bibtex's {footbibliography}); they render correctly.
     suppress_warnings: ["myst.footnote"]
+    # ...and ends a page that has footnote references with a transition line, which Sphinx
+    # rejects when the footnotes themselves are added later by {footbibliography}.
+    myst_footnote_transition: false
