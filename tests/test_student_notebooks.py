@@ -16,7 +16,7 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
-VENV = pathlib.Path(sys.executable).resolve().parent.parent
+VENV = pathlib.Path(sys.prefix)          # the virtual environment running the tests
 
 
 def _tags(cell):
@@ -26,9 +26,10 @@ def _tags(cell):
 @pytest.fixture(scope="module")
 def student_dir(tmp_path_factory):
     out = tmp_path_factory.mktemp("student-notebooks")
-    subprocess.run(["make", "--no-print-directory", "student-notebooks", "INSTALL=no",
-                    f"VENV={VENV}", f"STUDENT_DIR={out}"], cwd=ROOT, check=True,
-                   capture_output=True, text=True)
+    done = subprocess.run(["make", "--no-print-directory", "student-notebooks", "INSTALL=no",
+                           f"VENV={VENV}", f"STUDENT_DIR={out}"], cwd=ROOT,
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout + done.stderr
     return out
 
 
@@ -55,6 +56,7 @@ def _execute(path):
                MPLBACKEND="Agg")
     done = subprocess.run([str(VENV / "bin" / "jupyter"), "nbconvert", "--to", "notebook",
                            "--execute", "--ExecutePreprocessor.timeout=600",
+                           "--ExecutePreprocessor.startup_timeout=300",
                            "--output-dir", str(path.parent / "executed"), str(path)],
                           cwd=path.parent, env=env, capture_output=True, text=True)
     return path.name, done.returncode, done.stderr[-3000:]
@@ -62,7 +64,7 @@ def _execute(path):
 
 def test_student_copies_execute_without_error(student_dir):
     paths = sorted(student_dir.glob("*.ipynb"))
-    with ThreadPoolExecutor(max_workers=min(4, os.cpu_count() or 2)) as pool:
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
         results = list(pool.map(_execute, paths))
     failed = [f"{name}:\n{err}" for name, rc, err in results if rc != 0]
     assert not failed, "\n\n".join(failed)
