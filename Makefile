@@ -1,16 +1,24 @@
 # wecode: `make book` builds the executed HTML book, `make test` runs every test.
 # Both create .venv and install what is missing on a fresh machine.
+# Only `make book` (and so `make test`) needs npm, for the offline MathJax copy.
 PYTHON ?= python3
 VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.wecode-installed
+# `make test-min`: every runtime dependency at its stated minimum (requirements/minimum.txt).
+MIN_VENV ?= .venv-min
+MIN_STAMP := $(MIN_VENV)/.wecode-installed
+# `make test-wheel`: the built wheel in a virtual environment that never sees the checkout.
+WHEEL_VENV ?= .venv-wheel
+DIST := _build/dist
 MATHJAX_VERSION := 3.2.2
 MATHJAX := book/_static/mathjax/tex-mml-chtml.js
 # Code is always imported from this checkout (also when VENV is shared between checkouts).
 export PYTHONPATH := $(CURDIR)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: all book test install unit notebooks chromium benchmarks pages clean refresh-notebooks
+.PHONY: all book test install unit notebooks chromium benchmarks pages clean refresh-notebooks \
+	test-min test-wheel wheel
 
 all: test
 
@@ -21,26 +29,34 @@ $(STAMP): pyproject.toml requirements/constraints.txt
 	touch $@
 
 # INSTALL=no skips the pip step (for a checkout that borrows another's VENV).
-install: $(if $(filter no,$(INSTALL)),,$(STAMP)) $(MATHJAX)
+install: $(if $(filter no,$(INSTALL)),,$(STAMP))
 
 # MathJax is served from the build itself so that math renders offline (no CDN).
+# .cache/npm is npm's scratch folder (not tracked); without this copy a plain
+# `jupyter-book build .` loads MathJax from its CDN (book/_ext/wecode_book.py).
 $(MATHJAX):
+	@command -v npm >/dev/null || { echo "wecode: make book needs npm (Node.js) to install MathJax $(MATHJAX_VERSION) for offline math; install Node.js and npm" >&2; exit 1; }
 	rm -rf .cache/npm book/_static/mathjax
 	mkdir -p .cache/npm book/_static
 	npm install --silent --no-audit --no-fund --prefix .cache/npm mathjax@$(MATHJAX_VERSION)
 	cp -r .cache/npm/node_modules/mathjax/es5 book/_static/mathjax
 
+# The Equation index and Errata pages (the book's build also writes them, from book/_ext).
 pages: install
 	$(PY) book/generate_pages.py
 
-book: install pages
+book: install $(MATHJAX)
 	rm -rf _build/html _build/jupyter_execute
 	$(VENV)/bin/jupyter-book build . --warningiserror --nitpick --keep-going --quiet
 
-# Debian's Chromium and ChromeDriver for the browser test.
+# Chromium (or Chrome) and ChromeDriver for the browser test: found wherever they are
+# (tests/helpers.py), installed with apt only as root on Debian, otherwise one line on what to
+# install (the browser tests then fail with the same line).
 chromium:
-	@if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; then \
-	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium chromium-driver; fi
+	@$(PYTHON) tests/helpers.py chrome >/dev/null 2>&1 || \
+	if [ "$$(id -u)" = 0 ] && [ -f /etc/debian_version ] && command -v apt-get >/dev/null; then \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium chromium-driver; \
+	else $(PYTHON) tests/helpers.py chrome || true; fi
 
 unit: install
 	$(PY) -m pytest -q tests
@@ -48,8 +64,36 @@ unit: install
 notebooks: install
 	$(PY) -m pytest -q --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
 
-test: install chromium book
-	WECODE_REQUIRE_BOOK=1 $(PY) -m pytest -q tests --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
+test: install chromium wheel book
+	WECODE_REQUIRE_BOOK=1 WECODE_REQUIRE_WHEEL=1 $(PY) -m pytest -q tests --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
+
+# The sdist, the wheel built from it, and the wheel installed into $(WHEEL_VENV); the
+# dependencies are installed there once, the wheel at every run.
+wheel: install
+	rm -rf $(DIST) && mkdir -p $(DIST)
+	$(PY) -m build --sdist --wheel --outdir $(DIST) . >_build/dist.log 2>&1 || { cat _build/dist.log; exit 1; }
+	test -x $(WHEEL_VENV)/bin/python || $(PYTHON) -m venv $(WHEEL_VENV)
+	env -u PYTHONPATH $(WHEEL_VENV)/bin/python -m pip uninstall --quiet --yes wecode 2>/dev/null
+	env -u PYTHONPATH $(WHEEL_VENV)/bin/python -m pip install --quiet --disable-pip-version-check \
+	  -c requirements/constraints.txt $(DIST)/wecode-*.whl
+
+test-wheel: wheel
+	WECODE_REQUIRE_WHEEL=1 $(PY) -m pytest -q tests/test_wheel.py
+
+# The test suite (without the book and the browser) with every runtime dependency at its
+# stated minimum. Not part of `make test` (it would not fit the 5-minute budget); .ci/run runs it.
+$(MIN_STAMP): pyproject.toml requirements/minimum.txt
+	rm -rf $(MIN_VENV)
+	$(PYTHON) -m venv $(MIN_VENV)
+	$(MIN_VENV)/bin/python -m pip install --quiet --upgrade pip
+	$(MIN_VENV)/bin/python -m pip install --quiet --only-binary=numpy,scipy,matplotlib,pandas,sympy \
+	  -c requirements/minimum.txt ".[test]"
+	touch $@
+
+test-min: $(MIN_STAMP)
+	$(MIN_VENV)/bin/python -m pip list --disable-pip-version-check 2>/dev/null | grep -iE '^(numpy|scipy|matplotlib|sympy|pandas) '
+	$(MIN_VENV)/bin/python -m pytest -q -p no:cacheprovider -m "not browser" tests \
+	  --ignore=tests/test_book_browser.py --ignore=tests/test_wheel.py
 
 benchmarks: install
 	$(PY) benchmarks/run.py
@@ -59,4 +103,5 @@ refresh-notebooks: install
 	$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace notebooks/*.ipynb
 
 clean:
-	rm -rf _build .pytest_cache book/_static/mathjax book/equation_index.md book/errata.md
+	rm -rf _build .pytest_cache book/_static/mathjax book/equation_index.md book/errata.md \
+	  .cache/npm $(MIN_VENV) $(WHEEL_VENV)

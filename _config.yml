@@ -20,7 +20,7 @@ html:
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false
-  use_download_button: false   # not committed; no launch or download buttons
+  use_download_button: false   # Jupyter Book 1.0.4 does not pass this on: see html_theme_options below
   home_page_in_navbar: true
 
 launch_buttons:
@@ -37,6 +37,9 @@ bibtex_bibfiles:
   - book/references.bib
 
 sphinx:
+  # Merge `config` into what Jupyter Book computes (instead of replacing whole dicts), so that
+  # html_theme_options below adds use_download_button to the theme options built from `html:`.
+  recursive_update: true
   extra_extensions:
     - sphinx_exercise
   local_extensions:
@@ -54,4 +57,6 @@ sphinx:
     html_context:
       default_mode: light
     html_show_sourcelink: false
+    html_theme_options:
+      use_download_button: false   # no .md/.ipynb/.pdf download menu (the book links its notebooks)
     suppress_warnings: []

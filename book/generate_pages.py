@@ -1,6 +1,7 @@
 """Write the generated pages of the book: the Equation index and the Errata.
 
-Run by ``make book`` before Jupyter Book; the pages are not committed.
+Run when the book's builder starts (``book/_ext/wecode_book.py``), or by hand with
+``python book/generate_pages.py``; the pages are not committed.
 
 * ``book/equation_index.md``: every numbered equation of the seed with its title, the function
   that implements it, its section and the tests that check it (found from the
@@ -131,9 +132,15 @@ def errata_page() -> str:
     return "\n".join(lines) + "\n"
 
 
-def main() -> None:
-    (ROOT / "book" / "equation_index.md").write_text(equation_index(), encoding="utf-8")
-    (ROOT / "book" / "errata.md").write_text(errata_page(), encoding="utf-8")
+def main() -> list[pathlib.Path]:
+    """Write the generated pages where their text changed; return the paths written."""
+    written = []
+    for path, text in ((ROOT / "book" / "equation_index.md", equation_index()),
+                       (ROOT / "book" / "errata.md", errata_page())):
+        if not path.is_file() or path.read_text(encoding="utf-8") != text:
+            path.write_text(text, encoding="utf-8")
+            written.append(path)
+    return written
 
 
 if __name__ == "__main__":

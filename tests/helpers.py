@@ -1,8 +1,16 @@
-"""Helpers shared by the tests: load the project's scripts (benchmarks, book generator) as modules."""
+"""Helpers shared by the tests: load the project's scripts (benchmarks, book generator) as modules,
+and find a Chromium or Chrome browser with its ChromeDriver for the browser test.
+
+``python tests/helpers.py chrome`` prints the browser and driver found, or says in one line what
+to install and exits 1 (``make chromium`` uses it; it needs only the standard library).
+"""
 from __future__ import annotations
 
 import importlib.util
+import os
 import pathlib
+import shutil
+import sys
 import types
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -20,3 +28,47 @@ def load_script(relative_path: str) -> types.ModuleType:
 def load_benchmark(stem: str) -> types.ModuleType:
     """The module ``benchmarks/<stem>.py``."""
     return load_script(f"benchmarks/{stem}.py")
+
+
+#: Browser executables looked for on PATH, in this order, after ``$CHROME_BIN``.
+CHROME_NAMES = ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable", "chrome")
+#: Places a browser is installed off PATH (macOS application bundles).
+CHROME_PATHS = ("/Applications/Chromium.app/Contents/MacOS/Chromium",
+                "/Applications/Google Chrome.app/Contents/MacOS/Google Chrome")
+#: Places a distribution puts ChromeDriver off PATH (Debian, Ubuntu, Fedora).
+DRIVER_PATHS = ("/usr/lib/chromium/chromedriver", "/usr/lib/chromium-browser/chromedriver",
+                "/usr/lib64/chromium-browser/chromedriver")
+
+CHROME_MISSING = ("the browser test needs Chromium or Chrome and the matching ChromeDriver: "
+                  "install them (Debian/Ubuntu: apt-get install chromium chromium-driver; "
+                  "macOS: brew install --cask chromium chromedriver) or set CHROME_BIN and "
+                  "CHROMEDRIVER to their paths")
+
+
+def _executable(path: str | None) -> str | None:
+    if path and os.path.isfile(path) and os.access(path, os.X_OK):
+        return path
+    return None
+
+
+def find_chrome() -> tuple[str | None, str | None]:
+    """The paths of a Chromium/Chrome browser and of a ChromeDriver, each None if not found.
+
+    The browser: ``$CHROME_BIN``, else the first of :data:`CHROME_NAMES` on PATH, else a macOS
+    application bundle.  The driver: ``$CHROMEDRIVER``, else ``chromedriver`` on PATH, else where
+    Debian, Ubuntu or Fedora put it.
+    """
+    browser = (_executable(os.environ.get("CHROME_BIN"))
+               or next(filter(None, map(shutil.which, CHROME_NAMES)), None)
+               or next(filter(None, map(_executable, CHROME_PATHS)), None))
+    driver = (_executable(os.environ.get("CHROMEDRIVER")) or shutil.which("chromedriver")
+              or next(filter(None, map(_executable, DRIVER_PATHS)), None))
+    return browser, driver
+
+
+if __name__ == "__main__" and sys.argv[1:] == ["chrome"]:
+    found_browser, found_driver = find_chrome()
+    if not (found_browser and found_driver):
+        print(f"wecode: {CHROME_MISSING}", file=sys.stderr)
+        sys.exit(1)
+    print(f"browser: {found_browser}\ndriver: {found_driver}")

@@ -83,11 +83,11 @@ def browser():
     from selenium import webdriver
     from selenium.webdriver.chrome.service import Service
 
-    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
-    driver_path = shutil.which("chromedriver")
+    from helpers import CHROME_MISSING, find_chrome
+
+    chromium, driver_path = find_chrome()
     if not (chromium and driver_path):
-        pytest.fail("Chromium and ChromeDriver are needed (Debian: apt-get install chromium "
-                    "chromium-driver; `make test` installs them)")
+        pytest.fail(CHROME_MISSING)
     opts = webdriver.ChromeOptions()
     opts.binary_location = chromium
     profile = tempfile.mkdtemp(prefix="wecode-chromium-")

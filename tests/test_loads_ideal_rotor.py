@@ -71,7 +71,7 @@ def test_root_stress_of_rectangular_section_is_six_m_over_b_h_squared():
     assert sigma == pytest.approx(6 * moment / (width * height**2), rel=1e-14)
     y = np.linspace(-height / 2, height / 2, 2001)
     stress = wecode.root_flap_stress(moment, np.abs(y), inertia) * np.sign(y)
-    assert np.trapezoid(stress * y * width, y) == pytest.approx(moment, rel=1e-6)
+    assert integrate.trapezoid(stress * y * width, y) == pytest.approx(moment, rel=1e-6)
 
 
 @pytest.mark.equation("4.43")

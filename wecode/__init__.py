@@ -22,7 +22,7 @@ from .loads import *  # noqa: F401,F403
 from .hinge_spring import *  # noqa: F401,F403
 from . import derivations, errata, figures  # noqa: F401
 
-__version__ = "0.1.0"
+__version__ = "0.1.0"  # the one place the version is written (pyproject.toml reads it)
 
 __all__ = (["NoSolutionError", "constants", "Equation", "RegistryError", "catalogue", "equation", "equation_info",
             "implements", "derivations", "errata", "figures", "vawt"]

@@ -101,6 +101,12 @@ class Equation:
         f = inspect.unwrap(self.function)
         return f"{f.__module__}.{f.__qualname__}"
 
+    def _repr_latex_(self) -> str | None:
+        """The equation as display math numbered like the book, for Jupyter (None if not implemented)."""
+        if not self.latex:
+            return None
+        return f"$$ {self.latex} \\tag{{{self.number}}} $$"
+
 
 _IMPLEMENTED: dict[str, Equation] = {}
 _CALLS: set[str] | None = None  # None: calls are not recorded
@@ -138,6 +144,9 @@ def implements(number: str, title: str, latex: str) -> Callable[[Callable], Call
                     _CALLS.update(wrapper.__wecode_equations__)
                 return func(*args, **kwargs)
             wrapper.__wecode_equations__ = []
+            # Jupyter shows ``wecode.equation("3.145")`` as the equation(s) the function implements.
+            wrapper._repr_latex_ = lambda: "\n".join(
+                _IMPLEMENTED[n]._repr_latex_() or "" for n in wrapper.__wecode_equations__)
         wrapper.__wecode_equations__.append(number)
         section, section_title = _section_of(number)
         _IMPLEMENTED[number] = Equation(number, section, section_title, title, latex, wrapper)

@@ -1,11 +1,28 @@
-"""Sphinx extension for the wecode book.
+"""Sphinx extension for the wecode book: what the build needs beyond Jupyter Book itself.
 
-Jupyter Book 1 always loads sphinx-thebe, which with Sphinx 7 adds its inline configuration
+* **Generated pages.** The Equation index and the Errata (``book/equation_index.md``,
+  ``book/errata.md``) are written by ``book/generate_pages.py`` when the builder starts
+  (``builder-inited``), so ``jupyter-book build .`` works without ``make``.
+* **MathJax.** ``make book`` puts MathJax (from npm) into ``book/_static/mathjax`` so that the
+  book renders math offline.  Without that copy the build uses the CDN, and says so.
+* **Static files.** An ``html_static_path`` entry that does not exist is dropped instead of
+  failing the build under ``-W``.
+* **Thebe.** Jupyter Book 1 always loads sphinx-thebe, which with Sphinx 7 adds its inline configuration
 script once more on every page it renders (the browser then logs "Identifier 'THEBE_JS_URL'
 has already been declared").  The book does not use live code (Thebe needs a network and a
 Binder server; classrooms are often offline), so its scripts and style sheet are dropped.
 """
 from __future__ import annotations
+
+import importlib.util
+import pathlib
+
+from sphinx.util import logging
+
+logger = logging.getLogger(__name__)
+
+#: Where the book's MathJax is loaded from when the local copy is missing.
+MATHJAX_CDN = "https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js"
 
 
 def _is_thebe(asset) -> bool:
@@ -20,6 +37,31 @@ def _drop_thebe(app, pagename, templatename, context, doctree):
             context[key] = [a for a in context[key] if not _is_thebe(a)]
 
 
+def _static_and_mathjax(app, config):
+    src = pathlib.Path(app.srcdir)
+    static = [p for p in config.html_static_path if (src / p).is_dir()]
+    config.html_static_path = static
+    mathjax = config.mathjax_path
+    if "://" in mathjax or mathjax.startswith("//"):
+        return
+    if not any((src / p / mathjax).is_file() for p in static):
+        config.mathjax_path = MATHJAX_CDN
+        logger.info("wecode: no local MathJax (book/_static/%s); the pages load MathJax from "
+                    "%s, so math needs a network connection to render. `make book` installs "
+                    "a local copy for offline reading.", mathjax, MATHJAX_CDN, color="yellow")
+
+
+def _generate_pages(app):
+    script = pathlib.Path(app.srcdir) / "book" / "generate_pages.py"
+    spec = importlib.util.spec_from_file_location("wecode_generate_pages", script)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    for path in module.main():
+        logger.info("wecode: generated %s", path.relative_to(app.srcdir))
+
+
 def setup(app):
+    app.connect("config-inited", _static_and_mathjax)
+    app.connect("builder-inited", _generate_pages)
     app.connect("html-page-context", _drop_thebe, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

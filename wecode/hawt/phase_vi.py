@@ -8,7 +8,7 @@ wind tunnel in 2000; its measurements were the basis of the blind comparison of 
 
 * the blade: the 21-element table of the FAST model (certification test 10), and the
   26 stations of the report's Table A-1 as a cross-check;
-* the rotor facts (``rotor.yaml``);
+* the rotor facts (``rotor.toml``);
 * the airfoil tables: FAST's outboard S809 table (OSU data extended with Viterna), FAST's
   inboard tables raised for stall delay, the root cylinder, and the measured OSU S809 table;
 * the measured mean low-speed shaft torque (one Sequence S point, six Sequence H points).
@@ -34,6 +34,7 @@ from __future__ import annotations
 import functools
 import importlib.resources
 import pathlib
+import tomllib
 
 import numpy as np
 import pandas as pd
@@ -145,38 +146,14 @@ def _checked_polar(frame: pd.DataFrame, name: str) -> pd.DataFrame:
     return frame
 
 
-def _parse_value(text: str):
-    text = text.strip()
-    if len(text) >= 2 and text[0] == text[-1] == '"':
-        return text[1:-1]
-    try:
-        return int(text)
-    except ValueError:
-        pass
-    try:
-        return float(text)
-    except ValueError:
-        return text
-
-
 @functools.lru_cache(maxsize=1)
 def _facts() -> dict:
-    facts = {}
-    for line in phase_vi_data_path("rotor.yaml").read_text(encoding="utf-8").splitlines():
-        if not line.strip() or line.lstrip().startswith("#"):
-            continue
-        key, _, value = line.partition(":")
-        if value.lstrip().startswith('"'):
-            value = value.strip()
-            value = value[: value.index('"', 1) + 1]
-        else:
-            value = value.split("#", 1)[0]
-        facts[key.strip()] = _parse_value(value)
-    return facts
+    with phase_vi_data_path("rotor.toml").open("rb") as f:
+        return tomllib.load(f)
 
 
 def nrel_phase_vi_facts() -> dict:
-    """The rotor facts of ``rotor.yaml`` (blades, hub and tip radius, rpm, pitch, air density...).
+    """The rotor facts of ``rotor.toml`` (blades, hub and tip radius, rpm, pitch, air density...).
 
     Returns
     -------

@@ -17,6 +17,7 @@ and Application*, 2nd ed., Wiley, Section 4.4.1.
 from __future__ import annotations
 
 import numpy as np
+from scipy import integrate
 
 from .._registry import implements
 from .._validation import (as_float_array, check_nonnegative, check_positive,
@@ -371,7 +372,7 @@ def root_edgewise_shear(r, force_per_length):
         S_ζ [N].
     """
     r, f = check_samples("r", r, "force_per_length", force_per_length)
-    return scalar_or_array(np.trapezoid(f, r, axis=-1))
+    return scalar_or_array(integrate.trapezoid(f, r, axis=-1))
 
 
 def ideal_rotor_loads(wind_speed, radius, tsr, blades, air_density=AIR_DENSITY):

@@ -1,0 +1,54 @@
+"""Errata: printed equations of the seed that fail an independent check.
+
+Each topic keeps its entries in ``wecode/<topic>/errata.py`` as a list ``ERRATA`` of
+:class:`Erratum`; :func:`all_errata` collects them in equation order for the book's errata page.
+"""
+from __future__ import annotations
+
+import dataclasses
+import importlib
+
+__all__ = ["Erratum", "all_errata"]
+
+_TOPICS = ("hawt", "vawt", "mechanics", "vibrations", "beams", "loads", "hinge_spring")
+
+
+@dataclasses.dataclass(frozen=True)
+class Erratum:
+    """One printed equation that fails a check.
+
+    Attributes
+    ----------
+    number : str
+        Equation number, e.g. ``"3.139"``.
+    printed : str
+        What the book prints (LaTeX, without ``$``), as far as the extraction shows it.
+    correct : str
+        What is right, as wecode implements it (LaTeX, without ``$``).
+    shown_by : str
+        How it was shown: the derivation or test, named so a reader can run it.
+    note : str
+        Anything else the reader should know (may be empty).
+    """
+
+    number: str
+    printed: str
+    correct: str
+    shown_by: str
+    note: str = ""
+
+
+def all_errata() -> list[Erratum]:
+    """Every erratum of every topic, in equation order."""
+    from ._registry import _key
+
+    entries: list[Erratum] = []
+    for topic in _TOPICS:
+        try:
+            mod = importlib.import_module(f"wecode.{topic}.errata")
+        except ModuleNotFoundError as exc:
+            if exc.name != f"wecode.{topic}.errata":
+                raise
+            continue
+        entries.extend(mod.ERRATA)
+    return sorted(entries, key=lambda e: _key(e.number))

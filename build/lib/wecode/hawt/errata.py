@@ -1,0 +1,35 @@
+"""Errata of Sections 3.10-3.13 found by wecode's checks."""
+from ..errata import Erratum
+
+ERRATA = [
+    Erratum(
+        number="3.123",
+        printed=r"a_i = 1\big/\left[1 + 4\sin^2\varphi_i/(\sigma'_i C_{l,i}\cos\varphi_i)\right]"
+                r"\quad\text{(unnumbered, after (3.123): final } a_i \text{ of Method 1)}",
+        correct=r"a_i = 1\big/\left[1 + 4F_i\sin^2\varphi_i/(\sigma'_i C_{l,i}\cos\varphi_i)\right]",
+        shown_by="wecode.derivations.method1_relations: (3.117), which carries F_i, follows from "
+                 "momentum with tip loss only with F in a/(1-a) = σ'C_l cosφ/(4F sin²φ); "
+                 "tests/test_hawt_bem.py::test_method1_final_axial_induction_needs_tip_loss "
+                 "shows that the printed form breaks the velocity triangle (3.127) when F < 1",
+        note="The same relation is printed with F in Method 2, Eq. (3.131). Without tip loss "
+             "(F = 1) the two forms agree.",
+    ),
+    Erratum(
+        number="3.132",
+        printed=r"a_{i,j} = \frac{1}{F_{i,j}}\left[0.143 + \sqrt{0.0203 - 0.6427(0.889 - "
+                r"C_{T_r,i,j})}\right]",
+        correct=r"a_{i,j+1} = \frac{1}{F_{i,j}}\left[0.143 + \sqrt{0.0203 - 0.6427(0.889 - "
+                r"C_{T_r,i,j})}\right]",
+        shown_by="the iteration of Method 2: (3.132) is the update of a for iteration j+1, "
+                 "like (3.131) beside it",
+        note="Index only. Independently of the index, the switch at C_T,r = 0.96 joins the "
+             "momentum branch only for F ≈ 1 (to 2e-4 in a): for F < 0.96 momentum theory "
+             "never reaches C_T,r = 0.96, and (3.130) carries drag that (3.131) leaves out. "
+             "At the design point of the rotor of Section 3.10 the tip element then has no "
+             "windmill-state solution of the printed equations (tests/test_hawt_bem.py::"
+             "test_book_switch_has_no_windmill_solution_at_the_design_tip). "
+             "wecode keeps the printed relation as the default, accepts each branch within "
+             "0.01 of the switch, and offers Buhl's F-consistent form "
+             "(high_induction='buhl'), which equals it at F = 1.",
+    ),
+]
