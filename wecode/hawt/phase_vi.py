@@ -33,8 +33,6 @@ from __future__ import annotations
 
 import functools
 import pathlib
-import tomllib
-
 import numpy as np
 from .._lazy import pandas as pd
 
@@ -149,6 +147,8 @@ def _checked_polar(frame: pd.DataFrame, name: str) -> pd.DataFrame:
 
 @functools.lru_cache(maxsize=1)
 def _facts() -> dict:
+    import tomllib
+
     with phase_vi_data_path("rotor.toml").open("rb") as f:
         return tomllib.load(f)
 
