@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import functools
 import pathlib
+
 import numpy as np
 from .._lazy import pandas as pd
 
