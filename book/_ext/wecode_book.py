@@ -7,10 +7,11 @@
   book renders math offline.  Without that copy the build uses the CDN, and says so.
 * **Static files.** An ``html_static_path`` entry that does not exist is dropped instead of
   failing the build under ``-W``.
-* **Thebe.** Jupyter Book 1 always loads sphinx-thebe, which with Sphinx 7 adds its inline configuration
-script once more on every page it renders (the browser then logs "Identifier 'THEBE_JS_URL'
-has already been declared").  The book does not use live code (Thebe needs a network and a
-Binder server; classrooms are often offline), so its scripts and style sheet are dropped.
+* **Thebe.** Jupyter Book 1 always loads sphinx-thebe, which with Sphinx 7 adds its inline
+  configuration script once more on every page it renders (the browser then logs "Identifier
+  'THEBE_JS_URL' has already been declared").  The book does not use live code (Thebe needs a
+  network and a Binder server; classrooms are often offline), so its scripts and style sheet
+  are dropped.
 """
 from __future__ import annotations
 
@@ -22,7 +23,8 @@ from sphinx.util import logging
 logger = logging.getLogger(__name__)
 
 #: Where the book's MathJax is loaded from when the local copy is missing.
-MATHJAX_CDN = "https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js"
+#: The same version as the local copy (MATHJAX_VERSION in the Makefile).
+MATHJAX_CDN = "https://cdn.jsdelivr.net/npm/mathjax@3.2.2/es5/tex-mml-chtml.js"
 
 
 def _is_thebe(asset) -> bool:
