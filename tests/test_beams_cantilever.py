@@ -5,12 +5,12 @@ import sympy as sp
 from scipy import integrate, optimize
 
 import wecode
+from wecode.validation import BLEVINS_BETA_L
 from wecode.beams.cantilever import BOOK_BETA_L_SQUARED
 from wecode.derivations import euler_cantilever_derivation
 
 # Blevins (1979), Formulas for Natural Frequency and Mode Shape, Table 8-1 (clamped-free):
-# lambda_i = (beta L)_i.
-BLEVINS_BETA_L = [1.87510407, 4.69409113, 7.85475744, 10.99554073, 14.13716839]
+# lambda_i = (beta L)_i (wecode.validation.BLEVINS_BETA_L, shown on the validation page).
 
 
 @pytest.fixture(scope="module")

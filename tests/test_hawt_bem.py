@@ -6,6 +6,8 @@ from scipy import optimize
 
 import wecode
 from wecode.derivations import method1_relations
+from wecode.validation import INGRAM_2011
+from wecode.validation.hawt import ingram_2011_solution
 
 
 # ----------------------------------------------------------------- fixtures
@@ -239,24 +241,17 @@ def test_cp_sum_converges_to_the_ideal_rotor():
 # ----------------------------------------------------------------- the solver
 def test_published_case_ingram_2011_reproduced():
     # Ingram, G. (2011) "Wind Turbine Blade Analysis using the Blade Element Momentum Method",
-    # Durham University: R = 5 m, B = 3, lambda = 8, C_l = 0.084 alpha(deg), C_d = 0, no tip
-    # loss.  Expected values as converged from Ingram's spreadsheet by A. Ning, CCBlade.jl,
-    # test/runtests.jl (byuflowlab/CCBlade.jl @ da260cc4), tolerances there: 1e-4 on a and a',
-    # 1e-3 deg on beta = 90 - phi.  (Element r = 0.2 m is excluded there: the spreadsheet fixed
-    # its C_l.)
-    r = np.array([0.2, 1, 2, 3, 4, 5])
-    gamma = np.array([61.0, 74.31002131, 84.89805553, 89.07195504, 91.25038415, 92.58003871])
-    chord = np.array([0.7, 0.706025153, 0.436187551, 0.304517933, 0.232257636, 0.187279622])
-    foil = wecode.LinearAirfoil(0.0, 0.084, 0.0)
-    rotor = wecode.Rotor(5.0, 3, r, chord, 90.0 - gamma, foil, hub_radius=0.01)
-    sol = rotor.solve(8.0, tip_loss=False)
-    np.testing.assert_allclose(sol.a[1:], [0.2443, 0.2497, 0.2533, 0.2556, 0.25725], atol=1e-4)
-    np.testing.assert_allclose(sol.a_prime[1:], [0.0676, 0.0180, 0.0081, 0.0046, 0.0030],
-                               atol=1e-4)
-    np.testing.assert_allclose(90.0 - sol.phi_deg[1:],
-                               [66.1354, 77.0298, 81.2283, 83.3961, 84.7113], atol=1e-3)
+    # as converged by A. Ning for CCBlade.jl: the data, its source and CCBlade.jl's tolerances
+    # (1e-4 on a and a', 1e-3 deg on beta = 90 - phi) are wecode.validation.INGRAM_2011, which
+    # the validation page shows (tests/test_validation_cases.py asserts the same case).
+    ref = INGRAM_2011
+    sol = ingram_2011_solution()
+    np.testing.assert_allclose(sol.a[1:], ref["a"], atol=ref["tolerance_a"])
+    np.testing.assert_allclose(sol.a_prime[1:], ref["a_prime"], atol=ref["tolerance_a"])
+    np.testing.assert_allclose(90.0 - sol.phi_deg[1:], ref["beta_deg"],
+                               atol=ref["tolerance_beta_deg"])
     for m in (1, "fixed_point"):
-        other = rotor.solve(8.0, tip_loss=False, method=m)
+        other = ingram_2011_solution(method=m)
         np.testing.assert_allclose(other.a[1:], sol.a[1:], atol=1e-9)
 
 

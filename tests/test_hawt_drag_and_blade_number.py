@@ -4,15 +4,15 @@ import warnings
 import numpy as np
 import pytest
 import sympy as sp
-from scipy import integrate, optimize
+from scipy import optimize
 
 import wecode
 from wecode.derivations import betz_limit
+from wecode.validation import TABLE_3_2
+from wecode.validation.hawt import ideal_cp_by_integral_over_a
 
 # Manwell et al. (2009), Table 3.2 (Section 3.5): C_P,max of the ideal rotor with wake rotation,
-# as printed to three decimals.
-TABLE_3_2 = {0.5: 0.289, 1.0: 0.416, 1.5: 0.477, 2.0: 0.511, 2.5: 0.533, 5.0: 0.570,
-             7.5: 0.581, 10.0: 0.585}
+# as printed to three decimals, is wecode.validation.TABLE_3_2 (shown on the validation page).
 
 
 def test_betz_derivation():
@@ -121,17 +121,10 @@ def test_ideal_rotor_matches_table_3_2():
 def test_ideal_rotor_against_the_books_integral_over_a():
     # Independent method: adaptive quadrature of the book's form (Section 3.5),
     # C_P,max = (24/lambda^2) int_{1/4}^{a2} [(1-a)(1-2a)(1-4a)/(1-3a)]^2 da, from 1/4
-    # to the tip's a2, with a2 found by brentq.
-    def book_form(lam):
-        a2 = optimize.brentq(lambda a: (1 - a) * (4 * a - 1) ** 2 / (1 - 3 * a) - lam**2,
-                             0.25, 1 / 3 - 1e-15, xtol=1e-15)
-        f = lambda a: ((1 - a) * (1 - 2 * a) * (1 - 4 * a) / (1 - 3 * a)) ** 2
-        val, _ = integrate.quad(f, 0.25, a2, limit=200, epsabs=1e-13)
-        return 24 / lam**2 * val
-
+    # to the tip's a2, with a2 found by brentq (in the package, for the validation page).
     tsr = np.array([0.3, 1.0, 2.0, 4.0, 7.0, 12.0, 20.0])
     np.testing.assert_allclose(wecode.ideal_max_power_coefficient(tsr),
-                               [book_form(x) for x in tsr], rtol=2e-6)
+                               [ideal_cp_by_integral_over_a(x) for x in tsr], rtol=2e-6)
 
 
 def test_ideal_rotor_limits():

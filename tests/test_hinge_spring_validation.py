@@ -5,14 +5,10 @@ import pytest
 from scipy import optimize
 
 import wecode
+from wecode.validation import HODGES_RUTKOWSKI_MODE1
 
-# Hodges, D. H., Rutkowski, M. J. (1981) Free-vibration analysis of rotating beams by a
-# variable-order finite-element method. AIAA Journal 19(11), 1459-1466, Table 1: first
-# flapwise frequency of a uniform rotating cantilever (no hub radius), omega/sqrt(EI/(mu L^4))
-# against the rotation parameter Omega/sqrt(EI/(mu L^4)).
-HODGES_RUTKOWSKI_MODE1 = {0: 3.5160, 1: 3.6816, 2: 4.1373, 3: 4.7973, 4: 5.5850, 5: 6.4495,
-                          6: 7.3604, 7: 8.2996, 8: 9.2568, 9: 10.2257, 10: 11.2023,
-                          11: 12.1843, 12: 13.1702}
+# Hodges, D. H., Rutkowski, M. J. (1981), Table 1: first flapwise frequency of a uniform
+# rotating cantilever (source and units in wecode.validation.references).
 
 # A blade of about 20 m: 1500 kg uniform, EI so that its first flap frequency at rest is about
 # 1.3 times a rated speed of 3 rad/s.

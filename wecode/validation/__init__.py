@@ -1,0 +1,24 @@
+"""Validation cases: what each model of wecode was checked against, and how well it agreed.
+
+Each case is a small function returning a :class:`ValidationCase` (model, equation numbers,
+reference, quantity compared, the measured agreement, the conditions, the tolerance that the
+test suite asserts, and the section of the book that discusses it).  The book's validation
+page calls :func:`run_all` when it is built and ``tests/test_validation_cases.py`` asserts every
+case, so the page shows exactly what the tests check.
+
+>>> import wecode.validation as v
+>>> case = v.run_case("bem-ingram-a")
+>>> case.passed
+True
+"""
+from __future__ import annotations
+
+from ._case import ValidationCase, case_functions, run_all, run_case, validation_case
+from .limits import LIMITS, Limit, limits_of_validity
+from .references import BLEVINS_BETA_L, HODGES_RUTKOWSKI_MODE1, INGRAM_2011, TABLE_3_2
+from .table import validation_frame, validation_markdown, limits_markdown
+
+__all__ = ["ValidationCase", "case_functions", "run_case", "run_all", "validation_case",
+           "validation_frame", "validation_markdown", "limits_markdown", "Limit", "LIMITS",
+           "limits_of_validity", "INGRAM_2011", "TABLE_3_2", "HODGES_RUTKOWSKI_MODE1",
+           "BLEVINS_BETA_L"]

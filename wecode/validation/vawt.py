@@ -1,0 +1,61 @@
+"""Validation cases of Section 3.14: the stream tube models of the straight-blade VAWT."""
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+
+from ._case import ValidationCase, validation_case
+from ._format import sci
+
+__all__ = []
+
+_SANDIA_REF = "Sandia 5 m Darrieus rotor, measured C_P(λ) (28 points)"
+_SANDIA_COND = ("straight-blade stand-in at the equator radius, σ = Bc/R = 0.183, assumed "
+                "NACA 0015 (linear lift, C_d,0 = 0.02, stall at 12°); converged points")
+
+
+@functools.lru_cache(maxsize=None)
+def _sandia(model):
+    from .. import vawt
+    return vawt.compare_with_sandia(model)
+
+
+def _sandia_case(key, model, label, eqs):
+    c = _sandia(model)
+    tol = 0.12
+    return ValidationCase(
+        key, label, eqs, _SANDIA_REF, "measured", "power coefficient C_P(λ)", c.rms, tol,
+        f"RMS ΔC_P = {c.rms:.3f} on {int(c.converged.sum())} points; peak "
+        f"{c.predicted_peak[1]:.2f} at λ = {c.predicted_peak[0]:.1f} vs measured "
+        f"{c.measured_peak[1]:.2f} at λ = {c.measured_peak[0]:.1f}",
+        f"RMS ≤ {sci(tol, None)}", _SANDIA_COND, "3.14")
+
+
+@validation_case("vawt-single-sandia")
+def single_streamtube_against_sandia() -> ValidationCase:
+    return _sandia_case("vawt-single-sandia", "single", "VAWT, single stream tube",
+                        ("3.155", "3.156", "3.157", "3.164"))
+
+
+@validation_case("vawt-multiple-sandia")
+def multiple_streamtube_against_sandia() -> ValidationCase:
+    return _sandia_case("vawt-multiple-sandia", "multiple", "VAWT, multiple stream tube (36 tubes)",
+                        ("3.175", "3.176", "3.177", "3.178"))
+
+
+@validation_case("vawt-closed-form")
+def closed_form_against_single_streamtube() -> ValidationCase:
+    from .. import vawt
+    sigma, cla, cd0 = 0.08, 2 * np.pi, 0.01
+    lam = np.array([4.0, 6.0, 8.0, 10.0])
+    res = vawt.single_streamtube(lam, sigma, vawt.SymmetricLinearAirfoil(cla, cd0))
+    a = vawt.high_tsr_induction(lam, sigma, cla)
+    err = float(np.max(np.abs(vawt.high_tsr_power_coefficient(a, lam, sigma, cd0) - res.cp)))
+    tol = 0.002
+    return ValidationCase(
+        "vawt-closed-form", "VAWT closed forms at high λ", ("3.170", "3.173"),
+        "the numerical single stream tube (no small-angle approximation)",
+        "independent method", "power coefficient C_P", err, tol, f"max |ΔC_P| = {sci(err)}",
+        f"≤ {sci(tol, None)}", f"σ = {sigma:g}, C_l,α = 2π, C_d,0 = {cd0:g}, "
+        f"λ = {lam.min():g}-{lam.max():g}", "3.14")
