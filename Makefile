@@ -59,4 +59,4 @@ refresh-notebooks: install
 	$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace notebooks/*.ipynb
 
 clean:
-	rm -rf _build .pytest_cache book/_static/mathjax book/equation_index.md book/errata.md
+	rm -rf _build .pytest_cache book/_static/mathjax book/equation_index.md book/errata.md book/reference/test_sources.md

@@ -41,6 +41,7 @@ sphinx:
     - sphinx_exercise
   local_extensions:
     wecode_book: book/_ext
+    wecode_search: book/_ext
   config:
     nitpicky: true
     nb_execution_raise_on_error: true

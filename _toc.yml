@@ -32,5 +32,8 @@ parts:
           - file: book/hinge_spring/4_4_2_hinge_spring_model
   - caption: "Reference"
     chapters:
+      - file: book/reference/validation
       - file: book/equation_index
+        sections:
+          - file: book/reference/test_sources
       - file: book/errata

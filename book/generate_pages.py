@@ -5,11 +5,14 @@ Run by ``make book`` before Jupyter Book; the pages are not committed.
 * ``book/equation_index.md``: every numbered equation of the seed with its title, the function
   that implements it, its section and the tests that check it (found from the
   ``@pytest.mark.equation(...)`` marks in ``tests/``), or "not implemented yet".
+* ``book/reference/test_sources.md``: the source of each of those tests under its own label,
+  so that the Equation index links every test name to its code (works offline, from file://).
 * ``book/errata.md``: the printed equations that fail a check, from :func:`wecode.errata.all_errata`.
 """
 from __future__ import annotations
 
 import ast
+import dataclasses
 import pathlib
 import sys
 
@@ -20,31 +23,74 @@ import wecode  # noqa: E402
 from wecode.errata import all_errata  # noqa: E402
 
 
-def equation_tests(tests_dir: pathlib.Path = ROOT / "tests") -> dict[str, list[str]]:
-    """Map equation number -> test node ids that carry ``@pytest.mark.equation(number, ...)``."""
-    found: dict[str, list[str]] = {}
+@dataclasses.dataclass(frozen=True)
+class MarkedTest:
+    """A test function carrying ``@pytest.mark.equation(...)`` or ``@pytest.mark.bad_input(...)``."""
 
-    def marks(node):
-        for dec in getattr(node, "decorator_list", []):
-            if (isinstance(dec, ast.Call) and isinstance(dec.func, ast.Attribute)
-                    and dec.func.attr == "equation"):
-                for arg in dec.args:
-                    if isinstance(arg, ast.Constant) and isinstance(arg.value, str):
-                        yield arg.value
+    path: str        #: path from the repository root, e.g. ``tests/test_hawt_bem.py``
+    name: str        #: ``test_x`` or ``TestClass::test_x``
+    first_line: int  #: first line of the test (its first decorator)
+    last_line: int   #: last line of the test
+    kind: str        #: "equation" (an independent check) or "bad_input"
+    numbers: tuple   #: the equation numbers of the mark(s)
+
+    @property
+    def node_id(self) -> str:
+        return f"{self.path}::{self.name}"
+
+    @property
+    def label(self) -> str:
+        """The label of the test's listing on the Test sources page."""
+        stem = pathlib.PurePosixPath(self.path).stem
+        return f"test-{stem}-{self.name.replace('::', '-')}".lower()
+
+
+def _marks(node, kind):
+    for dec in getattr(node, "decorator_list", []):
+        if (isinstance(dec, ast.Call) and isinstance(dec.func, ast.Attribute)
+                and dec.func.attr == kind):
+            for arg in dec.args:
+                if isinstance(arg, ast.Constant) and isinstance(arg.value, str):
+                    yield arg.value
+
+
+def marked_tests(tests_dir: pathlib.Path = ROOT / "tests") -> list[MarkedTest]:
+    """Every test function with an ``equation`` or ``bad_input`` mark, in file order."""
+    found = []
+
+    def add(rel, name, fn, extra_marks, owner=None):
+        first = min([d.lineno for d in fn.decorator_list] + [fn.lineno])
+        for kind in ("equation", "bad_input"):
+            numbers = tuple(extra_marks.get(kind, ())) + tuple(_marks(fn, kind))
+            if numbers:
+                found.append(MarkedTest(rel, name, first, fn.end_lineno, kind, numbers))
 
     for path in sorted(tests_dir.rglob("test_*.py")):
         rel = path.relative_to(ROOT).as_posix()
         tree = ast.parse(path.read_text(encoding="utf-8"))
         for node in tree.body:
             if isinstance(node, ast.ClassDef):
-                class_marks = list(marks(node))
+                cls = {k: list(_marks(node, k)) for k in ("equation", "bad_input")}
                 for item in node.body:
                     if isinstance(item, ast.FunctionDef) and item.name.startswith("test"):
-                        for n in class_marks + list(marks(item)):
-                            found.setdefault(n, []).append(f"{rel}::{node.name}::{item.name}")
+                        add(rel, f"{node.name}::{item.name}", item, cls)
             elif isinstance(node, ast.FunctionDef) and node.name.startswith("test"):
-                for n in marks(node):
-                    found.setdefault(n, []).append(f"{rel}::{node.name}")
+                add(rel, node.name, node, {})
+    return found
+
+
+def equation_tests(tests_dir: pathlib.Path = ROOT / "tests",
+                   kind: str = "equation") -> dict[str, list[str]]:
+    """Map equation number -> node ids of the tests marked ``kind`` for it.
+
+    ``kind="equation"`` (default): the independent checks; ``"bad_input"``: the tests that only
+    check that bad input raises or warns (listed on the Equation index, not counted).
+    """
+    found: dict[str, list[str]] = {}
+    for t in marked_tests(tests_dir):
+        if t.kind == kind:
+            for n in t.numbers:
+                found.setdefault(n, []).append(t.node_id)
     return found
 
 
@@ -72,21 +118,48 @@ def _cell(text: str) -> str:
     return text.replace("|", "\\|").replace("\n", " ")
 
 
+def _test_link(t: MarkedTest) -> str:
+    return f"{{ref}}`{t.name.split('::')[-1]} <{t.label}>`"
+
+
+def _tests_cell(tests: list[MarkedTest]) -> str:
+    """The tests of one equation, grouped by file: ``file.py: a, b; other.py: c``."""
+    by_file: dict[str, list[str]] = {}
+    for t in tests:
+        by_file.setdefault(pathlib.PurePosixPath(t.path).name, []).append(_test_link(t))
+    return "; ".join(f"`{f}`: " + ", ".join(links) for f, links in by_file.items())
+
+
 def equation_index() -> str:
-    tests = equation_tests()
+    marked = marked_tests()
+    checks: dict[str, list[MarkedTest]] = {}
+    inputs: dict[str, list[MarkedTest]] = {}
+    for t in marked:
+        for n in t.numbers:
+            (checks if t.kind == "equation" else inputs).setdefault(n, []).append(t)
     labels = equation_labels()
     eqs = wecode.catalogue()
     done = [e for e in eqs if e.implemented]
-    tested = [e for e in done if tests.get(e.number)]
+    tested = [e for e in done if checks.get(e.number)]
+    n_checks = sum(t.kind == "equation" for t in marked)
+    n_inputs = sum(t.kind == "bad_input" for t in marked)
     lines = [
+        "(sec-equation-index)=",
         "# Equation index", "",
         "Every numbered equation of the pages wecode covers, with the function that implements",
         "it and the tests that check it. This page is generated from the package's registry and",
         "the test suite at every build, so it shows how far the project has come.", "",
-        f"**{len(done)} of {len(eqs)} equations implemented; {len(tested)} of them checked by a "
-        f"marked test.** Look any of them up with `wecode.equation(\"3.145\")` or "
+        f"**{len(done)} of {len(eqs)} equations implemented; {len(tested)} of them checked by an "
+        f"independent test.** Look any of them up with `wecode.equation(\"3.145\")` or "
         f"`python -m wecode equation 3.145`.", "",
-        "Equation numbers are links to where a chapter of this book shows the equation.", "",
+        "Equation numbers link to where a chapter of this book shows the equation; test names "
+        "link to their source on the {ref}`Test sources <sec-test-sources>` page. "
+        f"*Checked by* lists the {n_checks} tests that check an equation's values against "
+        "something independent of its implementation (a derivation, a substitution, a limit, "
+        "a published number, another method); *input checks* are the "
+        f"{n_inputs} tests that only check that bad input raises or warns, which do not count "
+        "as a check. The {ref}`validation page <sec-validation>` shows the agreement of each "
+        "model with published, measured and peer-code references.", "",
         "| Eq. | What it is | Function | Section | Checked by |",
         "|---|---|---|---|---|",
     ]
@@ -94,11 +167,9 @@ def equation_index() -> str:
         if e.implemented:
             what = _cell(e.title)
             func = f"`{public_name(e)}`"
-            found = [t.removeprefix("tests/") for t in tests.get(e.number, [])]
-            shown = [f"`{t}`" for t in found[:3]]
-            if len(found) > 3:
-                shown.append(f"and {len(found) - 3} more")
-            check = "<br>".join(shown) or "**no test**"
+            check = _tests_cell(checks.get(e.number, [])) or "**no independent test**"
+            if inputs.get(e.number):
+                check += "<br>*input checks*: " + _tests_cell(inputs[e.number])
         else:
             what, func, check = "*not implemented yet*", "", ""
         num = f"({e.number})"
@@ -107,6 +178,43 @@ def equation_index() -> str:
         lines.append(f"| {num} | {what} | {func} | {e.section} {_cell(e.section_title)} "
                      f"| {check} |")
     return "\n".join(lines) + "\n"
+
+
+def test_sources_page() -> str:
+    """The source of every marked test, each under its own label, with its file's line numbers."""
+    marked = marked_tests()
+    lines = [
+        "(sec-test-sources)=",
+        "# Test sources", "",
+        "The source of every test on the {ref}`Equation index <sec-equation-index>`, as it is in",
+        "the repository's `tests/` folder, with the file's line numbers. Run one with",
+        "`python -m pytest \"tests/test_hawt_bem.py::test_name\"`; `tests/conftest.py` fails a",
+        "test marked `equation` that never calls the equation's function or only checks bad",
+        "input.", "",
+    ]
+    seen = set()
+    current = None
+    for t in marked:
+        if t.node_id in seen:
+            continue
+        seen.add(t.node_id)
+        if t.path != current:
+            current = t.path
+            lines += [f"## `{t.path}`", ""]
+        kinds = {m.kind: m.numbers for m in marked if m.node_id == t.node_id}
+        what = []
+        if "equation" in kinds:
+            what.append("checks " + ", ".join(f"({n})" for n in kinds["equation"]))
+        if "bad_input" in kinds:
+            what.append("bad input to " + ", ".join(f"({n})" for n in kinds["bad_input"]))
+        lines += [f"({t.label})=", "",
+                  f"**`{t.name}`** (line {t.first_line}): {'; '.join(what)}", "",
+                  f"```{{literalinclude}} ../../{t.path}",
+                  ":language: python",
+                  f":lines: {t.first_line}-{t.last_line}",
+                  f":lineno-start: {t.first_line}",
+                  "```", ""]
+    return "\n".join(lines)
 
 
 def errata_page() -> str:
@@ -133,6 +241,9 @@ def errata_page() -> str:
 
 def main() -> None:
     (ROOT / "book" / "equation_index.md").write_text(equation_index(), encoding="utf-8")
+    (ROOT / "book" / "reference").mkdir(exist_ok=True)
+    (ROOT / "book" / "reference" / "test_sources.md").write_text(test_sources_page(),
+                                                                 encoding="utf-8")
     (ROOT / "book" / "errata.md").write_text(errata_page(), encoding="utf-8")
 
 

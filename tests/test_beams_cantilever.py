@@ -136,7 +136,7 @@ def test_cantilever_frequencies_against_finite_elements_and_scaling():
     np.testing.assert_allclose(rows[1], w[:2] * 2 / 4, rtol=1e-14)
 
 
-@pytest.mark.equation("4.29", "4.30", "4.31", "4.32")
+@pytest.mark.bad_input("4.29", "4.30", "4.31", "4.32")
 @pytest.mark.parametrize("call, name", [
     (lambda: wecode.cantilever_frequencies(0.0, 1.0, 1.0), "EI"),
     (lambda: wecode.cantilever_frequencies(1.0, -1.0, 1.0), "mass_per_length"),

@@ -255,7 +255,7 @@ def test_no_frequency_skipped_or_repeated():
                                    rtol=1e-12)
 
 
-@pytest.mark.equation("4.38")
+@pytest.mark.bad_input("4.38")
 def test_cannot_bracket_says_so(monkeypatch):
     m, ei, ln = unit_beam(10)
     wecode.myklestad_residual(1.0, m, ei, ln)
@@ -264,7 +264,7 @@ def test_cannot_bracket_says_so(monkeypatch):
         wecode.myklestad_frequencies(m, ei, ln, 0.0, 3)
 
 
-@pytest.mark.equation("4.33a", "4.33b", "4.34", "4.35", "4.36", "4.37", "4.38")
+@pytest.mark.bad_input("4.33a", "4.33b", "4.34", "4.35", "4.36", "4.37", "4.38")
 @pytest.mark.parametrize("kwargs, name", [
     (dict(masses=[1.0, 0.0], EI=1.0, lengths=1.0), "masses"),
     (dict(masses=[1.0, -1.0], EI=1.0, lengths=1.0), "masses"),

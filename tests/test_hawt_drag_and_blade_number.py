@@ -86,7 +86,7 @@ def test_wilson_vectorised_over_all_arguments():
     assert cp[1, 2, 0] == wecode.wilson_max_power_coefficient(10.0, 3)
 
 
-@pytest.mark.equation("3.145")
+@pytest.mark.bad_input("3.145")
 def test_wilson_warns_outside_stated_range():
     with pytest.warns(UserWarning, match="tsr in"):
         wecode.wilson_max_power_coefficient(2.0, 3)
@@ -99,7 +99,7 @@ def test_wilson_warns_outside_stated_range():
         wecode.wilson_max_power_coefficient(8.0, 3, 25.0)
 
 
-@pytest.mark.equation("3.145")
+@pytest.mark.bad_input("3.145")
 @pytest.mark.parametrize("kwargs, name", [
     (dict(tsr=0.0, blades=3), "tsr"), (dict(tsr=-1.0, blades=3), "tsr"),
     (dict(tsr=np.nan, blades=3), "tsr"), (dict(tsr="fast", blades=3), "tsr"),

@@ -70,7 +70,7 @@ def test_stress_sign_and_broadcast():
     assert s[0, 0] < 0 < s[1, 0]
 
 
-@pytest.mark.equation("4.1", "4.2", "4.3")
+@pytest.mark.bad_input("4.1", "4.2", "4.3")
 @pytest.mark.parametrize("call, name", [
     (lambda: wecode.uniform_load_bending_moment(0.5, 1.0, -1.0), "length"),
     (lambda: wecode.uniform_load_bending_moment(0.5, 1.0, 0.0), "length"),

@@ -104,7 +104,7 @@ def test_referral_bad_input(call, name):
         call()
 
 
-@pytest.mark.equation("4.10", "4.11")
+@pytest.mark.bad_input("4.10", "4.11")
 @pytest.mark.parametrize("call, name", [
     (lambda: wecode.gear_output_torque(1.0, 0.0, 1.0), "speed_1"),
     (lambda: wecode.gear_output_torque(1.0, 1.0, -1.0), "speed_2"),

@@ -58,7 +58,7 @@ def test_yawing_rotor_moment_magnitude():
     np.testing.assert_allclose(np.linalg.norm(vec, axis=-1), wecode.gyroscopic_moment(j, spin, yaw))
 
 
-@pytest.mark.equation("4.12", "4.13", "4.14")
+@pytest.mark.bad_input("4.12", "4.13", "4.14")
 @pytest.mark.parametrize("call, name", [
     (lambda: wecode.gyroscopic_moment(0.0, 1.0, 1.0), "polar_inertia"),
     (lambda: wecode.gyroscopic_moment(1.0, -1.0, 1.0), "spin_speed"),

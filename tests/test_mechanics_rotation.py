@@ -78,7 +78,7 @@ def test_balanced_torques_mean_constant_speed():
     assert wecode.angular_acceleration(10.0, 4.0) == 2.5
 
 
-@pytest.mark.equation("4.4", "4.5", "4.6", "4.8", "4.9")
+@pytest.mark.bad_input("4.4", "4.5", "4.6", "4.8", "4.9")
 @pytest.mark.parametrize("call, name", [
     (lambda: wecode.angular_momentum(0.0, 1.0), "polar_inertia"),
     (lambda: wecode.angular_momentum(-1.0, 1.0), "polar_inertia"),

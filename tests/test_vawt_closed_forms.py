@@ -105,7 +105,7 @@ def test_closed_form_induction_holds_at_high_tsr_and_small_solidity():
     assert abs(vawt.high_tsr_induction(2.0, 0.2, CLA) - res.a[0]) / res.a[0] > 0.5
 
 
-@pytest.mark.equation("3.170")
+@pytest.mark.bad_input("3.170")
 def test_closed_form_induction_warns_beyond_a_half():
     with pytest.warns(UserWarning, match="a >= 1/2"):
         vawt.high_tsr_induction(15.0, 0.1, CLA)

@@ -133,7 +133,7 @@ def test_vectorised_over_ratio_and_damping():
     assert isinstance(wecode.amplitude_ratio(0.5, 0.1), float)
 
 
-@pytest.mark.equation("4.25", "4.26", "4.27")
+@pytest.mark.bad_input("4.25", "4.26", "4.27")
 @pytest.mark.parametrize("call, name", [
     (lambda: wecode.amplitude_ratio(-0.1, 0.1), "freq_ratio"),
     (lambda: wecode.amplitude_ratio(0.5, -0.1), "damping_ratio"),

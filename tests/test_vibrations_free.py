@@ -163,7 +163,7 @@ def test_free_responses_broadcast():
     assert wecode.damped_free_response(t, M, K, c, 0.01).shape == (11, 3)
 
 
-@pytest.mark.equation("4.15", "4.17", "4.19", "4.20", "4.22", "4.23")
+@pytest.mark.bad_input("4.15", "4.17", "4.19", "4.20", "4.22", "4.23")
 @pytest.mark.parametrize("call, name", [
     (lambda: wecode.undamped_natural_frequency(0.0, 1.0), "mass"),
     (lambda: wecode.undamped_natural_frequency(1.0, -1.0), "stiffness"),

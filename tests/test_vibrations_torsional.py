@@ -37,7 +37,7 @@ def test_torsional_is_the_analogue_of_the_translational_system():
             == wecode.spring_mass_acceleration(0.2, 0.0, 3.0, 75.0))
 
 
-@pytest.mark.equation("4.28")
+@pytest.mark.bad_input("4.28")
 @pytest.mark.parametrize("call, name", [
     (lambda: wecode.torsional_acceleration(0.1, 0.0, 1.0), "polar_inertia"),
     (lambda: wecode.torsional_acceleration(0.1, 1.0, -1.0), "torsional_stiffness"),
