@@ -16,9 +16,9 @@ from __future__ import annotations
 from ._case import ValidationCase, case_functions, run_all, run_case, validation_case
 from .limits import LIMITS, Limit, limits_of_validity
 from .references import BLEVINS_BETA_L, HODGES_RUTKOWSKI_MODE1, INGRAM_2011, TABLE_3_2
-from .table import validation_frame, validation_markdown, limits_markdown
+from .table import book_equation_labels, limits_markdown, validation_frame, validation_markdown
 
 __all__ = ["ValidationCase", "case_functions", "run_case", "run_all", "validation_case",
-           "validation_frame", "validation_markdown", "limits_markdown", "Limit", "LIMITS",
+           "validation_frame", "validation_markdown", "limits_markdown", "book_equation_labels", "Limit", "LIMITS",
            "limits_of_validity", "INGRAM_2011", "TABLE_3_2", "HODGES_RUTKOWSKI_MODE1",
            "BLEVINS_BETA_L"]
