@@ -9,7 +9,6 @@ Run by ``make book`` before Jupyter Book; the pages are not committed.
   so that the Equation index links every test name to its code (works offline, from file://).
 * ``book/errata.md``: the printed equations that fail a check, from :func:`wecode.errata.all_errata`.
 """
-from __future__ import annotations
 
 import ast
 import dataclasses

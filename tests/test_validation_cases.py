@@ -123,3 +123,57 @@ def test_numbers_for_readers(x, digits, text):
 def test_percent():
     assert pct(0.0061) == "0.61 %"
     assert pct(0.0025) == "0.25 %"
+
+
+# ----------------------------------------------------------------- the equation-mark rule
+def test_raise_only_tests_are_not_independent_checks():
+    import ast
+    from conftest import body_has_independent_check
+
+    def body(src):
+        return ast.parse(src).body[0].body
+
+    raise_only = '''
+def t():
+    f(1.0)
+    with pytest.raises(ValueError, match="x"):
+        f(-1.0)
+    with pytest.warns(UserWarning):
+        f(99.0)
+'''
+    checked = '''
+def t():
+    with pytest.raises(ValueError):
+        f(-1.0)
+    np.testing.assert_allclose(f(1.0), 2.0)
+'''
+    assert not body_has_independent_check(body(raise_only))
+    assert body_has_independent_check(body(checked))
+    assert body_has_independent_check(body("def t():\n    assert f(1) == 2\n"))
+
+
+def test_every_equation_mark_is_an_independent_check_and_bad_input_is_apart():
+    import ast
+    from conftest import body_has_independent_check
+    from helpers import load_script
+
+    pages = load_script("book/generate_pages.py")
+    marked = pages.marked_tests()
+    assert {t.kind for t in marked} == {"equation", "bad_input"}
+    for t in marked:
+        if t.kind != "equation":
+            continue
+        tree = ast.parse((ROOT / t.path).read_text("utf-8"))
+        fn = next(n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)
+                  and n.name == t.name.split("::")[-1])
+        assert body_has_independent_check(fn.body), f"{t.node_id} only checks bad input"
+    checks = pages.equation_tests()
+    inputs = pages.equation_tests(kind="bad_input")
+    assert inputs and not set().union(*inputs.values()) & set().union(*checks.values())
+    # the Equation index lists every marked test, linked, with no "and N more"
+    index = pages.equation_index()
+    assert "more" not in index.replace("more ways", "")
+    for t in marked:
+        assert f"<{t.label}>`" in index, t.node_id
+    sources = pages.test_sources_page()
+    assert sources.count("{literalinclude}") == len({t.node_id for t in marked})
