@@ -32,6 +32,7 @@ parts:
           - file: book/hinge_spring/4_4_2_hinge_spring_model
   - caption: "Reference"
     chapters:
+      - file: book/reference/nomenclature
       - file: book/reference/validation
       - file: book/equation_index
         sections:
