@@ -50,8 +50,8 @@ def _phase_vi_stall():
 
 
 def _sandia_converged_max(model):
-    from .vawt import _sandia
-    c = _sandia(model)
+    from .vawt import sandia_comparison
+    c = sandia_comparison(model)
     return float(c.tsr[c.converged].max()), float(c.tsr.max())
 
 

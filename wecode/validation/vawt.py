@@ -8,7 +8,7 @@ import numpy as np
 from ._case import ValidationCase, validation_case
 from ._format import sci
 
-__all__ = []
+__all__ = ["sandia_comparison"]
 
 _SANDIA_REF = "Sandia 5 m Darrieus rotor, measured C_P(λ) (28 points)"
 _SANDIA_COND = ("straight-blade stand-in at the equator radius, σ = Bc/R = 0.183, assumed "
@@ -16,13 +16,14 @@ _SANDIA_COND = ("straight-blade stand-in at the equator radius, σ = Bc/R = 0.18
 
 
 @functools.lru_cache(maxsize=None)
-def _sandia(model):
+def sandia_comparison(model):
+    """:func:`wecode.vawt.compare_with_sandia` for ``model``, computed once per process."""
     from .. import vawt
     return vawt.compare_with_sandia(model)
 
 
 def _sandia_case(key, model, label, eqs):
-    c = _sandia(model)
+    c = sandia_comparison(model)
     tol = 0.12
     return ValidationCase(
         key, label, eqs, _SANDIA_REF, "measured", "power coefficient C_P(λ)", c.rms, tol,
