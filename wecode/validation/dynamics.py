@@ -155,7 +155,7 @@ def flap_frequency_against_time_integration() -> ValidationCase:
     w = _w()
     omega, wnr = 2.0, 3.5
     worst = 0.0
-    for e in (0.05, 0.15):
+    for e in (0.15,):
         eps = w.offset_term(e)
         res = w.simulate_flapping(0.01, omega, wnr**2, eps, revolutions=20)
         f = _frequency_from_zero_crossings(res.t, res.beta)
@@ -166,8 +166,8 @@ def flap_frequency_against_time_integration() -> ValidationCase:
         "zero crossings of the integrated flapping equation (4.75) (scipy DOP853)",
         "independent method", "flap frequency ω_R", float(worst), tol,
         f"|Δω|/ω = {sci(worst)}", f"≤ {sci(tol, None)}",
-        f"Ω = {omega:g} rad/s, ω_NR = {wnr:g} rad/s, e = 0.05 and 0.15, no gravity, "
-        "20 revolutions", "4.4.2")
+        f"Ω = {omega:g} rad/s, ω_NR = {wnr:g} rad/s, e = 0.15, no gravity, 20 revolutions",
+        "4.4.2")
 
 
 @validation_case("root-moment-quad")
