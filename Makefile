@@ -122,4 +122,4 @@ lab: $(if $(filter no,$(INSTALL)),,$(STAMP))
 
 clean:
 	rm -rf _build .pytest_cache book/_static/mathjax book/equation_index.md book/errata.md \
-	  .cache/npm $(MIN_VENV) $(WHEEL_VENV)
+	  book/reference/test_sources.md .cache/npm $(MIN_VENV) $(WHEEL_VENV)
