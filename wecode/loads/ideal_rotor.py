@@ -17,14 +17,16 @@ and Application*, 2nd ed., Wiley, Section 4.4.1.
 from __future__ import annotations
 
 import numpy as np
-from scipy import integrate
 
 from .._deprecation import deprecated_alias
+from .._lazy import lazy_module
 from .._registry import implements
 from ..constants import AIR_DENSITY, BETZ_LIMIT
 from .._validation import (as_float_array, check_nonnegative, check_positive,
                            check_positive_because, check_range, check_samples,
                            scalar_or_array)
+
+integrate = lazy_module("scipy.integrate")   # loaded on first use (light import)
 
 __all__ = ["IDEAL_THRUST_COEFFICIENT", "IDEAL_POWER_COEFFICIENT", "AIR_DENSITY",
            "rotor_thrust", "root_flap_moment", "root_flap_moment_integral",
