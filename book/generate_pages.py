@@ -199,7 +199,7 @@ def test_sources_page() -> str:
         seen.add(t.node_id)
         if t.path != current:
             current = t.path
-            lines += [f"## `{t.path}`", ""]
+            lines += [f"## {t.path}", ""]
         kinds = {m.kind: m.numbers for m in marked if m.node_id == t.node_id}
         what = []
         if "equation" in kinds:
@@ -210,6 +210,7 @@ def test_sources_page() -> str:
                   f"**`{t.name}`** (line {t.first_line}): {'; '.join(what)}", "",
                   f"```{{literalinclude}} ../../{t.path}",
                   ":language: python",
+                  ":class: wecode-test-source",
                   f":lines: {t.first_line}-{t.last_line}",
                   f":lineno-start: {t.first_line}",
                   "```", ""]
