@@ -191,6 +191,36 @@ def extend_polar_viterna(alpha_deg, cl, cd, aspect_ratio=None, *, cd_max=None,
         Angles not strictly increasing, arrays of different length, α_s outside the table or
         outside (0, 90), neither or both of ``aspect_ratio`` and ``cd_max``.
     """
+    alpha, cl, cd, a_s, r, step, k = _viterna_inputs(alpha_deg, cl, cd, aspect_ratio, cd_max,
+                                                     alpha_stall_deg, lift_reflection, step_deg)
+    cl_s, cd_s = np.interp(a_s, alpha, cl), np.interp(a_s, alpha, cd)
+
+    keep = alpha <= a_s
+    m_alpha, m_cl, m_cd = alpha[keep], cl[keep], cd[keep]
+    if m_alpha[-1] < a_s:  # the matching point itself, interpolated
+        m_alpha, m_cl, m_cd = (np.append(m_alpha, a_s), np.append(m_cl, cl_s),
+                               np.append(m_cd, cd_s))
+    grid = np.arange(np.ceil(-180.0 / step), np.floor(180.0 / step) + 1) * step
+    grid = np.unique(np.concatenate([[-180.0], grid, [180.0]]))
+    tol = 1e-9
+    grid = grid[(grid > a_s + tol) | ((grid <= -a_s + tol) & (grid < m_alpha[0] - tol))]
+
+    g_cl, g_cd = _viterna_fill(grid, a_s, cl_s, k, r, tol)
+
+    out_alpha = np.concatenate([m_alpha, grid])
+    order = np.argsort(out_alpha, kind="stable")
+    frame = pd.DataFrame({
+        "alpha_deg": out_alpha[order],
+        "cl": np.concatenate([m_cl, g_cl])[order],
+        "cd": np.concatenate([m_cd, g_cd])[order],
+        "source": np.array(["measured"] * m_alpha.size + ["viterna"] * grid.size)[order],
+    })
+    return frame.reset_index(drop=True)
+
+
+def _viterna_inputs(alpha_deg, cl, cd, aspect_ratio, cd_max, alpha_stall_deg, lift_reflection,
+                    step_deg):
+    """Checked inputs of :func:`extend_polar_viterna` and its Viterna coefficients."""
     alpha, cl, cd = check_polar(alpha_deg, cl, cd)
     check_range("alpha_deg", alpha, -180.0, 180.0)
     if (aspect_ratio is None) == (cd_max is None):
@@ -208,19 +238,11 @@ def extend_polar_viterna(alpha_deg, cl, cd, aspect_ratio=None, *, cd_max=None,
     step = float(check_range("step_deg", step_deg, 0.0, 90.0, low_inclusive=False))
     cl_s, cd_s = np.interp(a_s, alpha, cl), np.interp(a_s, alpha, cd)
     k = viterna_coefficients(a_s, cl_s, cd_s, b1)
+    return alpha, cl, cd, a_s, r, step, k
 
-    keep = alpha <= a_s
-    m_alpha, m_cl, m_cd = alpha[keep], cl[keep], cd[keep]
-    if m_alpha[-1] < a_s:  # the matching point itself, interpolated
-        m_alpha, m_cl, m_cd = (np.append(m_alpha, a_s), np.append(m_cl, cl_s),
-                               np.append(m_cd, cd_s))
-    grid = np.arange(np.ceil(-180.0 / step), np.floor(180.0 / step) + 1) * step
-    grid = np.unique(np.concatenate([[-180.0], grid, [180.0]]))
-    tol = 1e-9
-    grid = grid[(grid > a_s + tol) | ((grid <= -a_s + tol) & (grid < m_alpha[0] - tol))]
 
-    g_cl = np.empty_like(grid)
-    g_cd = np.empty_like(grid)
+def _viterna_fill(grid, a_s, cl_s, k, r, tol):
+    """C_l and C_d of the model at the added angles ``grid`` (the table's rows)."""
     pos = grid > 0.0
     # fold every angle to θ in [0, 90] and the sign/scale of its lift
     theta = np.where(pos, np.where(grid <= 90.0, grid, 180.0 - grid),
@@ -233,13 +255,4 @@ def extend_polar_viterna(alpha_deg, cl, cd, aspect_ratio=None, *, cd_max=None,
     back_neg = ~pos & (grid < -90.0)
     g_cl = np.select([front, back_pos, back_neg], [v_cl, -r * lift, r * lift], -r * lift)
     g_cd = v_cd
-
-    out_alpha = np.concatenate([m_alpha, grid])
-    order = np.argsort(out_alpha, kind="stable")
-    frame = pd.DataFrame({
-        "alpha_deg": out_alpha[order],
-        "cl": np.concatenate([m_cl, g_cl])[order],
-        "cd": np.concatenate([m_cd, g_cd])[order],
-        "source": np.array(["measured"] * m_alpha.size + ["viterna"] * grid.size)[order],
-    })
-    return frame.reset_index(drop=True)
+    return g_cl, g_cd
