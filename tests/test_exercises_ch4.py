@@ -120,7 +120,9 @@ def test_ex_4_3_2_2_3_height_for_one_hertz():
 
 
 def test_ex_4_3_2_2_4_centrifugal_stiffening_by_mode():
-    stations = wecode.tapered_beam_stations(**wecode.beams.figures.EXAMPLE_BLADE, n_masses=100)
+    from wecode.beams.figures import EXAMPLE_BLADE
+
+    stations = wecode.tapered_beam_stations(**EXAMPLE_BLADE, n_masses=100)
     pair = wecode.myklestad_frequencies(*stations, np.array([0.0, 3.0]), 3)
     gain = 100 * (pair[1] / pair[0] - 1)
     np.testing.assert_allclose(gain, [19.70, 4.12, 1.61], atol=0.01)
