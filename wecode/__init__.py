@@ -23,7 +23,7 @@ from ._registry import (Equation, RegistryError, catalogue, equation,  # noqa: F
 from ._topics import TOPICS as _TOPICS
 from . import errata  # noqa: F401
 
-__version__ = "0.1.0"
+__version__ = "0.1.0"  # the one place the version is written (pyproject.toml reads it)
 
 _PACKAGES = {name: _importlib.import_module(f"{__name__}.{name}") for name in _TOPICS}
 globals().update(_PACKAGES)

@@ -4,7 +4,9 @@
   for every row of a batch at once;
 * :func:`bisect_brackets` (plain bisection, a fixed number of halvings) and :func:`illinois`
   (safeguarded regula falsi, superlinear) refine the brackets it returns;
-* :func:`first_root` is the two together: the first root of ``f`` in [lo, hi], element-wise.
+* :func:`first_root` is the two together: the first root of ``f`` in [lo, hi], element-wise;
+* :func:`scan_refine` tries the sign changes of each row in order (the last first, say) and
+  refines them until one passes the caller's test (the BEM's largest-φ root).
 
 Used by the BEM solver (Illinois), the VAWT stream tube solvers (first root), the cantilever
 frequency equation, the ideal-rotor check and Myklestad's natural frequencies.
@@ -16,7 +18,7 @@ from typing import NamedTuple
 import numpy as np
 
 __all__ = ["Brackets", "sign_changes", "scan_brackets", "bisect_brackets", "illinois",
-           "first_root"]
+           "first_root", "scan_refine"]
 
 
 class Brackets(NamedTuple):
@@ -174,3 +176,57 @@ def first_root(f, lo, hi, n_scan=10, n_iter=55):
     found = b.count > 0
     x = np.where(fa == 0.0, a, bisect_brackets(f, a, bb, n_iter, f_lo=fa))
     return np.where(found, x, np.nan), found
+
+
+def scan_refine(f, accept, grid, values, cells, from_top=True, n_try=4, n_iter=60):
+    """Refine, row by row, the first acceptable root among a tabulated function's sign changes.
+
+    Each row's sign-change cells are tried in order (the largest x first when ``from_top``,
+    else the smallest), at most ``n_try`` per row; each is refined by :func:`illinois` and
+    kept if ``accept`` says so (a sign change across a jump is not a root).  Only the rows
+    still without a root go on to their next cell.
+
+    Parameters
+    ----------
+    f : callable
+        ``f(x, rows)``: the function at ``x`` (1-D) for the rows ``rows`` (indices).
+    accept : callable
+        ``accept(x, rows)``: bool array, True where ``x`` is a root to keep.
+    grid : numpy.ndarray, shape (m,)
+        The grid, increasing.
+    values : numpy.ndarray, shape (n, m), or callable
+        The function on the grid, or ``values(rows, cell) -> (f(grid[cell]),
+        f(grid[cell + 1]))`` for the rows ``rows``.
+    cells : numpy.ndarray of bool, shape (n, m - 1)
+        Candidate cells (e.g. :func:`sign_changes`).
+
+    Returns
+    -------
+    root : numpy.ndarray
+        The accepted root of each row, NaN where none.
+    found : numpy.ndarray of bool
+    cell : numpy.ndarray of int
+        The cell of each accepted root, −1 where none.
+    """
+    n, m1 = cells.shape
+    root = np.full(n, np.nan)
+    cell_out = np.full(n, -1)
+    rows = np.arange(n)
+    sub = cells
+    for _ in range(n_try):
+        cell = (m1 - 1 - np.argmax(sub[:, ::-1], axis=1)) if from_top else np.argmax(sub, axis=1)
+        has = sub[np.arange(rows.size), cell]
+        rows, cell = rows[has], cell[has]
+        if rows.size == 0:
+            break
+        f_lo, f_hi = (values(rows, cell) if callable(values) else
+                      (values[rows, cell], values[rows, cell + 1]))
+        x = illinois(lambda xs, sel, r=rows: f(xs, r[sel]), grid[cell], grid[cell + 1],
+                     f_lo, f_hi, n_iter)
+        ok = accept(x, rows)
+        root[rows[ok]] = x[ok]
+        cell_out[rows[ok]] = cell[ok]
+        rows, cell = rows[~ok], cell[~ok]
+        sub = cells[rows]                  # a copy: the tried cells are struck off
+        sub[np.arange(rows.size), cell] = False
+    return root, cell_out >= 0, cell_out

@@ -19,11 +19,14 @@ from __future__ import annotations
 import numpy as np
 
 from .._deprecation import deprecated_alias
+from .._lazy import lazy_module
 from .._registry import implements
 from ..constants import AIR_DENSITY, BETZ_LIMIT
 from .._validation import (as_float_array, check_nonnegative, check_positive,
                            check_positive_because, check_range, check_samples,
                            scalar_or_array)
+
+integrate = lazy_module("scipy.integrate")   # loaded on first use (light import)
 
 __all__ = ["IDEAL_THRUST_COEFFICIENT", "IDEAL_POWER_COEFFICIENT", "AIR_DENSITY",
            "rotor_thrust", "root_flap_moment", "root_flap_moment_integral",
@@ -371,7 +374,7 @@ def root_edgewise_shear(r, force_per_length):
         S_ζ [N].
     """
     r, f = check_samples("r", r, "force_per_length", force_per_length)
-    return scalar_or_array(np.trapezoid(f, r, axis=-1))
+    return scalar_or_array(integrate.trapezoid(f, r, axis=-1))
 
 
 def ideal_rotor_loads(wind_speed, radius, tsr, blades, air_density=AIR_DENSITY):
