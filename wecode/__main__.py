@@ -1,8 +1,48 @@
-"""Command line: ``python -m wecode figure 3.33 -o fig.png`` and ``python -m wecode equation 3.145``."""
+"""Command line of wecode: the textbook's figures to files, its equations by number.
+
+Examples::
+
+    wecode figure 3.33 -o fig.png                  # png, svg or pdf by suffix
+    wecode figure 3.34 --lift-to-drag inf 100 50 25 -o fig.svg
+    wecode equation 3.145
+    wecode list equations
+
+(``python -m wecode`` is the same program.)  A mistake in the input (an unknown equation or
+figure, a parameter out of range, a file that cannot be written) is reported on one line on
+standard error with exit status 2; the program never prints a traceback for it.
+"""
 from __future__ import annotations
 
 import argparse
+import inspect
+import os
+import pathlib
 import sys
+
+# Figure parameters of the command line: option -> (keyword of the figure functions, type,
+# help).  An option is accepted for the figures whose function has that keyword; the figure
+# function validates the values (ValueError naming the keyword).
+_FIGURE_OPTIONS = {
+    "--blades": ("blades", int, "number(s) of blades B (Figures 3.31, 3.33, 3.34)"),
+    "--lift-to-drag": ("lift_to_drag", float,
+                       "lift-to-drag ratio(s) C_l/C_d, 'inf' for no drag (Figure 3.34)"),
+    "--design-tsr": ("design_tsr", float, "design tip speed ratio (Figure 3.31)"),
+    "--radius": ("radius", float, "rotor radius in m (Figure 3.31)"),
+    "--hub-radius": ("hub_radius", float, "hub radius in m (Figure 3.31)"),
+    "--n-elements": ("n_elements", int, "number of blade elements (Figure 3.31)"),
+}
+
+
+class UserError(Exception):
+    """A mistake in the user's input: reported on one line, exit status 2."""
+
+
+def _prog() -> str:
+    """The program name as invoked: ``wecode`` (console script) or ``python -m wecode``."""
+    name = pathlib.Path(sys.argv[0] if sys.argv and sys.argv[0] else "wecode").name
+    if name in {"__main__.py", "-c", ""} or name.startswith("python"):
+        return "python -m wecode"
+    return name.removesuffix(".exe")
 
 
 def _equation(args) -> int:
@@ -10,9 +50,8 @@ def _equation(args) -> int:
 
     try:
         info = equation_info(args.number)
-    except KeyError as exc:
-        print(f"wecode: {exc.args[0]}", file=sys.stderr)
-        return 2
+    except (KeyError, ValueError) as exc:
+        raise UserError(exc.args[0]) from None
     print(f"Equation ({info.number}), Section {info.section} {info.section_title}")
     if not info.implemented:
         print("not implemented yet")
@@ -23,29 +62,81 @@ def _equation(args) -> int:
     return 0
 
 
+def _figure_kwargs(number: str, function, args) -> dict:
+    """Keyword arguments for the figure function from the figure options given."""
+    params = inspect.signature(function).parameters
+    kwargs = {}
+    for option, (keyword, _, _) in _FIGURE_OPTIONS.items():
+        values = getattr(args, keyword)
+        if values is None:
+            continue
+        if keyword not in params:
+            takers = _figures_taking(keyword)
+            raise UserError(f"figure {number} has no parameter {option}"
+                            + (f" (figure{'s' if len(takers) > 1 else ''} "
+                               f"{', '.join(takers)} take{'' if len(takers) > 1 else 's'} it)"
+                               if takers else ""))
+        default = params[keyword].default
+        single = default is inspect.Parameter.empty or not isinstance(default, (tuple, list))
+        if single and len(values) != 1:
+            raise UserError(f"figure {number}: {option} takes one value, got {len(values)}")
+        kwargs[keyword] = values[0] if single else tuple(values)
+    return kwargs
+
+
+def _figures_taking(keyword: str) -> list[str]:
+    from ._figures import available_figures, figure_info
+
+    return [n for n in available_figures()
+            if keyword in inspect.signature(figure_info(n).function).parameters]
+
+
 def _figure(args) -> int:
     import matplotlib
 
     matplotlib.use("Agg")
-    from ._figures import figure_info, save_figure
+    import matplotlib.pyplot as plt
+
+    from ._figures import figure_info
 
     try:
         info = figure_info(args.number)
-        path = save_figure(args.number, args.output, dpi=args.dpi)
-    except (KeyError, ValueError) as exc:
-        print(f"wecode: {exc.args[0]}", file=sys.stderr)
-        return 2
+    except KeyError as exc:
+        raise UserError(exc.args[0]) from None
+    path = pathlib.Path(args.output)
+    suffix = path.suffix.lower().lstrip(".")
+    if suffix not in {"png", "svg", "pdf"}:
+        raise UserError(f"output file must end in .png, .svg or .pdf, got {path.name!r}")
+    if not path.parent.is_dir():
+        raise UserError(f"cannot write {path}: the directory {path.parent} does not exist")
+    if args.dpi <= 0:
+        raise UserError(f"--dpi must be a positive number of dots per inch, got {args.dpi}")
+    kwargs = _figure_kwargs(info.number, info.function, args)
+    try:
+        fig = info.function(**kwargs)
+    except ValueError as exc:
+        message = str(exc)
+        for option, (keyword, _, _) in _FIGURE_OPTIONS.items():
+            if keyword in kwargs and message.startswith(f"{keyword} "):
+                message = option + message[len(keyword):]
+        raise UserError(f"figure {info.number}: {message}") from None
+    try:
+        fig.savefig(path, dpi=args.dpi, bbox_inches="tight")
+    except OSError as exc:
+        raise UserError(f"cannot write {path}: {exc.strerror or exc}") from None
+    finally:
+        plt.close(fig)
     print(f"Figure {info.number} written to {path}")
     return 0
 
 
 def _list(args) -> int:
-    from ._figures import available_figures
+    from ._figures import available_figures, figure_info
     from ._registry import catalogue
 
     if args.what == "figures":
         for n in available_figures():
-            print(n)
+            print(f"{n}\t{figure_info(n).caption}" if args.captions else n)
     else:
         for eq in catalogue():
             status = eq.qualname if eq.implemented else "not implemented yet"
@@ -53,22 +144,58 @@ def _list(args) -> int:
     return 0
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m wecode", description=__doc__)
-    sub = parser.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("equation", help="show an equation's title, LaTeX and function")
+def _parser(prog: str) -> argparse.ArgumentParser:
+    from . import __version__
+
+    parser = argparse.ArgumentParser(
+        prog=prog, description=__doc__.split("\n\n")[0].strip(),
+        epilog=f"Run '{prog} COMMAND --help' for a command's options.")
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    p = sub.add_parser("equation", help="show an equation's title, LaTeX and function",
+                       description="Show a numbered equation of the textbook: its section, "
+                                   "title, LaTeX and the function that implements it.")
     p.add_argument("number", help="equation number, e.g. 3.145 or 4.33a")
     p.set_defaults(run=_equation)
-    p = sub.add_parser("figure", help="draw a figure of the book to a file")
-    p.add_argument("number", help="figure number, e.g. 3.33")
+    p = sub.add_parser("figure", help="draw a figure of the textbook to a file",
+                       description="Draw a figure to a file (png, svg or pdf by suffix). "
+                                   "The figure options change the inputs the textbook varies; "
+                                   "without them the figure is the textbook's.",
+                       epilog=f"Example: {prog} figure 3.33 --blades 1 2 3 -o fig.png")
+    p.add_argument("number", help="figure number, e.g. 3.33 (see 'list figures')")
     p.add_argument("-o", "--output", required=True, help="output file (.png, .svg or .pdf)")
-    p.add_argument("--dpi", type=int, default=150)
+    p.add_argument("--dpi", type=int, default=150, help="resolution of a png (default 150)")
+    g = p.add_argument_group("figure options")
+    for option, (keyword, kind, text) in _FIGURE_OPTIONS.items():
+        g.add_argument(option, dest=keyword, type=kind, nargs="+", metavar="X", help=text)
     p.set_defaults(run=_figure)
     p = sub.add_parser("list", help="list equations or figures")
     p.add_argument("what", choices=["equations", "figures"])
+    p.add_argument("--captions", action="store_true", help="with the figures' captions")
     p.set_defaults(run=_list)
-    args = parser.parse_args(argv)
-    return args.run(args)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line; return the exit status (0 success, 2 a mistake in the input)."""
+    prog = _prog()
+    try:
+        args = _parser(prog).parse_args(argv)
+        status = args.run(args)
+        sys.stdout.flush()
+        return status
+    except UserError as exc:
+        print(f"{prog}: error: {exc}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        # The reader went away (e.g. `| head`): stop quietly.  Point stdout at devnull so that
+        # the interpreter's final flush does not fail again.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 1
+    except KeyboardInterrupt:
+        print(f"{prog}: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

@@ -1,4 +1,4 @@
-"""Registry of the numbered equations of the seed and of the functions that implement them.
+"""Registry of the numbered equations of the textbook and of the functions that implement them.
 
 Every function in wecode that implements a numbered equation of *Wind Energy Explained*
 (2nd ed.) declares it with :func:`implements`::
@@ -8,7 +8,7 @@ Every function in wecode that implements a numbered equation of *Wind Energy Exp
     def wilson_max_power_coefficient(tsr, blades, lift_to_drag=np.inf): ...
 
 Decorators may be stacked to register one function for several equations.  A number may
-be registered once only (:class:`RegistryError` otherwise), and only numbers of the seed
+be registered once only (:class:`RegistryError` otherwise), and only numbers of the textbook
 (3.110-3.178, 4.1-4.32, 4.33a, 4.33b, 4.34-4.76) are accepted.
 
 The decorator wraps the function so that the test suite can check that a test marked
@@ -27,7 +27,7 @@ from typing import Callable, Iterator
 __all__ = ["Equation", "RegistryError", "implements", "equation", "equation_info",
            "catalogue", "track_calls"]
 
-# (first, last, section number, section title) -- from the headings of the seed.
+# (first, last, section number, section title) -- from the headings of the textbook.
 _SECTIONS = [
     ("3.110", "3.116", "3.10.1.2", "Define the blade shape"),
     ("3.117", "3.136", "3.10.1.3", "Calculate rotor performance and modify blade design"),
@@ -75,12 +75,12 @@ CATALOGUE: tuple[str, ...] = tuple(_numbers())
 
 
 class RegistryError(RuntimeError):
-    """An equation number registered twice, or a number that is not in the seed."""
+    """An equation number registered twice, or a number that is not in the textbook."""
 
 
 @dataclasses.dataclass(frozen=True)
 class Equation:
-    """One numbered equation of the seed and, if implemented, its function."""
+    """One numbered equation of the textbook and, if implemented, its function."""
 
     number: str
     section: str
@@ -120,7 +120,8 @@ def implements(number: str, title: str, latex: str) -> Callable[[Callable], Call
     """
     if number not in CATALOGUE:
         raise RegistryError(
-            f"equation {number!r} is not a numbered equation of the seed "
+            f"equation {number!r} is not a numbered equation of the textbook's Sections "
+            f"3.10-3.14 or Chapter 4 "
             f"(3.110-3.178, 4.1-4.32, 4.33a, 4.33b, 4.34-4.76)")
 
     def decorate(func: Callable) -> Callable:
@@ -157,7 +158,7 @@ def equation_info(number: str) -> Equation:
     Raises
     ------
     KeyError
-        If ``number`` is not a numbered equation of the seed.
+        If ``number`` is not a numbered equation of the textbook (Sections 3.10-3.14, Chapter 4).
     """
     _import_all()
     number = str(number).strip().strip("()")
@@ -165,8 +166,8 @@ def equation_info(number: str) -> Equation:
         return _IMPLEMENTED[number]
     if number not in CATALOGUE:
         raise KeyError(
-            f"no equation {number!r} in the seed: wecode covers 3.110-3.178, 4.1-4.32, "
-            f"4.33a, 4.33b and 4.34-4.76")
+            f"no equation {number!r} in Sections 3.10-3.14 or Chapter 4 of the textbook: "
+            f"wecode covers 3.110-3.178, 4.1-4.32, 4.33a, 4.33b and 4.34-4.76")
     sec, title = _section_of(number)
     return Equation(number, sec, title)
 
@@ -181,7 +182,7 @@ def equation(number: str) -> Callable:
     Raises
     ------
     KeyError
-        If the number is not in the seed, or is in the seed but not implemented yet.
+        If the number is not in the textbook, or is in it but not implemented yet.
     """
     info = equation_info(number)
     if info.function is None:
@@ -190,7 +191,7 @@ def equation(number: str) -> Callable:
 
 
 def catalogue() -> list[Equation]:
-    """Every numbered equation of the seed, in order, implemented or not."""
+    """Every numbered equation of the textbook, in order, implemented or not."""
     return [equation_info(n) for n in CATALOGUE]
 
 

@@ -1,4 +1,4 @@
-"""Errata: printed equations of the seed that fail an independent check.
+"""Errata: printed equations of the textbook that fail an independent check.
 
 Each topic keeps its entries in ``wecode/<topic>/errata.py`` as a list ``ERRATA`` of
 :class:`Erratum`; :func:`all_errata` collects them in equation order for the book's errata page.

@@ -7,10 +7,35 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .._figures import register_figure
+from .._validation import as_float_array, check_positive, check_range
 from .drag_and_blade_number import (BETZ_LIMIT, ideal_max_power_coefficient,
                                     wilson_max_power_coefficient)
 
 __all__ = ["figure_3_33", "figure_3_34", "figure_3_30", "figure_3_31", "figure_3_32"]
+
+
+_BLADE_WORDS = {1: "one-bladed", 2: "two-bladed", 3: "three-bladed", 4: "four-bladed"}
+
+
+def _tsr_axis(tsr):
+    if tsr is None:
+        return np.linspace(0.05, 20.0, 400)
+    tsr = np.atleast_1d(check_positive("tsr", tsr))
+    if tsr.ndim != 1:
+        raise ValueError("tsr must be a one-dimensional array of tip speed ratios > 0")
+    return tsr
+
+
+def _blade_numbers(name, blades, single=False):
+    """Whole numbers (blades, elements) as a tuple of ints; ValueError naming ``name`` unless whole numbers >= 1."""
+    values = np.atleast_1d(as_float_array(name, blades))
+    if values.ndim != 1 or values.size == 0 or (single and values.size != 1):
+        what = "one whole number" if single else "one or more whole numbers"
+        raise ValueError(f"{name} must be {what} >= 1, got {blades!r}")
+    if np.any(values < 1) or np.any(values != np.round(values)):
+        what = "a whole number" if single else "whole numbers"
+        raise ValueError(f"{name} must be {what} >= 1, got {blades!r}")
+    return tuple(int(v) for v in values)
 
 
 def _optimum_cp_axes(title: str):
@@ -41,23 +66,33 @@ def _wilson(tsr, blades, lift_to_drag=np.inf):
 @register_figure("3.33", "Maximum achievable power coefficient as a function of the number of "
                  "blades, no drag (Eq. 3.145), with the ideal rotor with wake rotation and the "
                  "Betz limit")
-def figure_3_33(tsr=None):
+def figure_3_33(tsr=None, blades=(1, 2, 3)):
     """Figure 3.33: C_P,max against λ for B = 1, 2, 3 with no drag, Eq. (3.145).
 
     Parameters
     ----------
     tsr : array_like, optional
         Tip speed ratios to draw (default 0.05 to 20).
+    blades : sequence of int, default ``(1, 2, 3)``
+        Blade numbers B to draw, one curve each (the textbook's figure: 1, 2 and 3).  Each
+        a whole number ≥ 1; the fit is stated for B = 1-3.  Command line: ``--blades 1 2 3``.
 
     Returns
     -------
     matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        If ``blades`` is empty or holds a value that is not a whole number ≥ 1.
     """
-    tsr = np.linspace(0.05, 20.0, 400) if tsr is None else np.asarray(tsr, float)
+    tsr = _tsr_axis(tsr)
+    blades = _blade_numbers("blades", blades)
     fig, ax = _optimum_cp_axes("Optimum rotors with B blades, no drag (Wilson et al. fit, 3.145)")
     _references(ax, tsr)
-    for b, color in zip((3, 2, 1), ("C0", "C1", "C2")):
-        ax.plot(tsr, _wilson(tsr, b), color=color, lw=2, label=f"{b} blade{'s' if b > 1 else ''}")
+    for i, b in enumerate(sorted(blades, reverse=True)):
+        ax.plot(tsr, _wilson(tsr, b), color=f"C{i}", lw=2,
+                label=f"{b} blade{'s' if b > 1 else ''}")
     ax.axvspan(0, 4, color="0.9", zorder=-1, label="λ < 4: outside the fit's stated range")
     ax.legend(loc="lower right", fontsize=8)
     return fig
@@ -65,24 +100,41 @@ def figure_3_33(tsr=None):
 
 @register_figure("3.34", "Maximum achievable power coefficient of a three-bladed optimum rotor "
                  "as a function of the lift to drag ratio C_l/C_d (Eq. 3.145)")
-def figure_3_34(tsr=None):
+def figure_3_34(tsr=None, lift_to_drag=(np.inf, 100.0, 50.0, 25.0), blades=3):
     """Figure 3.34: C_P,max against λ for B = 3 and C_l/C_d = ∞, 100, 50, 25, Eq. (3.145).
 
     Parameters
     ----------
     tsr : array_like, optional
         Tip speed ratios to draw (default 0.05 to 20).
+    lift_to_drag : sequence of float, default ``(inf, 100, 50, 25)``
+        Lift-to-drag ratios C_l/C_d to draw, one curve each, > 0; ``numpy.inf`` for no drag
+        (the textbook's figure: ∞, 100, 50 and 25; the fit is stated for 25 to ∞).  Command
+        line: ``--lift-to-drag inf 100 50 25``.
+    blades : int, default 3
+        Number of blades B, a whole number ≥ 1 (the textbook's figure: 3).
 
     Returns
     -------
     matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        If ``lift_to_drag`` is empty or holds a value that is not > 0, or ``blades`` is not a
+        whole number ≥ 1.
     """
-    tsr = np.linspace(0.05, 20.0, 400) if tsr is None else np.asarray(tsr, float)
-    fig, ax = _optimum_cp_axes("Three-bladed optimum rotors with drag (Wilson et al. fit, 3.145)")
+    tsr = _tsr_axis(tsr)
+    ratios = np.atleast_1d(check_positive("lift_to_drag", lift_to_drag, allow_inf=True))
+    if ratios.ndim != 1 or ratios.size == 0:
+        raise ValueError("lift_to_drag must be one or more ratios > 0 (inf for no drag)")
+    (b,) = _blade_numbers("blades", blades, single=True)
+    fig, ax = _optimum_cp_axes(f"{_BLADE_WORDS.get(b, f'{b}-bladed').capitalize()} optimum "
+                               "rotors with drag (Wilson et al. fit, 3.145)")
     _references(ax, tsr)
-    for ld, color in zip((np.inf, 100, 50, 25), ("C0", "C1", "C2", "C3")):
+    for i, ld in enumerate(sorted(ratios, reverse=True)):
         label = "$C_d = 0$" if np.isinf(ld) else f"$C_l/C_d = {ld:g}$"
-        ax.plot(tsr, _wilson(tsr, 3, ld), color=color, lw=2, label=label)
+        ax.plot(tsr, _wilson(tsr, b, ld), color=f"C{i}", lw=2, label=label)
     ax.axvspan(0, 4, color="0.9", zorder=-1, label="λ < 4: outside the fit's stated range")
     # Low, between the shaded band and λ ≈ 13: in the lower right corner the legend hid the
     # C_l/C_d = 25 curve at high λ.
@@ -92,13 +144,19 @@ def figure_3_34(tsr=None):
 
 # ------------------------------------------------------------------ Sections 3.10-3.11
 
-def example_design(linearize=False):
+def example_design(linearize=False, *, tsr=7.0, blades=3, radius=5.0, hub_radius=0.5,
+                   n_elements=20):
     """The worked example of Section 3.10: λ = 7, B = 3, R = 5 m, hub 0.5 m, 20 elements,
-    S809 (FAST table), designed by :func:`wecode.design_rotor`."""
+    S809 (FAST table), designed by :func:`wecode.design_rotor`.
+
+    The keywords change the design inputs; the linear blade (``linearize``) is fitted over
+    50 % to 90 % of the radius (2.5 m to 4.5 m for the example).
+    """
     from .airfoil import s809_airfoil
     from .design import design_rotor
-    return design_rotor(7.0, 3, 5.0, s809_airfoil(), n_elements=20, hub_radius=0.5,
-                        linearize=linearize, span=(2.5, 4.5) if linearize else None)
+    span = (0.5 * radius, 0.9 * radius) if linearize else None
+    return design_rotor(tsr, blades, radius, s809_airfoil(), n_elements=n_elements,
+                        hub_radius=hub_radius, linearize=linearize, span=span)
 
 
 @register_figure("3.30", "Graphical solution of Method 1 for one blade element: the airfoil's "
@@ -139,19 +197,55 @@ def figure_3_30(element=13):
 @register_figure("3.31", "C_P-λ curve of the three-bladed rotor designed for λ = 7 by the "
                  "procedure of Section 3.10.1 with the S809 airfoil (FAST table, stall "
                  "included), optimum and linearised blade, Method 2 with tip loss")
-def figure_3_31(tsr=None):
+def figure_3_31(tsr=None, design_tsr=7.0, blades=3, radius=5.0, hub_radius=0.5,
+                n_elements=20):
     """Figure 3.31: C_P against λ (0-16) of the example rotor (:func:`example_design`).
 
     Optimum blade (steps 5-6 of Section 3.10.1) and the linearised blade of step 7, solved by
     Method 2 with tip loss and the S809 table of the FAST model of the NREL Phase VI rotor
-    (OSU measurements, Re = 0.75e6, extended by Viterna), blade pitch of the design.
+    (OSU measurements, Re = 0.75e6, extended by Viterna), blade pitch of the design.  The
+    defaults are the design inputs of the worked example; the textbook's figure is a sample
+    curve for a high tip speed ratio rotor.
+
+    Parameters
+    ----------
+    tsr : array_like, optional
+        Tip speed ratios at which C_P is computed (default 0.1 to 16), > 0.
+    design_tsr : float, default 7.0
+        Design tip speed ratio λ_design of step 2 [-], > 0.  Command line: ``--design-tsr 7``.
+    blades : int, default 3
+        Number of blades B of step 3 [-], a whole number ≥ 1.  Command line: ``--blades 3``.
+    radius : float, default 5.0
+        Rotor radius R of step 1 [m], > 0.  Command line: ``--radius 5``.
+    hub_radius : float, default 0.5
+        Radius where the blade starts [m], ≥ 0 and < ``radius``.  Command line:
+        ``--hub-radius 0.5``.
+    n_elements : int, default 20
+        Number of equal blade elements of step 5 [-], a whole number ≥ 1.  Command line:
+        ``--n-elements 20``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        If a design input is outside the range given above (the message names it).
     """
     from .drag_and_blade_number import wilson_max_power_coefficient  # noqa: F401
-    tsr = np.linspace(0.1, 16.0, 160) if tsr is None else np.asarray(tsr, float)
+    tsr = np.linspace(0.1, 16.0, 160) if tsr is None else _tsr_axis(tsr)
+    design_tsr = float(check_positive("design_tsr", design_tsr))
+    (blades,) = _blade_numbers("blades", blades, single=True)
+    radius = float(check_positive("radius", radius))
+    hub_radius = float(check_range("hub_radius", hub_radius, 0.0, radius, high_inclusive=False))
+    (n_elements,) = _blade_numbers("n_elements", n_elements, single=True)
+    design = dict(tsr=design_tsr, blades=blades, radius=radius, hub_radius=hub_radius,
+                  n_elements=n_elements)
     fig, ax = plt.subplots(figsize=(7.0, 4.6))
     for lin, color, label in ((False, "C0", "Optimum blade (3.110)-(3.114)"),
                               (True, "C1", "Linearised blade (3.115)-(3.116)")):
-        d = example_design(linearize=lin)
+        d = example_design(linearize=lin, **design)
         cp = d.rotor.cp(tsr, d.pitch_deg)
         ax.plot(np.concatenate([[0.0], tsr]), np.concatenate([[0.0], cp]), color=color, lw=2,
                 label=f"{label}: max {cp.max():.3f} at λ = {tsr[cp.argmax()]:.1f}")
@@ -161,7 +255,8 @@ def figure_3_31(tsr=None):
     ax.set_ylim(-0.1, 0.65)
     ax.set_xlabel("Tip speed ratio, λ")
     ax.set_ylabel("Power coefficient, $C_P$")
-    ax.set_title("R = 5 m, B = 3, designed for λ = 7, S809 airfoil (FAST table)", fontsize=10)
+    ax.set_title(f"R = {radius:g} m, B = {blades}, designed for λ = {design_tsr:g}, "
+                 "S809 airfoil (FAST table)", fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(loc="upper right", fontsize=8)
     return fig
