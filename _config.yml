@@ -39,8 +39,10 @@ bibtex_bibfiles:
 sphinx:
   extra_extensions:
     - sphinx_exercise
+    - numpydoc
   local_extensions:
     wecode_book: book/_ext
+    wecode_api: book/_ext
   config:
     nitpicky: true
     nb_execution_raise_on_error: true

@@ -32,5 +32,17 @@ parts:
           - file: book/hinge_spring/4_4_2_hinge_spring_model
   - caption: "Reference"
     chapters:
+      - file: book/api/index
+        sections:
+          - file: book/api/hawt
+          - file: book/api/vawt
+          - file: book/api/mechanics
+          - file: book/api/vibrations
+          - file: book/api/beams
+          - file: book/api/loads
+          - file: book/api/hinge_spring
+          - file: book/api/figures
+          - file: book/api/derivations
+          - file: book/api/package
       - file: book/equation_index
       - file: book/errata

@@ -108,7 +108,7 @@ class GyroscopicPrecession:
     angular_momentum: sp.Matrix   #: H(t) = JΩ (cos ωt, sin ωt, 0), precessing about z
     moment: sp.Matrix             #: dH/dt, the moment needed (4.5)
     cross_product: sp.Matrix      #: ω ẑ × JΩ (4.14)
-    magnitude: sp.Expr            #: |dH/dt| = JΩω (4.12)
+    magnitude: sp.Expr            #: magnitude of dH/dt, JΩω (4.12)
 
 
 def gyroscopic_precession() -> GyroscopicPrecession:

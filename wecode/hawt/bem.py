@@ -168,7 +168,7 @@ def tip_loss_factor(blades, r_over_R, phi):
     -------
     numpy.ndarray
         F in [0, 1]: 0 at the tip (r = R), → 1 as sin φ → 0 inboard of the tip.
-        |sin φ| is used so the factor is also defined for φ < 0.
+        The absolute value of sin φ is used so the factor is also defined for φ < 0.
     """
     b = check_range("blades", blades, 1.0)
     x = check_range("r_over_R", r_over_R, 0.0, 1.0, low_inclusive=False)

@@ -27,7 +27,10 @@ def _tsr_axis(tsr):
 
 
 def _blade_numbers(name, blades, single=False):
-    """Whole numbers (blades, elements) as a tuple of ints; ValueError naming ``name`` unless whole numbers >= 1."""
+    """Whole numbers (blades, elements) as a tuple of ints.
+
+    ``ValueError`` naming ``name`` unless they are whole numbers >= 1 (one only if ``single``).
+    """
     values = np.atleast_1d(as_float_array(name, blades))
     if values.ndim != 1 or values.size == 0 or (single and values.size != 1):
         what = "one whole number" if single else "one or more whole numbers"
@@ -166,8 +169,8 @@ def figure_3_30(element=13):
     """Figure 3.30: graphical solution for α and C_l of one element (Method 1).
 
     The element (default index 13, r/R = 0.71) of the linearised example rotor
-    (:func:`example_design`) at its design tip speed ratio λ = 7, with the tip loss factor of
-    the converged solution.
+    (``wecode.hawt.figures.example_design()``) at its design tip speed ratio λ = 7, with the
+    tip loss factor of the converged solution.
     """
     from .bem import method1_graphical_solution
     d = example_design(linearize=True)
@@ -199,7 +202,9 @@ def figure_3_30(element=13):
                  "included), optimum and linearised blade, Method 2 with tip loss")
 def figure_3_31(tsr=None, design_tsr=7.0, blades=3, radius=5.0, hub_radius=0.5,
                 n_elements=20):
-    """Figure 3.31: C_P against λ (0-16) of the example rotor (:func:`example_design`).
+    """Figure 3.31: C_P against λ (0-16) of the worked example's rotor of Section 3.10.
+
+    The rotor is designed by ``wecode.hawt.figures.example_design()``.
 
     Optimum blade (steps 5-6 of Section 3.10.1) and the linearised blade of step 7, solved by
     Method 2 with tip loss and the S809 table of the FAST model of the NREL Phase VI rotor
@@ -307,8 +312,9 @@ def wf1_element_curves(alpha_deg=None):
                  "UMass WF-1 (NACA 4415 fit): empirical C_l, the exact and the simplified "
                  "required-lift curves, and the axial induction factor")
 def figure_3_32():
-    """Figure 3.32 for the element :data:`WF1_ELEMENT` (assumed r/R, chord and twist: see
-    :func:`wf1_element_curves`)."""
+    """Figure 3.32 for the element ``wecode.hawt.figures.WF1_ELEMENT``.
+
+    The r/R, chord and twist are assumed: see ``wecode.hawt.figures.wf1_element_curves()``."""
     g = wf1_element_curves()
     al = g["alpha_deg"]
     fig, ax = plt.subplots(figsize=(7.0, 4.6))

@@ -177,7 +177,7 @@ def figure_4_4_frequency_vs_speed(match_speed=3.0, blade=None, n_stations=100):
         Rotor speed at which the model is matched to the beam [rad/s].
     blade : dict, optional
         ``length`` [m], ``mass_per_length`` [kg/m], ``bending_stiffness`` [N m²]
-        (default :data:`EXAMPLE_BLADE`).
+        (default ``wecode.hinge_spring.figures.EXAMPLE_BLADE``, a uniform 20 m blade).
     n_stations : int, default 100
         Number of lumped masses in the Myklestad model.
 

@@ -193,7 +193,7 @@ def linearize_airfoil(airfoil, alpha_max_deg=4.0, tol=1e-3):
     alpha_max_deg : float, default 4
         Half-width of the fitting range [deg], in (0, 15].
     tol : float, default 1e-3
-        Largest allowed asymmetry |C_l(α) + C_l(−α)| and |C_d(α) − C_d(−α)| [-].
+        Largest allowed asymmetry abs(C_l(α) + C_l(−α)) and abs(C_d(α) − C_d(−α)) [-].
 
     Returns
     -------

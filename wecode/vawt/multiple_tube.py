@@ -216,7 +216,7 @@ def streamtube_induction_term(azimuth, tsr, a, solidity, airfoil):
               \frac{\cos(\varphi + \alpha)}{|\cos\varphi|}
 
     with U_rel/U from (3.147) and α from (3.149) at the tube's a.  The book writes cos φ for
-    the half circle where it is positive; with |cos φ| the term is the same at the tube's two
+    the half circle where it is positive; with abs(cos φ) the term is the same at the tube's two
     crossings φ and π − φ for a symmetric airfoil (there α changes sign, C_l too, and
     cos(φ + α) changes sign).  For an asymmetric airfoil the two crossings differ, and
     :func:`multiple_streamtube` uses their mean, the exact form of (3.176) with two passes.

@@ -81,7 +81,7 @@ class SandiaComparison:
     predicted: np.ndarray    #: model C_P [-], NaN where the model has no solution (a ≥ 1/2)
     converged: np.ndarray    #: where the model has a solution
     rms: float               #: RMS of predicted − measured where converged [-]
-    max_abs: float           #: largest |predicted − measured| where converged [-]
+    max_abs: float           #: largest abs(predicted − measured) where converged [-]
     measured_peak: tuple     #: (λ, C_P) of the largest measured C_P
     predicted_peak: tuple    #: (λ, C_P) of the largest predicted C_P
 
