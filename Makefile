@@ -10,7 +10,7 @@ MATHJAX := book/_static/mathjax/tex-mml-chtml.js
 export PYTHONPATH := $(CURDIR)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: all book test install unit notebooks chromium benchmarks pages clean refresh-notebooks
+.PHONY: all book test install unit notebooks chromium benchmarks pages clean refresh-notebooks pdf
 
 all: test
 
@@ -36,6 +36,13 @@ pages: install
 book: install pages
 	rm -rf _build/html _build/jupyter_execute
 	$(VENV)/bin/jupyter-book build . --warningiserror --nitpick --keep-going --quiet
+
+# The whole book as one PDF, _build/pdf/wecode.pdf: the HTML book printed page by page by headless
+# Chromium, joined by pypdf with a contents page and an outline.  Builds the book if there is none;
+# after a change run `make book` first (the PDF prints the current HTML build).
+pdf: install chromium
+	@test -f _build/html/index.html || $(MAKE) book
+	$(PY) book/make_pdf.py
 
 # Debian's Chromium and ChromeDriver for the browser test.
 chromium:

@@ -155,7 +155,8 @@ def collect() -> Catalogue:
         kind = _kind(obj)
         if kind == "module" and page == "package" and full in (
                 "wecode.vawt", "wecode.figures", "wecode.derivations"):
-            continue                      # these modules have their own pages
+            names.add(full)               # these modules have their own pages
+            continue
         candidates = _submodules(packages[page]) if page != "package" else []
         module = full if kind == "module" else _defining_module(obj, full.rsplit(".", 1)[1],
                                                                 candidates)

@@ -1,0 +1,449 @@
+"""The whole book as one PDF: ``_build/pdf/wecode.pdf`` (``make pdf``).
+
+The HTML book (``make book``) is printed page by page by headless Chromium (the Debian
+``chromium`` with ``chromedriver``, as for the browser test), so the math is MathJax's and the
+figures are the book's own.  For each page, in the order of ``_toc.yml``:
+
+1. load it from ``file://``, wait for MathJax and the images;
+2. lay it out for print at the width of the printed column (A4), with the print rules below
+   (no navigation, code wrapped instead of scrolled, figures kept whole) and display equations
+   wider than the column scaled down to fit;
+3. print it with ``Page.printToPDF`` and Chromium's outline of its headings.
+
+pypdf then joins the pages behind a title page with a table of contents (page numbers), adds
+page numbers and running titles to every page, a PDF outline (parts, chapters, sections and
+each page's headings), and turns links between the book's pages into links inside the PDF.
+
+Run ``python book/make_pdf.py [--html _build/html] [--output _build/pdf/wecode.pdf]``.
+"""
+from __future__ import annotations
+
+import argparse
+import base64
+import dataclasses
+import datetime
+import html
+import io
+import os
+import pathlib
+import shutil
+import sys
+import tempfile
+import time
+import urllib.parse
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+# A4 with 14 mm side margins: the printed column is 182 mm = 688 CSS px wide.
+PAPER_MM = (210.0, 297.0)
+MARGIN_MM = {"top": 14.0, "bottom": 18.0, "left": 14.0, "right": 14.0}
+COLUMN_PX = round((PAPER_MM[0] - MARGIN_MM["left"] - MARGIN_MM["right"]) / 25.4 * 96)
+
+PRINT_CSS = """
+@page { size: A4; }
+html, body { background: white !important; }
+body { font-size: 10.5pt !important; }
+.bd-header, .bd-header-article, .header-article, .bd-sidebar-primary, .bd-sidebar-secondary,
+.bd-footer, .bd-footer-article, .bd-footer-content, .prev-next-area, .prev-next-footer,
+.article-header-buttons, .headerlink, .copybtn, #pst-back-to-top, .search-button,
+.theme-switch-button, .skip-link, #pst-skip-link, .sidebar-toggle, .bd-search,
+.pst-async-banner-revealer, .bd-header-announcement, nav.bd-links, .onlyprint-hidden
+  { display: none !important; }
+.bd-container, .bd-container__inner, .bd-page-width, .bd-main, .bd-content,
+.bd-article-container, .bd-article { max-width: none !important; width: 100% !important;
+  margin: 0 !important; padding: 0 !important; display: block !important; }
+pre, pre code, .highlight pre, div.cell_output pre, .output pre {
+  white-space: pre-wrap !important; overflow-wrap: anywhere !important;
+  word-break: break-word !important; overflow: visible !important; max-height: none !important;
+  font-size: 8.5pt !important; }
+div.highlight, div.cell, div.cell_input, div.cell_output { overflow: visible !important; }
+img, svg, figure, .figure, div.cell_output img { max-width: 100% !important; height: auto;
+  break-inside: avoid; page-break-inside: avoid; }
+figure, .figure, table, dl.py, .admonition, div.math-wrapper, mjx-container[display="true"]
+  { break-inside: avoid; page-break-inside: avoid; }
+h1, h2, h3, h4, dt { break-after: avoid; page-break-after: avoid; }
+mjx-container[display="true"] { overflow: visible !important; max-width: 100% !important; }
+.table-wrapper, .pst-scrollable-table-container { overflow: visible !important; }
+table { font-size: 8.5pt !important; max-width: 100% !important; }
+table td, table th { overflow-wrap: anywhere; }
+a { color: #1a4f8b !important; text-decoration: none !important; }
+details:not([open]) > *:not(summary) { display: none; }
+"""
+
+# After MathJax: shrink display equations (and wide tables) that are wider than the column.
+FIT_WIDE = """
+let n = 0;
+for (const el of document.querySelectorAll('mjx-container[display="true"], table')) {
+  const avail = (el.parentElement || el).clientWidth;
+  const need = el.scrollWidth;
+  if (avail > 0 && need > avail + 1) {
+    const fs = parseFloat(getComputedStyle(el).fontSize);
+    el.style.fontSize = (fs * avail / need * 0.98) + 'px';
+    n += 1;
+  }
+}
+return n;
+"""
+
+WAIT_READY = """
+const done = arguments[arguments.length - 1];
+const images = () => Promise.all(Array.from(document.images).map(img =>
+  img.complete ? Promise.resolve() : new Promise(r => { img.onload = r; img.onerror = r; })));
+const math = () => new Promise(resolve => {
+  let k = 0;
+  const poll = () => {
+    if (window.MathJax && MathJax.startup && MathJax.startup.promise) {
+      MathJax.startup.promise.then(() => resolve('mathjax'), e => resolve('error: ' + e));
+    } else if (!document.querySelector('.math') || ++k > 400) {
+      resolve(document.querySelector('.math') ? 'mathjax did not load' : 'none');
+    } else { setTimeout(poll, 25); }
+  };
+  poll();
+});
+Promise.all([math(), images(), document.fonts ? document.fonts.ready : null])
+  .then(r => done(r[0]), e => done('error: ' + e));
+"""
+
+INSPECT = """
+const main = document.querySelector('main') || document.body;
+const h1 = main.querySelector('h1');
+return {title: h1 ? h1.textContent.replace(/[#¶]/g, '').trim() : document.title,
+        raw_tex: Array.from(document.querySelectorAll('.math'))
+                   .filter(e => !e.querySelector('mjx-container')).length};
+"""
+
+
+@dataclasses.dataclass
+class Page:
+    docname: str
+    level: int          # 0 root, 1 chapter, 2 section
+    part: str           # caption of the part ("" for the root)
+    title: str = ""
+    pdf: bytes = b""
+    n_pages: int = 0
+    start: int = 0      # index of its first page in the final PDF
+
+
+def toc_pages(root: pathlib.Path = ROOT) -> list[Page]:
+    """The book's pages in the order of ``_toc.yml``."""
+    import yaml
+
+    toc = yaml.safe_load((root / "_toc.yml").read_text("utf-8"))
+    pages = [Page(toc["root"], 0, "")]
+
+    def walk(entries, level, part):
+        for e in entries or []:
+            if "file" in e:
+                pages.append(Page(e["file"], level, part))
+            walk(e.get("sections"), level + 1, part)
+
+    for part in toc.get("parts", []):
+        walk(part.get("chapters"), 1, part.get("caption", ""))
+    return pages
+
+
+def find_chromium() -> tuple[str, str]:
+    try:  # the project's helper, where there is one
+        sys.path.insert(0, str(ROOT / "tests"))
+        import helpers  # noqa: PLC0415
+
+        finder = getattr(helpers, "find_chrome", None) or getattr(helpers, "chrome_paths", None)
+        if finder is not None:
+            found = finder()
+            if isinstance(found, tuple) and all(found):
+                return found
+    except ImportError:
+        pass
+    finally:
+        sys.path.pop(0)
+    browser = next((p for p in (shutil.which(n) for n in (
+        "chromium", "chromium-browser", "google-chrome", "google-chrome-stable")) if p), None)
+    driver = shutil.which("chromedriver")
+    if not (browser and driver):
+        raise SystemExit("make_pdf: Chromium and ChromeDriver are needed (Debian: apt-get "
+                         "install chromium chromium-driver; `make chromium` installs them)")
+    return browser, driver
+
+
+class Printer:
+    """One headless Chromium that prints pages of the book to PDF."""
+
+    def __init__(self):
+        from selenium import webdriver
+        from selenium.webdriver.chrome.service import Service
+
+        browser, driver = find_chromium()
+        self.profile = tempfile.mkdtemp(prefix="wecode-pdf-")
+        opts = webdriver.ChromeOptions()
+        opts.binary_location = browser
+        for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                     "--no-first-run", "--disable-background-networking",
+                     "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
+                     "--allow-file-access-from-files", f"--user-data-dir={self.profile}",
+                     "--hide-scrollbars", f"--window-size={COLUMN_PX},1200"):
+            opts.add_argument(flag)
+        self.driver = webdriver.Chrome(service=Service(driver), options=opts)
+        self.driver.set_page_load_timeout(120)
+        self.driver.set_script_timeout(120)
+
+    def close(self):
+        self.driver.quit()
+        shutil.rmtree(self.profile, ignore_errors=True)
+
+    def _cdp(self, cmd, **params):
+        return self.driver.execute_cdp_cmd(cmd, params)
+
+    def print_url(self, url: str, *, css: str = PRINT_CSS, outline: bool = True,
+                  margins: dict | None = None) -> tuple[bytes, dict]:
+        d = self.driver
+        self._cdp("Emulation.setEmulatedMedia", media="print")
+        self._cdp("Emulation.setDeviceMetricsOverride", width=COLUMN_PX, height=1200,
+                  deviceScaleFactor=1, mobile=False)
+        d.get(url)
+        state = d.execute_async_script(WAIT_READY)
+        d.execute_script("const s = document.createElement('style'); s.textContent = "
+                         "arguments[0]; document.head.appendChild(s);", css)
+        info = d.execute_script(INSPECT)
+        info["mathjax"] = state
+        info["fitted"] = d.execute_script(FIT_WIDE)
+        m = MARGIN_MM if margins is None else margins
+        result = self._cdp("Page.printToPDF", printBackground=True, preferCSSPageSize=False,
+                           paperWidth=PAPER_MM[0] / 25.4, paperHeight=PAPER_MM[1] / 25.4,
+                           marginTop=m["top"] / 25.4, marginBottom=m["bottom"] / 25.4,
+                           marginLeft=m["left"] / 25.4, marginRight=m["right"] / 25.4,
+                           displayHeaderFooter=False, generateDocumentOutline=outline,
+                           generateTaggedPDF=outline)
+        return base64.b64decode(result["data"]), info
+
+    def print_html(self, text: str, **kw) -> bytes:
+        with tempfile.NamedTemporaryFile("w", suffix=".html", delete=False,
+                                         encoding="utf-8") as f:
+            f.write(text)
+        try:
+            return self.print_url(pathlib.Path(f.name).as_uri(), css="", outline=False,
+                                  **kw)[0]
+        finally:
+            os.unlink(f.name)
+
+
+def _count(pdf: bytes) -> int:
+    from pypdf import PdfReader
+
+    return len(PdfReader(io.BytesIO(pdf)).pages)
+
+
+def contents_html(title: str, subtitle: str, pages: list[Page], offset: int) -> str:
+    rows = []
+    last_part = None
+    for p in pages:
+        if p.part != last_part and p.part:
+            rows.append(f'<div class="part">{html.escape(p.part)}</div>')
+        last_part = p.part
+        number = p.start + 1 + offset
+        rows.append(f'<div class="row l{p.level}"><span class="t">{html.escape(p.title)}</span>'
+                    f'<span class="dots"></span><span class="n">{number}</span></div>')
+    return f"""<!doctype html><html><head><meta charset="utf-8"><style>
+body {{ font-family: system-ui, "DejaVu Sans", sans-serif; color: #222; font-size: 10.5pt; }}
+.title {{ margin-top: 60mm; font-size: 26pt; font-weight: 600; }}
+.subtitle {{ margin-top: 4mm; font-size: 13pt; color: #444; }}
+.meta {{ margin-top: 10mm; color: #555; font-size: 10pt; line-height: 1.5; }}
+.contents {{ break-before: page; }}
+h2 {{ font-size: 16pt; margin: 0 0 6mm; }}
+.part {{ font-weight: 600; margin: 5mm 0 1.5mm; font-size: 11pt; }}
+.row {{ display: flex; align-items: baseline; margin: 1.2mm 0; }}
+.row.l0 {{ font-weight: 600; }}
+.row.l2 {{ padding-left: 7mm; color: #333; }}
+.t {{ flex: 0 1 auto; }}
+.dots {{ flex: 1 1 auto; border-bottom: 1px dotted #999; margin: 0 2mm; }}
+.n {{ flex: 0 0 auto; }}
+</style></head><body>
+<div class="title">{html.escape(title)}</div>
+<div class="subtitle">{html.escape(subtitle)}</div>
+<div class="meta">Printed from the HTML book on {datetime.date.today().isoformat()}.
+The HTML book (<code>make book</code>, <code>_build/html/index.html</code>) is the same text;
+links between its pages are links inside this file.</div>
+<div class="contents"><h2>Contents</h2>{''.join(rows)}</div>
+</body></html>"""
+
+
+def overlay_html(labels: list[tuple[str, str]]) -> str:
+    """One A4 page per PDF page with its running title and page number at the foot."""
+    bottom = MARGIN_MM["bottom"] * 0.45
+    side = MARGIN_MM["left"]
+    divs = "".join(f'<div class="p"><span class="l">{html.escape(left)}</span>'
+                   f'<span class="r">{html.escape(right)}</span></div>' for left, right in labels)
+    return f"""<!doctype html><html><head><meta charset="utf-8"><style>
+@page {{ size: A4; margin: 0; }}
+html, body {{ margin: 0; padding: 0; background: transparent; }}
+.p {{ position: relative; width: 210mm; height: 297mm; break-after: page; overflow: hidden;
+      font: 8.5pt system-ui, "DejaVu Sans", sans-serif; color: #666; }}
+.p:last-child {{ break-after: auto; }}
+.l, .r {{ position: absolute; bottom: {bottom}mm; }}
+.l {{ left: {side}mm; }}
+.r {{ right: {side}mm; }}
+</style></head><body>{divs}</body></html>"""
+
+
+def _import_outline(writer, reader, items, offset, parent):
+    """Copy ``reader``'s outline under ``parent``, shifting its pages by ``offset``."""
+    current = None
+    for item in items:
+        if isinstance(item, list):
+            if current is not None:
+                _import_outline(writer, reader, item, offset, current)
+            continue
+        try:
+            page = reader.get_destination_page_number(item)
+        except Exception:  # noqa: BLE001 - a destination pypdf cannot read
+            continue
+        if page is None or page < 0:
+            continue
+        current = writer.add_outline_item(str(item.title).strip(), offset + page,
+                                          parent=parent)
+
+
+def _relink(writer, html_dir: pathlib.Path, starts: dict[str, int]) -> int:
+    """Links to the book's own pages (file://…/x.html#a) become links to the page inside the PDF."""
+    from pypdf.generic import ArrayObject, DictionaryObject, NameObject, NumberObject
+
+    n = 0
+    base = html_dir.resolve()
+    for page in writer.pages:
+        for annot in page.get("/Annots") or []:
+            a = annot.get_object()
+            action = a.get("/A")
+            if action is None:
+                continue
+            action = action.get_object()
+            uri = str(action.get("/URI", ""))
+            if not uri.startswith("file:"):
+                continue
+            path = pathlib.Path(urllib.parse.unquote(urllib.parse.urlparse(uri).path))
+            try:
+                rel = path.resolve().relative_to(base).with_suffix("").as_posix()
+            except ValueError:
+                continue
+            if rel not in starts:
+                continue
+            target = writer.pages[starts[rel]].indirect_reference
+            a[NameObject("/A")] = DictionaryObject({
+                NameObject("/S"): NameObject("/GoTo"),
+                NameObject("/D"): ArrayObject([target, NameObject("/XYZ"), NumberObject(0),
+                                               NumberObject(842), NumberObject(0)])})
+            n += 1
+    return n
+
+
+def build(html_dir: pathlib.Path = ROOT / "_build" / "html",
+          output: pathlib.Path = ROOT / "_build" / "pdf" / "wecode.pdf",
+          pages: list[Page] | None = None, quiet: bool = False) -> dict:
+    """Print the built HTML book to one PDF; return a summary (pages, size, time, checks)."""
+    import yaml
+    from pypdf import PdfReader, PdfWriter
+
+    t0 = time.perf_counter()
+    html_dir = pathlib.Path(html_dir)
+    if not (html_dir / "index.html").exists():
+        raise SystemExit(f"make_pdf: no built book in {html_dir} (run `make book` first)")
+    pages = toc_pages() if pages is None else pages
+    config = yaml.safe_load((ROOT / "_config.yml").read_text("utf-8"))
+    from wecode import __version__
+
+    printer = Printer()
+    problems = []
+    try:
+        for p in pages:
+            path = html_dir / f"{p.docname}.html"
+            if not path.exists():
+                raise SystemExit(f"make_pdf: {path} is missing; rebuild the book")
+            p.pdf, info = printer.print_url(path.resolve().as_uri())
+            p.title = info["title"]
+            p.n_pages = _count(p.pdf)
+            if info["mathjax"] not in ("mathjax", "none") or info["raw_tex"]:
+                problems.append(f"{p.docname}: math {info['mathjax']}, {info['raw_tex']} raw")
+            if not quiet:
+                print(f"  {p.n_pages:3d} pages  {p.docname}", flush=True)
+        start = 0
+        for p in pages:
+            p.start, start = start, start + p.n_pages
+        title = config.get("title", "wecode")
+        subtitle = (f"A companion to Wind Energy Explained (2nd ed.), Sections 3.10-3.14 and "
+                    f"Chapter 4 · wecode {__version__}")
+        front = printer.print_html(contents_html(title, subtitle, pages, 0))
+        n_front = _count(front)
+        front = printer.print_html(contents_html(title, subtitle, pages, n_front))
+        assert _count(front) == n_front
+        labels = [("", "")] * n_front
+        for p in pages:
+            labels += [(f"{title.split(':')[0]} · {p.title}", f"{p.start + n_front + k + 1}")
+                       for k in range(p.n_pages)]
+        overlay = PdfReader(io.BytesIO(printer.print_html(
+            overlay_html(labels), margins={k: 0.0 for k in MARGIN_MM})))
+    finally:
+        printer.close()
+
+    writer = PdfWriter()
+    writer.append(PdfReader(io.BytesIO(front)), import_outline=False)
+    contents_item = writer.add_outline_item("Contents", min(1, n_front - 1))
+    del contents_item
+    parents: dict[str, object] = {}
+    chapter = None
+    starts = {}
+    for p in pages:
+        reader = PdfReader(io.BytesIO(p.pdf))
+        offset = len(writer.pages)
+        writer.append(reader, import_outline=False)
+        starts[p.docname] = offset
+        if p.level <= 1:
+            parent = None
+            if p.part:
+                if p.part not in parents:
+                    parents[p.part] = writer.add_outline_item(p.part, offset)
+                parent = parents[p.part]
+            item = writer.add_outline_item(p.title, offset, parent=parent)
+            chapter = item
+        else:
+            item = writer.add_outline_item(p.title, offset, parent=chapter)
+        outline = reader.outline
+        # Chromium's outline: the page's h1 first, its sections below it.
+        if len(outline) >= 1 and not isinstance(outline[0], list):
+            inner = outline[1] if len(outline) > 1 and isinstance(outline[1], list) else []
+            _import_outline(writer, reader, inner, offset, item)
+    for k, page in enumerate(writer.pages):
+        if k >= n_front:
+            page.merge_page(overlay.pages[k])
+    linked = _relink(writer, html_dir, starts)
+    writer.page_mode = "/UseOutlines"
+    writer.add_metadata({"/Title": config.get("title", "wecode"),
+                         "/Author": config.get("author", ""),
+                         "/Subject": "Wind Energy Explained, Sections 3.10-3.14 and Chapter 4"})
+    try:
+        writer.compress_identical_objects(remove_identicals=True, remove_orphans=True)
+    except Exception:  # noqa: BLE001 - older pypdf
+        pass
+    output = pathlib.Path(output)
+    output.parent.mkdir(parents=True, exist_ok=True)
+    with open(output, "wb") as f:
+        writer.write(f)
+    summary = {"output": str(output), "pages": len(writer.pages), "html_pages": len(pages),
+               "bytes": output.stat().st_size, "seconds": time.perf_counter() - t0,
+               "links": linked, "problems": problems}
+    return summary
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="make_pdf", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--html", default=str(ROOT / "_build" / "html"))
+    ap.add_argument("--output", default=str(ROOT / "_build" / "pdf" / "wecode.pdf"))
+    ap.add_argument("--quiet", action="store_true")
+    args = ap.parse_args(argv)
+    s = build(pathlib.Path(args.html), pathlib.Path(args.output), quiet=args.quiet)
+    print(f"{s['output']}: {s['pages']} pages from {s['html_pages']} HTML pages, "
+          f"{s['bytes'] / 1e6:.1f} MB, {s['links']} internal links, {s['seconds']:.0f} s")
+    for p in s["problems"]:
+        print(f"make_pdf: {p}", file=sys.stderr)
+    return 1 if s["problems"] else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
