@@ -298,8 +298,8 @@ def _import_outline(writer, reader, items, offset, parent):
             continue
         if page is None or page < 0:
             continue
-        current = writer.add_outline_item(str(item.title).strip(), offset + page,
-                                          parent=parent)
+        current = writer.add_outline_item(title=str(item.title).strip(),
+                                          page_number=offset + page, parent=parent)
 
 
 def _relink(writer, html_dir: pathlib.Path, starts: dict[str, int]) -> int:
@@ -384,8 +384,7 @@ def build(html_dir: pathlib.Path = ROOT / "_build" / "html",
 
     writer = PdfWriter()
     writer.append(PdfReader(io.BytesIO(front)), import_outline=False)
-    contents_item = writer.add_outline_item("Contents", min(1, n_front - 1))
-    del contents_item
+    writer.add_outline_item(title="Contents", page_number=min(1, n_front - 1))
     parents: dict[str, object] = {}
     chapter = None
     starts = {}
@@ -398,12 +397,15 @@ def build(html_dir: pathlib.Path = ROOT / "_build" / "html",
             parent = None
             if p.part:
                 if p.part not in parents:
-                    parents[p.part] = writer.add_outline_item(p.part, offset)
+                    parents[p.part] = writer.add_outline_item(title=p.part,
+                                                              page_number=offset)
                 parent = parents[p.part]
-            item = writer.add_outline_item(p.title, offset, parent=parent)
+            item = writer.add_outline_item(title=p.title, page_number=offset,
+                                           parent=parent)
             chapter = item
         else:
-            item = writer.add_outline_item(p.title, offset, parent=chapter)
+            item = writer.add_outline_item(title=p.title, page_number=offset,
+                                           parent=chapter)
         outline = reader.outline
         # Chromium's outline: the page's h1 first, its sections below it.
         if len(outline) >= 1 and not isinstance(outline[0], list):

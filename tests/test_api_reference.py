@@ -148,7 +148,10 @@ def built_entries():
 
 
 def test_every_name_has_an_entry_in_the_html(catalogue, built_entries):
-    missing = sorted(catalogue.names - set(built_entries))
+    modules = set()
+    for path in (HTML / "book" / "api").glob("*.html"):
+        modules |= set(re.findall(r'id="module-([\w.]+)"', path.read_text("utf-8")))
+    missing = sorted(catalogue.names - set(built_entries) - modules)
     assert not missing, missing
 
 
@@ -176,7 +179,7 @@ def test_figure_parameters_are_documented(built_entries):
         body = built_entries[name][1]
         for p in params:
             assert re.search(rf">{p}<", body), (name, p)
-        assert "Command line" in body
+        assert "Command line" in re.sub(r"\s+", " ", body), name
 
 
 def test_chapters_link_the_functions_they_use(api, catalogue):
@@ -184,7 +187,7 @@ def test_chapters_link_the_functions_they_use(api, catalogue):
     src = api.scan_sources(ROOT, catalogue)
     for docname, names in src.used.items():
         text = (HTML / f"{docname}.html").read_text("utf-8")
-        m = re.search(r'<div class="admonition wecode-api-used.*?</div>', text, re.S)
+        m = re.search(r'<div class="[^"]*wecode-api-used.*?</div>', text, re.S)
         assert m, docname
         for name in names:
             assert f"#{name}\"" in m.group(0), (docname, name)

@@ -411,7 +411,7 @@ def _process_docstring(app, what, name, obj, options, lines) -> None:
     numbers = getattr(obj, "__wecode_equations__", None) or []
     if numbers:
         infos = [equation_info(n) for n in numbers]
-        items = "; ".join(f"{_eq_ref(i.number, src)} {i.title} (Section {i.section})"
+        items = "; ".join(f"{_eq_ref(i.number, src)}: {i.title} (Section {i.section})"
                           for i in infos)
         extra.append(f"**Implements** Eq. {items}." if len(infos) == 1 else
                      f"**Implements** Eqs. {items}.")
@@ -427,9 +427,10 @@ def _process_docstring(app, what, name, obj, options, lines) -> None:
         extra.append("**Used on** " + ", ".join(f":doc:`/{p}`" for p in pages) + ".")
     if not extra:
         return
-    try:
-        at = lines.index("") + 1
-    except ValueError:
+    # after the summary: the first blank line that follows text
+    first = next((i for i, line in enumerate(lines) if line.strip()), len(lines))
+    at = next((i + 1 for i in range(first, len(lines)) if not lines[i].strip()), None)
+    if at is None:
         lines.append("")
         at = len(lines)
     block = []
