@@ -20,7 +20,7 @@ html:
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false
-  use_download_button: false   # not committed; no launch or download buttons
+  use_download_button: false   # Jupyter Book 1.0.4 does not pass this on: see html_theme_options below
   home_page_in_navbar: true
 
 launch_buttons:
@@ -37,11 +37,15 @@ bibtex_bibfiles:
   - book/references.bib
 
 sphinx:
+  # Merge `config` into what Jupyter Book computes (instead of replacing whole dicts), so that
+  # html_theme_options below adds use_download_button to the theme options built from `html:`.
+  recursive_update: true
   extra_extensions:
     - sphinx_exercise
     - numpydoc
   local_extensions:
     wecode_book: book/_ext
+    wecode_search: book/_ext
     wecode_api: book/_ext
   config:
     nitpicky: true
@@ -49,6 +53,16 @@ sphinx:
     nb_execution_show_tb: true
     nb_merge_streams: true
     html_static_path: ["book/_static"]
+    # Layout for any screen and for print (display math scrolls in its own box, code fits the
+    # column, print wraps code); see the comments in the files.
+    html_css_files: ["wecode.css"]
+    html_js_files: ["wecode.js"]
+    # Figures carry their own numbers in the caption ("Figure 3.33", "Figure W3.1"); Sphinx's
+    # automatic "Fig. N" (numfig is forced on by sphinx-exercise, which numbers exercises with
+    # it) is printed as nothing ("%.0s" formats the number as an empty string) and hidden by
+    # wecode.css.  Cross-reference figures by label with explicit text: [Figure 3.33](fig-3-33).
+    numfig_format:
+      figure: "%.0s"
     mathjax_path: "mathjax/tex-mml-chtml.js"
     mathjax3_config:
       tex:
@@ -56,4 +70,11 @@ sphinx:
     html_context:
       default_mode: light
     html_show_sourcelink: false
-    suppress_warnings: []
+    html_theme_options:
+      use_download_button: false   # no .md/.ipynb/.pdf download menu (the book links its notebooks)
+    # myst-parser 3 warns "No footnote definitions found" for every {footcite} (it looks only
+    # for Markdown footnote definitions; sphinxcontrib-bibtex makes the footnotes itself in
+    # {footbibliography}).  A footcite without an entry still fails (bibtex's own warning).
+    suppress_warnings: ["myst.footnote"]
+    # ... and it would end such a page with a transition (a docutils error).
+    myst_footnote_transition: false

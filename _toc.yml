@@ -32,6 +32,8 @@ parts:
           - file: book/hinge_spring/4_4_2_hinge_spring_model
   - caption: "Reference"
     chapters:
+      - file: book/reference/nomenclature
+      - file: book/reference/validation
       - file: book/api/index
         sections:
           - file: book/api/hawt
@@ -45,4 +47,6 @@ parts:
           - file: book/api/derivations
           - file: book/api/package
       - file: book/equation_index
+        sections:
+          - file: book/reference/test_sources
       - file: book/errata

@@ -4,15 +4,15 @@ import warnings
 import numpy as np
 import pytest
 import sympy as sp
-from scipy import integrate, optimize
+from scipy import optimize
 
 import wecode
 from wecode.derivations import betz_limit
+from wecode.validation import TABLE_3_2
+from wecode.validation.hawt import ideal_cp_by_integral_over_a
 
 # Manwell et al. (2009), Table 3.2 (Section 3.5): C_P,max of the ideal rotor with wake rotation,
-# as printed to three decimals.
-TABLE_3_2 = {0.5: 0.289, 1.0: 0.416, 1.5: 0.477, 2.0: 0.511, 2.5: 0.533, 5.0: 0.570,
-             7.5: 0.581, 10.0: 0.585}
+# as printed to three decimals, is wecode.validation.TABLE_3_2 (shown on the validation page).
 
 
 def test_betz_derivation():
@@ -86,7 +86,7 @@ def test_wilson_vectorised_over_all_arguments():
     assert cp[1, 2, 0] == wecode.wilson_max_power_coefficient(10.0, 3)
 
 
-@pytest.mark.equation("3.145")
+@pytest.mark.bad_input("3.145")
 def test_wilson_warns_outside_stated_range():
     with pytest.warns(UserWarning, match="tsr in"):
         wecode.wilson_max_power_coefficient(2.0, 3)
@@ -99,7 +99,7 @@ def test_wilson_warns_outside_stated_range():
         wecode.wilson_max_power_coefficient(8.0, 3, 25.0)
 
 
-@pytest.mark.equation("3.145")
+@pytest.mark.bad_input("3.145")
 @pytest.mark.parametrize("kwargs, name", [
     (dict(tsr=0.0, blades=3), "tsr"), (dict(tsr=-1.0, blades=3), "tsr"),
     (dict(tsr=np.nan, blades=3), "tsr"), (dict(tsr="fast", blades=3), "tsr"),
@@ -121,17 +121,10 @@ def test_ideal_rotor_matches_table_3_2():
 def test_ideal_rotor_against_the_books_integral_over_a():
     # Independent method: adaptive quadrature of the book's form (Section 3.5),
     # C_P,max = (24/lambda^2) int_{1/4}^{a2} [(1-a)(1-2a)(1-4a)/(1-3a)]^2 da, from 1/4
-    # to the tip's a2, with a2 found by brentq.
-    def book_form(lam):
-        a2 = optimize.brentq(lambda a: (1 - a) * (4 * a - 1) ** 2 / (1 - 3 * a) - lam**2,
-                             0.25, 1 / 3 - 1e-15, xtol=1e-15)
-        f = lambda a: ((1 - a) * (1 - 2 * a) * (1 - 4 * a) / (1 - 3 * a)) ** 2
-        val, _ = integrate.quad(f, 0.25, a2, limit=200, epsabs=1e-13)
-        return 24 / lam**2 * val
-
+    # to the tip's a2, with a2 found by brentq (in the package, for the validation page).
     tsr = np.array([0.3, 1.0, 2.0, 4.0, 7.0, 12.0, 20.0])
     np.testing.assert_allclose(wecode.ideal_max_power_coefficient(tsr),
-                               [book_form(x) for x in tsr], rtol=2e-6)
+                               [ideal_cp_by_integral_over_a(x) for x in tsr], rtol=2e-6)
 
 
 def test_ideal_rotor_limits():
@@ -146,6 +139,18 @@ def test_ideal_rotor_induction_solves_its_equation():
     a = wecode.ideal_rotor_induction(lr)
     np.testing.assert_allclose((1 - a) * (4 * a - 1) ** 2 / (1 - 3 * a), lr**2, rtol=1e-9, atol=1e-14)
     assert np.all((a >= 0.25) & (a < 1 / 3))
+
+
+def test_ideal_rotor_induction_closed_form_matches_bisection():
+    # independent check of the closed form a = cos φ/(1 + 2 cos φ): bisect the cubic
+    # λ_r² = (1-a)(4a-1)²/(1-3a) on [1/4, 1/3) (the documented kernel wecode._roots)
+    from wecode._roots import bisect_brackets
+
+    lr = np.concatenate([[0.0], np.geomspace(1e-3, 1e3, 61)])
+    lr2 = lr**2
+    a_bisect = bisect_brackets(lambda a: (1 - a) * (4 * a - 1) ** 2 / (1 - 3 * a) - lr2,
+                               np.full_like(lr, 0.25), np.full_like(lr, 1 / 3), 60)
+    np.testing.assert_allclose(wecode.ideal_rotor_induction(lr), a_bisect, rtol=0, atol=1e-15)
 
 
 @pytest.mark.parametrize("bad", [0.0, -2.0, np.nan, "x"])

@@ -155,7 +155,7 @@ def example_design(linearize=False, *, tsr=7.0, blades=3, radius=5.0, hub_radius
     The keywords change the design inputs; the linear blade (``linearize``) is fitted over
     50 % to 90 % of the radius (2.5 m to 4.5 m for the example).
     """
-    from .airfoil import s809_airfoil
+    from .phase_vi import s809_airfoil
     from .design import design_rotor
     span = (0.5 * radius, 0.9 * radius) if linearize else None
     return design_rotor(tsr, blades, radius, s809_airfoil(), n_elements=n_elements,

@@ -8,7 +8,7 @@ wind tunnel in 2000; its measurements were the basis of the blind comparison of 
 
 * the blade: the 21-element table of the FAST model (certification test 10), and the
   26 stations of the report's Table A-1 as a cross-check;
-* the rotor facts (``rotor.yaml``);
+* the rotor facts (``rotor.toml``);
 * the airfoil tables: FAST's outboard S809 table (OSU data extended with Viterna), FAST's
   inboard tables raised for stall delay, the root cylinder, and the measured OSU S809 table;
 * the measured mean low-speed shaft torque (one Sequence S point, six Sequence H points).
@@ -32,18 +32,17 @@ commit 0badc8d0f429a02c671c3a97905703c88c528e28.
 from __future__ import annotations
 
 import functools
-import importlib.resources
 import pathlib
 
 import numpy as np
-import pandas as pd
+from .._lazy import pandas as pd
 
 from .._validation import check_positive
-from .airfoil import check_polar
+from ..airfoils import Airfoil, check_airfoil, check_polar
 from .viterna import extend_polar_viterna
 
 __all__ = ["POLAR_TREATMENTS", "phase_vi_data_path", "read_polar_csv", "nrel_phase_vi_facts",
-           "nrel_phase_vi_blade", "nrel_phase_vi_polar", "nrel_phase_vi_airfoil",
+           "nrel_phase_vi_blade", "nrel_phase_vi_polar", "nrel_phase_vi_airfoil", "s809_airfoil",
            "nrel_phase_vi_airfoils",
            "nrel_phase_vi", "nrel_phase_vi_measured", "unsteady_time_scales",
            "PHASE_VI_MODELS", "BOOK_SPREAD_7MS_PERCENT", "phase_vi_predictions",
@@ -83,6 +82,8 @@ def phase_vi_data_path(name: str) -> pathlib.Path:
     FileNotFoundError
         If the file is not in the installed package, naming it.
     """
+    import importlib.resources   # here, not at import: it brings tempfile and random
+
     base = importlib.resources.files("wecode").joinpath(*_DATA_DIR)
     path = pathlib.Path(str(base.joinpath(name)))
     if not path.is_file():
@@ -145,38 +146,16 @@ def _checked_polar(frame: pd.DataFrame, name: str) -> pd.DataFrame:
     return frame
 
 
-def _parse_value(text: str):
-    text = text.strip()
-    if len(text) >= 2 and text[0] == text[-1] == '"':
-        return text[1:-1]
-    try:
-        return int(text)
-    except ValueError:
-        pass
-    try:
-        return float(text)
-    except ValueError:
-        return text
-
-
 @functools.lru_cache(maxsize=1)
 def _facts() -> dict:
-    facts = {}
-    for line in phase_vi_data_path("rotor.yaml").read_text(encoding="utf-8").splitlines():
-        if not line.strip() or line.lstrip().startswith("#"):
-            continue
-        key, _, value = line.partition(":")
-        if value.lstrip().startswith('"'):
-            value = value.strip()
-            value = value[: value.index('"', 1) + 1]
-        else:
-            value = value.split("#", 1)[0]
-        facts[key.strip()] = _parse_value(value)
-    return facts
+    import tomllib
+
+    with phase_vi_data_path("rotor.toml").open("rb") as f:
+        return tomllib.load(f)
 
 
 def nrel_phase_vi_facts() -> dict:
-    """The rotor facts of ``rotor.yaml`` (blades, hub and tip radius, rpm, pitch, air density...).
+    """The rotor facts of ``rotor.toml`` (blades, hub and tip radius, rpm, pitch, air density...).
 
     Returns
     -------
@@ -260,12 +239,6 @@ def nrel_phase_vi_polar(name: str) -> pd.DataFrame:
     return read_polar_csv(phase_vi_data_path(files[key]))
 
 
-def _hawt():
-    # Airfoil and Rotor belong to the Section 3.10 modules; looked up when needed
-    from .. import hawt
-    return hawt
-
-
 def nrel_phase_vi_airfoil(name: str):
     """One table of :func:`nrel_phase_vi_polar` as a :class:`wecode.Airfoil`.
 
@@ -282,8 +255,20 @@ def nrel_phase_vi_airfoil(name: str):
     """
     table = nrel_phase_vi_polar(name)
     key = str(name).lower()
-    return _hawt().Airfoil(table["alpha_deg"].to_numpy(), table["cl"].to_numpy(),
-                           table["cd"].to_numpy(), name=_AIRFOIL_NAMES.get(key, key))
+    return Airfoil(table["alpha_deg"].to_numpy(), table["cl"].to_numpy(),
+                   table["cd"].to_numpy(), name=_AIRFOIL_NAMES.get(key, key))
+
+
+def s809_airfoil() -> Airfoil:
+    """S809 table of the FAST/AeroDyn model of the NREL Phase VI rotor (−180° to 180°).
+
+    OSU measurements at Re = 0.75e6 (NREL/TP-442-7817 Appendix B) extended beyond stall by the
+    Viterna method, as distributed with FAST (CertTest/UAE_VI, ``Mod_S809_Outboard.dat``).  It is
+    the Phase VI outboard table, ``wecode.nrel_phase_vi_airfoil("outboard")``, read from
+    ``wecode/data/nrel_phase_vi/s809_outboard.csv`` (provenance in that folder's
+    ``PROVENANCE.md``).  A model input, not a measurement.
+    """
+    return nrel_phase_vi_airfoil("outboard")
 
 
 def nrel_phase_vi_airfoils(polars: str = "fast") -> list:
@@ -301,9 +286,8 @@ def nrel_phase_vi_airfoils(polars: str = "fast") -> list:
         21 airfoils (the same object for elements that share a table).
     """
     custom = not isinstance(polars, str)
-    if custom and not (hasattr(polars, "cl") and hasattr(polars, "cd")):
-        raise ValueError("polars must be one of "
-                         f"{sorted(POLAR_TREATMENTS)} or an airfoil with cl() and cd()")
+    if custom:
+        check_airfoil(polars, "polars (not one of the POLAR_TREATMENTS names)")
     if not custom and polars not in POLAR_TREATMENTS:
         raise ValueError(f"polars must be one of {sorted(POLAR_TREATMENTS)}, got {polars!r}")
     blade = nrel_phase_vi_blade("fast")
@@ -348,11 +332,12 @@ def nrel_phase_vi(polars: str = "fast"):
     Returns
     -------
     wecode.Rotor
-        Use ``rotor.torque(wind_speed, 71.9)`` for the low-speed shaft torque [N·m].
+        Use ``rotor.operating_point(wind_speed, 71.9)`` for the torque [N·m], power and thrust.
     """
     facts = _facts()
     blade = nrel_phase_vi_blade("fast")
-    return _hawt().Rotor(radius=facts["tip_radius_m"], blades=facts["blades"],
+    from .bem import Rotor
+    return Rotor(radius=facts["tip_radius_m"], blades=facts["blades"],
                          r=blade["r_m"].to_numpy(), chord=blade["chord_m"].to_numpy(),
                          twist_deg=blade["section_pitch_deg"].to_numpy(),
                          airfoil=nrel_phase_vi_airfoils(polars),
@@ -421,7 +406,7 @@ PHASE_VI_MODELS = {
 BOOK_SPREAD_7MS_PERCENT = (25.0, 175.0)
 
 
-_SOLVER_METHODS = {"robust": 2, "fixed-point": "fixed_point"}
+_SOLVER_METHODS = {"robust": "bracketed", "fixed-point": "fixed_point"}
 
 
 def phase_vi_predictions(wind_speed=None, rotor_speed_rpm=71.9, air_density=1.246,
@@ -454,9 +439,8 @@ def phase_vi_predictions(wind_speed=None, rotor_speed_rpm=71.9, air_density=1.24
             raise ValueError(f"unknown model {key!r}; choose from {sorted(PHASE_VI_MODELS)}")
         label, polars, tip_loss, solver = PHASE_VI_MODELS[key]
         rotor = rotors.setdefault(polars, nrel_phase_vi(polars))
-        from .shaft_torque import rotor_operating_points
-        f = rotor_operating_points(rotor, u, rotor_speed_rpm, 0.0, air_density,
-                                   method=_SOLVER_METHODS[solver], tip_loss=tip_loss)
+        f = rotor.operating_point(u, rotor_speed_rpm, 0.0, air_density,
+                                  method=_SOLVER_METHODS[solver], tip_loss=tip_loss).to_frame()
         f.insert(0, "label", label)
         f.insert(0, "model", key)
         frames.append(f)
