@@ -271,7 +271,7 @@ class LinearAirfoil:
 
     @property
     def cl_alpha(self) -> float:
-        """Deprecated: the lift curve slope per degree, now :attr:`cl_alpha_per_deg`."""
+        """Deprecated: the lift curve slope per degree, now ``cl_alpha_per_deg``."""
         warnings.warn("LinearAirfoil.cl_alpha is deprecated; use cl_alpha_per_deg (or "
                       "cl_alpha_per_rad)", DeprecationWarning, stacklevel=2)
         return self.cl_alpha_per_deg

@@ -73,6 +73,7 @@ class Entry:
     obj: Any
     kind: str          # "function", "class", "data", "module"
     module: str        # defining module, for grouping
+    members: list[str] = dataclasses.field(default_factory=list)   # of a module entry
 
 
 @dataclasses.dataclass
@@ -164,6 +165,17 @@ def collect() -> Catalogue:
         names.add(full)
         if kind != "data" or not isinstance(obj, (int, float)):
             by_id.setdefault(id(obj), full)
+    # A module on the package page documents only what is not documented elsewhere.
+    for groups in pages.values():
+        for entries in groups.values():
+            for e in entries:
+                if e.kind == "module":
+                    e.members = [n for n in getattr(e.obj, "__all__", [])
+                                 if id(getattr(e.obj, n)) not in by_id
+                                 or by_id[id(getattr(e.obj, n))] == f"{e.name}.{n}"]
+                    for n in e.members:
+                        names.add(f"{e.name}.{n}")
+                        by_id.setdefault(id(getattr(e.obj, n)), f"{e.name}.{n}")
     out = {}
     for page, groups in pages.items():
         out[page] = [(_group_title(mod), mod, entries) for mod, entries in groups.items()]
@@ -324,7 +336,9 @@ def _entry(entry: Entry) -> list[str]:
     if entry.kind == "class":
         return [f".. autoclass:: {entry.name}", "   :members:", "   :show-inheritance:"]
     if entry.kind == "module":
-        return [f".. automodule:: {entry.name}", "   :members:"]
+        return ([f".. automodule:: {entry.name}"]
+                + ([f"   :members: {', '.join(entry.members)}"] if entry.members
+                   else ["   :no-members:"]))
     return _data_directive(entry)
 
 

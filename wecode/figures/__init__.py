@@ -2,7 +2,7 @@
 
 ``wecode.figures.figure("3.33")`` draws Figure 3.33; ``available_figures()`` lists what is
 implemented.  Each topic's figures live in ``wecode/<topic>/figures.py``; this package collects
-them from every topic of :data:`wecode._topics.TOPICS`.  Importing it imports matplotlib, so
+them from every topic of ``wecode._topics.TOPICS``.  Importing it imports matplotlib, so
 ``import wecode`` does not: ``wecode.figures`` is loaded on first access.
 """
 from .._figures import (FigureInfo, available_figures, figure, figure_info,  # noqa: F401
