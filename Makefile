@@ -18,7 +18,7 @@ export PYTHONPATH := $(CURDIR)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .PHONY: all book test install unit notebooks chromium benchmarks pages clean refresh-notebooks \
-	test-min test-wheel wheel student-notebooks lab
+	test-min test-wheel wheel student-notebooks lab pdf
 
 all: test
 
@@ -48,6 +48,13 @@ pages: install
 book: install $(MATHJAX)
 	rm -rf _build/html _build/jupyter_execute
 	$(VENV)/bin/jupyter-book build . --warningiserror --nitpick --keep-going --quiet
+
+# The whole book as one PDF, _build/pdf/wecode.pdf: the HTML book printed page by page by headless
+# Chromium, joined by pypdf with a contents page and an outline.  Builds the book if there is none;
+# after a change run `make book` first (the PDF prints the current HTML build).
+pdf: install chromium
+	@test -f _build/html/index.html || $(MAKE) book
+	$(PY) book/make_pdf.py
 
 # Chromium (or Chrome) and ChromeDriver for the browser test: found wherever they are
 # (tests/helpers.py), installed with apt only as root on Debian, otherwise one line on what to

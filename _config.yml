@@ -42,9 +42,11 @@ sphinx:
   recursive_update: true
   extra_extensions:
     - sphinx_exercise
+    - numpydoc
   local_extensions:
     wecode_book: book/_ext
     wecode_search: book/_ext
+    wecode_api: book/_ext
   config:
     nitpicky: true
     nb_execution_raise_on_error: true

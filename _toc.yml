@@ -34,6 +34,18 @@ parts:
     chapters:
       - file: book/reference/nomenclature
       - file: book/reference/validation
+      - file: book/api/index
+        sections:
+          - file: book/api/hawt
+          - file: book/api/vawt
+          - file: book/api/mechanics
+          - file: book/api/vibrations
+          - file: book/api/beams
+          - file: book/api/loads
+          - file: book/api/hinge_spring
+          - file: book/api/figures
+          - file: book/api/derivations
+          - file: book/api/package
       - file: book/equation_index
         sections:
           - file: book/reference/test_sources
