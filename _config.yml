@@ -4,7 +4,7 @@ author: the wecode contributors
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [".venv/*", ".pytest_cache/*", ".git/*", ".ci/*", ".cache/*", "requirements/*", "_build/*", "notebooks/*", "tests/*", "benchmarks/*", "wecode/*",
+exclude_patterns: [".venv/*", ".venv-min/*", ".venv-wheel/*", "build/*", ".pytest_cache/*", ".git/*", ".ci/*", ".cache/*", "requirements/*", "_build/*", "notebooks/*", "tests/*", "benchmarks/*", "wecode/*",
                    "README.md", "book/_ext/*", "node_modules/*", ".cache/*", "**.ipynb_checkpoints"]
 
 execute:
