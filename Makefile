@@ -18,7 +18,7 @@ export PYTHONPATH := $(CURDIR)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .PHONY: all book test install unit notebooks chromium benchmarks pages clean refresh-notebooks \
-	test-min test-wheel wheel
+	test-min test-wheel wheel student-notebooks lab
 
 all: test
 
@@ -95,13 +95,31 @@ test-min: $(MIN_STAMP)
 	$(MIN_VENV)/bin/python -m pytest -q -p no:cacheprovider -m "not browser" tests \
 	  --ignore=tests/test_book_browser.py --ignore=tests/test_wheel.py
 
+# CCBlade (WISDEM 4.2.9, without its dependencies) for benchmarks/bench_ccblade.py.
 benchmarks: install
+	$(PY) -c "import importlib.util, sys; sys.exit(importlib.util.find_spec('wisdem') is None)" \
+	  || $(PY) -m pip install --quiet --no-deps wisdem==4.2.9
 	$(PY) benchmarks/run.py
 
 # After an intended change: re-execute the classroom notebooks and store their new outputs.
 refresh-notebooks: install
 	$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace notebooks/*.ipynb
 
+# Student copies of the classroom notebooks: the cells tagged `solution` removed (outputs of
+# the demonstrations kept). STUDENT_DIR may be overridden (tests/test_student_notebooks.py does).
+STUDENT_DIR ?= _build/student-notebooks
+student-notebooks: $(if $(filter no,$(INSTALL)),,$(STAMP))
+	rm -rf $(STUDENT_DIR) && mkdir -p $(STUDENT_DIR)
+	$(VENV)/bin/jupyter nbconvert --log-level=WARN --to notebook \
+	  --TagRemovePreprocessor.enabled=True \
+	  --TagRemovePreprocessor.remove_cell_tags='["solution"]' \
+	  --output-dir $(STUDENT_DIR) notebooks/*.ipynb
+
+# JupyterLab (the `notebooks` extra) on the classroom notebooks.
+lab: $(if $(filter no,$(INSTALL)),,$(STAMP))
+	$(if $(filter no,$(INSTALL)),,$(PY) -m pip install --quiet -c requirements/constraints.txt -e ".[notebooks]")
+	$(VENV)/bin/jupyter lab --notebook-dir=notebooks
+
 clean:
 	rm -rf _build .pytest_cache book/_static/mathjax book/equation_index.md book/errata.md \
-	  .cache/npm $(MIN_VENV) $(WHEEL_VENV)
+	  book/reference/test_sources.md .cache/npm $(MIN_VENV) $(WHEEL_VENV)

@@ -33,5 +33,8 @@ parts:
   - caption: "Reference"
     chapters:
       - file: book/reference/nomenclature
+      - file: book/reference/validation
       - file: book/equation_index
+        sections:
+          - file: book/reference/test_sources
       - file: book/errata

@@ -1,7 +1,7 @@
 """Aerodynamics of horizontal axis wind turbine rotors: Sections 3.10-3.13 of the book.
 
 Section 3.13 (NREL Phase VI comparison): Viterna-Corrigan extrapolation, the packaged rotor and
-measurements, dimensional torque and power (attached to wecode.Rotor).
+measurements; the rotor's dimensional outputs are ``Rotor.operating_point``.
 """
 from .._lazy import export
 from . import drag_and_blade_number as _dbn, airfoil as _airfoil, design as _design
@@ -22,3 +22,7 @@ EXPORT = True
 
 __all__ = export(globals(), [_dbn, _airfoil, _design, _bem, _simplified, _viterna, _phase_vi,
                              _shaft_torque])
+
+# Deprecated for one release, reachable as wecode.hawt.<name> only (wecode.rotor_torque is the
+# loads topic's deprecated alias): see CHANGELOG.md.
+from .shaft_torque import rotor_operating_points, rotor_torque, rotor_power  # noqa: E402,F401
