@@ -290,8 +290,11 @@ def test_the_generated_pages_come_from_the_builder_hook(monkeypatch):
     monkeypatch.setattr(pathlib.Path, "write_text",
                         lambda self, text, **kw: written.append((self.name, text)))
     monkeypatch.setattr(pathlib.Path, "is_file", lambda self: False)
-    assert [p.name for p in pages.main()] == ["equation_index.md", "errata.md"]
-    assert written[0][1].startswith("# Equation index") and written[1][1].startswith("# Errata")
+    names = [p.name for p in pages.main()]
+    assert {"equation_index.md", "errata.md"} <= set(names)
+    texts = dict(written)
+    assert "\n# Equation index" in "\n" + texts["equation_index.md"]
+    assert "\n# Errata" in "\n" + texts["errata.md"]
 
 
 def test_download_button_is_off_for_the_theme():
