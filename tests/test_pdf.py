@@ -12,6 +12,7 @@ import os
 import pathlib
 import re
 import shutil
+import unicodedata
 
 import pytest
 
@@ -64,7 +65,8 @@ def reader(book_pdf):
 
 @pytest.fixture(scope="module")
 def texts(reader):
-    return [page.extract_text() or "" for page in reader.pages]
+    # NFKC folds the typographic ligatures Chromium's fonts print ("ﬁ" -> "fi")
+    return [unicodedata.normalize("NFKC", page.extract_text() or "") for page in reader.pages]
 
 
 def _html_titles(make_pdf):
