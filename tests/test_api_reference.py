@@ -25,6 +25,9 @@ def api():
     import importlib
     import sys
 
+    # the extension needs Sphinx (the `book` extra); `make test-min` installs only `test`
+    pytest.importorskip("sphinx", reason="the API extension needs Sphinx (the book extra)")
+
     sys.path.insert(0, str(ROOT / "book/_ext"))
     try:
         return importlib.import_module("wecode_api")
