@@ -62,6 +62,21 @@ def _execute(path):
     return path.name, done.returncode, done.stderr[-3000:]
 
 
+def _matplotlib_cannot_run_in_this_ipython():
+    """matplotlib < 3.9 imports IPython.core.pylabtools.backend2gui, which IPython 9 removed."""
+    import importlib.metadata as md
+
+    def major_minor(name):
+        return tuple(int(p) for p in md.version(name).split(".")[:2])
+    try:
+        return major_minor("matplotlib") < (3, 9) and major_minor("ipython") >= (9, 0)
+    except md.PackageNotFoundError:
+        return False
+
+
+@pytest.mark.skipif(_matplotlib_cannot_run_in_this_ipython(),
+                    reason="matplotlib < 3.9 cannot draw in an IPython 9 kernel (make test-min "
+                           "at the floors); the copies are executed by make test")
 def test_student_copies_execute_without_error(student_dir):
     paths = sorted(student_dir.glob("*.ipynb"))
     with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
