@@ -72,3 +72,39 @@ if __name__ == "__main__" and sys.argv[1:] == ["chrome"]:
         print(f"wecode: {CHROME_MISSING}", file=sys.stderr)
         sys.exit(1)
     print(f"browser: {found_browser}\ndriver: {found_driver}")
+
+
+def headless_chrome(browser_log: bool = False):
+    """Yield a headless Chrome WebDriver for the built book (offline flags, a fresh profile).
+
+    Generator for the browser fixtures of the book tests; fails with :data:`CHROME_MISSING`
+    when no browser or driver is found.  ``browser_log`` keeps the console log for checks.
+    """
+    import tempfile
+
+    import pytest
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    chromium, driver_path = find_chrome()
+    if not (chromium and driver_path):
+        pytest.fail(CHROME_MISSING)
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = chromium
+    profile = tempfile.mkdtemp(prefix="wecode-chromium-")
+    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                 "--no-first-run", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
+                 "--allow-file-access-from-files", f"--user-data-dir={profile}",
+                 "--window-size=1280,1000"):
+        opts.add_argument(flag)
+    if browser_log:
+        opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service(driver_path), options=opts)
+    driver.set_page_load_timeout(60)
+    driver.set_script_timeout(60)
+    try:
+        yield driver
+    finally:
+        driver.quit()
+        shutil.rmtree(profile, ignore_errors=True)

@@ -10,8 +10,6 @@ from __future__ import annotations
 import html.parser
 import os
 import pathlib
-import shutil
-import tempfile
 import urllib.parse
 
 import pytest
@@ -80,30 +78,9 @@ def test_the_book_was_built():
 def browser():
     if not PAGES:
         pytest.skip("no built book")
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
+    from helpers import headless_chrome
 
-    from helpers import CHROME_MISSING, find_chrome
-
-    chromium, driver_path = find_chrome()
-    if not (chromium and driver_path):
-        pytest.fail(CHROME_MISSING)
-    opts = webdriver.ChromeOptions()
-    opts.binary_location = chromium
-    profile = tempfile.mkdtemp(prefix="wecode-chromium-")
-    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                 "--no-first-run", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
-                 "--allow-file-access-from-files", f"--user-data-dir={profile}",
-                 "--window-size=1280,1000"):
-        opts.add_argument(flag)
-    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    driver = webdriver.Chrome(service=Service(driver_path), options=opts)
-    driver.set_page_load_timeout(60)
-    driver.set_script_timeout(60)
-    yield driver
-    driver.quit()
-    shutil.rmtree(profile, ignore_errors=True)
+    yield from headless_chrome(browser_log=True)
 
 
 _WAIT_FOR_MATHJAX = """

@@ -11,8 +11,6 @@ import json
 import os
 import pathlib
 import re
-import shutil
-import tempfile
 import urllib.parse
 
 import pytest
@@ -62,29 +60,9 @@ def browser():
         if os.environ.get("WECODE_REQUIRE_BOOK") == "1":
             pytest.fail("no built book in _build/html: run `make book`")
         pytest.skip("no built book")
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
+    from helpers import headless_chrome
 
-    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
-    driver_path = shutil.which("chromedriver")
-    if not (chromium and driver_path):
-        pytest.fail("Chromium and ChromeDriver are needed (Debian: apt-get install chromium "
-                    "chromium-driver; `make test` installs them)")
-    opts = webdriver.ChromeOptions()
-    opts.binary_location = chromium
-    profile = tempfile.mkdtemp(prefix="wecode-chromium-")
-    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                 "--no-first-run", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
-                 "--allow-file-access-from-files", f"--user-data-dir={profile}",
-                 "--window-size=1280,1000"):
-        opts.add_argument(flag)
-    driver = webdriver.Chrome(service=Service(driver_path), options=opts)
-    driver.set_page_load_timeout(60)
-    driver.set_script_timeout(60)
-    yield driver
-    driver.quit()
-    shutil.rmtree(profile, ignore_errors=True)
+    yield from headless_chrome(browser_log=False)
 
 
 _RESULTS = """
