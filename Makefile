@@ -13,6 +13,11 @@ WHEEL_VENV ?= .venv-wheel
 DIST := _build/dist
 MATHJAX_VERSION := 3.2.2
 MATHJAX := book/_static/mathjax/tex-mml-chtml.js
+# Tests run in one process per core (pytest-xdist); the tests of one file (and the cells of one
+# notebook, for nbval) stay together in one process.  TEST_JOBS=0 runs them in this process.
+TEST_JOBS ?= auto
+XDIST = $(if $(filter 0,$(TEST_JOBS)),,-n $(TEST_JOBS) --dist loadfile)
+
 # Code is always imported from this checkout (also when VENV is shared between checkouts).
 export PYTHONPATH := $(CURDIR)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
@@ -66,13 +71,14 @@ chromium:
 	else $(PYTHON) tests/helpers.py chrome || true; fi
 
 unit: install
-	$(PY) -m pytest -q tests
+	$(PY) -m pytest -q $(XDIST) tests
 
 notebooks: install
-	$(PY) -m pytest -q --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
+	$(PY) -m pytest -q $(XDIST) --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
 
 test: install chromium wheel book
-	WECODE_REQUIRE_BOOK=1 WECODE_REQUIRE_WHEEL=1 $(PY) -m pytest -q tests --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
+	WECODE_REQUIRE_BOOK=1 WECODE_REQUIRE_WHEEL=1 $(PY) -m pytest -q $(XDIST) tests \
+	  --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
 
 # The sdist, the wheel built from it, and the wheel installed into $(WHEEL_VENV); the
 # dependencies are installed there once, the wheel at every run.
@@ -99,7 +105,7 @@ $(MIN_STAMP): pyproject.toml requirements/minimum.txt
 
 test-min: $(MIN_STAMP)
 	$(MIN_VENV)/bin/python -m pip list --disable-pip-version-check 2>/dev/null | grep -iE '^(numpy|scipy|matplotlib|sympy|pandas) '
-	$(MIN_VENV)/bin/python -m pytest -q -p no:cacheprovider -m "not browser" tests \
+	$(MIN_VENV)/bin/python -m pytest -q $(XDIST) -p no:cacheprovider -m "not browser" tests \
 	  --ignore=tests/test_book_browser.py --ignore=tests/test_wheel.py
 
 # CCBlade (WISDEM 4.2.9, without its dependencies) for benchmarks/bench_ccblade.py.

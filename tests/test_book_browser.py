@@ -116,23 +116,16 @@ return {unrendered: unrendered, text: text, images: images};
 def test_page_renders_offline(browser, page):
     import re
 
-    browser.get_log("browser")  # drop what an earlier page left
-    browser.get(page.as_uri())
-    state = browser.execute_async_script(_WAIT_FOR_MATHJAX)
+    got = _report(browser, page)
+    state = got["mathjax"]
     assert not str(state).startswith(("error", "mathjax did not")), state
-    # Let images finish loading.
-    browser.execute_async_script("""
-        const done = arguments[arguments.length - 1];
-        Promise.all(Array.from(document.images).map(i => i.complete ? 0 :
-          new Promise(r => { i.onload = i.onerror = r; }))).then(() => done(1));""")
-    got = browser.execute_script(_INSPECT)
     assert not got["unrendered"], f"math not rendered by MathJax: {got['unrendered'][:3]}"
     raw = re.findall(r"\$\$|\\\(|\\\[|\\(?:frac|begin|left|right|mathrm|lambda|alpha)\b|"
                      r"\$[^$\s][^$\n]{0,80}\$", got["text"])
     assert not raw, f"raw TeX in the page text: {raw[:5]}"
     broken = [i["src"] for i in got["images"] if not i["ok"]]
     assert not broken, f"images that did not load: {broken}"
-    errors = [e for e in browser.get_log("browser") if e["level"] in ("SEVERE", "ERROR")]
+    errors = [e for e in got["console"] if e["level"] in ("SEVERE", "ERROR")]
     assert not errors, f"console errors: {[e['message'] for e in errors][:5]}"
 
 
@@ -233,37 +226,20 @@ return out;
 """
 
 
-def _load_for_layout(browser, page):
-    browser.get(page.as_uri())
-    state = browser.execute_async_script(_WAIT_FOR_MATHJAX)
-    assert not str(state).startswith(("error", "mathjax did not")), state
-    browser.execute_script(_OPEN_HIDDEN)
-
-
 @pytest.mark.parametrize("page", CONTENT_PAGES,
                          ids=[p.relative_to(HTML).as_posix() for p in CONTENT_PAGES])
 def test_page_fits_the_column(browser, page):
     """No display equation clipped at 1280 px or at 390 px; no code or output block wider
     than its column at 1280 px."""
-    _load_for_layout(browser, page)
+    got = _report(browser, page)
     problems = []
-    wide = browser.execute_script(_WIDE_CODE)
-    if wide:
-        problems.append(f"{len(wide)} code/output blocks wider than the column at 1280 px, "
-                        f"e.g. {wide[:3]}")
-    clipped = browser.execute_script(_CLIPPED_MATH)
-    if clipped:
-        problems.append(f"{len(clipped)} display equations clipped at 1280 px: {clipped}")
-    try:
-        browser.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
-                                {"width": 390, "height": 844, "deviceScaleFactor": 1,
-                                 "mobile": True})
-        browser.execute_script("return document.body.offsetWidth")  # force a layout
-        clipped = browser.execute_script(_CLIPPED_MATH)
-    finally:
-        browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
-    if clipped:
-        problems.append(f"{len(clipped)} display equations clipped at 390 px: {clipped}")
+    if got["wide_code"]:
+        problems.append(f"{len(got['wide_code'])} code/output blocks wider than the column at "
+                        f"1280 px, e.g. {got['wide_code'][:3]}")
+    for width in (1280, 390):
+        clipped = got[f"clipped_{width}"]
+        if clipped:
+            problems.append(f"{len(clipped)} display equations clipped at {width} px: {clipped}")
     assert not problems, "; ".join(problems)
 
 
@@ -287,14 +263,52 @@ return out;
 SOLUTION_PAGES = [p for p in CONTENT_PAGES if 'class="solution' in p.read_text("utf-8")]
 
 
+# --- One load per page serves every check above --------------------------------------------
+
+_REPORTS: dict[pathlib.Path, dict] = {}
+
+
+def _report(browser, page: pathlib.Path) -> dict:
+    """Load ``page`` once and measure everything the tests of this file check.
+
+    In this order: MathJax and the images finish; what was rendered (math, text, images, the
+    console log); the solutions are clicked open one by one (hidden before, shown after);
+    every other hidden block is opened; then the layout at 1280 px and, with Chrome's
+    device-metrics emulation, at 390 px.
+    """
+    if page in _REPORTS:
+        return _REPORTS[page]
+    browser.get_log("browser")  # drop what an earlier page left
+    browser.get(page.as_uri())
+    got = {"mathjax": browser.execute_async_script(_WAIT_FOR_MATHJAX)}
+    browser.execute_async_script("""
+        const done = arguments[arguments.length - 1];
+        Promise.all(Array.from(document.images).map(i => i.complete ? 0 :
+          new Promise(r => { i.onload = i.onerror = r; }))).then(() => done(1));""")
+    got.update(browser.execute_script(_INSPECT))
+    got["console"] = browser.get_log("browser")
+    got["solutions"] = browser.execute_script(_SOLUTIONS)
+    browser.execute_script(_OPEN_HIDDEN)
+    got["wide_code"] = browser.execute_script(_WIDE_CODE)
+    got["clipped_1280"] = browser.execute_script(_CLIPPED_MATH)
+    try:
+        browser.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                                {"width": 390, "height": 844, "deviceScaleFactor": 1,
+                                 "mobile": True})
+        browser.execute_script("return document.body.offsetWidth")  # force a layout
+        got["clipped_390"] = browser.execute_script(_CLIPPED_MATH)
+    finally:
+        browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+    _REPORTS[page] = got
+    return got
+
+
 @pytest.mark.parametrize("page", SOLUTION_PAGES,
                          ids=[p.relative_to(HTML).as_posix() for p in SOLUTION_PAGES])
 def test_solutions_hidden_until_opened(browser, page):
     """Every worked solution is a dropdown: hidden when the page loads, shown when its title
     is clicked, and it carries executed code (a code cell and its output)."""
-    browser.get(page.as_uri())
-    browser.execute_async_script(_WAIT_FOR_MATHJAX)
-    got = browser.execute_script(_SOLUTIONS)
+    got = _report(browser, page)["solutions"]
     assert got, "no solutions found"
     bad = [s for s in got if not (s["hidden_before"] and s["shown_after"] and s["code"]
                                   and s["output"])]

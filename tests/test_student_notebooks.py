@@ -2,15 +2,15 @@
 
 The target removes every cell tagged ``solution`` (nbconvert's TagRemovePreprocessor). This test
 runs the target into a temporary directory, checks that the solutions are gone and nothing else
-is, and executes every student copy (in parallel, one kernel per notebook) to show that no
-remaining cell depends on a removed one.  nbval checks the classroom copies themselves.
+is, and executes every student copy (nbclient, one kernel per notebook, as many kernels at a time
+as cores) to show that no remaining cell depends on a removed one.  nbval checks the classroom
+copies themselves.
 """
 import json
 import os
 import pathlib
 import subprocess
 import sys
-from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 
@@ -51,15 +51,45 @@ def test_student_copies_lose_exactly_the_solution_cells(student_dir):
         assert not any("solution" in _tags(c) for c in student), path.name
 
 
-def _execute(path):
-    env = dict(os.environ, PYTHONPATH=str(ROOT), PYDEVD_DISABLE_FILE_VALIDATION="1",
-               MPLBACKEND="Agg")
-    done = subprocess.run([str(VENV / "bin" / "jupyter"), "nbconvert", "--to", "notebook",
-                           "--execute", "--ExecutePreprocessor.timeout=600",
-                           "--ExecutePreprocessor.startup_timeout=300",
-                           "--output-dir", str(path.parent / "executed"), str(path)],
-                          cwd=path.parent, env=env, capture_output=True, text=True)
-    return path.name, done.returncode, done.stderr[-3000:]
+def test_solutions_come_after_every_kept_code_cell():
+    """A student copy's code is the first code cells of its classroom notebook, in order.
+
+    So nbval, which executes each classroom notebook cell by cell in a fresh kernel, runs the
+    student copy's code first, exactly as a student would, before any solution; a kept cell
+    that needed a removed one would fail there.  (The execution test below runs the copies
+    themselves as well.)
+    """
+    for path in NOTEBOOKS:
+        code = [c for c in json.loads(path.read_text(encoding="utf-8"))["cells"]
+                if c["cell_type"] == "code"]
+        kinds = ["solution" in _tags(c) for c in code]
+        first_solution = kinds.index(True) if True in kinds else len(kinds)
+        assert not any(kinds[:first_solution]) and all(kinds[first_solution:]), (
+            f"{path.name}: a code cell without the solution tag follows a solution cell")
+
+
+async def _execute_all(paths, workers):
+    """Execute the notebooks, ``workers`` kernels at a time; (name, error or None) for each."""
+    import asyncio
+
+    import nbformat
+    from nbclient import NotebookClient
+    from nbclient.exceptions import CellExecutionError
+
+    slots = asyncio.Semaphore(workers)
+
+    async def one(path):
+        nb = nbformat.read(path, as_version=4)
+        client = NotebookClient(nb, timeout=600, startup_timeout=300, kernel_name="python3",
+                                resources={"metadata": {"path": str(path.parent)}})
+        async with slots:
+            try:
+                await client.async_execute()
+            except CellExecutionError as e:
+                return path.name, str(e)[-3000:]
+        return path.name, None
+
+    return await asyncio.gather(*(one(p) for p in paths))
 
 
 def _matplotlib_cannot_run_in_this_ipython():
@@ -77,9 +107,15 @@ def _matplotlib_cannot_run_in_this_ipython():
 @pytest.mark.skipif(_matplotlib_cannot_run_in_this_ipython(),
                     reason="matplotlib < 3.9 cannot draw in an IPython 9 kernel (make test-min "
                            "at the floors); the copies are executed by make test")
-def test_student_copies_execute_without_error(student_dir):
+def test_student_copies_execute_without_error(student_dir, monkeypatch):
+    import asyncio
+
+    # the kernels import wecode from this checkout and draw without a display
+    monkeypatch.setenv("PYTHONPATH", str(ROOT))
+    monkeypatch.setenv("PYDEVD_DISABLE_FILE_VALIDATION", "1")
+    monkeypatch.setenv("MPLBACKEND", "Agg")
     paths = sorted(student_dir.glob("*.ipynb"))
-    with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
-        results = list(pool.map(_execute, paths))
-    failed = [f"{name}:\n{err}" for name, rc, err in results if rc != 0]
+    assert len(paths) == len(NOTEBOOKS)
+    results = asyncio.run(_execute_all(paths, workers=os.cpu_count() or 2))
+    failed = [f"{name}:\n{err}" for name, err in results if err is not None]
     assert not failed, "\n\n".join(failed)

@@ -12,10 +12,21 @@
   'THEBE_JS_URL' has already been declared").  The book does not use live code (Thebe needs a
   network and a Binder server; classrooms are often offline), so its scripts and style sheet
   are dropped.
+* **Parallel reading.** ``jupyter-book build`` always asks Sphinx for one process, so the
+  chapters would execute one after the other.  Every extension the book loads declares itself
+  safe for parallel reading, so the build reads (and executes) the pages in as many processes
+  as the machine has cores, at most four; ``WECODE_BOOK_JOBS=1`` turns this off.  A
+  ``sphinx-build -j N`` of the book keeps its own N.  (sphinx-multitoc-numbering, which Jupyter
+  Book loads, does not declare it; it only replaces how section numbers are assigned after
+  reading, in the main process.  Nor does sphinx-jupyterbook-latex, whose transforms change
+  only the page they run on.  Both are marked safe here.)  Sphinx hands each process runs of
+  neighbouring pages; the executed chapters are spread over more, interleaved runs instead,
+  so that no process is left with most of them.
 """
 from __future__ import annotations
 
 import importlib.util
+import os
 import pathlib
 
 from sphinx.util import logging
@@ -62,8 +73,56 @@ def _generate_pages(app):
         logger.info("wecode: generated %s", path.relative_to(app.srcdir))
 
 
+def _jobs() -> int:
+    """Processes for reading the book: ``$WECODE_BOOK_JOBS``, else the cores (at most 4)."""
+    value = os.environ.get("WECODE_BOOK_JOBS", "")
+    if value:
+        try:
+            jobs = int(value)
+        except ValueError:
+            raise ValueError(f"WECODE_BOOK_JOBS must be a whole number >= 1, got {value!r}")
+        if jobs < 1:
+            raise ValueError(f"WECODE_BOOK_JOBS must be a whole number >= 1, got {value!r}")
+        return jobs
+    return max(1, min(4, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity")
+                      else os.cpu_count() or 1))
+
+
+#: Extensions that Jupyter Book loads, that keep no state while pages are read and that do not
+#: declare so themselves.
+_READ_SAFE = ("sphinx_multitoc_numbering", "sphinx_jupyterbook_latex")
+
+
+def _declare_read_safe(app):
+    for name in _READ_SAFE:
+        ext = app.extensions.get(name)
+        if ext is not None and ext.parallel_read_safe is None:
+            ext.parallel_read_safe = True
+
+
+def _interleaved_chunks(make_chunks):
+    """Sphinx's ``make_chunks``, but at least four runs per process, each taking every n-th page
+    (neighbouring pages, e.g. the chapters of one part, go to different runs)."""
+    def chunks(arguments, nproc, maxbatch=10):
+        n = max(len(make_chunks(arguments, nproc, maxbatch)), min(len(arguments), 4 * nproc))
+        return [list(arguments[i::n]) for i in range(n)]
+    chunks.wrapped = make_chunks
+    return chunks
+
+
+def _parallel_reading(app):
+    if getattr(app, "parallel", 1) <= 1:
+        app.parallel = _jobs()
+    import sphinx.builders
+
+    if app.parallel > 1 and not hasattr(sphinx.builders.make_chunks, "wrapped"):
+        sphinx.builders.make_chunks = _interleaved_chunks(sphinx.builders.make_chunks)
+
+
 def setup(app):
+    _parallel_reading(app)
     app.connect("config-inited", _static_and_mathjax)
     app.connect("builder-inited", _generate_pages)
+    app.connect("builder-inited", _declare_read_safe)
     app.connect("html-page-context", _drop_thebe, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
