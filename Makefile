@@ -13,10 +13,11 @@ WHEEL_VENV ?= .venv-wheel
 DIST := _build/dist
 MATHJAX_VERSION := 3.2.2
 MATHJAX := book/_static/mathjax/tex-mml-chtml.js
-# Tests run in one process per core (pytest-xdist); the tests of one file (and the cells of one
-# notebook, for nbval) stay together in one process.  TEST_JOBS=0 runs them in this process.
+# Tests run in one process per core (pytest-xdist); the tests of one file or class (and the
+# cells of one notebook, for nbval) stay together in one process.  TEST_JOBS=0 runs them in
+# this process.
 TEST_JOBS ?= auto
-XDIST = $(if $(filter 0,$(TEST_JOBS)),,-n $(TEST_JOBS) --dist loadfile)
+XDIST = $(if $(filter 0,$(TEST_JOBS)),,-n $(TEST_JOBS) --dist loadscope)
 
 # Code is always imported from this checkout (also when VENV is shared between checkouts).
 export PYTHONPATH := $(CURDIR)
@@ -76,7 +77,9 @@ unit: install
 notebooks: install
 	$(PY) -m pytest -q $(XDIST) --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
 
-test: install chromium wheel book
+# The wheel is built while the book builds (the book's serial stretches leave a core free).
+test: install chromium
+	$(MAKE) --no-print-directory --output-sync=target -j2 book wheel
 	WECODE_REQUIRE_BOOK=1 WECODE_REQUIRE_WHEEL=1 $(PY) -m pytest -q $(XDIST) tests \
 	  --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
 

@@ -74,7 +74,7 @@ def test_the_book_was_built():
             "book/hawt/3_12_drag_and_blade_number.html"} <= names
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="class")
 def browser():
     if not PAGES:
         pytest.skip("no built book")
@@ -109,24 +109,6 @@ const images = Array.from(document.images).map(img =>
   ({src: img.getAttribute('src'), ok: img.complete && img.naturalWidth > 0}));
 return {unrendered: unrendered, text: text, images: images};
 """
-
-
-@pytest.mark.parametrize("page", CONTENT_PAGES,
-                         ids=[p.relative_to(HTML).as_posix() for p in CONTENT_PAGES])
-def test_page_renders_offline(browser, page):
-    import re
-
-    got = _report(browser, page)
-    state = got["mathjax"]
-    assert not str(state).startswith(("error", "mathjax did not")), state
-    assert not got["unrendered"], f"math not rendered by MathJax: {got['unrendered'][:3]}"
-    raw = re.findall(r"\$\$|\\\(|\\\[|\\(?:frac|begin|left|right|mathrm|lambda|alpha)\b|"
-                     r"\$[^$\s][^$\n]{0,80}\$", got["text"])
-    assert not raw, f"raw TeX in the page text: {raw[:5]}"
-    broken = [i["src"] for i in got["images"] if not i["ok"]]
-    assert not broken, f"images that did not load: {broken}"
-    errors = [e for e in got["console"] if e["level"] in ("SEVERE", "ERROR")]
-    assert not errors, f"console errors: {[e['message'] for e in errors][:5]}"
 
 
 @pytest.mark.parametrize("page", PAGES, ids=[p.relative_to(HTML).as_posix() for p in PAGES])
@@ -226,23 +208,6 @@ return out;
 """
 
 
-@pytest.mark.parametrize("page", CONTENT_PAGES,
-                         ids=[p.relative_to(HTML).as_posix() for p in CONTENT_PAGES])
-def test_page_fits_the_column(browser, page):
-    """No display equation clipped at 1280 px or at 390 px; no code or output block wider
-    than its column at 1280 px."""
-    got = _report(browser, page)
-    problems = []
-    if got["wide_code"]:
-        problems.append(f"{len(got['wide_code'])} code/output blocks wider than the column at "
-                        f"1280 px, e.g. {got['wide_code'][:3]}")
-    for width in (1280, 390):
-        clipped = got[f"clipped_{width}"]
-        if clipped:
-            problems.append(f"{len(clipped)} display equations clipped at {width} px: {clipped}")
-    assert not problems, "; ".join(problems)
-
-
 # --- Exercises: solutions hidden until the reader opens them --------------------------------
 
 _SOLUTIONS = """
@@ -303,13 +268,79 @@ def _report(browser, page: pathlib.Path) -> dict:
     return got
 
 
-@pytest.mark.parametrize("page", SOLUTION_PAGES,
-                         ids=[p.relative_to(HTML).as_posix() for p in SOLUTION_PAGES])
-def test_solutions_hidden_until_opened(browser, page):
-    """Every worked solution is a dropdown: hidden when the page loads, shown when its title
-    is clicked, and it carries executed code (a code cell and its output)."""
-    got = _report(browser, page)["solutions"]
-    assert got, "no solutions found"
-    bad = [s for s in got if not (s["hidden_before"] and s["shown_after"] and s["code"]
-                                  and s["output"])]
-    assert not bad, f"solutions not hidden-then-shown with executed code: {bad}"
+# --- The pages, in two classes ---------------------------------------------------------------
+# Each class has its own browser, so that `pytest -n 2 --dist loadscope` (make test) checks
+# the chapters in one process and the reference pages in the other.
+
+def _ids(pages):
+    return [p.relative_to(HTML).as_posix() for p in pages]
+
+
+REFERENCE_PAGES = [p for p in CONTENT_PAGES
+                   if not p.relative_to(HTML).as_posix().startswith("book/")
+                   or p.relative_to(HTML).parts[1] in ("api", "reference")
+                   or p.name in ("equation_index.html", "errata.html")]
+CHAPTER_PAGES = [p for p in CONTENT_PAGES if p not in REFERENCE_PAGES]
+
+
+def _page_checks(pages):
+    class PageChecks:
+        @pytest.mark.parametrize("page", pages, ids=_ids(pages))
+        def test_page_renders_offline(self, browser, page):
+            import re
+
+            got = _report(browser, page)
+            state = got["mathjax"]
+            assert not str(state).startswith(("error", "mathjax did not")), state
+            unrendered = got["unrendered"]
+            assert not unrendered, f"math not rendered by MathJax: {unrendered[:3]}"
+            raw = re.findall(r"\$\$|\\\(|\\\[|\\(?:frac|begin|left|right|mathrm|lambda|alpha)\b|"
+                             r"\$[^$\s][^$\n]{0,80}\$", got["text"])
+            assert not raw, f"raw TeX in the page text: {raw[:5]}"
+            broken = [i["src"] for i in got["images"] if not i["ok"]]
+            assert not broken, f"images that did not load: {broken}"
+            errors = [e for e in got["console"] if e["level"] in ("SEVERE", "ERROR")]
+            assert not errors, f"console errors: {[e['message'] for e in errors][:5]}"
+
+        @pytest.mark.parametrize("page", pages, ids=_ids(pages))
+        def test_page_fits_the_column(self, browser, page):
+            """No display equation clipped at 1280 px or at 390 px; no code or output block wider
+            than its column at 1280 px."""
+            got = _report(browser, page)
+            problems = []
+            if got["wide_code"]:
+                wide = got["wide_code"]
+                problems.append(f"{len(wide)} code/output blocks wider than the column at "
+                                f"1280 px, e.g. {wide[:3]}")
+            for width in (1280, 390):
+                clipped = got[f"clipped_{width}"]
+                if clipped:
+                    problems.append(f"{len(clipped)} display equations clipped at {width} px: "
+                                    f"{clipped}")
+            assert not problems, "; ".join(problems)
+
+    return PageChecks
+
+
+class TestChapterPages(_page_checks(CHAPTER_PAGES)):
+    """The chapters (they hold the exercises)."""
+
+    @pytest.mark.parametrize("page", SOLUTION_PAGES, ids=_ids(SOLUTION_PAGES))
+    def test_solutions_hidden_until_opened(self, browser, page):
+        """Every worked solution is a dropdown: hidden when the page loads, shown when its title
+        is clicked, and it carries executed code (a code cell and its output)."""
+        got = _report(browser, page)["solutions"]
+        assert got, "no solutions found"
+        bad = [s for s in got if not (s["hidden_before"] and s["shown_after"] and s["code"]
+                                      and s["output"])]
+        assert not bad, f"solutions not hidden-then-shown with executed code: {bad}"
+
+
+class TestReferencePages(_page_checks(REFERENCE_PAGES)):
+    """The index and reference pages: API, nomenclature, validation, equation index, errata."""
+
+
+def test_the_pages_are_split_between_the_classes():
+    assert CHAPTER_PAGES and REFERENCE_PAGES
+    assert sorted(CHAPTER_PAGES + REFERENCE_PAGES) == sorted(CONTENT_PAGES)
+    assert set(SOLUTION_PAGES) <= set(CHAPTER_PAGES)

@@ -5,6 +5,8 @@ the parameter and the allowed range when a value is non-numeric, NaN or out of r
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 __all__ = ["as_float_array", "check_range", "check_positive", "check_nonnegative",
@@ -14,6 +16,15 @@ __all__ = ["as_float_array", "check_range", "check_positive", "check_nonnegative
 
 def as_float_array(name: str, value, *, allow_inf: bool = False) -> np.ndarray:
     """``value`` as a float array; ``ValueError`` naming ``name`` if not numeric, NaN or inf."""
+    if isinstance(value, (float, int)) and not isinstance(value, bool):
+        # A plain number (the common case, e.g. an ODE right-hand side called per step):
+        # the same checks without numpy's ufuncs (a six-argument call: 173 -> 26 µs).
+        number = float(value)
+        if number != number:
+            raise ValueError(f"{name} must not be NaN")
+        if not allow_inf and math.isinf(number):
+            raise ValueError(f"{name} must be finite")
+        return np.asarray(number)
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
@@ -30,6 +41,10 @@ def check_range(name: str, value, low: float = -np.inf, high: float = np.inf, *,
                 allow_inf: bool = False) -> np.ndarray:
     """Check that every element of ``value`` lies in the interval [low, high] (or open ends)."""
     arr = as_float_array(name, value, allow_inf=allow_inf)
+    if arr.ndim == 0:
+        v = float(arr)
+        if (v >= low if low_inclusive else v > low) and (v <= high if high_inclusive else v < high):
+            return arr
     lo_ok = arr >= low if low_inclusive else arr > low
     hi_ok = arr <= high if high_inclusive else arr < high
     if not (np.all(lo_ok) and np.all(hi_ok)):
@@ -85,6 +100,8 @@ def check_samples(x_name: str, x, y_name: str, y, *, nonnegative_y: bool = False
 
 def broadcast(**arrays) -> list[np.ndarray]:
     """Broadcast the named arrays together; ``ValueError`` naming them if the shapes clash."""
+    if all(np.ndim(a) == 0 for a in arrays.values()):
+        return [np.asarray(a) for a in arrays.values()]
     try:
         return list(np.broadcast_arrays(*arrays.values()))
     except ValueError:
