@@ -22,6 +22,7 @@ import argparse
 import base64
 import dataclasses
 import datetime
+import functools
 import html
 import io
 import os
@@ -142,26 +143,24 @@ def toc_pages(root: pathlib.Path = ROOT) -> list[Page]:
     return pages
 
 
-def find_chromium() -> tuple[str, str]:
-    try:  # the project's helper, where there is one
-        sys.path.insert(0, str(ROOT / "tests"))
-        import helpers  # noqa: PLC0415
+@functools.lru_cache(maxsize=None)
+def _test_helpers():
+    """``tests/helpers.py``: how the browser test finds and starts Chrome."""
+    import importlib.util
 
-        finder = getattr(helpers, "find_chrome", None) or getattr(helpers, "chrome_paths", None)
-        if finder is not None:
-            found = finder()
-            if isinstance(found, tuple) and all(found):
-                return found
-    except ImportError:
-        pass
-    finally:
-        sys.path.pop(0)
-    browser = next((p for p in (shutil.which(n) for n in (
-        "chromium", "chromium-browser", "google-chrome", "google-chrome-stable")) if p), None)
-    driver = shutil.which("chromedriver")
+    spec = importlib.util.spec_from_file_location("wecode_test_helpers",
+                                                  ROOT / "tests" / "helpers.py")
+    helpers = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(helpers)
+    return helpers
+
+
+def find_chromium() -> tuple[str, str]:
+    """The browser and ChromeDriver the browser test uses (``tests/helpers.find_chrome``)."""
+    helpers = _test_helpers()
+    browser, driver = helpers.find_chrome()
     if not (browser and driver):
-        raise SystemExit("make_pdf: Chromium and ChromeDriver are needed (Debian: apt-get "
-                         "install chromium chromium-driver; `make chromium` installs them)")
+        raise SystemExit(f"make_pdf: {helpers.CHROME_MISSING}")
     return browser, driver
 
 
@@ -176,10 +175,7 @@ class Printer:
         self.profile = tempfile.mkdtemp(prefix="wecode-pdf-")
         opts = webdriver.ChromeOptions()
         opts.binary_location = browser
-        for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                     "--no-first-run", "--disable-background-networking",
-                     "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
-                     "--allow-file-access-from-files", f"--user-data-dir={self.profile}",
+        for flag in (*_test_helpers().CHROME_FLAGS, f"--user-data-dir={self.profile}",
                      "--hide-scrollbars", f"--window-size={COLUMN_PX},1200"):
             opts.add_argument(flag)
         self.driver = webdriver.Chrome(service=Service(driver), options=opts)

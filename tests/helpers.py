@@ -46,6 +46,13 @@ CHROME_MISSING = ("the browser test needs Chromium or Chrome and the matching Ch
                   "CHROMEDRIVER to their paths")
 
 
+#: Flags for a headless Chrome that reads the built book offline from file:// (the browser
+#: tests and book/make_pdf.py add a fresh profile and their window size).
+CHROME_FLAGS = ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                "--no-first-run", "--disable-background-networking", "--disable-component-update",
+                "--disable-sync", "--disable-dev-shm-usage", "--allow-file-access-from-files")
+
+
 def _executable(path: str | None) -> str | None:
     if path and os.path.isfile(path) and os.access(path, os.X_OK):
         return path
@@ -93,11 +100,7 @@ def headless_chrome(browser_log: bool = False):
     opts = webdriver.ChromeOptions()
     opts.binary_location = chromium
     profile = tempfile.mkdtemp(prefix="wecode-chromium-")
-    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                 "--no-first-run", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
-                 "--allow-file-access-from-files", f"--user-data-dir={profile}",
-                 "--window-size=1280,1000"):
+    for flag in (*CHROME_FLAGS, f"--user-data-dir={profile}", "--window-size=1280,1000"):
         opts.add_argument(flag)
     if browser_log:
         opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})

@@ -15,6 +15,7 @@ import re
 import pytest
 
 import wecode
+from helpers import load_script
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
@@ -22,17 +23,9 @@ HTML = ROOT / "_build" / "html"
 
 @pytest.fixture(scope="module")
 def api():
-    import importlib
-    import sys
-
     # the extension needs Sphinx (the `book` extra); `make test-min` installs only `test`
     pytest.importorskip("sphinx", reason="the API extension needs Sphinx (the book extra)")
-
-    sys.path.insert(0, str(ROOT / "book/_ext"))
-    try:
-        return importlib.import_module("wecode_api")
-    finally:
-        sys.path.pop(0)
+    return load_script("book/_ext/wecode_api.py")
 
 
 @pytest.fixture(scope="module")

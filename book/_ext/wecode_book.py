@@ -80,7 +80,7 @@ def _jobs() -> int:
         try:
             jobs = int(value)
         except ValueError:
-            raise ValueError(f"WECODE_BOOK_JOBS must be a whole number >= 1, got {value!r}")
+            jobs = 0
         if jobs < 1:
             raise ValueError(f"WECODE_BOOK_JOBS must be a whole number >= 1, got {value!r}")
         return jobs
