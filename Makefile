@@ -17,6 +17,8 @@ MATHJAX := book/_static/mathjax/tex-mml-chtml.js
 # cells of one notebook, for nbval) stay together in one process.  TEST_JOBS=0 runs them in
 # this process.
 TEST_JOBS ?= auto
+# PYTEST_ARGS: more pytest options for `make test` (e.g. --durations=30).
+PYTEST_ARGS ?=
 XDIST = $(if $(filter 0,$(TEST_JOBS)),,-n $(TEST_JOBS) --dist loadscope)
 
 # Code is always imported from this checkout (also when VENV is shared between checkouts).
@@ -81,7 +83,7 @@ notebooks: install
 test: install chromium
 	$(MAKE) --no-print-directory --output-sync=target -j2 book wheel
 	WECODE_REQUIRE_BOOK=1 WECODE_REQUIRE_WHEEL=1 $(PY) -m pytest -q $(XDIST) tests \
-	  --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
+	  --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks $(PYTEST_ARGS)
 
 # The sdist, the wheel built from it, and the wheel installed into $(WHEEL_VENV); the
 # dependencies are installed there once, the wheel at every run.

@@ -72,8 +72,11 @@ details:not([open]) > *:not(summary) { display: none; }
 """
 
 # After MathJax: shrink display equations (and wide tables) that are wider than the column.
+# The zoom that book/_static/wecode.js applies when the page turns to print media is undone
+# first, so that the result is the same whether the page was loaded for print or turned to it.
 FIT_WIDE = """
 let n = 0;
+document.querySelectorAll('mjx-container[display="true"]').forEach(c => { c.style.zoom = ''; });
 for (const el of document.querySelectorAll('mjx-container[display="true"], table')) {
   const avail = (el.parentElement || el).clientWidth;
   const need = el.scrollWidth;
@@ -164,52 +167,82 @@ def find_chromium() -> tuple[str, str]:
     return browser, driver
 
 
-class Printer:
-    """One headless Chromium that prints pages of the book to PDF."""
+def _cdp(driver, cmd, **params):
+    return driver.execute_cdp_cmd(cmd, params)
 
-    def __init__(self):
+
+def emulate_print(driver) -> None:
+    """Lay the page in ``driver`` out as printed: print media at the width of the column."""
+    _cdp(driver, "Emulation.setEmulatedMedia", media="print")
+    _cdp(driver, "Emulation.setDeviceMetricsOverride", width=COLUMN_PX, height=1200,
+         deviceScaleFactor=1, mobile=False)
+    _cdp(driver, "Emulation.setScrollbarsHidden", hidden=True)
+
+
+def print_loaded(driver, *, css: str = PRINT_CSS, outline: bool = True,
+                 margins: dict | None = None) -> tuple[bytes, dict]:
+    """Print the page that ``driver`` has loaded (MathJax done): its PDF and what was seen.
+
+    Used by :meth:`Printer.print_url` and by the browser test, which prints the pages it has
+    loaded for its own checks.
+    """
+    emulate_print(driver)
+    driver.execute_script("const s = document.createElement('style'); s.textContent = "
+                          "arguments[0]; document.head.appendChild(s);", css)
+    info = driver.execute_script(INSPECT)
+    info["fitted"] = driver.execute_script(FIT_WIDE)
+    m = MARGIN_MM if margins is None else margins
+    result = _cdp(driver, "Page.printToPDF", printBackground=True, preferCSSPageSize=False,
+                  paperWidth=PAPER_MM[0] / 25.4, paperHeight=PAPER_MM[1] / 25.4,
+                  marginTop=m["top"] / 25.4, marginBottom=m["bottom"] / 25.4,
+                  marginLeft=m["left"] / 25.4, marginRight=m["right"] / 25.4,
+                  displayHeaderFooter=False, generateDocumentOutline=outline,
+                  generateTaggedPDF=outline)
+    return base64.b64decode(result["data"]), info
+
+
+def record_page(page: Page, pdf: bytes, info: dict, problems: list[str]) -> None:
+    """Keep a printed page's PDF, title and page count; note what went wrong in ``problems``."""
+    page.pdf, page.title, page.n_pages = pdf, info["title"], _count(pdf)
+    if info.get("mathjax") not in ("mathjax", "none") or info["raw_tex"]:
+        problems.append(f"{page.docname}: math {info.get('mathjax')}, {info['raw_tex']} raw")
+
+
+class Printer:
+    """One headless Chromium that prints pages of the book to PDF (or a driver lent to it)."""
+
+    def __init__(self, driver=None):
+        self.profile = None
+        if driver is not None:
+            self.driver = driver
+            return
         from selenium import webdriver
         from selenium.webdriver.chrome.service import Service
 
-        browser, driver = find_chromium()
+        browser, driver_path = find_chromium()
         self.profile = tempfile.mkdtemp(prefix="wecode-pdf-")
         opts = webdriver.ChromeOptions()
         opts.binary_location = browser
         for flag in (*_test_helpers().CHROME_FLAGS, f"--user-data-dir={self.profile}",
                      "--hide-scrollbars", f"--window-size={COLUMN_PX},1200"):
             opts.add_argument(flag)
-        self.driver = webdriver.Chrome(service=Service(driver), options=opts)
+        self.driver = webdriver.Chrome(service=Service(driver_path), options=opts)
         self.driver.set_page_load_timeout(120)
         self.driver.set_script_timeout(120)
 
     def close(self):
+        if self.profile is None:        # a lent driver stays with its owner
+            return
         self.driver.quit()
         shutil.rmtree(self.profile, ignore_errors=True)
 
-    def _cdp(self, cmd, **params):
-        return self.driver.execute_cdp_cmd(cmd, params)
-
-    def print_url(self, url: str, *, css: str = PRINT_CSS, outline: bool = True,
-                  margins: dict | None = None) -> tuple[bytes, dict]:
-        d = self.driver
-        self._cdp("Emulation.setEmulatedMedia", media="print")
-        self._cdp("Emulation.setDeviceMetricsOverride", width=COLUMN_PX, height=1200,
-                  deviceScaleFactor=1, mobile=False)
-        d.get(url)
-        state = d.execute_async_script(WAIT_READY)
-        d.execute_script("const s = document.createElement('style'); s.textContent = "
-                         "arguments[0]; document.head.appendChild(s);", css)
-        info = d.execute_script(INSPECT)
+    def print_url(self, url: str, **kw) -> tuple[bytes, dict]:
+        emulate_print(self.driver)
+        self.driver.get(url)
+        state = self.driver.execute_async_script(WAIT_READY)
+        pdf, info = print_loaded(self.driver, **kw)
         info["mathjax"] = state
-        info["fitted"] = d.execute_script(FIT_WIDE)
-        m = MARGIN_MM if margins is None else margins
-        result = self._cdp("Page.printToPDF", printBackground=True, preferCSSPageSize=False,
-                           paperWidth=PAPER_MM[0] / 25.4, paperHeight=PAPER_MM[1] / 25.4,
-                           marginTop=m["top"] / 25.4, marginBottom=m["bottom"] / 25.4,
-                           marginLeft=m["left"] / 25.4, marginRight=m["right"] / 25.4,
-                           displayHeaderFooter=False, generateDocumentOutline=outline,
-                           generateTaggedPDF=outline)
-        return base64.b64decode(result["data"]), info
+        return pdf, info
 
     def print_html(self, text: str, **kw) -> bytes:
         with tempfile.NamedTemporaryFile("w", suffix=".html", delete=False,
@@ -334,49 +367,57 @@ def build(html_dir: pathlib.Path = ROOT / "_build" / "html",
           output: pathlib.Path = ROOT / "_build" / "pdf" / "wecode.pdf",
           pages: list[Page] | None = None, quiet: bool = False) -> dict:
     """Print the built HTML book to one PDF; return a summary (pages, size, time, checks)."""
-    import yaml
-    from pypdf import PdfReader, PdfWriter
-
     t0 = time.perf_counter()
     html_dir = pathlib.Path(html_dir)
     if not (html_dir / "index.html").exists():
         raise SystemExit(f"make_pdf: no built book in {html_dir} (run `make book` first)")
     pages = toc_pages() if pages is None else pages
-    config = yaml.safe_load((ROOT / "_config.yml").read_text("utf-8"))
-    from wecode import __version__
-
     printer = Printer()
-    problems = []
+    problems: list[str] = []
     try:
         for p in pages:
             path = html_dir / f"{p.docname}.html"
             if not path.exists():
                 raise SystemExit(f"make_pdf: {path} is missing; rebuild the book")
-            p.pdf, info = printer.print_url(path.resolve().as_uri())
-            p.title = info["title"]
-            p.n_pages = _count(p.pdf)
-            if info["mathjax"] not in ("mathjax", "none") or info["raw_tex"]:
-                problems.append(f"{p.docname}: math {info['mathjax']}, {info['raw_tex']} raw")
+            record_page(p, *printer.print_url(path.resolve().as_uri()), problems)
             if not quiet:
                 print(f"  {p.n_pages:3d} pages  {p.docname}", flush=True)
-        start = 0
-        for p in pages:
-            p.start, start = start, start + p.n_pages
-        title = config.get("title", "wecode")
-        subtitle = (f"A companion to Wind Energy Explained (2nd ed.), Sections 3.10-3.14 and "
-                    f"Chapter 4 · wecode {__version__}")
-        front = printer.print_html(contents_html(title, subtitle, pages, 0))
-        n_front = _count(front)
-        front = printer.print_html(contents_html(title, subtitle, pages, n_front))
-        assert _count(front) == n_front
-        labels = [("", "")] * n_front
-        for p in pages:
-            labels += [(f"{title.split(':')[0]} · {p.title}", f"{p.start + n_front + k + 1}")
-                       for k in range(p.n_pages)]
-        overlay = PdfReader(io.BytesIO(printer.print_html(
-            overlay_html(labels), margins={k: 0.0 for k in MARGIN_MM})))
+        summary = assemble(printer, pages, output, html_dir)
     finally:
         printer.close()
+    summary.update(seconds=time.perf_counter() - t0, problems=problems)
+    return summary
+
+
+def assemble(printer: Printer, pages: list[Page], output: pathlib.Path,
+             html_dir: pathlib.Path = ROOT / "_build" / "html") -> dict:
+    """Join printed pages (:func:`record_page`) behind a contents page into one PDF at ``output``.
+
+    ``printer`` prints the contents and the running feet.  Returns a summary: the output, its
+    pages, the HTML pages, its size and the links turned into links inside the file.
+    """
+    import yaml
+    from pypdf import PdfReader, PdfWriter
+
+    from wecode import __version__
+
+    config = yaml.safe_load((ROOT / "_config.yml").read_text("utf-8"))
+    start = 0
+    for p in pages:
+        p.start, start = start, start + p.n_pages
+    title = config.get("title", "wecode")
+    subtitle = (f"A companion to Wind Energy Explained (2nd ed.), Sections 3.10-3.14 and "
+                f"Chapter 4 · wecode {__version__}")
+    front = printer.print_html(contents_html(title, subtitle, pages, 0))
+    n_front = _count(front)
+    front = printer.print_html(contents_html(title, subtitle, pages, n_front))
+    assert _count(front) == n_front
+    labels = [("", "")] * n_front
+    for p in pages:
+        labels += [(f"{title.split(':')[0]} · {p.title}", f"{p.start + n_front + k + 1}")
+                   for k in range(p.n_pages)]
+    overlay = PdfReader(io.BytesIO(printer.print_html(
+        overlay_html(labels), margins={k: 0.0 for k in MARGIN_MM})))
 
     writer = PdfWriter()
     writer.append(PdfReader(io.BytesIO(front)), import_outline=False)
@@ -424,8 +465,7 @@ def build(html_dir: pathlib.Path = ROOT / "_build" / "html",
     with open(output, "wb") as f:
         writer.write(f)
     summary = {"output": str(output), "pages": len(writer.pages), "html_pages": len(pages),
-               "bytes": output.stat().st_size, "seconds": time.perf_counter() - t0,
-               "links": linked, "problems": problems}
+               "bytes": output.stat().st_size, "links": linked}
     return summary
 
 

@@ -1,18 +1,28 @@
 """The built book in a real browser: headless Chromium, offline, every page.
 
 Fails if a page shows raw TeX instead of rendered math, if an image does not load, if an
-internal link points at a missing page or anchor, or if the page logs an error to the console.
-The book must be built first (``make book``; ``make test`` does it).  Outside ``make test``
-the test is skipped when there is no build, unless WECODE_REQUIRE_BOOK=1.
+internal link points at a missing page or anchor, if the page logs an error to the console, if
+a display equation is clipped at 1280 px or 390 px, if code is wider than its column, or if a
+worked solution is not hidden until opened.  The same page loads also print the book (with
+``book/make_pdf.py``, as ``make pdf`` does) in two PDFs, the chapters and the reference part,
+which are checked with ``tests/pdf_checks.py``; only the long reference listings
+(``pdf_checks.LISTINGS``) are left out of the print.  The book must be built first
+(``make book``; ``make test`` does it).  Outside ``make test`` the test is skipped when there
+is no build, unless WECODE_REQUIRE_BOOK=1.
 """
 from __future__ import annotations
 
+import functools
 import html.parser
 import os
 import pathlib
+import sys
 import urllib.parse
 
 import pytest
+
+import pdf_checks
+from helpers import load_script
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
@@ -58,7 +68,9 @@ class _LinksAndIds(html.parser.HTMLParser):
             self.links.append(a["href"])
 
 
+@functools.lru_cache(maxsize=None)
 def _parse(path: pathlib.Path) -> _LinksAndIds:
+    """The links and ids of a built page (parsed once per test process)."""
     p = _LinksAndIds()
     p.feed(path.read_text(encoding="utf-8"))
     return p
@@ -113,7 +125,6 @@ return {unrendered: unrendered, text: text, images: images};
 
 @pytest.mark.parametrize("page", PAGES, ids=[p.relative_to(HTML).as_posix() for p in PAGES])
 def test_internal_links_resolve(page):
-    cache: dict[pathlib.Path, set[str]] = {}
     broken = []
     hrefs = _parse(page).links + [t for t in [_redirect_target(page)] if t]
     for href in hrefs:
@@ -127,9 +138,7 @@ def test_internal_links_resolve(page):
             broken.append(href)
             continue
         if url.fragment and target.suffix == ".html":
-            if target not in cache:
-                cache[target] = _parse(target).ids
-            if urllib.parse.unquote(url.fragment) not in cache[target]:
+            if urllib.parse.unquote(url.fragment) not in _parse(target).ids:
                 broken.append(href)
     assert not broken, f"broken internal links: {broken[:10]}"
 
@@ -230,7 +239,48 @@ SOLUTION_PAGES = [p for p in CONTENT_PAGES if 'class="solution' in p.read_text("
 
 # --- One load per page serves every check above --------------------------------------------
 
+_REMEMBER_HIDDEN = """
+window.__wecodeHidden = {
+  details: Array.from(document.querySelectorAll('details')).filter(d => !d.open),
+  toggled: Array.from(document.querySelectorAll('.toggle-hidden'))};
+"""
+
+# Back to the page as loaded (solutions and dropdowns closed), so that it prints as in `make pdf`.
+_RESTORE_HIDDEN = """
+const h = window.__wecodeHidden;
+h.details.forEach(d => { d.open = false; });
+h.toggled.forEach(e => e.classList.add('toggle-hidden'));
+"""
+
 _REPORTS: dict[pathlib.Path, dict] = {}
+
+
+def _make_pdf():
+    return sys.modules.get("make_pdf") or load_script("book/make_pdf.py")
+
+
+def _docname(page: pathlib.Path) -> str:
+    return page.relative_to(HTML).with_suffix("").as_posix()
+
+
+def _to_print(pages: list[pathlib.Path]) -> list:
+    """The ``make_pdf.Page`` of each of ``pages`` that is printed here, in the book's order."""
+    names = {_docname(p) for p in pages}
+    return [p for p in _make_pdf().toc_pages(ROOT)
+            if p.docname in names and p.docname not in pdf_checks.LISTINGS]
+
+
+@functools.lru_cache(maxsize=None)
+def _printed_names() -> frozenset[str]:
+    return frozenset(p.docname for p in _make_pdf().toc_pages(ROOT)) - pdf_checks.LISTINGS
+
+
+def _blank(browser) -> None:
+    """A blank page, then no emulation: the next page is laid out once, at 1280 px."""
+    browser.get("about:blank")
+    browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+    browser.execute_cdp_cmd("Emulation.setEmulatedMedia", {"media": ""})
+    browser.execute_cdp_cmd("Emulation.setScrollbarsHidden", {"hidden": False})
 
 
 def _report(browser, page: pathlib.Path) -> dict:
@@ -238,8 +288,11 @@ def _report(browser, page: pathlib.Path) -> dict:
 
     In this order: MathJax and the images finish; what was rendered (math, text, images, the
     console log); the solutions are clicked open one by one (hidden before, shown after);
-    every other hidden block is opened; then the layout at 1280 px and, with Chrome's
-    device-metrics emulation, at 390 px.
+    every other hidden block is opened; the layout at 1280 px and, with Chrome's
+    device-metrics emulation, at 390 px; then, unless it is one of the listings, the page is
+    closed again as it was loaded and printed (``make_pdf.print_loaded``).  The browser then
+    goes to a blank page before the emulation is cleared, so that no page is laid out twice
+    for nothing.
     """
     if page in _REPORTS:
         return _REPORTS[page]
@@ -252,6 +305,7 @@ def _report(browser, page: pathlib.Path) -> dict:
           new Promise(r => { i.onload = i.onerror = r; }))).then(() => done(1));""")
     got.update(browser.execute_script(_INSPECT))
     got["console"] = browser.get_log("browser")
+    browser.execute_script(_REMEMBER_HIDDEN)
     got["solutions"] = browser.execute_script(_SOLUTIONS)
     browser.execute_script(_OPEN_HIDDEN)
     got["wide_code"] = browser.execute_script(_WIDE_CODE)
@@ -262,8 +316,12 @@ def _report(browser, page: pathlib.Path) -> dict:
                                  "mobile": True})
         browser.execute_script("return document.body.offsetWidth")  # force a layout
         got["clipped_390"] = browser.execute_script(_CLIPPED_MATH)
+        if _docname(page) in _printed_names():
+            browser.execute_script(_RESTORE_HIDDEN)
+            pdf, info = _make_pdf().print_loaded(browser)
+            got["print"] = (pdf, dict(info, mathjax=got["mathjax"]))
     finally:
-        browser.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+        _blank(browser)
     _REPORTS[page] = got
     return got
 
@@ -283,8 +341,29 @@ REFERENCE_PAGES = [p for p in CONTENT_PAGES
 CHAPTER_PAGES = [p for p in CONTENT_PAGES if p not in REFERENCE_PAGES]
 
 
-def _page_checks(pages):
+def _page_checks(pages, numbers=(), parts=(), nested=1, images=0):
+    """A class of checks of ``pages``, and of them printed as one PDF, which must show the
+    equation ``numbers``, the outline ``parts`` (and ``nested`` entries with sections below
+    them) and at least ``images`` figures."""
     class PageChecks:
+        @pytest.fixture(scope="class")
+        @classmethod
+        def printed(cls, browser, tmp_path_factory):
+            """The pages of this class that are printed, joined into one PDF as ``make pdf``
+            does (the prints of the page loads above; the contents page printed here)."""
+            make_pdf = _make_pdf()
+            to_print = _to_print(pages)
+            problems: list[str] = []
+            for p in to_print:
+                pdf, info = _report(browser, HTML / f"{p.docname}.html")["print"]
+                make_pdf.record_page(p, pdf, info, problems)
+            out = tmp_path_factory.mktemp("pdf") / "part.pdf"
+            try:
+                summary = make_pdf.assemble(make_pdf.Printer(browser), to_print, out, HTML)
+            finally:
+                _blank(browser)
+            return pdf_checks.Printed(out, to_print, dict(summary, problems=problems))
+
         @pytest.mark.parametrize("page", pages, ids=_ids(pages))
         def test_page_renders_offline(self, browser, page):
             import re
@@ -319,10 +398,32 @@ def _page_checks(pages):
                                     f"{clipped}")
             assert not problems, "; ".join(problems)
 
+        # The pages printed (book/make_pdf.py), checked by tests/pdf_checks.py.
+        def test_printing_reported_no_problem(self, printed):
+            pdf_checks.printing_reported_no_problem(printed)
+
+        def test_print_has_contents_and_every_page(self, printed):
+            pdf_checks.page_count_and_contents(printed)
+            pdf_checks.every_page_is_in_the_text(printed)
+
+        def test_print_shows_equation_numbers_and_no_raw_tex(self, printed):
+            pdf_checks.equation_numbers_and_no_raw_tex(printed, numbers)
+
+        def test_print_has_the_figures(self, printed):
+            pdf_checks.figures_are_present(printed, images)
+
+        def test_print_has_an_outline_and_page_numbers(self, printed):
+            pdf_checks.outline_and_page_numbers(printed, parts, nested)
+
+        def test_print_wraps_code(self, printed):
+            pdf_checks.code_is_wrapped_not_clipped(printed)
+
     return PageChecks
 
 
-class TestChapterPages(_page_checks(CHAPTER_PAGES)):
+class TestChapterPages(_page_checks(CHAPTER_PAGES,
+                                    numbers=("3.110", "3.145", "3.178", "4.1", "4.33a", "4.76"),
+                                    parts=("Chapter 3", "Chapter 4"), nested=3, images=10)):
     """The chapters (they hold the exercises)."""
 
     @pytest.mark.parametrize("page", SOLUTION_PAGES, ids=_ids(SOLUTION_PAGES))
@@ -336,7 +437,7 @@ class TestChapterPages(_page_checks(CHAPTER_PAGES)):
         assert not bad, f"solutions not hidden-then-shown with executed code: {bad}"
 
 
-class TestReferencePages(_page_checks(REFERENCE_PAGES)):
+class TestReferencePages(_page_checks(REFERENCE_PAGES, parts=("Reference",))):
     """The index and reference pages: API, nomenclature, validation, equation index, errata."""
 
 
