@@ -10,6 +10,7 @@ MIN_VENV ?= .venv-min
 MIN_STAMP := $(MIN_VENV)/.wecode-installed
 # `make test-wheel`: the built wheel in a virtual environment that never sees the checkout.
 WHEEL_VENV ?= .venv-wheel
+WHEEL_STAMP := $(WHEEL_VENV)/.wecode-deps-installed
 DIST := _build/dist
 MATHJAX_VERSION := 3.2.2
 MATHJAX := book/_static/mathjax/tex-mml-chtml.js
@@ -80,14 +81,22 @@ notebooks: install
 	$(PY) -m pytest -q $(XDIST) --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
 
 # The wheel is built while the book builds (the book's serial stretches leave a core free).
-test: install chromium
+test: install $(if $(filter no,$(INSTALL)),,$(WHEEL_STAMP)) chromium
 	$(MAKE) --no-print-directory --output-sync=target -j2 book wheel
 	WECODE_REQUIRE_BOOK=1 WECODE_REQUIRE_WHEEL=1 $(PY) -m pytest -q $(XDIST) tests \
 	  --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks $(PYTEST_ARGS)
 
-# The sdist, the wheel built from it, and the wheel installed into $(WHEEL_VENV); the
-# dependencies are installed there once, the wheel at every run.
-wheel: install
+# $(WHEEL_VENV) with the package's dependencies (pyproject.toml), installed once, as part of
+# the installation; the wheel itself is installed there at every `make wheel`.
+$(WHEEL_STAMP): pyproject.toml requirements/constraints.txt
+	test -x $(WHEEL_VENV)/bin/python || $(PYTHON) -m venv $(WHEEL_VENV)
+	$(PY) -c "import tomllib; print('\n'.join(tomllib.load(open('pyproject.toml', 'rb'))['project']['dependencies']))" >$(WHEEL_VENV)/dependencies.txt
+	env -u PYTHONPATH $(WHEEL_VENV)/bin/python -m pip install --quiet --disable-pip-version-check \
+	  -c requirements/constraints.txt -r $(WHEEL_VENV)/dependencies.txt
+	touch $@
+
+# The sdist, the wheel built from it, and the wheel installed into $(WHEEL_VENV).
+wheel: install $(if $(filter no,$(INSTALL)),,$(WHEEL_STAMP))
 	rm -rf $(DIST) && mkdir -p $(DIST)
 	$(PY) -m build --sdist --wheel --outdir $(DIST) . >_build/dist.log 2>&1 || { cat _build/dist.log; exit 1; }
 	test -x $(WHEEL_VENV)/bin/python || $(PYTHON) -m venv $(WHEEL_VENV)
