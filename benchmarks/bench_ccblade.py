@@ -176,6 +176,7 @@ def run(n_tsr=141, repeats=5, cc_stride=1, memory=True):
     b = _case(ccb, wecode.nrel_phase_vi(), np.round(np.linspace(1.5, 15.0, n_tsr), 10), 0.0,
               repeats, cc_stride)
     out = {"name": "bem_vs_ccblade", "required_ratio": REQUIRED_RATIO,
+           "baseline": "CCBlade (WISDEM 4.2.9; the smaller of cases a and b)",
            "ccblade": ccb is not None,
            "ratio": min(a.get("ratio", np.nan), b.get("ratio", np.nan))}
     out.update({f"a_{k}": v for k, v in a.items()})

@@ -2,7 +2,8 @@
 
 Each ``benchmarks/bench_<topic>.py`` defines ``run() -> dict`` that times wecode's vectorised
 code against a plain scalar loop of the same algorithm in the same process and returns at least
-``name``, ``ratio`` (baseline time / vectorised time) and ``required_ratio``; a benchmark
+``name``, ``ratio`` (baseline time / vectorised time) and ``required_ratio`` (and ``baseline``
+when that is another tool: bench_ccblade.py against CCBlade); a benchmark
 that is not a speed-up (``bench_import.py``: the cost of ``import wecode`` against
 ``import numpy, scipy``) also returns ``summary``, which is printed instead.  Ratios, not
 absolute times, are what the project asserts; absolute times are reported for information.
@@ -31,9 +32,10 @@ def main() -> int:
             continue
         extras = ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
                            for k, v in result.items()
-                           if k not in {"name", "ratio", "required_ratio"})
+                           if k not in {"name", "ratio", "required_ratio", "baseline"})
         print(f"{'ok  ' if ok else 'SLOW'} {result['name']}: {result['ratio']:.1f}x faster than "
-              f"the scalar baseline (required {result['required_ratio']:g}x){'; ' + extras if extras else ''}")
+              f"{result.get('baseline', 'the scalar baseline')} "
+              f"(required {result['required_ratio']:g}x){'; ' + extras if extras else ''}")
     return 1 if failed else 0
 
 

@@ -17,6 +17,8 @@ Table 8-1.
 """
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from .._registry import implements
@@ -79,10 +81,15 @@ def cantilever_beta_l(n_modes):
     ----------
     Manwell et al. (2009), Eq. (4.32); Blevins (1979), Table 8-1.
     """
-    n = check_n_modes(n_modes)
+    return np.array(_beta_l_roots(check_n_modes(n_modes)))
+
+
+@functools.lru_cache(maxsize=32)
+def _beta_l_roots(n):
+    # Constants, solved once per n (Myklestad's method asks for them at every call).
     k = np.arange(1, n + 1, dtype=float)
     # bracket width pi * 2**-80: far below double precision
-    return bisect_brackets(_scaled_frequency_equation, (k - 1.0) * np.pi, k * np.pi, 80)
+    return tuple(bisect_brackets(_scaled_frequency_equation, (k - 1.0) * np.pi, k * np.pi, 80))
 
 
 @implements("4.29", "Mode shape of the uniform cantilever, normalised to 1 at the free end",

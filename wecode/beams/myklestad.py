@@ -353,21 +353,40 @@ def myklestad_transfer(masses, EI, lengths, rotor_speed=0.0, hub_radius=0.0):
                              station_radii(ln, r0), co)
 
 
-def _attachment_values(lam, co):
-    """y_n and θ_n of the two passes for trial ω² = ``lam`` (shape (R, K)).
+def _two_passes(lam, co, history=False):
+    """Both passes of the sequence equations for trial ω² = ``lam`` (shape (R, K)).
 
-    Returns an array (4, R, K): y_{n,1}, θ_{n,1}, y_{n,2}, θ_{n,2}.  Both passes run together
-    on a state (R, 4, 2K) of (y, θ, M, S); per station the shear step (4.34) is one update for
-    every trial frequency and (4.35)-(4.37) one batched matrix product.
+    The state (y, θ, M, S) of pass 1 (y_1 = 1, θ_1 = 0) and of pass 2 (y_1 = 0, θ_1 = 1) for
+    every trial frequency is one array (R, 4, 2K); per station the shear step (4.34) is one
+    update and (4.35)-(4.37) one matrix product (a plain 2-D one for a single rotor speed,
+    the usual case, which costs less than the batched product).  Returns the final state, or
+    with ``history`` the states at all n = N + 1 stations, (n, R, 4, 2K).
     """
     R, K = lam.shape
     state = np.zeros((R, 4, 2 * K))
     state[:, 0, :K] = 1.0      # pass 1: y_1 = 1, θ_1 = 0
     state[:, 1, K:] = 1.0      # pass 2: y_1 = 0, θ_1 = 1
-    lam2 = np.concatenate([lam, lam], axis=1)
-    for A, m in zip(co["A"], co["mT"]):
-        state[:, 3] -= m * (lam2 * state[:, 0])      # (4.34)
-        state = A @ state                            # (4.35)-(4.37)
+    m_lam = co["mT"] * np.concatenate([lam, lam], axis=1)       # m_i ω² per station
+    mats = co["A"]
+    if R == 1:
+        state, m_lam, mats = state[0], m_lam[:, 0], mats[:, 0]
+    hist = [state] if history else None
+    for A, ml in zip(mats, m_lam):
+        state[..., 3, :] -= ml * state[..., 0, :]               # (4.34)
+        state = A @ state                                       # (4.35)-(4.37)
+        if history:
+            hist.append(state)
+    out = np.stack(hist) if history else state
+    return out.reshape(out.shape[:-2] + (R, 4, 2 * K)) if R == 1 else out
+
+
+def _attachment_values(lam, co):
+    """y_n and θ_n of the two passes for trial ω² = ``lam`` (shape (R, K)).
+
+    Returns an array (4, R, K): y_{n,1}, θ_{n,1}, y_{n,2}, θ_{n,2}.
+    """
+    K = lam.shape[1]
+    state = _two_passes(lam, co)
     return np.stack([state[:, 0, :K], state[:, 1, :K], state[:, 0, K:], state[:, 1, K:]])
 
 
@@ -532,25 +551,17 @@ def _solve(m, ei, ln, rotor_speed, n_modes, hub_radius, rtol, det=None, n_grid=N
 
 def _shapes(freqs, co):
     """Deflection and slope (R, J, n) at all stations, y_1 = 1, at frequencies (R, J)."""
-    R, J = freqs.shape
-    lam = freqs**2
-    y1, t1, y2, t2 = _attachment_values(lam, co)
-    # The combination pass 1 + b pass 2 with zero slope at the attachment (or zero deflection,
+    J = freqs.shape[1]
+    hist = _two_passes(freqs**2, co, history=True)       # (n, R, 4, 2J)
+    y1, t1, y2, t2 = hist[-1, :, 0, :J], hist[-1, :, 1, :J], hist[-1, :, 0, J:], hist[-1, :, 1, J:]
+    # The sequence equations are linear in the starting state: pass 1 + b pass 2 starts from
+    # y_1 = 1, θ_1 = b, and b is chosen for zero slope at the attachment (or zero deflection,
     # whichever is better conditioned: both vanish together at a natural frequency).
     with np.errstate(divide="ignore", invalid="ignore"):
         b = np.where(np.abs(t2) >= np.abs(y2), -t1 / t2, -y1 / y2)
-    n = co["A"].shape[0] + 1
-    state = np.zeros((R, 4, J))
-    state[:, 0] = 1.0
-    state[:, 1] = b
-    y = np.zeros((R, J, n))
-    th = np.zeros((R, J, n))
-    y[..., 0], th[..., 0] = state[:, 0], state[:, 1]
-    for i, (A, m) in enumerate(zip(co["A"], co["mT"])):
-        state[:, 3] -= m * (lam * state[:, 0])
-        state = A @ state
-        y[..., i + 1], th[..., i + 1] = state[:, 0], state[:, 1]
-    return y, th
+    y = hist[:, :, 0, :J] + b * hist[:, :, 0, J:]
+    th = hist[:, :, 1, :J] + b * hist[:, :, 1, J:]
+    return np.moveaxis(y, 0, -1), np.moveaxis(th, 0, -1)
 
 
 @implements("4.38", "Natural frequencies of the rotating lumped cantilever: the roots of the "
