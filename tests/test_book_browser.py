@@ -76,11 +76,15 @@ def _parse(path: pathlib.Path) -> _LinksAndIds:
     return p
 
 
-def test_the_book_was_built():
+def _need_the_book():
     if not PAGES:
         if os.environ.get("WECODE_REQUIRE_BOOK") == "1":
             pytest.fail("no built book in _build/html: run `make book`")
         pytest.skip("no built book in _build/html (run `make book`)")
+
+
+def test_the_book_was_built():
+    _need_the_book()
     names = {p.relative_to(HTML).as_posix() for p in PAGES}
     assert {"index.html", "book/equation_index.html", "book/errata.html",
             "book/hawt/3_12_drag_and_blade_number.html"} <= names
@@ -442,6 +446,7 @@ class TestReferencePages(_page_checks(REFERENCE_PAGES, parts=("Reference",))):
 
 
 def test_the_pages_are_split_between_the_classes():
+    _need_the_book()
     assert CHAPTER_PAGES and REFERENCE_PAGES
     assert sorted(CHAPTER_PAGES + REFERENCE_PAGES) == sorted(CONTENT_PAGES)
     assert set(SOLUTION_PAGES) <= set(CHAPTER_PAGES)
