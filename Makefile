@@ -80,11 +80,25 @@ unit: install
 notebooks: install
 	$(PY) -m pytest -q $(XDIST) --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
 
-# The wheel is built while the book builds (the book's serial stretches leave a core free).
+# The wheel is built while the book builds (the book's serial stretches leave a core free),
+# and so are the notebook tests, which need neither: nbval on notebooks/ and the student
+# copies, in one more pytest at the lowest CPU priority (nice 19), so that they take only what
+# the book build and then the other tests leave idle.  Their report follows the others'.
+NOTEBOOK_TESTS := tests/test_student_notebooks.py --nbval --nbval-sanitize-with \
+	notebooks/sanitize.cfg notebooks
 test: install $(if $(filter no,$(INSTALL)),,$(WHEEL_STAMP)) chromium
-	$(MAKE) --no-print-directory --output-sync=target -j2 book wheel
-	WECODE_REQUIRE_BOOK=1 WECODE_REQUIRE_WHEEL=1 $(PY) -m pytest -q $(XDIST) tests \
-	  --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks $(PYTEST_ARGS)
+	@mkdir -p _build && rm -f _build/notebook-tests.log; \
+	echo "nice -n 19 $(PY) -m pytest -q $(NOTEBOOK_TESTS) $(PYTEST_ARGS) (report below)"; \
+	( nice -n 19 $(PY) -m pytest -q -p no:cacheprovider $(NOTEBOOK_TESTS) $(PYTEST_ARGS) \
+	  >_build/notebook-tests.log 2>&1 ) & notebooks=$$!; status=0; \
+	$(MAKE) --no-print-directory --output-sync=target -j2 book wheel || status=$$?; \
+	if [ $$status = 0 ]; then \
+	  echo "$(PY) -m pytest -q $(XDIST) tests --ignore=tests/test_student_notebooks.py $(PYTEST_ARGS)"; \
+	  WECODE_REQUIRE_BOOK=1 WECODE_REQUIRE_WHEEL=1 $(PY) -m pytest -q $(XDIST) tests \
+	    --ignore=tests/test_student_notebooks.py $(PYTEST_ARGS) || status=$$?; fi; \
+	wait $$notebooks || status=$$?; \
+	echo "--- the notebook tests (nbval on notebooks/, the student copies):"; \
+	cat _build/notebook-tests.log; exit $$status
 
 # $(WHEEL_VENV) with the package's dependencies (pyproject.toml), installed once, as part of
 # the installation; the wheel itself is installed there at every `make wheel`.
