@@ -269,9 +269,8 @@ def _docname(page: pathlib.Path) -> str:
 
 def _to_print(pages: list[pathlib.Path]) -> list:
     """The ``make_pdf.Page`` of each of ``pages`` that is printed here, in the book's order."""
-    names = {_docname(p) for p in pages}
-    return [p for p in _make_pdf().toc_pages(ROOT)
-            if p.docname in names and p.docname not in pdf_checks.LISTINGS]
+    names = {_docname(p) for p in pages} & _printed_names()
+    return [p for p in _make_pdf().toc_pages(ROOT) if p.docname in names]
 
 
 @functools.lru_cache(maxsize=None)

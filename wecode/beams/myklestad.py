@@ -370,12 +370,13 @@ def _two_passes(lam, co, history=False):
     mats = co["A"]
     if R == 1:
         state, m_lam, mats = state[0], m_lam[:, 0], mats[:, 0]
-    hist = [state] if history else None
+    # copies: the shear step below updates the current state in place
+    hist = [state.copy()] if history else None
     for A, ml in zip(mats, m_lam):
         state[..., 3, :] -= ml * state[..., 0, :]               # (4.34)
         state = A @ state                                       # (4.35)-(4.37)
         if history:
-            hist.append(state)
+            hist.append(state.copy())
     out = np.stack(hist) if history else state
     return out.reshape(out.shape[:-2] + (R, 4, 2 * K)) if R == 1 else out
 
