@@ -17,13 +17,50 @@ check) for every registered equation.
 from __future__ import annotations
 
 import ast
+import contextlib
 import functools
 import inspect
+import sys
 import textwrap
+import threading
 
 import pytest
 
-from wecode._registry import equation_info, track_calls
+from wecode._registry import code_objects, equation_info
+
+
+@contextlib.contextmanager
+def executed_equations(stop_when=None):
+    """Record the numbers of the registered equations executed inside the ``with`` block.
+
+    A profiler (``sys.setprofile``, this thread and threads started inside the block) notes every
+    call whose code object is a registered function or its registered kernel
+    (:func:`wecode._registry.code_objects`).  Nothing in the package tracks calls itself.  With
+    ``stop_when`` (a set of numbers) the profiler switches itself off once all of them were
+    seen, so that a marked test pays for it only until its equations have run.
+    """
+    codes = code_objects()
+    seen: set[str] = set()
+    wanted = set(stop_when) if stop_when else None
+
+    def profile(frame, event, arg):
+        if event == "call":
+            numbers = codes.get(frame.f_code)
+            if numbers:
+                seen.update(numbers)
+                if wanted is not None and wanted <= seen:
+                    sys.setprofile(None)
+                    threading.setprofile(None)
+
+    previous, previous_thread = sys.getprofile(), threading.getprofile() if hasattr(
+        threading, "getprofile") else None
+    threading.setprofile(profile)
+    sys.setprofile(profile)
+    try:
+        yield seen
+    finally:
+        sys.setprofile(previous)
+        threading.setprofile(previous_thread)
 
 
 def pytest_configure(config):
@@ -88,9 +125,9 @@ def _equation_mark_is_exercised(request):
         pytest.fail(f"test is marked for equation(s) {', '.join(numbers)} but only asserts that "
                     "bad input raises or warns: mark it @pytest.mark.bad_input(...) instead "
                     "(a check of an equation must test its values)")
-    with track_calls() as called:
+    with executed_equations(stop_when=numbers) as called:
         yield
     missing = sorted(set(numbers) - called)
     if missing:
-        pytest.fail(f"test is marked for equation(s) {', '.join(missing)} but never calls "
-                    "the registered function")
+        pytest.fail(f"test is marked for equation(s) {', '.join(missing)} but never executes "
+                    "the registered function or its kernel")

@@ -110,20 +110,28 @@ def test_no_yaml_dependency_and_rotor_facts_from_toml():
 
 def test_equation_renders_as_latex_in_a_notebook():
     formatters = pytest.importorskip("IPython.core.formatters")
-    shown = formatters.DisplayFormatter().format(wecode.equation("3.145"))[0]
-    latex = shown["text/latex"]
     info = wecode.equation_info("3.145")
+    latex = formatters.DisplayFormatter().format(info)[0]["text/latex"]
     assert latex == f"$$ {info.latex} \\tag{{3.145}} $$"
     assert latex.count("{") == latex.count("}")
-    assert formatters.DisplayFormatter().format(info)[0]["text/latex"] == latex
 
 
-def test_a_function_for_several_equations_shows_each():
-    several = [e for e in wecode.catalogue()
-               if e.implemented and len(e.function.__wecode_equations__) > 1][0]
-    latex = several.function._repr_latex_()
-    for n in several.function.__wecode_equations__:
-        assert f"\\tag{{{n}}}" in latex and wecode.equation_info(n).latex in latex
+# Registered functions still behind a deprecated-keyword wrapper of the previous release; the
+# list only shrinks (issue 20: no registered function is a wrapper).
+_STILL_WRAPPED = {"3.137", "3.153", "3.154", "3.155", "3.160", "3.162", "3.163", "3.165", "3.166",
+                  "3.167", "3.168", "3.169", "3.170", "3.172", "3.174", "3.175", "3.176", "3.177"}
+
+
+def test_registered_functions_are_not_wrapped():
+    # The registry is metadata: the function registered for a number is the one defined in the
+    # module (no wrapper), and it says which numbers it implements.
+    for e in wecode.catalogue():
+        if e.implemented:
+            f = e.function
+            assert hasattr(f, "__wrapped__") == (e.number in _STILL_WRAPPED), e.number
+            assert not hasattr(f, "_repr_latex_"), e.number
+            assert e.number in f.__wecode_equations__
+            assert e.kernel is not None
 
 
 def test_an_unimplemented_equation_has_no_latex():

@@ -11,21 +11,26 @@ Decorators may be stacked to register one function for several equations.  A num
 be registered once only (:class:`RegistryError` otherwise), and only numbers of the textbook
 (3.110-3.178, 4.1-4.32, 4.33a, 4.33b, 4.34-4.76) are accepted.
 
-The decorator wraps the function so that the test suite can check that a test marked
-``@pytest.mark.equation("3.145")`` really calls the function registered for 3.145.  The
-call record is off unless a test switches it on with :func:`track_calls`.
+The registry is metadata only: :func:`implements` returns the function unchanged (it adds the
+attribute ``__wecode_equations__``, the numbers the function implements) and records, for every
+number, the public function and its **kernel**: the unchecked, broadcasting numpy function that
+computes the equation and that the solvers compose (``kernel=`` of :func:`implements`; the public
+function is its own kernel where it has no separate one).  ``wecode.equation_info("3.131").kernel``
+is the code that runs inside the solvers.
+
+Nothing is tracked at run time.  The test suite finds out which registered equations a test
+executes by watching the code objects of the registered functions and kernels
+(``tests/conftest.py``, with :func:`code_objects`).
 """
 from __future__ import annotations
 
-import contextlib
 import dataclasses
-import functools
 import inspect
 import re
-from typing import Callable, Iterator
+from typing import Callable
 
 __all__ = ["Equation", "RegistryError", "implements", "equation", "equation_info",
-           "catalogue", "track_calls", "equation_sort_key"]
+           "catalogue", "code_objects", "equation_sort_key"]
 
 def _sections() -> tuple:
     # (first, last, section number, section title), from the headings of the textbook; each topic
@@ -74,6 +79,9 @@ class Equation:
     title: str = ""
     latex: str = ""
     function: Callable | None = None
+    #: The unchecked numpy function that computes the equation, which the solvers call (the
+    #: public function itself where it has no separate kernel).
+    kernel: Callable | None = None
 
     @property
     def implemented(self) -> bool:
@@ -95,10 +103,10 @@ class Equation:
 
 
 _IMPLEMENTED: dict[str, Equation] = {}
-_CALLS: set[str] | None = None  # None: calls are not recorded
 
 
-def implements(number: str, title: str, latex: str) -> Callable[[Callable], Callable]:
+def implements(number: str, title: str, latex: str, *,
+               kernel: Callable | None = None) -> Callable[[Callable], Callable]:
     """Register the decorated function as the implementation of equation ``number``.
 
     Parameters
@@ -109,6 +117,12 @@ def implements(number: str, title: str, latex: str) -> Callable[[Callable], Call
         Short description of what the equation gives.
     latex : str
         The equation as implemented (the corrected form where the print is wrong), in LaTeX.
+    kernel : callable, optional
+        The numpy kernel that computes the equation without input checks (the decorated
+        function calls it); by default the decorated function is its own kernel.
+
+    The decorated function is returned unchanged, with the attribute ``__wecode_equations__``
+    (the numbers it implements) and, if given, ``kernel``.
     """
     if number not in CATALOGUE:
         raise RegistryError(
@@ -122,23 +136,16 @@ def implements(number: str, title: str, latex: str) -> Callable[[Callable], Call
                 f"equation {number} is already registered to "
                 f"{_IMPLEMENTED[number].qualname}; cannot register it again for "
                 f"{getattr(func, '__qualname__', func)!r}")
-        if hasattr(func, "__wecode_equations__"):
-            wrapper = func
-        else:
-            @functools.wraps(func)
-            def wrapper(*args, **kwargs):
-                if _CALLS is not None:
-                    _CALLS.update(wrapper.__wecode_equations__)
-                return func(*args, **kwargs)
-            wrapper.__wecode_equations__ = []
-            # Jupyter shows ``wecode.equation("3.145")`` as the equation(s) the function implements.
-            wrapper._repr_latex_ = lambda: "\n".join(
-                _IMPLEMENTED[n]._repr_latex_() or "" for n in wrapper.__wecode_equations__)
-        wrapper.__wecode_equations__.append(number)
+        if not hasattr(func, "__wecode_equations__"):
+            func.__wecode_equations__ = []
+        func.__wecode_equations__.append(number)
+        if kernel is not None:
+            func.kernel = kernel
         # the section is looked up when the record is first asked for (the topics declare
         # their sections, and they may still be importing now)
-        _IMPLEMENTED[number] = Equation(number, "", "", title, latex, wrapper)
-        return wrapper
+        _IMPLEMENTED[number] = Equation(number, "", "", title, latex, func,
+                                        kernel if kernel is not None else func)
+        return func
 
     return decorate
 
@@ -195,14 +202,23 @@ def catalogue() -> list[Equation]:
     return [equation_info(n) for n in CATALOGUE]
 
 
-@contextlib.contextmanager
-def track_calls() -> Iterator[set[str]]:
-    """Record the numbers of the registered equations called inside the ``with`` block."""
-    global _CALLS
-    previous, _CALLS = _CALLS, set()
-    try:
-        yield _CALLS
-    finally:
-        calls, _CALLS = _CALLS, previous
-        if previous is not None:
-            previous.update(calls)
+def _code_of(func) -> object | None:
+    func = inspect.unwrap(func)
+    func = getattr(func, "__func__", func)          # a staticmethod or classmethod
+    return getattr(func, "__code__", None)
+
+
+def code_objects() -> dict[object, tuple[str, ...]]:
+    """The code objects of every registered function and kernel, with the numbers each computes.
+
+    For tests: a profiler that sees one of these code objects run knows that the registered
+    equations it maps to were executed (``tests/conftest.py``).
+    """
+    _import_all()
+    codes: dict[object, set[str]] = {}
+    for number, eq in _IMPLEMENTED.items():
+        for f in (eq.function, eq.kernel):
+            code = _code_of(f) if f is not None else None
+            if code is not None:
+                codes.setdefault(code, set()).add(number)
+    return {code: tuple(sorted(numbers)) for code, numbers in codes.items()}
