@@ -45,6 +45,7 @@ sphinx:
     - numpydoc
   local_extensions:
     wecode_book: book/_ext
+    wecode_math: book/_ext
     wecode_search: book/_ext
     wecode_api: book/_ext
   config:
@@ -53,6 +54,8 @@ sphinx:
     nb_execution_show_tb: true
     nb_merge_streams: true
     html_static_path: ["book/_static"]
+    # The theme's templates that wecode overrides (accessibility; see the files).
+    templates_path: ["book/_templates"]
     # Layout for any screen and for print (display math scrolls in its own box, code fits the
     # column, print wraps code); see the comments in the files.
     html_css_files: ["wecode.css"]
@@ -63,10 +66,11 @@ sphinx:
     # wecode.css.  Cross-reference figures by label with explicit text: [Figure 3.33](fig-3-33).
     numfig_format:
       figure: "%.0s"
-    mathjax_path: "mathjax/tex-mml-chtml.js"
-    mathjax3_config:
-      tex:
-        tags: none
+    # Math is typeset when the book is built (book/_ext/wecode_math.py): KaTeX from npm
+    # (`make book` copies it to book/_static/katex), run by sphinxcontrib-katex's server with
+    # options that fail the build on a TeX error; the pages carry HTML + MathML, no math script.
+    html_math_renderer: wecode_katex
+    katex_prerender: true
     html_context:
       default_mode: light
     html_show_sourcelink: false

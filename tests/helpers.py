@@ -6,6 +6,7 @@ to install and exits 1 (``make chromium`` uses it; it needs only the standard li
 """
 from __future__ import annotations
 
+import functools
 import importlib.util
 import os
 import pathlib
@@ -112,3 +113,23 @@ def headless_chrome(browser_log: bool = False):
     finally:
         driver.quit()
         shutil.rmtree(profile, ignore_errors=True)
+
+
+#: axe-core (the accessibility rules), installed from npm by ``make book`` (``make npm``).
+AXE_JS = ROOT / ".cache" / "npm" / "node_modules" / "axe-core" / "axe.min.js"
+
+
+def axe_source() -> str:
+    """The source of axe-core's ``axe.min.js``, to inject into a page; fails the test with what
+    to run when it is not installed."""
+    if not AXE_JS.is_file():
+        import pytest
+
+        pytest.fail(f"axe-core is not installed ({AXE_JS.relative_to(ROOT)}): run `make npm` "
+                    "(part of `make book`)")
+    return _read(AXE_JS)
+
+
+@functools.lru_cache(maxsize=None)
+def _read(path: pathlib.Path) -> str:
+    return path.read_text("utf-8")

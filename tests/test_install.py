@@ -167,8 +167,9 @@ def test_targets_that_do_not_need_npm(target):
     assert "npm" not in _make_n(target)
 
 
-def test_the_book_target_still_installs_mathjax_from_npm():
-    assert "npm install" in _make_n("book")
+def test_the_book_target_installs_katex_and_axe_from_npm():
+    commands = _make_n("book")
+    assert "npm install" in commands and "katex@" in commands and "axe-core@" in commands
 
 
 def test_no_rule_deletes_a_tracked_file():
@@ -262,27 +263,30 @@ def _book_extension():
 
 
 def _fake_app(srcdir: pathlib.Path):
-    config = types.SimpleNamespace(html_static_path=["book/_static"],
-                                   mathjax_path="mathjax/tex-mml-chtml.js")
-    return types.SimpleNamespace(srcdir=str(srcdir), config=config), config
+    config = types.SimpleNamespace(html_static_path=["book/_static"])
+    return types.SimpleNamespace(srcdir=str(srcdir), confdir=str(srcdir), config=config), config
 
 
-def test_book_without_static_folder_or_mathjax_uses_the_cdn(tmp_path):
+def test_book_without_static_folder_drops_it(tmp_path):
     ext = _book_extension()
     app, config = _fake_app(tmp_path)
-    ext._static_and_mathjax(app, config)
+    ext._static_path(app, config)
     assert config.html_static_path == []
-    assert config.mathjax_path == ext.MATHJAX_CDN and config.mathjax_path.startswith("https://")
 
 
-def test_book_with_local_mathjax_keeps_it(tmp_path):
-    ext = _book_extension()
-    (tmp_path / "book" / "_static" / "mathjax").mkdir(parents=True)
-    (tmp_path / "book" / "_static" / "mathjax" / "tex-mml-chtml.js").write_text("//")
+def test_book_without_local_katex_stops_and_says_how_to_install_it(tmp_path):
+    pytest.importorskip("sphinxcontrib.katex")
+    math = load_script("book/_ext/wecode_math.py")
     app, config = _fake_app(tmp_path)
-    ext._static_and_mathjax(app, config)
-    assert config.html_static_path == ["book/_static"]
-    assert config.mathjax_path == "mathjax/tex-mml-chtml.js"
+    with pytest.raises(math.ExtensionError, match=r"make book.*npm install.*katex"):
+        math._config_inited(app, config)
+    katex = tmp_path / math.KATEX_DIR
+    katex.mkdir(parents=True)
+    (katex / "katex.min.js").write_text("//")
+    (katex / "katex.min.css").write_text("")
+    math._config_inited(app, config)
+    assert config.katex_js_path == str(katex / "katex.min.js")
+    assert config.katex_css_path == "katex/katex.min.css" and config.katex_prerender
 
 
 def test_the_generated_pages_come_from_the_builder_hook(monkeypatch):
@@ -291,7 +295,7 @@ def test_the_generated_pages_come_from_the_builder_hook(monkeypatch):
     app = types.SimpleNamespace(connect=lambda event, f, **kw: events.setdefault(event, f))
     ext.setup(app)
     assert events["builder-inited"] is ext._generate_pages
-    assert events["config-inited"] is ext._static_and_mathjax
+    assert events["config-inited"] is ext._static_path
     pages = load_script("book/generate_pages.py")
     # main() writes only what changed, and says what it wrote.
     written = []

@@ -23,19 +23,63 @@ class FigureInfo:
 
 _FIGURES: dict[str, FigureInfo] = {}
 
+#: Every figure is drawn for the book's column: at most this wide (inches) ...
+FIGURE_WIDTH_IN = 5.0
+#: ... with no text smaller than this (points), so that on a 390 px phone, where the column
+#: shows a figure about 340 CSS px wide, its smallest text is still at least 8 CSS px
+#: (9 pt at 96/72 px per pt, scaled by 340 px over the 5 in = 480 px of the image: 8.5 px).
+MIN_FONT_PT = 9.0
+
+
+def fit_for_column(fig):
+    """Size ``fig`` for the book's column (style only): at most :data:`FIGURE_WIDTH_IN` wide
+    (the height scaled by the square root of the width's factor, as the text keeps its size)
+    and no text smaller than :data:`MIN_FONT_PT`.  Returns ``fig``."""
+    import matplotlib.text
+
+    width, height = fig.get_size_inches()
+    if width > FIGURE_WIDTH_IN:
+        fig.set_size_inches(FIGURE_WIDTH_IN, height * (FIGURE_WIDTH_IN / width) ** 0.5)
+    for ax in fig.axes:
+        for axis in ax._axis_map.values() if hasattr(ax, "_axis_map") else (ax.xaxis, ax.yaxis):
+            for tick in axis.get_major_ticks() + axis.get_minor_ticks():
+                size = tick.label1.get_fontsize()
+                if size < MIN_FONT_PT:
+                    axis.set_tick_params(which="both", labelsize=MIN_FONT_PT)
+                    break
+    for text in fig.findobj(matplotlib.text.Text):
+        if text.get_fontsize() < MIN_FONT_PT:
+            text.set_fontsize(MIN_FONT_PT)
+    manual = fig.subplotpars.left == 0 or any(ax.name == "3d" for ax in fig.axes)
+    if width > FIGURE_WIDTH_IN and fig.get_layout_engine() is None and not manual:
+        import warnings
+
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            fig.tight_layout()
+    return fig
+
 
 def register_figure(number: str, caption: str) -> Callable[[Callable], Callable]:
     """Register a function (no required arguments) that draws figure ``number``.
 
     ``number`` is the book's figure number ("3.33") or, for figures that wecode adds,
-    a name with the section it belongs to ("3.14-cp-solidity").
+    a name with the section it belongs to ("3.14-cp-solidity").  The function returned draws
+    the figure and sizes it for the book's column (:func:`fit_for_column`).
     """
+    import functools
+
     def decorate(func: Callable) -> Callable:
         if number in _FIGURES:
             raise RuntimeError(f"figure {number} is already registered to "
                                f"{_FIGURES[number].function.__qualname__}")
-        _FIGURES[number] = FigureInfo(number, caption, func)
-        return func
+
+        @functools.wraps(func)
+        def draw(*args, **kwargs):
+            return fit_for_column(func(*args, **kwargs))
+
+        _FIGURES[number] = FigureInfo(number, caption, draw)
+        return draw
     return decorate
 
 

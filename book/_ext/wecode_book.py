@@ -3,8 +3,15 @@
 * **Generated pages.** The Equation index and the Errata (``book/equation_index.md``,
   ``book/errata.md``) are written by ``book/generate_pages.py`` when the builder starts
   (``builder-inited``), so ``jupyter-book build .`` works without ``make``.
-* **MathJax.** ``make book`` puts MathJax (from npm) into ``book/_static/mathjax`` so that the
-  book renders math offline.  Without that copy the build uses the CDN, and says so.
+* **Math** is typeset at build time by ``wecode_math`` (KaTeX from npm, no script in the pages).
+* **Figures open full size.** Every image of a figure is a link to the image file, so that a
+  tap on a phone opens it at full size (Sphinx links only images with a size option).
+* **Unique ids.** sphinx-exercise gives the body of every exercise and solution the same id
+  (``exercise-content``, ``solution-content``); each gets its exercise's or solution's id in
+  front instead (``ex-3-12-1-content``), so that no id is repeated on a page.
+* **Named sidebar toggles.** The theme's sidebar opens and closes each part with a
+  ``<summary>`` that holds only an icon; each gets a name, "Sections of <title>" (WCAG 4.1.2,
+  axe's summary-name).  The theme's search button is overridden in ``book/_templates``.
 * **Static files.** An ``html_static_path`` entry that does not exist is dropped instead of
   failing the build under ``-W``.
 * **Thebe.** Jupyter Book 1 always loads sphinx-thebe, which with Sphinx 7 adds its inline
@@ -25,18 +32,15 @@
 """
 from __future__ import annotations
 
+import html as _html
 import importlib.util
 import os
 import pathlib
+import re
 
 from sphinx.util import logging
 
 logger = logging.getLogger(__name__)
-
-#: Where the book's MathJax is loaded from when the local copy is missing.
-#: The same version as the local copy (MATHJAX_VERSION in the Makefile).
-MATHJAX_CDN = "https://cdn.jsdelivr.net/npm/mathjax@3.2.2/es5/tex-mml-chtml.js"
-
 
 def _is_thebe(asset) -> bool:
     name = str(getattr(asset, "filename", asset) or "")
@@ -50,18 +54,73 @@ def _drop_thebe(app, pagename, templatename, context, doctree):
             context[key] = [a for a in context[key] if not _is_thebe(a)]
 
 
-def _static_and_mathjax(app, config):
+def _static_path(app, config):
     src = pathlib.Path(app.srcdir)
-    static = [p for p in config.html_static_path if (src / p).is_dir()]
-    config.html_static_path = static
-    mathjax = config.mathjax_path
-    if "://" in mathjax or mathjax.startswith("//"):
+    config.html_static_path = [p for p in config.html_static_path if (src / p).is_dir()]
+
+
+def _link_figure_images(app, doctree, docname):
+    """Wrap each figure's image (not already a link) in a link to the image as written to
+    ``_images`` (the name the HTML builder gives it, ``env.images``)."""
+    if app.builder.format != "html":
         return
-    if not any((src / p / mathjax).is_file() for p in static):
-        config.mathjax_path = MATHJAX_CDN
-        logger.info("wecode: no local MathJax (book/_static/%s); the pages load MathJax from "
-                    "%s, so math needs a network connection to render. `make book` installs "
-                    "a local copy for offline reading.", mathjax, MATHJAX_CDN, color="yellow")
+    from docutils import nodes
+    from sphinx.util.osutil import relative_uri
+
+    images = relative_uri(app.builder.get_target_uri(docname), "_images")
+    for figure in doctree.findall(nodes.figure):
+        for image in list(figure.findall(nodes.image)):
+            uri = image.get("uri", "")
+            if isinstance(image.parent, nodes.reference) or uri not in app.env.images:
+                continue
+            name = app.env.images[uri][1]
+            link = nodes.reference("", "", internal=True, refuri=f"{images}/{name}",
+                                   classes=["wecode-figure-link"])
+            image.replace_self(link)
+            link.append(image)
+
+
+_SHARED_IDS = ("exercise-content", "solution-content")
+
+
+def _unique_exercise_ids(app, doctree, docname):
+    from docutils import nodes
+
+    for node in doctree.findall(nodes.Element):
+        shared = [i for i in node.get("ids", []) if i in _SHARED_IDS]
+        if not shared:
+            continue
+        owner = node.parent
+        while owner is not None and not [i for i in owner.get("ids", []) if i not in _SHARED_IDS]:
+            owner = owner.parent
+        prefix = next((i for i in owner["ids"] if i not in _SHARED_IDS), None) if owner else None
+        node["ids"] = [i for i in node["ids"] if i not in _SHARED_IDS] + (
+            [f"{prefix}-{shared[0].split('-')[1]}"] if prefix else [])
+
+
+_TOGGLE = re.compile(r'(<a\b[^>]*>(.*?)</a>\s*<details\b[^>]*>\s*)<summary>', re.S)
+
+
+def _named_toggles(html: str) -> str:
+    """``html`` of the theme's sidebar with a name on every ``<summary>`` toggle."""
+    def name(m):
+        title = " ".join(re.sub(r"<[^>]+>", "", m.group(2)).split())
+        label = _html.escape(f"Sections of {_html.unescape(title)}", quote=True)
+        return f'{m.group(1)}<summary aria-label="{label}">'
+    return _TOGGLE.sub(name, html)
+
+
+def _name_sidebar_toggles(app, pagename, templatename, context, doctree):
+    original = context.get("generate_toctree_html")
+    if original is None or getattr(original, "wecode_named", False):
+        return
+
+    def generate_toctree_html(kind, *args, **kwargs):
+        out = original(kind, *args, **kwargs)
+        return _named_toggles(out) if isinstance(out, str) else out
+
+    generate_toctree_html.wecode_named = True
+    context["generate_toctree_html"] = generate_toctree_html
 
 
 def _generate_pages(app):
@@ -121,8 +180,11 @@ def _parallel_reading(app):
 
 def setup(app):
     _parallel_reading(app)
-    app.connect("config-inited", _static_and_mathjax)
+    app.connect("config-inited", _static_path)
     app.connect("builder-inited", _generate_pages)
     app.connect("builder-inited", _declare_read_safe)
     app.connect("html-page-context", _drop_thebe, priority=900)
+    app.connect("doctree-resolved", _link_figure_images)
+    app.connect("doctree-resolved", _unique_exercise_ids)
+    app.connect("html-page-context", _name_sidebar_toggles, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -2,7 +2,7 @@
 // that it fits the page (on screen it scrolls inside its own box instead); undo after printing.
 (function () {
   "use strict";
-  const sel = 'mjx-container[jax="CHTML"][display="true"]';
+  const sel = ".katex-display";
   function fit() {
     document.querySelectorAll(sel).forEach(function (c) {
       c.style.zoom = "";
@@ -18,4 +18,30 @@
     const on = function (e) { if (e.matches) { fit(); } else { unfit(); } };
     if (mq.addEventListener) { mq.addEventListener("change", on); }
   }
+})();
+
+// wecode book: a display equation wider than its column scrolls in its own box; such a box can
+// be reached and scrolled with the keyboard (WCAG 2.1.1; axe's scrollable-region-focusable),
+// and says what it is.  Boxes that fit take no tab stop.
+(function () {
+  "use strict";
+  function tabStops() {
+    document.querySelectorAll(".katex-display").forEach(function (box) {
+      if (box.scrollWidth > box.clientWidth + 1) {
+        if (!box.hasAttribute("tabindex")) {
+          box.setAttribute("tabindex", "0");
+          box.setAttribute("role", "group");
+          box.setAttribute("aria-label", "Equation (scrolls sideways)");
+        }
+      } else if (box.getAttribute("role") === "group") {
+        box.removeAttribute("tabindex");
+        box.removeAttribute("role");
+        box.removeAttribute("aria-label");
+      }
+    });
+  }
+  if (document.readyState === "loading") {
+    document.addEventListener("DOMContentLoaded", tabStops);
+  } else { tabStops(); }
+  window.addEventListener("resize", tabStops);
 })();

@@ -73,7 +73,7 @@ def figure_3_35(wind_speed=None):
     ax.grid(True, alpha=0.3)
     # Below the axes: inside, the legend would hide the low-wind-speed curves; beside them, it
     # would shrink the plot to an unreadable size at the width of a book page.
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=8.5,
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=1, fontsize=9,
               borderaxespad=0.0)
     fig.tight_layout()
     return fig

@@ -142,8 +142,8 @@ def figure_4_4_flap_azimuth(revolutions=6.0, rotor_speed=3.0):
         if g > 0 and previous is not None:
             ax.plot(np.degrees(res.azimuth), 10 * (res.beta - previous), lw=1.0, color="C3",
                     label="10 × (β with gravity − β without)")
-            # Above the axes, right of the title: inside, every corner is crossed by β.
-            ax.legend(fontsize=8, loc="lower right", bbox_to_anchor=(1.0, 1.0), ncol=2,
+            # Below the panel (inside, every corner is crossed by β; above, the title is).
+            ax.legend(fontsize=9, loc="upper center", bbox_to_anchor=(0.5, -0.42), ncol=2,
                       frameon=False, borderaxespad=0.2)
         previous = res.beta
         w = float(rotating_flap_frequency(np.sqrt(k), omega, ep))

@@ -1,0 +1,121 @@
+"""Math is typeset when the book is built (``book/_ext/wecode_math.py``), and a TeX error fails
+the build naming the page, the line and the macro.
+
+The build test copies one chapter page into a temporary Jupyter Book that reuses the book's
+``_config.yml`` (its math, MyST and theme settings; only ``wecode_math`` of ``book/_ext``,
+without execution) and puts an undefined macro and a ``\\tag`` inside ``aligned`` into it: the
+build must fail, naming those two equations only (not the page's other equations).  It needs the
+local KaTeX (``make book`` installs it from npm) and Node.js.
+"""
+from __future__ import annotations
+
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from helpers import load_script
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+PAGE = ROOT / "book" / "hawt" / "3_12_drag_and_blade_number.md"
+
+
+@pytest.fixture(scope="module")
+def math_ext():
+    pytest.importorskip("sphinxcontrib.katex")
+    return load_script("book/_ext/wecode_math.py")
+
+
+@pytest.mark.parametrize("tex, where", [
+    (r"\begin{aligned} a &= b \\ c &= d \end{aligned} \tag{3.1}", None),
+    (r"\begin{aligned} a &= b \\ c &= d \tag{3.1} \end{aligned}", "aligned"),
+    (r"\begin{split} a &= b \tag{3.1} \end{split}", "split"),
+    (r"\left[\begin{aligned} a \end{aligned}\right] \begin{split} b \tag{2} \end{split}", "split"),
+    (r"x = 1 \tag{4.2}", None),
+])
+def test_tag_inside_a_multiline_block_is_found(math_ext, tex, where):
+    assert math_ext.tag_inside_block(tex) == where
+
+
+def _need_katex(math_ext):
+    if math_ext.find_katex(ROOT, ["book/_static"]) is None or shutil.which("node") is None:
+        pytest.skip("no local KaTeX or no Node.js (make book installs KaTeX)")
+
+
+def test_katex_renders_html_and_mathml_with_the_tex(math_ext):
+    _need_katex(math_ext)
+    math_ext._katex().KaTeXServer.katex_path = str(math_ext.find_katex(ROOT, ["book/_static"])
+                                                   / "katex.min.js")
+    out = math_ext.render(r"C_P = \frac{16}{27} \tag{3.131}", True)
+    assert 'class="katex-display"' in out and 'class="katex-html"' in out
+    assert '<math xmlns="http://www.w3.org/1998/Math/MathML" display="block">' in out
+    assert r'<annotation encoding="application/x-tex">C_P = \frac{16}{27} \tag{3.131}' in out
+    assert 'class="tag"' in out and "3.131" in out
+    with pytest.raises(math_ext.EquationError, match=r"Undefined control sequence: \\nosuch"):
+        math_ext.render(r"\nosuch x", True)
+
+
+def _tiny_book(tmp: pathlib.Path) -> pathlib.Path:
+    """The book's _config.yml for a book of one copy of PAGE (no execution, only
+    ``wecode_math`` of book/_ext); paths that point into the book made absolute."""
+    import yaml
+
+    tmp.mkdir(parents=True, exist_ok=True)
+    config = yaml.safe_load((ROOT / "_config.yml").read_text("utf-8"))
+    config["execute"] = {"execute_notebooks": "off"}
+    config["only_build_toc_files"] = True
+    config["bibtex_bibfiles"] = [str(ROOT / f) for f in config.get("bibtex_bibfiles", [])]
+    sphinx = config["sphinx"]
+    sphinx["local_extensions"] = {"wecode_math": str(ROOT / "book" / "_ext")}
+    sphinx["config"]["html_static_path"] = [str(ROOT / p)
+                                            for p in sphinx["config"]["html_static_path"]]
+    sphinx["config"]["nitpicky"] = False       # the copies refer to pages not in this book
+    (tmp / "_config.yml").write_text(yaml.safe_dump(config), "utf-8")
+    (tmp / "_toc.yml").write_text("format: jb-book\nroot: broken\n", "utf-8")
+    return tmp
+
+
+def test_an_undefined_macro_fails_the_build_naming_page_line_and_macro(math_ext, tmp_path):
+    _need_katex(math_ext)
+    book = _tiny_book(tmp_path / "book")
+    text = PAGE.read_text("utf-8")
+    lines = text.splitlines()
+    # after the first paragraph of prose: two broken display equations
+    at = next(i for i, line in enumerate(lines) if i > 5 and line.startswith("$$")) - 1
+    broken = lines[:at] + ["", "$$", r"P = \wecodeNoSuchMacro{x}", "$$", "",
+                           "$$", r"\begin{aligned} a &= b \tag{9.9} \end{aligned}", "$$", ""
+                           ] + lines[at:]
+    (book / "broken.md").write_text("\n".join(broken) + "\n", "utf-8")
+    jb = pathlib.Path(sys.executable).with_name("jupyter-book")
+    # No -W: the extension itself fails the build (make book adds -W for every other warning).
+    done = subprocess.run([str(jb), "build", str(book), "--quiet"], capture_output=True,
+                          text=True, timeout=600)
+    out = done.stdout + done.stderr
+    assert done.returncode != 0, out[-3000:]
+    failed = re.search(r"KaTeX could not typeset (\d+) equation\(s\):\n((?:  .*\n?)+)", out)
+    assert failed, out[-3000:]
+    listed = failed.group(2).strip().splitlines()
+    assert failed.group(1) == "2" and len(listed) == 2, listed
+    assert re.search(rf"broken\.md:{at + 2}: .*Undefined control sequence: \\wecodeNoSuchMacro",
+                     listed[0]), listed
+    assert re.search(rf"broken\.md:{at + 6}: \\tag inside aligned", listed[1]), listed
+    # ... and the build also warns at the equations (for an editor's problem list)
+    assert re.search(r"broken\.md:\d+: WARNING: KaTeX could not typeset an equation", out)
+
+
+@pytest.mark.parametrize("tex, wrapped", [
+    (r"a = b", r"a = b"),
+    (r"\begin{aligned} a &= b \\ c &= d \end{aligned} \tag{3.1}",
+     r"\begin{aligned} a &= b \\ c &= d \end{aligned} \tag{3.1}"),
+    # Sphinx's ``.. math::`` style (the package's docstrings): lines without an environment
+    ("S &= S_i \\\\\nM &= M_i \\tag{4.34}",
+     "\\begin{aligned}S &= S_i \\\\\nM &= M_i \\end{aligned}\\tag{4.34}"),
+    (r"x = 10\,\% \text{ and } \& y", r"x = 10\,\% \text{ and } \& y"),
+    ("a = b\n\nc = d", r"\begin{gathered}a = b \\ c = d\end{gathered}"),
+])
+def test_multiline_equations_without_environment_are_aligned(math_ext, tex, wrapped):
+    assert math_ext.wrap_display(tex) == wrapped
+    assert math_ext.tag_inside_block(math_ext.wrap_display(tex)) is None
