@@ -504,7 +504,8 @@ axe.run({exclude: [['.katex-html']]},   // KaTeX's visual copy, aria-hidden: its
         {runOnly: {type: 'tag', values: arguments[0]}, resultTypes: ['violations']})
   .then(r => done(r.violations.map(v => ({id: v.id, impact: v.impact, help: v.help,
                                          count: v.nodes.length,
-                                         targets: v.nodes.slice(0, 3).map(n => n.target.join(' '))}))),
+                                         targets: v.nodes.slice(0, 3).map(n => n.target.join(' ')),
+                                         why: v.nodes.length ? v.nodes[0].failureSummary : ''}))),
         e => done([{id: 'axe failed', impact: 'critical', help: String(e), count: 1, targets: []}]));
 """
 
@@ -648,7 +649,8 @@ def _page_checks(pages, numbers=(), parts=(), nested=1, images=0):
         def test_no_serious_accessibility_violation(self, browser, page):
             """axe-core 4 with the WCAG 2.1 A and AA rules: no serious or critical violation."""
             bad = [v for v in _report(browser, page)["axe"] if v["impact"] in AXE_FAIL]
-            assert not bad, bad
+            assert not bad, "; ".join(f"{v['id']} ({v['impact']}, {v['count']}x: {v['help']}), "
+                                      f"e.g. {v['targets']}: {v['why']}" for v in bad)
 
         # The pages printed (book/make_pdf.py), checked by tests/pdf_checks.py.
         def test_printing_reported_no_problem(self, printed):
