@@ -65,7 +65,7 @@ def register_figure(number: str, caption: str) -> Callable[[Callable], Callable]
 
     ``number`` is the book's figure number ("3.33") or, for figures that wecode adds,
     a name with the section it belongs to ("3.14-cp-solidity").  The function returned draws
-    the figure and sizes it for the book's column (:func:`fit_for_column`).
+    the figure and sizes it for the book's column (``fit_for_column``).
     """
     import functools
 
