@@ -322,29 +322,32 @@ _CLIPPED_MATH = """
 // part of it: content left of such a box can never be shown (boxes do not scroll to negative
 // offsets), content right of it only if the box scrolls that far.  Once the equation sits
 // inside a scroll box that reaches all of it, the outer boxes need only show that scroll box.
-// Its number (\\tag) must be at the right, after the equation (not over it), and, when the
-// equation fits its box, at the box's right edge.
+// Its number (\\tag) must not cover the equation (it is after it, or below it on a phone), and
+// must be at the box's right edge, so that it is seen without scrolling.
 const out = [];
 for (const c of document.querySelectorAll('.katex-display')) {
   if (!c.getClientRects().length) continue;            // not rendered (e.g. print-only)
   const html = c.querySelector('.katex-html');
   if (!html) continue;
-  let left = Infinity, right = -Infinity, eqRight = -Infinity;
+  let left = Infinity, right = -Infinity, eq = null;
   for (const el of html.querySelectorAll('.base, .base *, .tag')) {
     const r = el.getBoundingClientRect();
     if (r.width === 0) continue;
     left = Math.min(left, r.left); right = Math.max(right, r.right);
-    if (!el.closest('.tag')) eqRight = Math.max(eqRight, r.right);
   }
+  const group = html.querySelector('.wecode-eq');
+  if (group) eq = group.getBoundingClientRect();
   if (left === Infinity) continue;
   const label = (c.closest('.math') || c).id || (c.textContent || '').slice(0, 40);
   const tag = html.querySelector(':scope > .tag');
   if (tag) {
     const t = tag.getBoundingClientRect(), box = c.getBoundingClientRect();
     const t_text = (tag.textContent || '').trim();
-    if (t.left < eqRight - 1) out.push({eq: label, tag: t_text, problem: 'number over the equation'});
-    else if (c.scrollWidth <= c.clientWidth + 1 && t.right < box.right - c.clientLeft - 2 - (box.width - c.clientWidth) )
-      out.push({eq: label, tag: t_text, problem: 'number not at the right edge'});
+    const inner = box.left + c.clientLeft + c.clientWidth;
+    if (eq && t.left < eq.right - 1 && t.top < eq.bottom - 1 && t.bottom > eq.top + 1)
+      out.push({eq: label, tag: t_text, problem: 'number over the equation'});
+    else if (t.right > inner + 1 || t.right < inner - 2)
+      out.push({eq: label, tag: t_text, problem: 'number not at the right edge of the box'});
   }
   let why = null;
   for (let el = c; el && el !== document.documentElement && !why; el = el.parentElement) {

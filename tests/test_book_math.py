@@ -119,3 +119,16 @@ def test_an_undefined_macro_fails_the_build_naming_page_line_and_macro(math_ext,
 def test_multiline_equations_without_environment_are_aligned(math_ext, tex, wrapped):
     assert math_ext.wrap_display(tex) == wrapped
     assert math_ext.tag_inside_block(math_ext.wrap_display(tex)) is None
+
+
+def test_the_equation_is_grouped_apart_from_its_number(math_ext):
+    html = ('<span class="katex-display"><span class="katex"><span class="katex-mathml">M'
+            '</span><span class="katex-html" aria-hidden="true"><span class="base">a</span>'
+            '<span class="base">b</span><span class="tag">(1)</span></span></span></span>')
+    grouped = math_ext.group_equation(html)
+    assert ('<span class="katex-html" aria-hidden="true"><span class="wecode-eq">'
+            '<span class="base">a</span><span class="base">b</span></span>'
+            '<span class="tag">(1)</span>') in grouped
+    untagged = html.replace('<span class="tag">(1)</span>', "")
+    assert math_ext.group_equation(untagged).endswith(
+        '<span class="base">b</span></span></span></span></span>')

@@ -200,6 +200,26 @@ def wrap_display(tex: str) -> str:
     return "\n".join(out)
 
 
+_HTML_OPEN = '<span class="katex-html" aria-hidden="true">'
+_TAG_OPEN = '<span class="tag">'
+_DISPLAY_CLOSE = "</span></span></span>"      # katex-html, katex, katex-display
+
+
+def group_equation(html: str) -> str:
+    """KaTeX's display ``html`` with the equation (its ``.base`` boxes) in one
+    ``<span class="wecode-eq">``, apart from its number (``.tag``): the style sheet keeps the
+    equation on one line and lets the number go below it, at the right, when both do not fit
+    (a phone)."""
+    start = html.find(_HTML_OPEN)
+    if start < 0 or not html.endswith(_DISPLAY_CLOSE):
+        return html
+    start += len(_HTML_OPEN)
+    end = html.rfind(_TAG_OPEN)
+    if end < start:
+        end = len(html) - len(_DISPLAY_CLOSE)
+    return html[:start] + '<span class="wecode-eq">' + html[start:end] + "</span>" + html[end:]
+
+
 def render(tex: str, display: bool) -> str:
     """KaTeX's HTML and MathML for ``tex``; :class:`EquationError` with KaTeX's message if it
     cannot be typeset."""
@@ -214,7 +234,7 @@ def render(tex: str, display: bool) -> str:
     except OSError as exc:     # socket.timeout is an OSError
         raise EquationError(f"KaTeX did not answer ({exc!r})") from exc
     if "html" in response:
-        return response["html"]
+        return group_equation(response["html"]) if display else response["html"]
     raise EquationError(response.get("error", "unknown answer from KaTeX"))
 
 
