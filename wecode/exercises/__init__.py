@@ -1,0 +1,143 @@
+"""Self-checked exercises, build-it-yourself checks and seeded problem sets.
+
+Every exercise of the book has a label (``ex-3-12-1``, as on its page), a level (apply,
+analyse or design) and named parts::
+
+    >>> from wecode import exercises
+    >>> r = exercises.check("ex-4-3-2-2-2", 0.6)
+    >>> r.ok
+    False
+    >>> print(r.message)
+    ex-4-3-2-2-2: not yet: 0 of 1 parts right.
+      - factor: it is too high
+
+:func:`check` says right or wrong, part by part, with a hint (the direction, or the slip the
+value matches: degrees for radians, Hz for rad/s, the root a > 1/2, F left out, a printed
+erratum), and never the answer.  :func:`answer` is the instructor's answer, computed by wecode
+at the time of the call; :func:`rubric` says what a full explanation contains.  With ``seed``
+the numbers of the exercise change (one problem set per student, see :func:`problem_set`), and
+the same seed checks it.  Open design problems (``design-3-10``, ``design-4-3-2-1``) accept any
+design that meets their constraints.
+
+The build-it-yourself track: :func:`implementations`, :func:`reference` and
+:func:`check_implementation` test a student's function against wecode on random cases.
+"""
+from __future__ import annotations
+
+import functools
+
+from ._core import LEVELS, Exercise, Part, Result, Slip, as_plain, compare, seed_rng, template
+from . import chapter3 as _ch3, chapter4 as _ch4, design as _design
+from .build import check_implementation, implementations, reference
+
+__all__ = ["labels", "check", "answer", "rubric", "level", "exercise", "statement", "template_for",
+           "params", "problem_set", "implementations", "reference", "check_implementation",
+           "Result", "Exercise", "Part", "Slip", "LEVELS"]
+
+_BOOK = {ex.label: ex for ex in _ch3.EXERCISES + _ch4.EXERCISES}
+_DESIGNS = {ex.label: ex for ex in _design.DESIGNS}
+_ALL = {**_BOOK, **_DESIGNS}
+
+
+def labels(section: str | None = None, *, designs: bool = False) -> list[str]:
+    """Labels of the book's exercises, in the book's order (``designs``: and the design problems).
+
+    ``section`` (e.g. "3.12", "4.3", "4") keeps those of that section and its subsections.
+    """
+    pool = _ALL if designs else _BOOK
+    if section is None:
+        return list(pool)
+    sec = str(section).strip().rstrip(".")
+    return [k for k, ex in pool.items() if ex.section == sec or ex.section.startswith(sec + ".")]
+
+
+def exercise(label: str) -> Exercise:
+    """The :class:`Exercise` of ``label``; ``KeyError`` naming the known labels otherwise."""
+    try:
+        return _ALL[label]
+    except KeyError:
+        raise KeyError(f"unknown exercise {label!r}; wecode.exercises.labels() lists them") from None
+
+
+def level(label: str) -> str:
+    """"apply", "analyse" or "design"."""
+    return exercise(label).level
+
+
+def params(label: str, seed: int | None = None) -> dict:
+    """The exercise's parameters: the book's (``seed`` None) or the seeded variant."""
+    ex = exercise(label)
+    if seed is None or ex.vary is None:
+        return dict(ex.book)
+    base = ex.params_from or label
+    return dict(ex.vary(seed_rng(base, seed)))
+
+
+def _key(p: dict) -> tuple:
+    return tuple(sorted((k, tuple(v) if isinstance(v, (list, tuple)) else v)
+                        for k, v in p.items()))
+
+
+@functools.lru_cache(maxsize=256)
+def _solve(label, key):
+    return exercise(label).solve(dict(key))
+
+
+def answer(label: str, seed: int | None = None):
+    """The instructor's answer (a dict of the parts, or the one value), computed by wecode.
+
+    ``None`` for a free-text exercise (see :func:`rubric`); for a design problem, one design
+    that meets the constraints.
+    """
+    ex = exercise(label)
+    if ex.free_text:
+        return None
+    p = params(label, seed)
+    right = _solve(label, _key(p))
+    if ex.design is None and len(ex.parts) == 1:
+        return as_plain(right[ex.parts[0].name])
+    return as_plain(right)
+
+
+def check(label: str, answer, seed: int | None = None) -> Result:
+    """Check an answer: ``Result.ok`` and a ``message`` with a hint per wrong part.
+
+    ``answer`` is a dict of the parts (``template_for(label)`` shows them), a list in the
+    order of the parts, or the value itself when the exercise has one part.  ``seed`` is the
+    problem set's seed (None: the book's numbers).
+    """
+    ex = exercise(label)
+    p = params(label, seed)
+    right = {} if ex.design is not None else _solve(label, _key(p))
+    return compare(ex, answer, p, right)
+
+
+def rubric(label: str) -> str:
+    """What a full written answer contains (the parts that the check cannot read)."""
+    ex = exercise(label)
+    text = ex.rubric or "No written part: the check covers the whole answer."
+    return text + (f" Erratum: {ex.erratum}" if ex.erratum else "")
+
+
+def statement(label: str, seed: int | None = None) -> str:
+    """The exercise's text with its (book or seeded) numbers."""
+    ex = exercise(label)
+    p = {k: (", ".join(f"{x:g}" for x in v) if isinstance(v, (tuple, list)) else
+             (f"{v:g}" if isinstance(v, float) else v)) for k, v in params(label, seed).items()}
+    return ex.statement.format(**p)
+
+
+def template_for(label: str) -> str:
+    """The Python expression a student fills in (``dict(part=None, ...)``)."""
+    return template(exercise(label))
+
+
+def auto_checked_fraction() -> float:
+    """Share of the book's exercises checked automatically (at least one checked part)."""
+    return sum(not ex.free_text for ex in _BOOK.values()) / len(_BOOK)
+
+
+def problem_set(section: str, seed: int, directory):
+    """Write a seeded problem-set notebook and its answer key; return their paths."""
+    from .problem_sets import write_problem_set
+    return write_problem_set(section, seed, directory)

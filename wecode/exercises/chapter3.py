@@ -1,0 +1,456 @@
+"""The exercises of Sections 3.10-3.14, computed by wecode (the book's numbers or seeded ones).
+
+Every ``solve`` calls the topic modules (``wecode.hawt``, ``wecode.vawt``) with the exercise's
+parameters; nothing here is a stored result.  The book's pages state the same numbers, which
+``tests/test_exercises_ch3.py`` checks independently.
+"""
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+
+from ._core import Exercise, Part, Slip
+
+N = "number"
+V = "vector"
+
+
+def _choice(name, text, *choices, **synonyms):
+    return Part(name, text, "choice", choices=choices, synonyms=synonyms)
+
+
+RISE_FALL = dict(rises="rise", up="rise", higher="rise", increases="rise", falls="fall",
+                 down="fall", lower="fall", decreases="fall", drops="fall")
+
+
+# --------------------------------------------------------------------------- 3.10
+@functools.lru_cache(maxsize=None)
+def _s809():
+    from .. import hawt
+    return hawt.s809_airfoil()
+
+
+@functools.lru_cache(maxsize=64)
+def _design(tsr, blades, span=None):
+    from .. import hawt
+    kw = dict(linearize=True, span=span) if span else {}
+    return hawt.design_rotor(tsr, blades, 5.0, _s809(), n_elements=20, hub_radius=0.5, **kw)
+
+
+def _design_cp(tsr, blades, tip_loss=True):
+    d = _design(tsr, blades)
+    return float(d.rotor.solve(tsr, d.pitch_deg, tip_loss=tip_loss).cp)
+
+
+def _solve_3_10_1(p):
+    cp, cp0 = _design_cp(p["tsr"], 3), _design_cp(p["tsr"], 3, False)
+    worse = "yes" if cp < _design_cp(7.0, 3) - 0.005 else "no"
+    return dict(cp=cp, cp_no_tip_loss=cp0, worse=worse)
+
+
+def _solve_3_10_2(p):
+    d3, dn = _design(p["tsr"], 3), _design(p["tsr"], p["blades"])
+    ratio = (dn.blade["chord"] / d3.blade["chord"]).to_numpy()
+    return dict(chord_ratio=float(ratio.mean()), cp_new=_design_cp(p["tsr"], p["blades"]),
+                cp_three=_design_cp(p["tsr"], 3),
+                cp_no_tip_loss=_design_cp(p["tsr"], p["blades"], False))
+
+
+def _solve_3_10_3(p):
+    tsr = np.linspace(2.0, 14.0, 241)
+    b = _design(7.0, 3, (p["r_start"], 4.5))
+    cp = b.rotor.cp(tsr, b.pitch_deg)
+    return dict(cp_max=float(cp.max()), tsr_at_max=float(tsr[cp.argmax()]),
+                chord_slope=float(b.linear.a1))
+
+
+# --------------------------------------------------------------------------- 3.11
+@functools.lru_cache(maxsize=None)
+def _wf1():
+    """The WF-1 element of Figure 3.32: the NACA 4415 fit, its lambda_r and sigma'.
+
+    The element of ``wecode.hawt.figures.WF1_ELEMENT`` (r/R = 0.75 of a three-bladed 5 m
+    rotor designed for lambda = 7), built here without importing the figures (matplotlib).
+    """
+    from .. import hawt
+    foil = hawt.naca4415_wf1_airfoil()
+    r = 0.75 * 5.0
+    lr = float(hawt.local_speed_ratio(7.0, r, 5.0))
+    chord = float(hawt.optimum_chord(r, hawt.optimum_relative_wind_angle(lr), 3,
+                                     foil.design_point().cl))
+    return foil, lr, 3 * chord / (2 * np.pi * r)
+
+
+def _simplified(pitch_deg, tip_loss=True):
+    from .. import hawt
+    foil, lr, sigma = _wf1()
+    res = hawt.simplified_element(foil, lr, sigma, pitch_deg, blades=3, r_over_R=0.75,
+                                  tip_loss=tip_loss)
+    return {k: float(np.asarray(res[k])) for k in ("alpha_deg", "phi_deg", "cl", "a")}
+
+
+def _solve_3_11_1(p):
+    res = _simplified(p["pitch_deg"], tip_loss=False)
+    return dict(alpha_deg=res["alpha_deg"], cl=res["cl"], a=res["a"])
+
+
+def _solve_3_11_2(p):
+    base, res = _simplified(0.0), _simplified(p["pitch_deg"])
+    drop = base["alpha_deg"] - res["alpha_deg"]
+    return dict(falls_by="less" if drop < p["pitch_deg"] else "more",
+                alpha_deg=res["alpha_deg"], phi_deg=res["phi_deg"], a=res["a"])
+
+
+@functools.lru_cache(maxsize=None)
+def _wf1_rotor():
+    from .. import hawt
+    foil = _wf1()[0]
+    return hawt.design_rotor(7.0, 3, 5.0, foil, n_elements=10, hub_radius=0.5)
+
+
+def _solve_3_11_3(p):
+    design = _wf1_rotor()
+    diffs, largest = [], []
+    for tsr in p["tsr"]:
+        m1 = design.rotor.solve(tsr, design.pitch_deg, method="method1")
+        sm = design.rotor.solve(tsr, design.pitch_deg, method="simplified")
+        ok = m1.method == 1
+        diffs.append(np.abs(sm.alpha_deg - m1.alpha_deg)[ok].max())
+        largest.append(m1.alpha_deg[ok].max())
+    return dict(largest_difference_deg=np.array(diffs), largest_alpha_deg=np.array(largest))
+
+
+# --------------------------------------------------------------------------- 3.12
+def _wilson(tsr, blades, ld):
+    from .. import hawt
+    return hawt.wilson_max_power_coefficient(tsr, blades, ld)
+
+
+def _solve_3_12_1(p):
+    cp2 = float(_wilson(p["tsr_two"], 2, p["lift_to_drag"]))
+    cp3 = float(_wilson(p["tsr_three"], 3, p["lift_to_drag"]))
+    lo, hi = sorted((cp2, cp3))
+    return dict(cp_two=cp2, cp_three=cp3, better="three" if cp3 > cp2 else "two",
+                percent=100 * (hi - lo) / lo)
+
+
+def _slips_3_12_1(p, right):
+    lo, hi = sorted((right["cp_two"], right["cp_three"]))
+    return dict(percent=100 * (hi - lo) / hi)
+
+
+def _solve_3_12_2(p):
+    tsr = np.linspace(4.0, 20.0, 1601)
+    best, cps = [], []
+    for ld in (p["lift_to_drag"], p["lift_to_drag"] / 2):
+        cp = _wilson(tsr, p["blades"], ld)
+        best.append(tsr[cp.argmax()])
+        cps.append(cp.max())
+    return dict(direction="fall" if best[1] < best[0] else "rise", best_tsr=np.array(best),
+                cp_max=np.array(cps))
+
+
+def _solve_3_12_3(p):
+    from scipy.optimize import brentq
+    cp3 = _wilson(p["tsr_three"], 3, p["lift_to_drag"])
+    needed = brentq(lambda ld: _wilson(p["tsr_two"], 2, ld) - cp3, 25.0, 1e7)
+    return dict(lift_to_drag=float(needed))
+
+
+def _vary_3_12_1(rng):
+    return dict(tsr_two=round(float(rng.uniform(8.5, 12.0)), 1),
+                tsr_three=round(float(rng.uniform(6.0, 8.0)), 1),
+                lift_to_drag=int(rng.integers(60, 121)))
+
+
+# --------------------------------------------------------------------------- 3.13
+@functools.lru_cache(maxsize=None)
+def _phase_vi():
+    from .. import hawt
+    return hawt.nrel_phase_vi()
+
+
+def _solve_3_13_1(p):
+    rotor = _phase_vi()
+    q = rotor.torque(7.0, 71.9, air_density=p["air_density"])
+    q0 = rotor.torque(7.0, 71.9, air_density=p["air_density"], tip_loss=False)
+    from .. import hawt
+    measured = hawt.nrel_phase_vi_measured()
+    at7 = measured.loc[measured["wind_speed_ms"] == 7.0, "torque_Nm"].mean()
+    closer = "with" if abs(q - at7) < abs(q0 - at7) else "without"
+    return dict(torque=float(q), torque_no_tip_loss=float(q0),
+                percent=float(100 * (q0 / q - 1)), closer=closer)
+
+
+def _solve_3_13_2(p):
+    rotor = _phase_vi()
+    q = rotor.torque(7.0, 71.9, air_density=p["air_density"])
+    q_new = rotor.torque(7.0, 71.9, air_density=p["new_density"])
+    return dict(ratio=float(q_new / q))
+
+
+def _solve_3_13_3(p):
+    from .. import hawt
+    rotor = _phase_vi()
+    blade = hawt.nrel_phase_vi_blade()
+    on_s809 = (blade["polar_csv"] != "cylinder_root.csv").to_numpy()
+    omega = 71.9 * np.pi / 30.0
+    out = []
+    for u in p["wind_speeds"]:
+        alpha = np.asarray(rotor.solve(omega * rotor.radius / u).alpha_deg)[on_s809]
+        out.append(100 * (alpha > 15).mean())
+    return dict(percent_stalled=np.array(out))
+
+
+# --------------------------------------------------------------------------- 3.14
+def _solve_3_14_1(p):
+    from .. import vawt
+    phi = np.linspace(0.0, 2 * np.pi, 3601)
+    exact = [np.degrees(vawt.angle_of_attack(phi, lam, p["a"])).max() for lam in p["tsr"]]
+    approx = [np.degrees(vawt.angle_of_attack_high_tsr(phi, lam, p["a"])).max()
+              for lam in p["tsr"]]
+    return dict(alpha_exact_deg=np.array(exact), alpha_estimate_deg=np.array(approx))
+
+
+def _solve_3_14_2(p):
+    from .. import vawt
+    opts = [vawt.closed_form_optimum(p["solidity"], 2 * np.pi, cd)
+            for cd in (p["cd0"], 2 * p["cd0"])]
+    return dict(direction="fall" if opts[1].tsr < opts[0].tsr else "rise",
+                tsr_opt=np.array([o.tsr for o in opts]), a=np.array([o.a for o in opts]),
+                cp_max=np.array([o.cp for o in opts]))
+
+
+def _solve_3_14_3(p):
+    from .. import vawt
+    tsr = np.linspace(2.0, 12.0, 201)
+    foil = vawt.SymmetricLinearAirfoil(2 * np.pi, 0.01)
+    closed_tsr, closed_cp, best = [], [], []
+    for sigma in (p["solidity"], 2 * p["solidity"]):
+        opt = vawt.closed_form_optimum(sigma, 2 * np.pi, 0.01)
+        sst = vawt.single_streamtube(tsr, sigma, foil, errors="flag")
+        closed_tsr.append(opt.tsr)
+        closed_cp.append(opt.cp)
+        best.append(np.where(sst.converged, sst.cp, -np.inf).max())
+    holds = "yes" if np.all(np.abs(np.array(closed_cp) - best) < 0.005) else "no"
+    return dict(tsr_opt=np.array(closed_tsr), cp_max=np.array(closed_cp),
+                cp_numerical=np.array(best), holds=holds)
+
+
+YES_NO = dict(y="yes", true="yes", n="no", false="no")
+
+EXERCISES = [
+    Exercise(
+        "ex-3-10-1", "3.10", "design", "A lower design tip speed ratio",
+        "Design the rotor of Section 3.10 (three blades, R = 5 m, S809, 20 elements, hub "
+        "0.5 m) for lambda = {tsr} instead of 7. Compute its power coefficient at its design "
+        "point with tip loss (cp) and without (cp_no_tip_loss). Is it worse than the lambda = "
+        "7 design by more than 0.005 in C_P (worse: 'yes' or 'no')?",
+        (Part("cp", "C_P at the design point, with tip loss [-]", atol=0.002, rtol=0),
+         Part("cp_no_tip_loss", "C_P at the design point, without tip loss [-]", atol=0.002,
+              rtol=0),
+         _choice("worse", "worse than the lambda = 7 design?", "yes", "no", **YES_NO)),
+        dict(tsr=6.0), _solve_3_10_1,
+        vary=lambda rng: dict(tsr=float(rng.choice([5.0, 5.5, 6.0, 6.5, 8.0, 8.5, 9.0]))),
+        rubric="Drag costs a fraction of the power that grows with the local speed ratio "
+               "(about (C_d/C_l) lambda_r), wake rotation one that falls with it: between 6 and "
+               "7 the two balance. Full marks for naming both losses and their trends."),
+    Exercise(
+        "ex-3-10-2", "3.10", "analyse", "Two blades instead of three",
+        "Design the lambda = {tsr} rotor of Section 3.10 with {blades} blades. Predict, then "
+        "compute: the chord ratio c(B = {blades})/c(B = 3), the power coefficient at the design "
+        "point of the new rotor (cp_new) and of the three-bladed one (cp_three), with tip loss, "
+        "and the new rotor's C_P without tip loss (cp_no_tip_loss).",
+        (Part("chord_ratio", "c(B)/c(B = 3) [-]", rtol=0.002),
+         Part("cp_new", "C_P of the new rotor, with tip loss [-]", atol=0.002, rtol=0),
+         Part("cp_three", "C_P of the three-bladed rotor, with tip loss [-]", atol=0.002,
+              rtol=0),
+         Part("cp_no_tip_loss", "C_P of the new rotor without tip loss [-]", atol=0.002,
+              rtol=0)),
+        dict(tsr=7.0, blades=2), _solve_3_10_2,
+        vary=lambda rng: dict(tsr=float(rng.choice([6.0, 7.0, 8.0])),
+                              blades=int(rng.choice([2, 4]))),
+        slips=(Slip("the ratio is upside down: by (3.112) the chord is proportional to 1/B",
+                    lambda p, r: dict(chord_ratio=1 / r["chord_ratio"])),),
+        rubric="Chord proportional to 1/B (3.112) keeps the solidity; without tip loss only the "
+               "solidity enters, so C_P is the same; F depends on B."),
+    Exercise(
+        "ex-3-10-3", "3.10", "design", "Where to fit the linear blade",
+        "Fit the linear blade of step 7 over r = {r_start} to 4.5 m instead of 2.5 to 4.5 m. "
+        "Find its maximum power coefficient over 2 <= lambda <= 14 (241 points), the tip speed "
+        "ratio where it occurs, and the chord slope a1 of the fit.",
+        (Part("cp_max", "largest C_P over 2 <= lambda <= 14 [-]", atol=0.002, rtol=0),
+         Part("tsr_at_max", "lambda of the largest C_P [-]", atol=0.11, rtol=0),
+         Part("chord_slope", "chord slope a1 of (3.115) [-]", atol=0.002, rtol=0)),
+        dict(r_start=1.5), _solve_3_10_3,
+        vary=lambda rng: dict(r_start=float(rng.choice([1.0, 1.5, 2.0, 3.0]))),
+        rubric="A fit further inboard follows the optimum blade where it is widest: steeper "
+               "chord line, more twist, closer to the optimum inboard; the price is material."),
+    Exercise(
+        "ex-3-11-1", "3.11", "apply", "The simplified method without tip loss",
+        "Solve the WF-1 element of Figure 3.32 (section pitch {pitch_deg} deg) by the "
+        "simplified method without tip loss (F = 1): give alpha [deg], C_l and a.",
+        (Part("alpha_deg", "angle of attack [deg]", atol=0.02, rtol=0),
+         Part("cl", "lift coefficient [-]", atol=0.003, rtol=0),
+         Part("a", "axial induction factor [-]", atol=0.002, rtol=0)),
+        dict(pitch_deg=0.0), _solve_3_11_1,
+        vary=lambda rng: dict(pitch_deg=round(float(rng.uniform(-1.0, 1.5)), 1)),
+        slips=(Slip("this is the value with tip loss: set F = 1 (no iteration)",
+                    lambda p, r: {k: v for k, v in _simplified(p["pitch_deg"]).items()}),
+               Slip("you took the other root of (3.139): the right-hand intersection is the "
+                    "one with a < 1/2", lambda p, r: _left_root(p["pitch_deg"]))),
+        rubric="F = 1 needs slightly more lift for the same momentum balance: alpha up, a down."),
+    Exercise(
+        "ex-3-11-2", "3.11", "analyse", "More section pitch",
+        "Set the section pitch of the WF-1 element to theta_p = {pitch_deg} deg (tip loss "
+        "included). Does alpha fall by theta_p, by 'more' or by 'less' (falls_by)? Then give "
+        "alpha [deg], phi [deg] and a.",
+        (_choice("falls_by", "by 'more' or 'less' than theta_p?", "more", "less", "exactly"),
+         Part("alpha_deg", "angle of attack [deg]", atol=0.02, rtol=0),
+         Part("phi_deg", "angle of the relative wind [deg]", atol=0.02, rtol=0),
+         Part("a", "axial induction factor [-]", atol=0.002, rtol=0)),
+        dict(pitch_deg=2.0), _solve_3_11_2,
+        vary=lambda rng: dict(pitch_deg=round(float(rng.uniform(1.0, 3.0)), 1)),
+        slips=(Slip("alpha does not simply fall by theta_p: solve the element again",
+                    lambda p, r: dict(alpha_deg=_simplified(0.0)["alpha_deg"] - p["pitch_deg"])),
+               Slip("phi = alpha + theta_p: you gave alpha, or forgot theta_p",
+                    lambda p, r: dict(phi_deg=r["alpha_deg"]))),
+        rubric="Less lift, less induction, faster flow through the element: phi grows and takes "
+               "back part of the pitch."),
+    Exercise(
+        "ex-3-11-3", "3.11", "analyse", "Where the simplified method drifts",
+        "For the ten-element WF-1 rotor, compute at lambda = {tsr} the largest difference in "
+        "alpha between the simplified method and Method 1 (elements solved by Method 1), and "
+        "the largest angle of attack of Method 1.",
+        (Part("largest_difference_deg", "three differences [deg]", V, atol=0.01, rtol=0),
+         Part("largest_alpha_deg", "three largest angles of attack [deg]", V, atol=0.05,
+              rtol=0)),
+        dict(tsr=(7.0, 6.0, 5.0)), _solve_3_11_3,
+        rubric="The neglected terms are of order alpha^2: the error grows faster than alpha. "
+               "Near lambda = 4 (alpha about 18 deg) neither method describes the real rotor."),
+    Exercise(
+        "ex-3-12-1", "3.12", "apply", "Two or three blades",
+        "A two-bladed rotor at lambda = {tsr_two} or a three-bladed one at lambda = "
+        "{tsr_three}, both with C_l/C_d = {lift_to_drag}: give both maximum power coefficients "
+        "(3.145), which is better ('two' or 'three'), and by how many per cent (relative to "
+        "the lower one).",
+        (Part("cp_two", "C_P,max of the two-bladed rotor [-]", atol=0.001, rtol=0),
+         Part("cp_three", "C_P,max of the three-bladed rotor [-]", atol=0.001, rtol=0),
+         _choice("better", "'two' or 'three'", "two", "three", **{"2": "two", "3": "three"}),
+         Part("percent", "difference relative to the lower one [%]", atol=0.1, rtol=0)),
+        dict(tsr_two=10.0, tsr_three=7.0, lift_to_drag=85), _solve_3_12_1, vary=_vary_3_12_1,
+        slips=(Slip("per cent of which? take the difference relative to the lower C_P",
+                    _slips_3_12_1),),
+        rubric="The higher tip speed ratio recovers the extra tip loss of two blades but pays "
+               "in drag, which grows with lambda."),
+    Exercise(
+        "ex-3-12-2", "3.12", "analyse", "Drag moves the optimum",
+        "Halve the lift-to-drag ratio of a {blades}-bladed optimum rotor from {lift_to_drag} to "
+        "half of it. Does the best tip speed ratio 'rise' or 'fall'? Give the best lambda and "
+        "C_P,max for both on 4 <= lambda <= 20 (1601 points), original first.",
+        (_choice("direction", "'rise' or 'fall'", "rise", "fall", **RISE_FALL),
+         Part("best_tsr", "best lambda, both [-]", V, atol=0.02, rtol=0),
+         Part("cp_max", "C_P,max, both [-]", V, atol=0.001, rtol=0)),
+        dict(blades=3, lift_to_drag=100), _solve_3_12_2,
+        vary=lambda rng: dict(blades=int(rng.choice([2, 3])),
+                              lift_to_drag=int(rng.choice([60, 80, 100, 120, 150]))),
+        rubric="The drag term of (3.145) grows about as lambda, the tip-loss term approaches one "
+               "slowly: more drag moves the balance to a lower lambda."),
+    Exercise(
+        "ex-3-12-3", "3.12", "design", "A better airfoil for two blades",
+        "How large must the lift-to-drag ratio of the two-bladed rotor of Exercise 1 (lambda = "
+        "{tsr_two}) be for it to match the three-bladed one at lambda = {tsr_three} with C_l/C_d "
+        "= {lift_to_drag}?",
+        (Part("lift_to_drag", "C_l/C_d needed [-]", rtol=0.01),),
+        dict(tsr_two=10.0, tsr_three=7.0, lift_to_drag=85), _solve_3_12_3,
+        vary=_vary_3_12_1, params_from="ex-3-12-1",
+        rubric="A third better airfoil closes the gap: the choice of B is made on loads, noise, "
+               "appearance."),
+    Exercise(
+        "ex-3-13-1", "3.13", "apply", "Tip loss at 7 m/s",
+        "With the standard NREL Phase VI model, compute the low-speed shaft torque at 7 m/s, "
+        "71.9 rpm and rho = {air_density} kg/m^3 with and without tip loss [N m], the per cent "
+        "by which leaving tip loss out raises it, and which is closer to the measured 790-801 N m "
+        "('with' or 'without' tip loss).",
+        (Part("torque", "torque with tip loss [N m]", rtol=0.005),
+         Part("torque_no_tip_loss", "torque without tip loss [N m]", rtol=0.005),
+         Part("percent", "(without / with - 1) [%]", atol=0.2, rtol=0),
+         _choice("closer", "'with' or 'without'", "with", "without")),
+        dict(air_density=1.246), _solve_3_13_1,
+        vary=lambda rng: dict(air_density=round(float(rng.uniform(1.20, 1.25)), 3)),
+        rubric="One modelling option moves the prediction by more than the accuracy wanted."),
+    Exercise(
+        "ex-3-13-2", "3.13", "analyse", "Air density",
+        "Repeat the 7 m/s prediction (71.9 rpm, with tip loss) with rho = {new_density} kg/m^3 "
+        "instead of {air_density} kg/m^3. Give the ratio of the new torque to the old.",
+        (Part("ratio", "torque(new) / torque(old) [-]", rtol=2e-4),),
+        dict(air_density=1.246, new_density=1.225), _solve_3_13_2,
+        vary=lambda rng: dict(air_density=round(float(rng.uniform(1.20, 1.26)), 3),
+                              new_density=1.225),
+        slips=(Slip("the ratio is upside down", lambda p, r: dict(ratio=1 / r["ratio"])),),
+        rubric="At fixed wind and rotor speed lambda is fixed and nothing else depends on rho."),
+    Exercise(
+        "ex-3-13-3", "3.13", "analyse", "How much of the blade is stalled",
+        "For the standard model at 71.9 rpm, compute the per cent of the S809 elements whose "
+        "angle of attack exceeds 15 deg at {wind_speeds} m/s.",
+        (Part("percent_stalled", "per cent at each wind speed [%]", V, atol=1.5, rtol=0),),
+        dict(wind_speeds=(7.0, 10.0, 15.0)), _solve_3_13_3,
+        rubric="No stall at 7 m/s; inboard stall from 10 m/s; past it the 2-D tables set the "
+               "torque (lift stops, drag rises), while the real blade keeps lift (stall delay)."),
+    Exercise(
+        "ex-3-14-1", "3.14", "apply", "The swing of the angle of attack",
+        "For a = {a}, find the largest angle of attack over a revolution at lambda = {tsr} from "
+        "the exact relation (3.149) and from the estimate (3.150), in degrees.",
+        (Part("alpha_exact_deg", "largest alpha by (3.149), both lambda [deg]", V, atol=0.05,
+              rtol=0),
+         Part("alpha_estimate_deg", "largest alpha by (3.150), both lambda [deg]", V,
+              atol=0.05, rtol=0)),
+        dict(a=0.2, tsr=(3.0, 5.0)), _solve_3_14_1,
+        vary=lambda rng: dict(a=round(float(rng.uniform(0.1, 0.3)), 2),
+                              tsr=(float(rng.choice([2.5, 3.0, 3.5])),
+                                   float(rng.choice([4.0, 5.0, 6.0])))),
+        rubric="At low lambda the swing passes the stall of most airfoils; at higher lambda it "
+               "stays in the attached range."),
+    Exercise(
+        "ex-3-14-2", "3.14", "analyse", "Drag lowers the optimum",
+        "With the closed forms, sigma = {solidity} and C_l,alpha = 2 pi, double the profile "
+        "drag from C_d,0 = {cd0}. Does the optimum tip speed ratio 'rise' or 'fall'? Give "
+        "lambda_opt, a and C_P,max for both (original first).",
+        (_choice("direction", "'rise' or 'fall'", "rise", "fall", **RISE_FALL),
+         Part("tsr_opt", "lambda_opt, both [-]", V, atol=0.01, rtol=0),
+         Part("a", "induction factor at the optimum, both [-]", V, atol=0.002, rtol=0),
+         Part("cp_max", "C_P,max, both [-]", V, atol=0.002, rtol=0)),
+        dict(solidity=0.15, cd0=0.01), _solve_3_14_2,
+        vary=lambda rng: dict(solidity=round(float(rng.uniform(0.1, 0.2)), 2),
+                              cd0=round(float(rng.uniform(0.006, 0.012)), 3)),
+        rubric="The drag loss grows as lambda^3, the actuator-disc part more slowly."),
+    Exercise(
+        "ex-3-14-3", "3.14", "design", "Doubling the solidity",
+        "Double the solidity from sigma = {solidity} (C_l,alpha = 2 pi, C_d,0 = 0.01, no stall). "
+        "For both: the closed-form lambda_opt and C_P,max, and the best C_P of the numerical "
+        "single stream tube on 2 <= lambda <= 12; does the closed form still hold ('yes' or "
+        "'no', within 0.005 in C_P)?",
+        (Part("tsr_opt", "closed-form lambda_opt, both [-]", V, atol=0.02, rtol=0),
+         Part("cp_max", "closed-form C_P,max, both [-]", V, atol=0.002, rtol=0),
+         Part("cp_numerical", "best numerical C_P, both [-]", V, atol=0.002, rtol=0),
+         _choice("holds", "'yes' or 'no'", "yes", "no", **YES_NO)),
+        dict(solidity=0.1), _solve_3_14_3,
+        vary=lambda rng: dict(solidity=round(float(rng.uniform(0.06, 0.12)), 2)),
+        rubric="The optimum loading is reached at lower lambda, where the drag loss is smaller."),
+]
+
+
+def _left_root(pitch_deg):
+    """The parts the smaller root of (3.139) would give (F = 1)."""
+    from .. import hawt
+    foil, lr, sigma = _wf1()
+    tp = np.radians(pitch_deg)
+    d1, d2 = hawt.small_angle_d1(tp, lr), hawt.small_angle_d2(tp, lr)
+    q = (hawt.simplified_q1(foil.cl0, d1, d2, tp, sigma),
+         hawt.simplified_q2(foil.cl0, foil.cl_alpha_per_rad, d1, d2, tp, sigma),
+         hawt.simplified_q3(foil.cl_alpha_per_rad, d1, d2, tp, sigma))
+    alpha = float(np.degrees(hawt.simplified_angle_of_attack(*q, root="left")))
+    cl = float(foil.cl(alpha))
+    a = float(hawt.axial_induction(np.radians(alpha) + tp, sigma, cl))
+    return dict(alpha_deg=alpha, cl=cl, a=a)
