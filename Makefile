@@ -146,8 +146,8 @@ benchmarks: install
 refresh-notebooks: install
 	$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace notebooks/*.ipynb
 
-# Student copies of the classroom notebooks: the cells tagged `solution` removed (outputs of
-# the demonstrations kept). STUDENT_DIR may be overridden (tests/test_student_notebooks.py does).
+# Student copies of the classroom notebooks and of the build-it-yourself track (build/): the
+# cells tagged `solution` removed (outputs of the demonstrations kept). STUDENT_DIR may be overridden (tests/test_student_notebooks.py does).
 STUDENT_DIR ?= _build/student-notebooks
 student-notebooks: $(if $(filter no,$(INSTALL)),,$(STAMP))
 	rm -rf $(STUDENT_DIR) && mkdir -p $(STUDENT_DIR)
@@ -155,6 +155,10 @@ student-notebooks: $(if $(filter no,$(INSTALL)),,$(STAMP))
 	  --TagRemovePreprocessor.enabled=True \
 	  --TagRemovePreprocessor.remove_cell_tags='["solution"]' \
 	  --output-dir $(STUDENT_DIR) notebooks/*.ipynb
+	$(VENV)/bin/jupyter nbconvert --log-level=WARN --to notebook \
+	  --TagRemovePreprocessor.enabled=True \
+	  --TagRemovePreprocessor.remove_cell_tags='["solution"]' \
+	  --output-dir $(STUDENT_DIR)/build notebooks/build/*.ipynb
 
 # JupyterLab (the `notebooks` extra) on the classroom notebooks.
 lab: $(if $(filter no,$(INSTALL)),,$(STAMP))
