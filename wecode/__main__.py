@@ -6,6 +6,7 @@ Examples::
     wecode figure 3.34 --lift-to-drag inf 100 50 25 -o fig.svg
     wecode equation 3.145
     wecode list equations
+    wecode problem-set 3.12 --seed 7 -o sets/    # a seeded problem set and its answer key
 
 (``python -m wecode`` is the same program.)  A mistake in the input (an unknown equation or
 figure, a parameter out of range, a file that cannot be written) is reported on one line on
@@ -144,6 +145,17 @@ def _list(args) -> int:
     return 0
 
 
+def _problem_set(args) -> int:
+    from .exercises import problem_set
+
+    try:
+        paths = problem_set(args.section, args.seed, args.output)
+    except (ValueError, OSError) as exc:
+        raise UserError(f"problem-set: {exc}") from None
+    print(f"problem set written to {paths[0]}\nanswer key written to {paths[1]}")
+    return 0
+
+
 def _parser(prog: str) -> argparse.ArgumentParser:
     from . import __version__
 
@@ -173,6 +185,14 @@ def _parser(prog: str) -> argparse.ArgumentParser:
     p.add_argument("what", choices=["equations", "figures"])
     p.add_argument("--captions", action="store_true", help="with the figures' captions")
     p.set_defaults(run=_list)
+    p = sub.add_parser("problem-set", help="write a seeded problem set and its answer key",
+                       description="Write a problem-set notebook for the exercises of a section "
+                                   "(numbers from the seed: one per student) and its answer key, "
+                                   "both checked by wecode.exercises.check with that seed.")
+    p.add_argument("section", help="section, e.g. 3.12, 4.3.2.1 or 4")
+    p.add_argument("--seed", type=int, required=True, help="the student's seed (>= 0)")
+    p.add_argument("-o", "--output", required=True, help="directory to write to")
+    p.set_defaults(run=_problem_set)
     return parser
 
 

@@ -248,7 +248,7 @@ def compare(ex: Exercise, answer, params: dict, right: dict) -> Result:
                      or n_ok < len(ex.parts))
     tail = "".join(f"\n  Note: {n}" for n in dict.fromkeys(notes))
     if ex.rubric and n_ok == len(ex.parts):
-        tail += "\n  Now explain it in words: see wecode.exercises.rubric(label)."
+        tail += f"\n  Now explain it in words: see wecode.exercises.rubric(\"{ex.label}\")."
     return Result(ex.label, n_ok == len(ex.parts),
                   head + ("\n" + body if body else "") + tail, flags)
 

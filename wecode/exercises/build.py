@@ -178,15 +178,21 @@ def streamtube(tsr, solidity, cl_alpha_per_rad, cd0, n_azimuth=144):
 
 
 def _streamtube_cases(rng, n=6):
-    return [dict(tsr=float(rng.uniform(3.0, 7.0)), solidity=float(rng.uniform(0.05, 0.2)),
-                 cl_alpha_per_rad=float(rng.uniform(5.5, 6.5)), cd0=float(rng.uniform(0.005, 0.02)))
-            for _ in range(n)]
+    out = []
+    while len(out) < n:
+        case = dict(tsr=float(rng.uniform(3.0, 7.0)), solidity=float(rng.uniform(0.05, 0.2)),
+                    cl_alpha_per_rad=float(rng.uniform(5.5, 6.5)),
+                    cd0=float(rng.uniform(0.005, 0.02)))
+        if np.all(np.isfinite(_streamtube_expected(case))) and \
+                _streamtube_expected(case)[0] < 0.45:
+            out.append(case)
+    return out
 
 
 def _streamtube_expected(case):
     from .. import vawt
     foil = vawt.SymmetricLinearAirfoil(case["cl_alpha_per_rad"], case["cd0"])
-    res = vawt.single_streamtube(case["tsr"], case["solidity"], foil)
+    res = vawt.single_streamtube(case["tsr"], case["solidity"], foil, errors="flag")
     return np.array([float(np.asarray(res.a)), float(np.asarray(res.cp))])
 
 
@@ -274,7 +280,7 @@ def _myklestad_expected(case):
 def _roots(fn, case, upper):
     """The first three roots of ``fn(omega, **case)`` on (0, upper]; poles are skipped."""
     from scipy.optimize import brentq
-    grid = np.linspace(1e-3 * upper, upper, 400)
+    grid = np.linspace(1e-3 * upper, upper, 160)
     vals = np.array([float(fn(w, **case)) for w in grid])
     roots = []
     for a, b, fa, fb in zip(grid[:-1], grid[1:], vals[:-1], vals[1:]):
