@@ -11,7 +11,9 @@ import functools
 import numpy as np
 
 from ._core import Exercise, Part, Slip
-from .chapter3 import RISE_FALL, V, _choice
+from ._common import RISE_FALL, _choice
+
+V = "vector"
 
 RPM = 2 * np.pi / 60
 
