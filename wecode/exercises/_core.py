@@ -255,7 +255,7 @@ def compare(ex: Exercise, answer, params: dict, right: dict) -> Result:
 
 def _grade_design(ex: Exercise, answer, params) -> Result:
     if answer is None:
-        return Result(ex.label, False, f"{ex.label}: no design yet. Set {_template(ex)}")
+        return Result(ex.label, False, f"{ex.label}: no answer yet (a design). Set {_template(ex)}")
     got, problems = _as_parts(ex, answer)
     if not problems:
         missing = [p.name for p in ex.parts if got.get(p.name) is None]
@@ -271,7 +271,7 @@ def _grade_design(ex: Exercise, answer, params) -> Result:
         return Result(ex.label, False, f"{ex.label}: the design misses "
                       f"{len(failed)} constraint{'s' if len(failed) > 1 else ''}:\n"
                       + "\n".join("  - " + f for f in failed), {"design": False})
-    return Result(ex.label, True, f"{ex.label}: the design meets every constraint "
+    return Result(ex.label, True, f"{ex.label}: right: the design meets every constraint "
                   f"({report}).", {"design": True})
 
 

@@ -89,7 +89,7 @@ def _solve_4_3_2_1_3(p):
 
 
 def _vary_4_3_2_1_3(rng):
-    r = _r(rng, 0.8, 0.95)
+    r = _r(rng, 0.85, 0.95)
     return dict(r=r, target=float(rng.integers(2, int(1 / (1 - r * r)))))
 
 

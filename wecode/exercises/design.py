@@ -112,12 +112,17 @@ def _check_tower(p, got):
 
 
 def _tower_answer(p):
+    """A tube with f_n at the geometric mean of the window: the first diameter from 3.5 m
+    (down, then up to the limit) whose wall, between d/300 and d/10, can put it there."""
     from scipy.optimize import brentq
     low, high = _window(p)
     target = np.sqrt(low * high)
-    d = min(3.5, p["max_diameter"])
-    wall = brentq(lambda t: _tower_fn_rpm(p, d, t) - target, d / 300, d / 4)
-    return dict(diameter=d, wall=float(wall))
+    for d in np.concatenate((np.arange(3.5, 0.99, -0.25), np.arange(3.75, p["max_diameter"]
+                                                                     + 1e-9, 0.25))):
+        gap = lambda t: _tower_fn_rpm(p, d, t) - target  # noqa: E731
+        if gap(d / 300) < 0 < gap(d / 10):
+            return dict(diameter=float(d), wall=float(brentq(gap, d / 300, d / 10)))
+    raise ValueError("no steel tube of 1 m to the largest diameter fits the window")
 
 
 def _vary_tower(rng):
