@@ -78,19 +78,25 @@ def test_bad_section_and_seed_are_one_line_errors(tmp_path, capsys):
 
 
 def test_the_notebooks_execute(two_seeds):
-    """The key runs with every check right; the blank student notebook runs too."""
+    """The key runs in a kernel with every check right; the blank student notebook's cells run
+    (here, in this process) with every check saying that no answer is given yet."""
     import nbformat
     from nbclient import NotebookClient
 
-    env = dict(os.environ, PYTHONPATH=str(ROOT), PYDEVD_DISABLE_FILE_VALIDATION="1")
-    os.environ.update(env)
-    for name, expect in (("answer-key-4.3.2.1-seed2.ipynb", ": right"),
-                         ("problem-set-4.3.2.1-seed2.ipynb", ": no answer yet")):
-        nb = nbformat.read(two_seeds / name, as_version=4)
-        NotebookClient(nb, timeout=300, kernel_name="python3").execute()
-        outs = ["".join(c.outputs[0]["data"]["text/plain"]) for c in nb.cells
-                if "check" in c.metadata.get("tags", [])]
-        assert outs and all(expect in o for o in outs), outs
+    os.environ.update(PYTHONPATH=str(ROOT), PYDEVD_DISABLE_FILE_VALIDATION="1")
+    nb = nbformat.read(two_seeds / "answer-key-4.3.2.1-seed2.ipynb", as_version=4)
+    NotebookClient(nb, timeout=300, kernel_name="python3").execute()
+    outs = ["".join(c.outputs[0]["data"]["text/plain"]) for c in nb.cells
+            if "check" in c.metadata.get("tags", [])]
+    assert len(outs) == 5 and all(": right" in o for o in outs), outs
+    namespace = {}
+    for cell in _cells(two_seeds / "problem-set-4.3.2.1-seed2.ipynb"):
+        if cell["cell_type"] == "code":
+            if "check" in cell["metadata"].get("tags", []):
+                result = eval(_source(cell), namespace)
+                assert not result.ok and "no answer yet" in result.message, result.message
+            else:
+                exec(_source(cell), namespace)
 
 
 def test_the_console_script_form(tmp_path):

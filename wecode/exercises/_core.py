@@ -205,8 +205,16 @@ def _grade_number(ex: Exercise, part: Part, got, ref, params, right) -> tuple[bo
     return False, _direction(part, got, ref)
 
 
+def _blank(answer) -> bool:
+    """None, or the template with nothing filled in."""
+    return answer is None or (isinstance(answer, dict) and bool(answer)
+                              and all(v is None for v in answer.values()))
+
+
 def compare(ex: Exercise, answer, params: dict, right: dict) -> Result:
     """Grade ``answer`` against the parts ``right`` computed for ``params``."""
+    if _blank(answer):
+        answer = None
     if ex.design is not None:
         return _grade_design(ex, answer, params)
     if answer is None:
@@ -254,7 +262,7 @@ def compare(ex: Exercise, answer, params: dict, right: dict) -> Result:
 
 
 def _grade_design(ex: Exercise, answer, params) -> Result:
-    if answer is None:
+    if _blank(answer):
         return Result(ex.label, False, f"{ex.label}: no answer yet (a design). Set {_template(ex)}")
     got, problems = _as_parts(ex, answer)
     if not problems:
