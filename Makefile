@@ -147,14 +147,12 @@ refresh-notebooks: install
 	$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace notebooks/*.ipynb
 
 # Student copies of the classroom notebooks: the cells tagged `solution` removed (outputs of
-# the demonstrations kept). STUDENT_DIR may be overridden (tests/test_student_notebooks.py does).
+# the demonstrations kept), by book/editions.py, which the book's build also uses to publish the
+# student and instructor's editions.  STUDENT_DIR may be overridden (tests/test_student_notebooks.py does).
 STUDENT_DIR ?= _build/student-notebooks
 student-notebooks: $(if $(filter no,$(INSTALL)),,$(STAMP))
 	rm -rf $(STUDENT_DIR) && mkdir -p $(STUDENT_DIR)
-	$(VENV)/bin/jupyter nbconvert --log-level=WARN --to notebook \
-	  --TagRemovePreprocessor.enabled=True \
-	  --TagRemovePreprocessor.remove_cell_tags='["solution"]' \
-	  --output-dir $(STUDENT_DIR) notebooks/*.ipynb
+	$(PY) book/editions.py student $(STUDENT_DIR) notebooks/*.ipynb
 
 # JupyterLab (the `notebooks` extra) on the classroom notebooks.
 lab: $(if $(filter no,$(INSTALL)),,$(STAMP))

@@ -32,6 +32,8 @@ parts:
           - file: book/hinge_spring/4_4_2_hinge_spring_model
   - caption: "Reference"
     chapters:
+      - file: book/reference/instructors_guide
+      - file: book/reference/glossary
       - file: book/reference/nomenclature
       - file: book/reference/validation
       - file: book/api/index

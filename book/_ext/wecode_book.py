@@ -22,6 +22,12 @@
   only the page they run on.  Both are marked safe here.)  Sphinx hands each process runs of
   neighbouring pages; the executed chapters are spread over more, interleaved runs instead,
   so that no process is left with most of them.
+* **The two editions of a classroom notebook.** ``{course-notebook} STEM`` (a directive, at the
+  top of a chapter page) links first the student notebook (``notebooks/STEM.ipynb`` without its
+  solution cells) and then the instructor's notebook (with the solutions, labelled so); the
+  instructor's link is left out of a build with ``hide_solutions`` (the student edition of the
+  book).  When the build ends, ``book/editions.py`` writes both editions of every classroom
+  notebook into ``notebooks/student/`` and ``notebooks/instructor/`` of the HTML output.
 """
 from __future__ import annotations
 
@@ -29,7 +35,10 @@ import importlib.util
 import os
 import pathlib
 
+from docutils import nodes
 from sphinx.util import logging
+from sphinx.util.docutils import SphinxDirective
+from sphinx.util.osutil import relative_uri
 
 logger = logging.getLogger(__name__)
 
@@ -71,6 +80,90 @@ def _generate_pages(app):
     spec.loader.exec_module(module)
     for path in module.main():
         logger.info("wecode: generated %s", path.relative_to(app.srcdir))
+
+
+def _load_book_script(app, name: str):
+    script = pathlib.Path(app.srcdir) / "book" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(f"wecode_{name}", script)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+#: Where the editions of the classroom notebooks are published, in the HTML output.
+NOTEBOOK_EDITIONS = {"student": "notebooks/student", "instructor": "notebooks/instructor"}
+
+
+class notebook_link(nodes.reference):
+    """A link that downloads a notebook (``<a download>``)."""
+
+
+def _visit_notebook_link(self, node):
+    self.body.append(self.starttag(node, "a", "", href=node["refuri"], download="",
+                                   CLASS="reference download internal"))
+
+
+def _depart_notebook_link(self, node):
+    self.body.append("</a>")
+
+
+def _visit_as_text(self, node):
+    pass
+
+
+class CourseNotebook(SphinxDirective):
+    """``{course-notebook} STEM``: the links to the editions of ``notebooks/STEM.ipynb``.
+
+    The student notebook comes first; the instructor's (with solutions) follows unless the
+    build hides solutions.  The directive's content, if any, is added to the paragraph.
+    """
+
+    required_arguments = 1
+    has_content = True
+
+    def _link(self, edition: str, stem: str, text: str) -> nodes.Node:
+        target = f"{NOTEBOOK_EDITIONS[edition]}/{stem}.ipynb"
+        here = self.env.app.builder.get_target_uri(self.env.docname)
+        node = notebook_link("", "", refuri=relative_uri(here, target),
+                             classes=[f"wecode-{edition}-notebook"])
+        node += nodes.strong(text, text) if edition == "student" else nodes.Text(text)
+        return node
+
+    def run(self):
+        stem = self.arguments[0]
+        source = pathlib.Path(self.env.srcdir) / "notebooks" / f"{stem}.ipynb"
+        if not source.is_file():
+            raise self.error(f"course-notebook: no notebook notebooks/{stem}.ipynb")
+        self.env.note_dependency(str(source))
+        para = nodes.paragraph(classes=["wecode-course-notebooks"])
+        para += nodes.Text("Work through this section in a notebook: the ")
+        para += self._link("student", stem, "student notebook")
+        para += nodes.Text(" (the exercises to do)")
+        if not getattr(self.config, "hide_solutions", False):
+            para += nodes.Text(", or the ")
+            para += self._link("instructor", stem, "instructor's notebook, with solutions")
+        para += nodes.Text(". ")
+        if self.content:
+            inline, messages = self.state.inline_text(" ".join(self.content), self.lineno)
+            para += inline
+            para += messages
+        return [para]
+
+
+def _publish_notebooks(app, exception):
+    """Write the editions of every classroom notebook into the HTML output."""
+    if exception is not None or app.builder.format != "html":
+        return
+    editions = _load_book_script(app, "editions")
+    sources = sorted((pathlib.Path(app.srcdir) / "notebooks").glob("*.ipynb"))
+    for edition, folder in NOTEBOOK_EDITIONS.items():
+        if edition == "instructor" and getattr(app.config, "hide_solutions", False):
+            continue
+        for source in sources:
+            editions.write_edition(source, pathlib.Path(app.outdir) / folder / source.name,
+                                   edition)
+    logger.info("wecode: published the editions of %d notebooks in %s", len(sources),
+                ", ".join(NOTEBOOK_EDITIONS.values()))
 
 
 def _jobs() -> int:
@@ -125,4 +218,8 @@ def setup(app):
     app.connect("builder-inited", _generate_pages)
     app.connect("builder-inited", _declare_read_safe)
     app.connect("html-page-context", _drop_thebe, priority=900)
+    app.add_node(notebook_link, html=(_visit_notebook_link, _depart_notebook_link),
+                 latex=(_visit_as_text, _visit_as_text), text=(_visit_as_text, _visit_as_text))
+    app.add_directive("course-notebook", CourseNotebook)
+    app.connect("build-finished", _publish_notebooks)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
