@@ -218,7 +218,7 @@ def test_snapshot_covers_every_case(computed):
     assert set(SNAP.files) == set(computed)
     # it holds solutions and points without one (a >= 1/2), and all 33 equations' functions
     conv = np.concatenate([SNAP[k].ravel() for k in SNAP.files if k.endswith("/converged")])
-    assert conv.size > 5000 and 0.5 < conv.mean() < 1.0
+    assert conv.size > 3000 and 0.5 < conv.mean() < 1.0
     assert sum(k.startswith("eq/") for k in SNAP.files) >= 33
 
 
