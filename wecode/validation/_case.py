@@ -5,7 +5,19 @@ import dataclasses
 import functools
 from typing import Callable
 
-__all__ = ["ValidationCase", "validation_case", "case_functions", "run_case", "run_all"]
+__all__ = ["ValidationCase", "validation_case", "case_functions", "run_case", "run_all", "KINDS",
+           "SOURCE_TYPES"]
+
+#: What a row proves.  An **independent reference** is a number that wecode did not produce:
+#: measured data, another code, a published table, or an analytic result derived elsewhere.
+#: A **self-consistency** row compares the model with another method or a re-derivation of the
+#: same equations inside wecode (it catches a slip in one of the two, not a wrong model).  A
+#: **numerical check** confirms a limit, an identity or a quadrature that the formula satisfies
+#: by construction: it catches a mistyped constant, never a wrong model.
+KINDS = ("independent reference", "self-consistency", "numerical check")
+
+#: The sources an independent reference can have.
+SOURCE_TYPES = ("measured data", "another code", "published table", "analytic result")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -21,8 +33,8 @@ class ValidationCase:
     key: str                #: short identifier, e.g. ``"bem-ingram-2011-a"``
     model: str              #: the model or function validated
     equations: tuple        #: equation numbers of the textbook it implements, e.g. ("3.131",)
-    reference: str          #: what it is compared with (published case, measurement, peer code, method)
-    kind: str               #: "published", "measured", "peer code", "independent method", "limit", "symbolic"
+    reference: str          #: what it is compared with, and its source
+    kind: str               #: what the row proves: one of :data:`KINDS`
     quantity: str           #: the quantity compared
     value: float            #: the measured disagreement
     tolerance: float        #: the largest disagreement the test accepts
@@ -30,6 +42,18 @@ class ValidationCase:
     tolerance_text: str     #: ``tolerance`` for a reader, e.g. "|Δa| ≤ 10⁻⁴"
     conditions: str         #: operating point, discretisation, options
     section: str            #: textbook section of the chapter page that discusses it, e.g. "3.10"
+    _: dataclasses.KW_ONLY
+    source_type: str        #: for an independent reference, one of :data:`SOURCE_TYPES`; else the method
+    tolerance_reason: str   #: why the tolerance is what it is
+
+    def __post_init__(self):
+        if self.kind not in KINDS:
+            raise ValueError(f"kind must be one of {KINDS}, got {self.kind!r}")
+        if self.kind == "independent reference" and self.source_type not in SOURCE_TYPES:
+            raise ValueError(f"an independent reference has a source_type in {SOURCE_TYPES}, "
+                             f"got {self.source_type!r}")
+        if not self.tolerance_reason.strip():
+            raise ValueError(f"case {self.key!r} has no tolerance_reason")
 
     @property
     def passed(self) -> bool:
