@@ -9,6 +9,8 @@ fraction, kN for N), what the slip probably was.  It never prints the reference 
 """
 from __future__ import annotations
 
+import functools
+
 import dataclasses
 import math
 import zlib
@@ -303,3 +305,26 @@ def as_plain(value: Any):
     if isinstance(value, (np.floating, np.integer)):
         return float(value)
     return value
+
+
+# ------------------------------------------------ helpers shared by the chapters
+def _choice(name, text, *choices, **synonyms):
+    return Part(name, text, "choice", choices=choices, synonyms=synonyms)
+
+
+@functools.lru_cache(maxsize=None)
+def _s809():
+    from .. import hawt
+    return hawt.s809_airfoil()
+
+
+@functools.lru_cache(maxsize=64)
+def _design(tsr, blades, span=None):
+    from .. import hawt
+    kw = dict(linearize=True, span=span) if span else {}
+    return hawt.design_rotor(tsr, blades, 5.0, _s809(), n_elements=20, hub_radius=0.5, **kw)
+
+
+def _design_cp(tsr, blades, tip_loss=True):
+    d = _design(tsr, blades)
+    return float(d.rotor.solve(tsr, d.pitch_deg, tip_loss=tip_loss).cp)

@@ -10,14 +10,12 @@ import functools
 
 import numpy as np
 
-from ._core import Exercise, Part, Slip
+from ..constants import AIR_DENSITY
+
+from ._core import Exercise, Part, Slip, _choice, _design, _design_cp, _s809
 
 N = "number"
 V = "vector"
-
-
-def _choice(name, text, *choices, **synonyms):
-    return Part(name, text, "choice", choices=choices, synonyms=synonyms)
 
 
 RISE_FALL = dict(rises="rise", up="rise", higher="rise", increases="rise", falls="fall",
@@ -25,24 +23,6 @@ RISE_FALL = dict(rises="rise", up="rise", higher="rise", increases="rise", falls
 
 
 # --------------------------------------------------------------------------- 3.10
-@functools.lru_cache(maxsize=None)
-def _s809():
-    from .. import hawt
-    return hawt.s809_airfoil()
-
-
-@functools.lru_cache(maxsize=64)
-def _design(tsr, blades, span=None):
-    from .. import hawt
-    kw = dict(linearize=True, span=span) if span else {}
-    return hawt.design_rotor(tsr, blades, 5.0, _s809(), n_elements=20, hub_radius=0.5, **kw)
-
-
-def _design_cp(tsr, blades, tip_loss=True):
-    d = _design(tsr, blades)
-    return float(d.rotor.solve(tsr, d.pitch_deg, tip_loss=tip_loss).cp)
-
-
 def _solve_3_10_1(p):
     cp, cp0 = _design_cp(p["tsr"], 3), _design_cp(p["tsr"], 3, False)
     worse = "yes" if cp < _design_cp(7.0, 3) - 0.005 else "no"
@@ -385,9 +365,9 @@ EXERCISES = [
         "Repeat the 7 m/s prediction (71.9 rpm, with tip loss) with rho = {new_density} kg/m^3 "
         "instead of {air_density} kg/m^3. Give the ratio of the new torque to the old.",
         (Part("ratio", "torque(new) / torque(old) [-]", rtol=2e-4),),
-        dict(air_density=1.246, new_density=1.225), _solve_3_13_2,
+        dict(air_density=1.246, new_density=AIR_DENSITY), _solve_3_13_2,
         vary=lambda rng: dict(air_density=round(float(rng.uniform(1.20, 1.26)), 3),
-                              new_density=1.225),
+                              new_density=AIR_DENSITY),
         slips=(Slip("the ratio is upside down", lambda p, r: dict(ratio=1 / r["ratio"])),),
         rubric="At fixed wind and rotor speed lambda is fixed and nothing else depends on rho."),
     Exercise(

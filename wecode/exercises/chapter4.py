@@ -11,7 +11,8 @@ import functools
 import numpy as np
 
 from ._core import Exercise, Part, Slip
-from .chapter3 import RISE_FALL, V, _choice
+from ._core import _choice
+from .chapter3 import RISE_FALL, V
 
 RPM = 2 * np.pi / 60
 

@@ -26,7 +26,7 @@ def element_radii():
 
 def _blade_cp(chord, twist_deg, pitch_deg):
     from .. import hawt
-    from .chapter3 import _s809
+    from ._core import _s809
     rotor = hawt.Rotor(R, 3, element_radii(), chord, twist_deg, _s809(), hub_radius=HUB)
     cp = np.asarray(rotor.cp(TSR_GRID, pitch_deg))
     return float(np.nanmax(cp)), float(TSR_GRID[np.nanargmax(cp)])
@@ -35,7 +35,7 @@ def _blade_cp(chord, twist_deg, pitch_deg):
 @functools.lru_cache(maxsize=32)
 def _clipped_optimum(chord_limit):
     """One feasible design: the lambda = 7 optimum blade with its chord clipped at the limit."""
-    from .chapter3 import _design
+    from ._core import _design
     d = _design(7.0, 3)
     chord = np.clip(d.rotor.chord, MIN_CHORD, chord_limit)
     return chord, np.asarray(d.rotor.twist_deg), float(d.pitch_deg)
