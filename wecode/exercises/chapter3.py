@@ -11,19 +11,16 @@ import functools
 import numpy as np
 
 from ..constants import AIR_DENSITY
-from ._common import RISE_FALL, _choice, _design, _s809
-from ._core import Exercise, Part, Slip
-
+from ._core import Exercise, Part, Slip, _choice, _design, _design_cp, _s809
 
 V = "vector"
 
 
+RISE_FALL = dict(rises="rise", up="rise", higher="rise", increases="rise", falls="fall",
+                 down="fall", lower="fall", decreases="fall", drops="fall")
+
+
 # --------------------------------------------------------------------------- 3.10
-def _design_cp(tsr, blades, tip_loss=True):
-    d = _design(tsr, blades)
-    return float(d.rotor.solve(tsr, d.pitch_deg, tip_loss=tip_loss).cp)
-
-
 def _solve_3_10_1(p):
     cp, cp0 = _design_cp(p["tsr"], 3), _design_cp(p["tsr"], 3, False)
     worse = "yes" if cp < _design_cp(7.0, 3) - 0.005 else "no"

@@ -10,10 +10,8 @@ import functools
 
 import numpy as np
 
-from ._core import Exercise, Part, Slip
-from ._common import RISE_FALL, _choice
-
-V = "vector"
+from ._core import Exercise, Part, Slip, _choice
+from .chapter3 import RISE_FALL, V
 
 RPM = 2 * np.pi / 60
 
