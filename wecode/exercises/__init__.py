@@ -24,10 +24,11 @@ The build-it-yourself track: :func:`implementations`, :func:`reference` and
 """
 from __future__ import annotations
 
+import dataclasses
 import functools
 
 from ._core import LEVELS, Exercise, Part, Result, Slip, as_plain, compare, seed_rng, template
-from . import chapter3 as _ch3, chapter4 as _ch4, design as _design
+from . import chapter3 as _ch3, chapter4 as _ch4, design as _design, extras as _extras
 from .build import check_implementation, implementations, reference
 
 __all__ = ["labels", "check", "answer", "rubric", "level", "exercise", "statement", "template_for",
@@ -36,15 +37,19 @@ __all__ = ["labels", "check", "answer", "rubric", "level", "exercise", "statemen
 
 _BOOK = {ex.label: ex for ex in _ch3.EXERCISES + _ch4.EXERCISES}
 _DESIGNS = {ex.label: ex for ex in _design.DESIGNS}
-_ALL = {**_BOOK, **_DESIGNS}
+_EXTRAS = {ex.label: ex for ex in _extras.EXTRAS}
+_ALL = {**_BOOK, **_DESIGNS, **_EXTRAS}
 
 
-def labels(section: str | None = None, *, designs: bool = False) -> list[str]:
-    """Labels of the book's exercises, in the book's order (``designs``: and the design problems).
+def labels(section: str | None = None, *, designs: bool = False,
+           extras: bool = False) -> list[str]:
+    """Labels of the book's exercises, in the book's order.
 
-    ``section`` (e.g. "3.12", "4.3", "4") keeps those of that section and its subsections.
+    ``designs`` adds the open design problems (``design-3-10``, ...), ``extras`` the classroom
+    notebooks' extra exercises (``extra-3-10-a``, ...).  ``section`` (e.g. "3.12", "4.3", "4")
+    keeps those of that section and its subsections.
     """
-    pool = _ALL if designs else _BOOK
+    pool = {**_BOOK, **(_DESIGNS if designs else {}), **(_EXTRAS if extras else {})}
     if section is None:
         return list(pool)
     sec = str(section).strip().rstrip(".")
@@ -99,14 +104,27 @@ def answer(label: str, seed: int | None = None):
     return as_plain(right)
 
 
-def check(label: str, answer, seed: int | None = None) -> Result:
+def _only(ex: Exercise, parts) -> Exercise:
+    """The exercise restricted to the named parts (a notebook may ask for only some)."""
+    if parts is None:
+        return ex
+    names = [p.name for p in ex.parts]
+    unknown = [p for p in parts if p not in names]
+    if unknown or not parts:
+        raise ValueError(f"parts must name parts of {ex.label} ({', '.join(names)}), got "
+                         f"{list(parts)}")
+    return dataclasses.replace(ex, parts=tuple(p for p in ex.parts if p.name in parts))
+
+
+def check(label: str, answer, seed: int | None = None, parts=None) -> Result:
     """Check an answer: ``Result.ok`` and a ``message`` with a hint per wrong part.
 
     ``answer`` is a dict of the parts (``template_for(label)`` shows them), a list in the
     order of the parts, or the value itself when the exercise has one part.  ``seed`` is the
-    problem set's seed (None: the book's numbers).
+    problem set's seed (None: the book's numbers); ``parts`` (names) checks only those parts,
+    for a notebook that asks for some of them.
     """
-    ex = exercise(label)
+    ex = _only(exercise(label), parts)
     p = params(label, seed)
     right = {} if ex.design is not None else _solve(label, _key(p))
     return compare(ex, answer, p, right)
@@ -127,9 +145,9 @@ def statement(label: str, seed: int | None = None) -> str:
     return ex.statement.format(**p)
 
 
-def template_for(label: str) -> str:
+def template_for(label: str, parts=None) -> str:
     """The Python expression a student fills in (``dict(part=None, ...)``)."""
-    return template(exercise(label))
+    return template(_only(exercise(label), parts))
 
 
 def auto_checked_fraction() -> float:
