@@ -1,14 +1,19 @@
 """`make student-notebooks`: classroom notebooks without their solutions, and they still run.
 
-The target removes every cell tagged ``solution`` (nbconvert's TagRemovePreprocessor). This test
-runs the target into a temporary directory, checks that the solutions are gone and nothing else
-is, and executes every student copy (nbclient, one kernel per notebook, as many kernels at a time
-as cores) to show that no remaining cell depends on a removed one.  nbval checks the classroom
-copies themselves.
+The target removes every cell tagged ``solution`` (book/editions.py), from the classroom
+notebooks and from the build-it-yourself track (``notebooks/build``). This test runs the target
+into a temporary directory, checks that the solutions are gone and nothing else is, that every
+exercise has an answer cell (tagged ``answer``) and a self-check (tagged ``check``, a call of
+``wecode.exercises.check``), and executes every student copy with the reference answers put into
+its answer cells (``wecode.exercises.answer``; the model implementations in the build track's
+stubs) (nbclient, one kernel per notebook, as many kernels at a time as cores): no remaining cell
+depends on a removed one, and every check says right.  nbval checks the classroom copies
+themselves (their stored checks say right for the worked solutions).
 """
 import json
 import os
 import pathlib
+import re
 import subprocess
 import sys
 
@@ -16,6 +21,8 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+BUILD = sorted((ROOT / "notebooks" / "build").glob("*.ipynb"))
+CLASSROOM = [p for p in NOTEBOOKS if p.name[0].isdigit()]     # the nine with exercises
 VENV = pathlib.Path(sys.prefix)          # the virtual environment running the tests
 
 
@@ -41,31 +48,124 @@ def test_every_chapter_4_notebook_has_exercises_with_solutions():
             assert len(solutions) >= 3, path.name     # at least three exercises' answers
 
 
+def _copy(student_dir, path):
+    return student_dir / ("build" if path.parent.name == "build" else "") / path.name
+
+
 def test_student_copies_lose_exactly_the_solution_cells(student_dir):
     assert sorted(p.name for p in student_dir.glob("*.ipynb")) == [p.name for p in NOTEBOOKS]
-    for path in NOTEBOOKS:
+    assert sorted(p.name for p in (student_dir / "build").glob("*.ipynb")) == \
+        [p.name for p in BUILD]
+    for path in NOTEBOOKS + BUILD:
         classroom = json.loads(path.read_text(encoding="utf-8"))["cells"]
-        student = json.loads((student_dir / path.name).read_text(encoding="utf-8"))["cells"]
+        student = json.loads(_copy(student_dir, path).read_text(encoding="utf-8"))["cells"]
         kept = [c["source"] for c in classroom if "solution" not in _tags(c)]
         assert [c["source"] for c in student] == kept, path.name
         assert not any("solution" in _tags(c) for c in student), path.name
 
 
 def test_solutions_come_after_every_kept_code_cell():
-    """A student copy's code is the first code cells of its classroom notebook, in order.
+    """A student copy's code is the first code cells of its classroom notebook, in order,
+    followed only by answer cells and self-checks.
 
     So nbval, which executes each classroom notebook cell by cell in a fresh kernel, runs the
     student copy's code first, exactly as a student would, before any solution; a kept cell
-    that needed a removed one would fail there.  (The execution test below runs the copies
-    themselves as well.)
+    that needed a removed one would fail there.  The answer cells (``answer``: the student's
+    dict, filled with None) and the checks (``check``) come after the solutions they check.
+    (The execution test below runs the copies themselves as well.)
     """
-    for path in NOTEBOOKS:
+    for path in NOTEBOOKS + BUILD:
         code = [c for c in json.loads(path.read_text(encoding="utf-8"))["cells"]
                 if c["cell_type"] == "code"]
         kinds = ["solution" in _tags(c) for c in code]
         first_solution = kinds.index(True) if True in kinds else len(kinds)
-        assert not any(kinds[:first_solution]) and all(kinds[first_solution:]), (
-            f"{path.name}: a code cell without the solution tag follows a solution cell")
+        later = [c for c in code[first_solution:] if "solution" not in _tags(c)]
+        assert not any(kinds[:first_solution]) and all(
+            {"answer", "check"} & set(_tags(c)) for c in later), (
+            f"{path.name}: a code cell that is neither a solution, an answer cell nor a check "
+            "follows a solution cell")
+
+
+_HEADING = re.compile(r"^#{2,3} (?:Extra exercise (\d[\d.]*-[A-Z])|Exercise (ex-[\d-]+))", re.M)
+
+
+def _label_of_heading(match):
+    extra, book = match.groups()
+    return book or "extra-" + extra.replace(".", "-").lower()
+
+
+def test_every_exercise_has_an_answer_cell_and_a_self_check():
+    from wecode import exercises
+
+    known = set(exercises.labels(extras=True))
+    for path in CLASSROOM:
+        cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+        headings = [(i, m) for i, c in enumerate(cells) if c["cell_type"] == "markdown"
+                    for m in [_HEADING.search("".join(c["source"]))] if m]
+        assert len(headings) >= 3, path.name
+        for i, m in headings:
+            label = _label_of_heading(m)
+            assert label in known, (path.name, label)
+            answer = cells[i + 1]
+            assert "answer" in _tags(answer) and f"to {label}:" in "".join(answer["source"]), (
+                path.name, label)
+            checks = [c for c in cells[i + 1:] if "check" in _tags(c)]
+            assert checks and f'exercises.check("{label}"' in "".join(
+                "".join(c["source"]) for c in checks[:2]), (path.name, label)
+        for c in cells:
+            if "check" in _tags(c):
+                out = "".join("".join(o.get("data", {}).get("text/plain", ""))
+                              for o in c.get("outputs", []))
+                assert ": right" in out, (path.name, "".join(c["source"]), out)
+
+
+def _answer_cells(cells):
+    """(index, label, parts) of every answer cell and the parts its check names."""
+    out = []
+    for i, c in enumerate(cells):
+        if "answer" in _tags(c):
+            label = re.search(r"Your answer to (\S+):", "".join(c["source"])).group(1)
+            check = next("".join(d["source"]) for d in cells[i:] if "check" in _tags(d)
+                         and f'"{label}"' in "".join(d["source"]))
+            parts = re.search(r"parts=(\(.*?\))", check)
+            out.append((i, label, eval(parts.group(1)) if parts else None))
+    return out
+
+
+def test_blank_answers_are_reported_as_not_given(student_dir):
+    """The student copies as shipped: every check (run here, in-process) says no answer yet."""
+    for path in CLASSROOM:
+        cells = json.loads((student_dir / path.name).read_text(encoding="utf-8"))["cells"]
+        namespace = {}
+        for c in cells:
+            if {"answer", "check"} & set(_tags(c)):
+                source = "".join(c["source"])
+                if "answer" in _tags(c):
+                    exec(source, namespace)
+                else:
+                    result = eval(source.split("\n\n")[-1], {**namespace,
+                                  "exercises": __import__("wecode.exercises").exercises})
+                    assert not result.ok and "no answer yet" in result.message, result.message
+
+
+def _with_reference_answers(path, target):
+    """The student copy ``path`` with the reference answers (and implementations) put in."""
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    cells = nb["cells"]
+    for i, label, parts in _answer_cells(cells):
+        var = "answer_" + label.replace("-", "_")
+        keep = f" if k in {parts!r}" if parts else ""
+        src = f'from wecode import exercises\n{var} = exercises.answer("{label}")'
+        if parts:
+            src += f"\n{var} = {{k: v for k, v in {var}.items(){keep}}}"
+        cells[i]["source"] = src
+    for c in cells:
+        text = "".join(c["source"])
+        if c["cell_type"] == "code" and "raise NotImplementedError" in text:
+            name = re.search(r"def (\w+)\(", text).group(1)
+            c["source"] = f'from wecode import exercises\n{name} = exercises.reference("{name}")'
+    target.write_text(json.dumps(nb), encoding="utf-8")
+    return target
 
 
 async def _execute_all(paths, workers):
@@ -87,7 +187,10 @@ async def _execute_all(paths, workers):
                 await client.async_execute()
             except CellExecutionError as e:
                 return path.name, str(e)[-3000:]
-        return path.name, None
+        wrong = [out for c in nb.cells if "check" in c.metadata.get("tags", [])
+                 for out in ["".join(o.get("data", {}).get("text/plain", ""))
+                             for o in c.get("outputs", [])] if ": right" not in out]
+        return path.name, ("checks not right:\n" + "\n".join(wrong)) if wrong else None
 
     return await asyncio.gather(*(one(p) for p in paths))
 
@@ -107,15 +210,19 @@ def _matplotlib_cannot_run_in_this_ipython():
 @pytest.mark.skipif(_matplotlib_cannot_run_in_this_ipython(),
                     reason="matplotlib < 3.9 cannot draw in an IPython 9 kernel (make test-min "
                            "at the floors); the copies are executed by make test")
-def test_student_copies_execute_without_error(student_dir, monkeypatch):
+def test_student_copies_run_and_pass_their_checks_with_the_reference_answers(student_dir,
+                                                                            monkeypatch):
     import asyncio
 
     # the kernels import wecode from this checkout and draw without a display
     monkeypatch.setenv("PYTHONPATH", str(ROOT))
     monkeypatch.setenv("PYDEVD_DISABLE_FILE_VALIDATION", "1")
     monkeypatch.setenv("MPLBACKEND", "Agg")
-    paths = sorted(student_dir.glob("*.ipynb"))
-    assert len(paths) == len(NOTEBOOKS)
+    copies = sorted(student_dir.glob("*.ipynb")) + sorted((student_dir / "build").glob("*.ipynb"))
+    assert len(copies) == len(NOTEBOOKS) + len(BUILD)
+    filled = student_dir / "with-answers"
+    filled.mkdir(exist_ok=True)
+    paths = [_with_reference_answers(p, filled / p.name) for p in copies]
     results = asyncio.run(_execute_all(paths, workers=os.cpu_count() or 2))
     failed = [f"{name}:\n{err}" for name, err in results if err is not None]
     assert not failed, "\n\n".join(failed)

@@ -27,7 +27,8 @@ from __future__ import annotations
 import dataclasses
 import functools
 
-from ._core import LEVELS, Exercise, Part, Result, Slip, as_plain, compare, seed_rng, template
+from ._core import (LEVELS, Exercise, Part, Result, Slip, _blank, as_plain, compare, seed_rng,
+                    template)
 from . import chapter3 as _ch3, chapter4 as _ch4, design as _design, extras as _extras
 from .build import check_implementation, implementations, reference
 
@@ -126,7 +127,7 @@ def check(label: str, answer, seed: int | None = None, parts=None) -> Result:
     """
     ex = _only(exercise(label), parts)
     p = params(label, seed)
-    right = {} if ex.design is not None else _solve(label, _key(p))
+    right = {} if ex.design is not None or _blank(answer) else _solve(label, _key(p))
     return compare(ex, answer, p, right)
 
 
