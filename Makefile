@@ -133,7 +133,7 @@ $(MIN_STAMP): pyproject.toml requirements/minimum.txt
 
 test-min: $(MIN_STAMP)
 	$(MIN_VENV)/bin/python -m pip list --disable-pip-version-check 2>/dev/null | grep -iE '^(numpy|scipy|matplotlib|sympy|pandas) '
-	$(MIN_VENV)/bin/python -m pytest -q $(XDIST) -p no:cacheprovider -m "not browser" tests \
+	$(MIN_VENV)/bin/python -m pytest -q $(XDIST) -p no:cacheprovider -m "not browser and not benchmark" tests \
 	  --ignore=tests/test_book_browser.py --ignore=tests/test_wheel.py
 
 # CCBlade (WISDEM 4.2.9, without its dependencies) for benchmarks/bench_ccblade.py.
@@ -141,6 +141,7 @@ benchmarks: install
 	$(PY) -c "import importlib.util, sys; sys.exit(importlib.util.find_spec('wisdem') is None)" \
 	  || $(PY) -m pip install --quiet --no-deps wisdem==4.2.9
 	$(PY) benchmarks/run.py
+	$(PY) -m pytest -q -p no:cacheprovider -m benchmark tests
 
 # After an intended change: re-execute the classroom notebooks and store their new outputs.
 refresh-notebooks: install

@@ -1,4 +1,4 @@
-"""Benchmark: ``wecode.Rotor`` against CCBlade (WISDEM 4.2.9), side by side in one process.
+"""Benchmark: ``wecode.hawt.Rotor`` against CCBlade (WISDEM 4.2.9), side by side in one process.
 
 CCBlade is what a user would otherwise pick for a blade element momentum analysis.  Both
 solve the same problem: the same element radii, chords, twists and blade count, the same
@@ -133,7 +133,7 @@ def _case(ccb, rotor, tsr, pitch, repeats, cc_stride):
 def memory_and_scaling(points=100_000, small=1_000):
     """Extra memory of a ``points``-point Phase VI λ × pitch map (tracemalloc peak, MB) and
     the time per element-point at ``points`` over that at ``small`` points."""
-    rotor = wecode.nrel_phase_vi()
+    rotor = wecode.hawt.nrel_phase_vi()
 
     def grid(n):
         n_p = max(1, int(round(np.sqrt(n / 10))))
@@ -173,7 +173,7 @@ def run(n_tsr=141, repeats=5, cc_stride=1, memory=True):
     d = example_design()
     a = _case(ccb, d.rotor, np.round(np.linspace(1.0, 15.0, n_tsr), 10), d.pitch_deg,
               repeats, cc_stride)
-    b = _case(ccb, wecode.nrel_phase_vi(), np.round(np.linspace(1.5, 15.0, n_tsr), 10), 0.0,
+    b = _case(ccb, wecode.hawt.nrel_phase_vi(), np.round(np.linspace(1.5, 15.0, n_tsr), 10), 0.0,
               repeats, cc_stride)
     out = {"name": "bem_vs_ccblade", "required_ratio": REQUIRED_RATIO,
            "baseline": "CCBlade (WISDEM 4.2.9; the smaller of cases a and b)",

@@ -1,6 +1,6 @@
 """Benchmark: free flapping (4.75) of many initial flap angles, batched against a loop.
 
-``wecode.simulate_flapping`` integrates all initial conditions of an array ``beta0`` as one
+``wecode.hinge_spring.simulate_flapping`` integrates all initial conditions of an array ``beta0`` as one
 system, so every right-hand-side evaluation is one numpy operation over all of them.  The
 reference is the same integrator (DOP853, same tolerances, same output grid) called once per
 initial condition from a plain Python loop, in the same process.
@@ -18,7 +18,7 @@ REQUIRED_RATIO = 5.0
 
 
 def _case():
-    c = wecode.hinge_spring_constants(1500.0, 20.0, 5.11, 3.93, 3.0)
+    c = wecode.hinge_spring.hinge_spring_constants(1500.0, 20.0, 5.11, 3.93, 3.0)
     return 3.0, c.spring_term, c.offset_term, c.gravity_term
 
 
@@ -28,11 +28,11 @@ def run(n_conditions: int = 64, revolutions: float = 10.0, repeat: int = 3) -> d
     beta0 = np.linspace(-0.1, 0.1, n_conditions)
 
     def batched():
-        return wecode.simulate_flapping(beta0, omega, k, eps, g, revolutions=revolutions).beta
+        return wecode.hinge_spring.simulate_flapping(beta0, omega, k, eps, g, revolutions=revolutions).beta
 
     def looped():
-        return np.stack([wecode.simulate_flapping(float(b), omega, k, eps, g,
-                                                  revolutions=revolutions).beta
+        return np.stack([wecode.hinge_spring.simulate_flapping(float(b), omega, k, eps, g,
+                                                               revolutions=revolutions).beta
                          for b in beta0], axis=1)
 
     def timed(func, n):

@@ -1,6 +1,6 @@
 """Benchmark: first three frequencies of a 100-station rotating blade by the Myklestad method.
 
-The vectorised ``wecode.myklestad_frequencies`` evaluates the sequence equations for all trial
+The vectorised ``wecode.beams.myklestad_frequencies`` evaluates the sequence equations for all trial
 frequencies of a search step in each numpy operation.  The reference is the same search (same
 trial grid, same bracket subdivision, same stopping rule) with the sequence equations evaluated
 by a plain Python loop over the trial frequencies, one float at a time, in the same process.
@@ -50,18 +50,18 @@ def _scalar_determinant_factory(co):
 
 def _blade(n_stations):
     # A uniform rotating blade, L^4 = 1e6 m^4, sqrt(EI/(rho L^4)) = 1 rad/s (Bir 2009 case).
-    return wecode.uniform_beam_stations(1.0e8, 100.0, 31.623, n_stations)
+    return wecode.beams.uniform_beam_stations(1.0e8, 100.0, 31.623, n_stations)
 
 
 def run(n_stations: int = 100, rotor_speed: float = 6.0, repeat: int = 7) -> dict:
     """Time both versions; return the best and median times, the ratio and the frequencies."""
     m, ei, ln = _blade(n_stations)
     speed = np.array([rotor_speed])
-    co = wecode.myklestad_transfer(m, ei, ln, speed).coefficients
+    co = wecode.beams.myklestad_transfer(m, ei, ln, speed).coefficients
     scalar_det = _scalar_determinant_factory(co)
 
     def vectorised():
-        return wecode.myklestad_frequencies(m, ei, ln, rotor_speed, 3)
+        return wecode.beams.myklestad_frequencies(m, ei, ln, rotor_speed, 3)
 
     def scalar():
         return _mk._solve(m, ei, ln, speed, 3, 0.0, 1e-12, det=scalar_det)[0][0]

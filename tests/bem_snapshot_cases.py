@@ -20,9 +20,9 @@ FIELDS = ("a", "a_prime", "phi_deg", "cp", "converged")
 
 def _design_rotor(foil, lam=7.0, n=20, hub=0.5, R=5.0, B=3):
     dp = foil.design_point()
-    r = wecode.element_midpoints(R, n, hub)
-    blade = wecode.optimum_blade(lam, B, R, r, dp.cl, dp.alpha_deg)
-    return wecode.Rotor(R, B, r, blade.chord, blade.twist_deg, foil, hub_radius=hub)
+    r = wecode.hawt.element_midpoints(R, n, hub)
+    blade = wecode.hawt.optimum_blade(lam, B, R, r, dp.cl, dp.alpha_deg)
+    return wecode.hawt.Rotor(R, B, r, blade.chord, blade.twist_deg, foil, hub_radius=hub)
 
 
 def _random_rotor(seed):
@@ -35,19 +35,19 @@ def _random_rotor(seed):
     chord = rng.uniform(0.02, 0.15, r.size) * R * (1.2 - 0.8 * r / R)
     twist = rng.uniform(-2.0, 25.0, r.size) * (1.0 - r / R) + rng.uniform(-3, 3)
     if seed % 2:
-        foil = wecode.s809_airfoil()
+        foil = wecode.hawt.s809_airfoil()
     else:
         foil = wecode.LinearAirfoil(float(rng.uniform(0.0, 0.5)), float(rng.uniform(0.08, 0.11)),
                                     float(rng.uniform(0.005, 0.02)), 0.0,
                                     float(rng.uniform(0.0, 3e-4)))
-    return wecode.Rotor(R, int(rng.integers(1, 5)), r, chord, twist, foil, hub_radius=hub)
+    return wecode.hawt.Rotor(R, int(rng.integers(1, 5)), r, chord, twist, foil, hub_radius=hub)
 
 
 def rotors():
     """name -> (rotor, linear airfoils?) for every rotor of the snapshot."""
-    out = {"s809_design": (_design_rotor(wecode.s809_airfoil()), False),
-           "naca4415_design": (_design_rotor(wecode.naca4415_wf1_airfoil(), n=12), True),
-           "phase_vi": (wecode.nrel_phase_vi(), False)}
+    out = {"s809_design": (_design_rotor(wecode.hawt.s809_airfoil()), False),
+           "naca4415_design": (_design_rotor(wecode.hawt.naca4415_wf1_airfoil(), n=12), True),
+           "phase_vi": (wecode.hawt.nrel_phase_vi(), False)}
     for seed in range(5):
         out[f"random_{seed}"] = (_random_rotor(seed), seed % 2 == 0)
     return out

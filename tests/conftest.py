@@ -26,7 +26,7 @@ import threading
 
 import pytest
 
-from wecode._registry import code_objects, equation_info
+from wecode._catalogue import code_objects, equation_info
 
 
 @contextlib.contextmanager
@@ -35,7 +35,7 @@ def executed_equations(stop_when=None):
 
     A profiler (``sys.setprofile``, this thread and threads started inside the block) notes every
     call whose code object is a registered function or its registered kernel
-    (:func:`wecode._registry.code_objects`).  Nothing in the package tracks calls itself.  With
+    (:func:`wecode._catalogue.code_objects`).  Nothing in the package tracks calls itself.  With
     ``stop_when`` (a set of numbers) the profiler switches itself off once all of them were
     seen, so that a marked test pays for it only until its equations have run.
     """

@@ -16,6 +16,7 @@ import pytest
 
 import wecode
 from helpers import load_script
+from wecode._topics import TOPICS
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
@@ -36,11 +37,12 @@ def catalogue(api):
 def _exported():
     """Every (namespace, name, object) the reference must document."""
     out = [("wecode", n, getattr(wecode, n)) for n in wecode.__all__]
-    out += [("wecode.vawt", n, getattr(wecode.vawt, n)) for n in wecode.vawt.__all__]
+    for topic in TOPICS:
+        pkg = getattr(wecode, topic)
+        out += [(f"wecode.{topic}", n, getattr(pkg, n)) for n in pkg.__all__]
     out += [("wecode.derivations", n, getattr(wecode.derivations, n))
             for n in wecode.derivations.__all__]
-    out += [("wecode.figures", n, getattr(wecode.figures, n)) for n in dir(wecode.figures)
-            if not n.startswith("_") and not inspect.ismodule(getattr(wecode.figures, n))]
+    out += [("wecode.figures", n, getattr(wecode.figures, n)) for n in wecode.figures.__all__]
     return out
 
 
@@ -51,13 +53,17 @@ def test_every_exported_name_is_documented(catalogue):
     assert len(catalogue.names) >= len({f"{ns}.{n}" for ns, n, _ in _exported()}) - 3
 
 
-def test_names_exported_by_two_topics_are_both_documented(catalogue):
-    # A name in two topics' __all__ is wecode.X for one only; the other stays reachable.
-    for topic in ("hawt", "mechanics", "vibrations", "beams", "loads", "hinge_spring"):
+def test_topic_names_are_documented_under_their_topic(catalogue):
+    # The topic modules are the API: wecode.hawt.Rotor, not wecode.Rotor; a cross-cutting
+    # object (wecode.hawt.Airfoil is wecode.Airfoil) is documented once, as wecode.X.
+    assert "wecode.hawt.Rotor" in catalogue.names and "wecode.Rotor" not in catalogue.names
+    assert "wecode.beams.myklestad_frequencies" in catalogue.names
+    for topic in TOPICS:
         pkg = getattr(wecode, topic)
         for n in pkg.__all__:
             obj = getattr(pkg, n)
-            assert ((getattr(wecode, n, None) is obj and f"wecode.{n}" in catalogue.names)
+            assert ((n in wecode.__all__ and getattr(wecode, n) is obj
+                     and f"wecode.{n}" in catalogue.names)
                     or f"wecode.{topic}.{n}" in catalogue.names), f"wecode.{topic}.{n}"
 
 
@@ -91,15 +97,15 @@ import wecode
 from wecode import vawt as v
 from wecode.derivations import betz_limit
 from wecode.hawt.bem import tip_loss_factor
-cp = wecode.wilson_max_power_coefficient(7.0, 3)
+cp = wecode.hawt.wilson_max_power_coefficient(7.0, 3)
 res = v.single_streamtube(np.array([3.0]), 0.1, v.SymmetricLinearAirfoil())
 fig = wecode.figures.figure("3.33")
 fig = wecode.figures.figure_3_34(lift_to_drag=[50])
 x = wecode.not_a_name
 """
     names = api.names_used(code, catalogue)
-    assert names == ["wecode.derivations.betz_limit", "wecode.tip_loss_factor",
-                     "wecode.wilson_max_power_coefficient", "wecode.figures.figure",
+    assert names == ["wecode.derivations.betz_limit", "wecode.hawt.tip_loss_factor",
+                     "wecode.hawt.wilson_max_power_coefficient", "wecode.figure",
                      "wecode.figures.figure_3_34",
                      "wecode.vawt.single_streamtube", "wecode.vawt.SymmetricLinearAirfoil",
                      "wecode.figures.figure_3_33"]

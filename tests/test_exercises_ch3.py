@@ -19,7 +19,7 @@ from wecode.hawt.figures import wf1_element_curves
 
 @pytest.fixture(scope="module")
 def wf1():
-    foil = wecode.naca4415_wf1_airfoil()
+    foil = wecode.hawt.naca4415_wf1_airfoil()
     g = wf1_element_curves()
     return foil, g
 
@@ -37,7 +37,7 @@ def _exact_alpha_deg(foil, lr, sigma, theta_deg):
 
 def test_ex_3_11_1_no_tip_loss(wf1):
     foil, g = wf1
-    res = wecode.simplified_element(foil, g["local_tsr"], g["solidity"], 0.0, tip_loss=False)
+    res = wecode.hawt.simplified_element(foil, g["local_tsr"], g["solidity"], 0.0, tip_loss=False)
     assert float(res["alpha_deg"]) == pytest.approx(6.74, abs=0.005)
     assert float(res["cl"]) == pytest.approx(1.003, abs=0.0005)
     assert float(res["a"]) == pytest.approx(0.376, abs=0.0005)
@@ -51,8 +51,8 @@ def test_ex_3_11_1_no_tip_loss(wf1):
 
 def test_ex_3_11_2_section_pitch(wf1):
     foil, g = wf1
-    res = wecode.simplified_element(foil, g["local_tsr"], g["solidity"], 2.0, blades=3,
-                                    r_over_R=0.75)
+    res = wecode.hawt.simplified_element(foil, g["local_tsr"], g["solidity"], 2.0, blades=3,
+                                         r_over_R=0.75)
     alpha, phi, a = float(res["alpha_deg"]), float(res["phi_deg"]), float(res["a"])
     assert alpha == pytest.approx(5.52, abs=0.005)
     assert phi == pytest.approx(7.52, abs=0.005)
@@ -64,7 +64,7 @@ def test_ex_3_11_2_section_pitch(wf1):
 
 def test_ex_3_11_3_difference_grows(wf1):
     foil, _ = wf1
-    design = wecode.design_rotor(7.0, 3, 5.0, foil, n_elements=10, hub_radius=0.5)
+    design = wecode.hawt.design_rotor(7.0, 3, 5.0, foil, n_elements=10, hub_radius=0.5)
     got = []
     for tsr in (7.0, 6.0, 5.0):
         m1 = design.rotor.solve(tsr, design.pitch_deg, method="method1")
@@ -86,11 +86,11 @@ def test_ex_3_11_3_difference_grows(wf1):
 
 @pytest.fixture(scope="module")
 def s809():
-    return wecode.s809_airfoil()
+    return wecode.hawt.s809_airfoil()
 
 
 def _design(foil, tsr, blades, **kw):
-    return wecode.design_rotor(tsr, blades, 5.0, foil, n_elements=20, hub_radius=0.5, **kw)
+    return wecode.hawt.design_rotor(tsr, blades, 5.0, foil, n_elements=20, hub_radius=0.5, **kw)
 
 
 def test_ex_3_10_1_design_tip_speed_ratio(s809):
@@ -101,7 +101,7 @@ def test_ex_3_10_1_design_tip_speed_ratio(s809):
                     d.rotor.solve(tsr, d.pitch_deg, tip_loss=False).cp)
     assert round(got[7.0][0], 3) == round(got[6.0][0], 3) == 0.460
     assert (round(got[7.0][1], 3), round(got[6.0][1], 3)) == (0.502, 0.509)
-    ideal = wecode.ideal_max_power_coefficient(np.array([7.0, 6.0]))
+    ideal = wecode.hawt.ideal_max_power_coefficient(np.array([7.0, 6.0]))
     assert ideal[0] - ideal[1] == pytest.approx(0.004, abs=0.0005)
 
 
@@ -137,8 +137,8 @@ def _wilson_by_hand(tsr, blades, lift_to_drag):
 
 
 def test_ex_3_12_1_two_or_three_blades():
-    cp2 = wecode.wilson_max_power_coefficient(10.0, 2, 85)
-    cp3 = wecode.wilson_max_power_coefficient(7.0, 3, 85)
+    cp2 = wecode.hawt.wilson_max_power_coefficient(10.0, 2, 85)
+    cp3 = wecode.hawt.wilson_max_power_coefficient(7.0, 3, 85)
     assert cp2 == pytest.approx(_wilson_by_hand(10.0, 2, 85), rel=1e-12)
     assert cp3 == pytest.approx(_wilson_by_hand(7.0, 3, 85), rel=1e-12)
     assert (round(cp2, 3), round(cp3, 3)) == (0.481, 0.497)
@@ -149,7 +149,7 @@ def test_ex_3_12_2_drag_moves_the_optimum():
     tsr = np.linspace(4.0, 20.0, 1601)
     best = {}
     for ld in (100, 50):
-        cp = wecode.wilson_max_power_coefficient(tsr, 3, ld)
+        cp = wecode.hawt.wilson_max_power_coefficient(tsr, 3, ld)
         best[ld] = (tsr[cp.argmax()], cp.max())
     assert best[100][0] == pytest.approx(7.54) and best[50][0] == pytest.approx(5.30)
     assert (round(best[100][1], 3), round(best[50][1], 3)) == (0.505, 0.470)
@@ -161,8 +161,8 @@ def test_ex_3_12_2_drag_moves_the_optimum():
 
 
 def test_ex_3_12_3_lift_to_drag_to_match():
-    cp3 = wecode.wilson_max_power_coefficient(7.0, 3, 85)
-    needed = brentq(lambda ld: wecode.wilson_max_power_coefficient(10.0, 2, ld) - cp3,
+    cp3 = wecode.hawt.wilson_max_power_coefficient(7.0, 3, 85)
+    needed = brentq(lambda ld: wecode.hawt.wilson_max_power_coefficient(10.0, 2, ld) - cp3,
                     25, 1e6)
     assert round(needed) == 113
     assert _wilson_by_hand(10.0, 2, needed) == pytest.approx(cp3, abs=1e-10)
@@ -172,7 +172,7 @@ def test_ex_3_12_3_lift_to_drag_to_match():
 
 @pytest.fixture(scope="module")
 def phase_vi():
-    return wecode.nrel_phase_vi()
+    return wecode.hawt.nrel_phase_vi()
 
 
 def test_ex_3_13_1_tip_loss_at_7_ms(phase_vi):
@@ -180,7 +180,7 @@ def test_ex_3_13_1_tip_loss_at_7_ms(phase_vi):
     q0 = phase_vi.torque(7.0, 71.9, air_density=1.246, tip_loss=False)
     assert (round(q), round(q0)) == (830, 943)
     assert round(100 * (q0 / q - 1), 1) == 13.6
-    measured = wecode.nrel_phase_vi_measured()
+    measured = wecode.hawt.nrel_phase_vi_measured()
     at7 = measured.loc[measured["wind_speed_ms"] == 7.0, "torque_Nm"]
     assert 1.03 < q / at7.max() and q / at7.min() < 1.06        # "4-5 % above"
     assert 1.17 < q0 / at7.max() and q0 / at7.min() < 1.20       # "almost 20 % above"
@@ -194,7 +194,7 @@ def test_ex_3_13_2_torque_proportional_to_density(phase_vi):
 
 
 def test_ex_3_13_3_stalled_fraction(phase_vi):
-    blade = wecode.nrel_phase_vi_blade()
+    blade = wecode.hawt.nrel_phase_vi_blade()
     on_s809 = (blade["polar_csv"] != "cylinder_root.csv").to_numpy()
     omega = 71.9 * np.pi / 30.0
     fractions, largest = [], []

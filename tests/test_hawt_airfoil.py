@@ -10,11 +10,11 @@ import wecode
 @pytest.mark.equation("3.137")
 def test_linear_lift_slope_and_intercept_by_finite_differences():
     # The WF-1 fit of Sec. 3.11: C_l = 0.368 + 0.0942 alpha (alpha in degrees).
-    foil = wecode.naca4415_wf1_airfoil()
+    foil = wecode.hawt.naca4415_wf1_airfoil()
     alpha = np.linspace(-4.0, 14.0, 37)
-    cl = wecode.linear_lift_coefficient(alpha, foil.cl0, foil.cl_alpha_per_deg)
+    cl = wecode.airfoils.linear_lift_coefficient(alpha, foil.cl0, foil.cl_alpha_per_deg)
     np.testing.assert_allclose(np.diff(cl) / np.diff(alpha), 0.0942, rtol=1e-12)
-    assert wecode.linear_lift_coefficient(0.0, 0.368, 0.0942) == pytest.approx(0.368)
+    assert wecode.airfoils.linear_lift_coefficient(0.0, 0.368, 0.0942) == pytest.approx(0.368)
     # zero lift angle: C_l changes sign there
     a0 = foil.zero_lift_alpha_deg
     assert foil.cl(a0 - 1e-6) < 0 < foil.cl(a0 + 1e-6)
@@ -23,10 +23,10 @@ def test_linear_lift_slope_and_intercept_by_finite_differences():
 
 @pytest.mark.equation("3.138")
 def test_quadratic_drag_by_second_differences():
-    foil = wecode.naca4415_wf1_airfoil()
+    foil = wecode.hawt.naca4415_wf1_airfoil()
     h = 0.5
     alpha = np.arange(-4.0, 14.0 + h, h)
-    cd = wecode.quadratic_drag_coefficient(alpha, foil.cd0, foil.cd_alpha1, foil.cd_alpha2)
+    cd = wecode.airfoils.quadratic_drag_coefficient(alpha, foil.cd0, foil.cd_alpha1, foil.cd_alpha2)
     # second difference / h^2 = 2 C_d,alpha2; first derivative at 0 = C_d,alpha1
     np.testing.assert_allclose(np.diff(cd, 2) / h**2, 2 * 0.0001055, rtol=1e-9)
     i0 = np.flatnonzero(alpha == 0.0)[0]
@@ -35,7 +35,7 @@ def test_quadratic_drag_by_second_differences():
 
 
 def test_linear_airfoil_design_point_is_the_maximum_lift_to_drag():
-    foil = wecode.naca4415_wf1_airfoil()
+    foil = wecode.hawt.naca4415_wf1_airfoil()
     dp = foil.design_point()
     alpha = np.linspace(-2, 20, 220001)
     ratio = foil.cl(alpha) / foil.cd(alpha)
@@ -57,7 +57,7 @@ def test_table_interpolation_and_design_point():
 
 
 def test_s809_table_is_packaged_with_provenance():
-    foil = wecode.s809_airfoil()
+    foil = wecode.hawt.s809_airfoil()
     assert foil.alpha_deg[0] == -180 and foil.alpha_deg[-1] == 180
     dp = foil.design_point()
     assert 5 < dp.alpha_deg < 10 and 40 < dp.lift_to_drag < 80
@@ -65,10 +65,10 @@ def test_s809_table_is_packaged_with_provenance():
     data = pathlib.Path(wecode.__file__).parent / "data"
     prov = data / "nrel_phase_vi" / "PROVENANCE.md"
     assert "0badc8d0f429a02c671c3a97905703c88c528e28" in prov.read_text()
-    assert "wecode.s809_airfoil()" in prov.read_text()
+    assert "wecode.hawt.s809_airfoil()" in prov.read_text()
     # one packaged copy: the Section 3.10 airfoil is the Phase VI outboard table
     assert not (data / "airfoils").exists()
-    outboard = wecode.nrel_phase_vi_polar("outboard")
+    outboard = wecode.hawt.nrel_phase_vi_polar("outboard")
     np.testing.assert_array_equal(foil.alpha_deg, outboard["alpha_deg"])
     np.testing.assert_array_equal(foil.cl(foil.alpha_deg), outboard["cl"])
     np.testing.assert_array_equal(foil.cd(foil.alpha_deg), outboard["cd"])
@@ -98,15 +98,15 @@ def test_one_table_check_for_every_polar_entry_point(tmp_path):
     # back, with the same message (the CSV reader adds the file name).
     bad = dict(alpha_deg=[0.0, 5.0, 4.0], cl=[0.1, 0.6, 0.5], cd=[0.01, 0.01, 0.02])
     with pytest.raises(ValueError) as err:
-        wecode.check_polar(**bad)
+        wecode.airfoils.check_polar(**bad)
     message = str(err.value)
     assert "alpha_deg" in message and "increasing" in message
     with pytest.raises(ValueError, match=re.escape(message)):
         wecode.Airfoil(**bad)
     with pytest.raises(ValueError, match=re.escape(message)):
-        wecode.extend_polar_viterna(**bad, aspect_ratio=11.0)
+        wecode.hawt.extend_polar_viterna(**bad, aspect_ratio=11.0)
     p = tmp_path / "back.csv"
     p.write_text("alpha_deg,cl,cd\n0,0.1,0.01\n5,0.6,0.01\n4,0.5,0.02\n")
     with pytest.raises(ValueError) as err:
-        wecode.read_polar_csv(p)
+        wecode.hawt.read_polar_csv(p)
     assert str(err.value) == f"airfoil table back.csv: {message}"

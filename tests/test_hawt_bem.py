@@ -23,11 +23,11 @@ def _kernel_state(rotor, element, phi, local_tsr, section_pitch_deg, branch, tip
 
 # ----------------------------------------------------------------- fixtures
 def _design_rotor(foil=None, lam=7.0, n=20, hub=0.5, R=5.0, B=3):
-    foil = wecode.s809_airfoil() if foil is None else foil
+    foil = wecode.hawt.s809_airfoil() if foil is None else foil
     dp = foil.design_point()
-    r = wecode.element_midpoints(R, n, hub)
-    blade = wecode.optimum_blade(lam, B, R, r, dp.cl, dp.alpha_deg)
-    return (wecode.Rotor(R, B, r, blade.chord, blade.twist_deg, foil, hub_radius=hub),
+    r = wecode.hawt.element_midpoints(R, n, hub)
+    blade = wecode.hawt.optimum_blade(lam, B, R, r, dp.cl, dp.alpha_deg)
+    return (wecode.hawt.Rotor(R, B, r, blade.chord, blade.twist_deg, foil, hub_radius=hub),
             blade.attrs["tip_pitch_deg"])
 
 
@@ -41,7 +41,7 @@ def s809_rotor():
 def test_local_solidity_is_blade_area_over_annulus_area():
     B, c, r, dr = 3, 0.4, 2.0, 1e-3
     annulus = np.pi * ((r + dr / 2) ** 2 - (r - dr / 2) ** 2)
-    assert wecode.local_solidity(B, c, r) == pytest.approx(B * c * dr / annulus)
+    assert wecode.hawt.local_solidity(B, c, r) == pytest.approx(B * c * dr / annulus)
 
 
 @pytest.mark.equation("3.117")
@@ -52,7 +52,7 @@ def test_required_lift_coefficient_matches_sympy_derivation():
     rng = np.random.default_rng(1)
     phi = rng.uniform(0.02, 1.2, 50)
     lr, sig, F = rng.uniform(0.2, 10, 50), rng.uniform(0.01, 0.5, 50), rng.uniform(0.1, 1, 50)
-    np.testing.assert_allclose(wecode.required_lift_coefficient(phi, lr, sig, F),
+    np.testing.assert_allclose(wecode.hawt.required_lift_coefficient(phi, lr, sig, F),
                                f(phi, lr, sig, F), rtol=1e-12)
 
 
@@ -69,8 +69,8 @@ def test_tip_loss_factor_limits_and_identity():
                                    rtol=1e-12)
         assert F[-1] == 0.0 and np.all(np.diff(F) < 0) and F[0] == pytest.approx(1.0)
     # more blades: less loss; sin(phi) -> 0: no loss
-    assert wecode.tip_loss_factor(2, 0.9, phi) < wecode.tip_loss_factor(3, 0.9, phi)
-    assert wecode.tip_loss_factor(3, 0.95, 1e-9) == pytest.approx(1.0)
+    assert wecode.hawt.tip_loss_factor(2, 0.9, phi) < wecode.hawt.tip_loss_factor(3, 0.9, phi)
+    assert wecode.hawt.tip_loss_factor(3, 0.95, 1e-9) == pytest.approx(1.0)
 
 
 @pytest.mark.equation("3.125", "3.126")
@@ -80,12 +80,12 @@ def test_initial_induction_is_glauert_optimum_at_the_design_point():
     # a'(1+a') lambda_r^2 = a(1-a) of Section 3.5.
     R, B, cl = 5.0, 3, 1.0
     r = np.linspace(0.5, 5.0, 10)
-    lr = wecode.local_speed_ratio(6.0, r, R)
-    phi = wecode.optimum_relative_wind_angle(lr)
-    sigma = wecode.local_solidity(B, wecode.optimum_chord(r, phi, B, cl), r)
-    a = wecode.initial_axial_induction(phi, sigma, cl)
-    np.testing.assert_allclose(a, wecode.ideal_rotor_induction(lr), rtol=1e-9)
-    ap = wecode.initial_angular_induction(a)
+    lr = wecode.hawt.local_speed_ratio(6.0, r, R)
+    phi = wecode.hawt.optimum_relative_wind_angle(lr)
+    sigma = wecode.hawt.local_solidity(B, wecode.hawt.optimum_chord(r, phi, B, cl), r)
+    a = wecode.hawt.initial_axial_induction(phi, sigma, cl)
+    np.testing.assert_allclose(a, wecode.hawt.ideal_rotor_induction(lr), rtol=1e-9)
+    ap = wecode.hawt.initial_angular_induction(a)
     np.testing.assert_allclose(ap * (1 + ap) * lr**2, a * (1 - a), rtol=1e-9)
 
 
@@ -94,7 +94,7 @@ def test_relative_wind_angle_from_induction_limits_and_glauert_optimum():
     # Independent 1: without induction the relative wind is the sum of the wind U along the
     # axis and the blade speed Omega r in the rotor plane: at lambda_r = 1 it is at 45 deg,
     # and in the limits lambda_r -> 0 and -> infinity along the axis and in the plane.
-    f = wecode.relative_wind_angle_from_induction
+    f = wecode.hawt.relative_wind_angle_from_induction
     assert f(0.0, 0.0, 1.0) == pytest.approx(np.pi / 4)
     assert f(0.0, 0.0, 1e-12) == pytest.approx(np.pi / 2)
     assert f(0.0, 0.0, 1e12) == pytest.approx(0.0, abs=1e-11)
@@ -123,23 +123,23 @@ def test_converged_elements_satisfy_momentum_and_blade_element_relations(s809_ro
     phi = np.radians(sol.phi_deg)
     s, c = np.sin(phi), np.cos(phi)
     # thrust with C_l only (drag not in the book's induction)
-    ct_be = wecode.local_thrust_coefficient(sol.solidity, sol.a, phi, sol.cl, 0.0)
+    ct_be = wecode.hawt.local_thrust_coefficient(sol.solidity, sol.a, phi, sol.cl, 0.0)
     np.testing.assert_allclose(ct_be[ok], (4 * sol.a * sol.F * (1 - sol.a))[ok], rtol=1e-8,
                                atol=1e-10)
     # (3.130) with drag is what the solver reports
     np.testing.assert_allclose(
-        wecode.local_thrust_coefficient(sol.solidity, sol.a, phi, sol.cl, sol.cd)[ok],
+        wecode.hawt.local_thrust_coefficient(sol.solidity, sol.a, phi, sol.cl, sol.cd)[ok],
         sol.ct_local[ok])
-    np.testing.assert_allclose(wecode.axial_induction(phi, sol.solidity, sol.cl, sol.F)[ok],
+    np.testing.assert_allclose(wecode.hawt.axial_induction(phi, sol.solidity, sol.cl, sol.F)[ok],
                                sol.a[ok], rtol=1e-10, atol=1e-12)
-    ap = wecode.angular_induction(phi, sol.solidity, sol.cl, sol.F)
+    ap = wecode.hawt.angular_induction(phi, sol.solidity, sol.cl, sol.F)
     np.testing.assert_allclose(ap[ok], sol.a_prime[ok], rtol=1e-8, atol=1e-12)
     torque_be = sol.solidity * (1 - sol.a) ** 2 / s**2 * sol.cl * s
     torque_mom = 4 * sol.F * ap * (1 - sol.a) * sol.local_tsr
     np.testing.assert_allclose(torque_be[ok], torque_mom[ok], rtol=1e-8, atol=1e-12)
     # and the velocity triangle (3.127)
     np.testing.assert_allclose(
-        wecode.relative_wind_angle_from_induction(sol.a, sol.a_prime, sol.local_tsr)[ok],
+        wecode.hawt.relative_wind_angle_from_induction(sol.a, sol.a_prime, sol.local_tsr)[ok],
         phi[ok], atol=1e-9)
 
 
@@ -147,24 +147,24 @@ def test_converged_elements_satisfy_momentum_and_blade_element_relations(s809_ro
 def test_high_thrust_branch_meets_momentum_and_reaches_ct_2():
     # Independent: with F = 1 Glauert's empirical relation meets momentum theory
     # C_T = 4a(1-a) at C_T = 0.96 (a = 0.4) and passes through C_T = 2 at a = 1.
-    assert wecode.axial_induction_high_thrust(0.96) == pytest.approx(0.4, abs=3e-4)
-    assert wecode.axial_induction_high_thrust(2.0) == pytest.approx(1.0, abs=2e-4)
-    a = wecode.axial_induction_high_thrust(np.linspace(0.96, 2.0, 20))
+    assert wecode.hawt.axial_induction_high_thrust(0.96) == pytest.approx(0.4, abs=3e-4)
+    assert wecode.hawt.axial_induction_high_thrust(2.0) == pytest.approx(1.0, abs=2e-4)
+    a = wecode.hawt.axial_induction_high_thrust(np.linspace(0.96, 2.0, 20))
     assert np.all(np.diff(a) > 0)
     # slope at the junction equals momentum theory's dC_T/da = 4(1 - 2a) = 0.8
     h = 1e-5
-    dct_da = 2 * h / (wecode.axial_induction_high_thrust(0.96 + h)
-                      - wecode.axial_induction_high_thrust(0.96 - h))
+    dct_da = 2 * h / (wecode.hawt.axial_induction_high_thrust(0.96 + h)
+                      - wecode.hawt.axial_induction_high_thrust(0.96 - h))
     assert dct_da == pytest.approx(0.8, rel=2e-3)
     # tip loss scales it as 1/F
-    assert wecode.axial_induction_high_thrust(1.2, 0.8) == pytest.approx(
-        wecode.axial_induction_high_thrust(1.2) / 0.8)
+    assert wecode.hawt.axial_induction_high_thrust(1.2, 0.8) == pytest.approx(
+        wecode.hawt.axial_induction_high_thrust(1.2) / 0.8)
     with pytest.raises(ValueError, match="ct_local"):
-        wecode.axial_induction_high_thrust(0.5)
+        wecode.hawt.axial_induction_high_thrust(0.5)
     # Buhl's relation (the solver's default) is (3.132) at F = 1 to the printed digits
     ct = np.linspace(0.97, 2.0, 30)
     np.testing.assert_allclose(kernel.buhl_a_from_ct(ct, 1.0),
-                               wecode.axial_induction_high_thrust(ct), atol=3e-4)
+                               wecode.hawt.axial_induction_high_thrust(ct), atol=3e-4)
 
 
 def test_book_switch_has_no_windmill_solution_at_the_design_tip():
@@ -174,8 +174,8 @@ def test_book_switch_has_no_windmill_solution_at_the_design_tip():
     rotor, tip = _design_rotor()
     sol = rotor.solve(7.0, tip, high_induction="book")
     assert sol.propeller_brake[-1] and not sol.propeller_brake[:-1].any()
-    sub = wecode.Rotor(rotor.radius, 3, rotor.r[-1:], rotor.chord[-1:], rotor.twist_deg[-1:],
-                       rotor.airfoil)
+    sub = wecode.hawt.Rotor(rotor.radius, 3, rotor.r[-1:], rotor.chord[-1:], rotor.twist_deg[-1:],
+                            rotor.airfoil)
     phi = np.linspace(1e-6, np.pi / 2, 100001)
     for branch in (kernel.Branch.MOMENTUM, kernel.Branch.HIGH_THRUST):
         st = _kernel_state(sub, 0, phi, sol.local_tsr[-1], rotor.twist_deg[-1] + tip, branch,
@@ -196,7 +196,7 @@ def test_high_induction_elements_satisfy_3_132(s809_rotor):
     hi = sol.high_induction & sol.converged
     assert hi.any()
     assert np.all(sol.ct_local[hi] > 0.96)
-    np.testing.assert_allclose(wecode.axial_induction_high_thrust(sol.ct_local[hi], sol.F[hi]),
+    np.testing.assert_allclose(wecode.hawt.axial_induction_high_thrust(sol.ct_local[hi], sol.F[hi]),
                                sol.a[hi], rtol=1e-9)
 
 
@@ -215,8 +215,8 @@ def test_power_coefficient_sum_equals_element_torque_and_torque_integrand():
     assert not sol.high_induction.any() and sol.converged.all()
     np.testing.assert_allclose(sol.cp, sol.cp_torque, rtol=1e-10)
     dlr = tsr[:, None] * rotor.dr / rotor.radius
-    cp = wecode.power_coefficient(tsr, sol.local_tsr, np.radians(sol.phi_deg), sol.cl, sol.cd,
-                                  sol.F, d_local_tsr=dlr)
+    cp = wecode.hawt.power_coefficient(tsr, sol.local_tsr, np.radians(sol.phi_deg), sol.cl, sol.cd,
+                                       sol.F, d_local_tsr=dlr)
     np.testing.assert_allclose(cp, sol.cp)
 
 
@@ -228,22 +228,22 @@ def test_cp_sum_converges_to_the_ideal_rotor():
     lam, R = 6.0, 1.0
     errs = []
     for n in (10, 40, 160):
-        r = wecode.element_midpoints(R, n)
-        blade = wecode.optimum_blade(lam, 3, R, r, 1.0, 10.0)
-        rotor = wecode.Rotor(R, 3, r, blade.chord, blade.twist_deg, foil)
+        r = wecode.hawt.element_midpoints(R, n)
+        blade = wecode.hawt.optimum_blade(lam, 3, R, r, 1.0, 10.0)
+        rotor = wecode.hawt.Rotor(R, 3, r, blade.chord, blade.twist_deg, foil)
         sol = rotor.solve(lam, blade.attrs["tip_pitch_deg"], tip_loss=False)
-        assert wecode.equal_element_local_speed_ratio_step(lam, n) == pytest.approx(
+        assert wecode.hawt.equal_element_local_speed_ratio_step(lam, n) == pytest.approx(
             sol.local_tsr[1] - sol.local_tsr[0])
-        cp136 = wecode.power_coefficient_equal_elements(lam, sol.local_tsr,
-                                                        np.radians(sol.phi_deg), sol.cl,
-                                                        sol.cd, sol.F)
+        cp136 = wecode.hawt.power_coefficient_equal_elements(lam, sol.local_tsr,
+                                                             np.radians(sol.phi_deg), sol.cl,
+                                                             sol.cd, sol.F)
         assert cp136 == pytest.approx(sol.cp, rel=1e-12)
-        errs.append(abs(cp136 - wecode.ideal_max_power_coefficient(lam)))
+        errs.append(abs(cp136 - wecode.hawt.ideal_max_power_coefficient(lam)))
     assert errs[-1] < 1e-4 and errs[0] > errs[1] > errs[2]
     # k > 1: hub elements left out, N still counts them
-    part = wecode.power_coefficient_equal_elements(lam, sol.local_tsr[16:],
-                                                   np.radians(sol.phi_deg[16:]), sol.cl[16:],
-                                                   sol.cd[16:], sol.F[16:], n_elements=160)
+    part = wecode.hawt.power_coefficient_equal_elements(lam, sol.local_tsr[16:],
+                                                        np.radians(sol.phi_deg[16:]), sol.cl[16:],
+                                                        sol.cd[16:], sol.F[16:], n_elements=160)
     assert 0 < part < cp136
 
 
@@ -299,18 +299,18 @@ def test_where_several_solutions_exist_both_satisfy_the_equations(s809_rotor):
     np.testing.assert_allclose(br.a[both & ~differ], fp.a[both & ~differ], atol=1e-8)
     assert np.all(fp.phi_deg[differ] < br.phi_deg[differ])
     phi = np.radians(fp.phi_deg)
-    a = wecode.axial_induction(phi, fp.solidity, fp.cl, fp.F)
-    ap = wecode.angular_induction(phi, fp.solidity, fp.cl, fp.F)
+    a = wecode.hawt.axial_induction(phi, fp.solidity, fp.cl, fp.F)
+    ap = wecode.hawt.angular_induction(phi, fp.solidity, fp.cl, fp.F)
     np.testing.assert_allclose(
-        wecode.relative_wind_angle_from_induction(a, ap, fp.local_tsr)[differ & ~fp.high_induction],
+        wecode.hawt.relative_wind_angle_from_induction(a, ap, fp.local_tsr)[differ & ~fp.high_induction],
         phi[differ & ~fp.high_induction], atol=1e-8)
 
 
 def test_naive_bracket_finds_the_spurious_root():
     # A lightly pitched, heavily loaded element: the residual in phi has two roots, the
     # physical one (a < 1/2) and, at small phi, the momentum-theory root near a = 1.
-    foil = wecode.naca4415_wf1_airfoil()
-    rotor = wecode.Rotor(5.0, 3, [3.5], [0.25], [2.0], foil, hub_radius=0.5)
+    foil = wecode.hawt.naca4415_wf1_airfoil()
+    rotor = wecode.hawt.Rotor(5.0, 3, [3.5], [0.25], [2.0], foil, hub_radius=0.5)
     lam = 7.0
     phi = np.linspace(1e-4, np.pi / 2, 200001)
     st = _kernel_state(rotor, 0, phi, lam * 0.7, 2.0, kernel.Branch.MOMENTUM, tip_loss=False,
@@ -361,7 +361,7 @@ def test_cp_bounded_continuous_and_no_nan(s809_rotor):
 
 
 def test_method1_agrees_with_method2_unstalled_and_switches_above_0_4():
-    rotor, tip = _design_rotor(wecode.naca4415_wf1_airfoil(), n=10, hub=0.5)
+    rotor, tip = _design_rotor(wecode.hawt.naca4415_wf1_airfoil(), n=10, hub=0.5)
     for lam in (5.0, 7.0, 9.0):
         for tl in (False, True):
             m1 = rotor.solve(lam, tip, method=1, tip_loss=tl)
@@ -370,7 +370,7 @@ def test_method1_agrees_with_method2_unstalled_and_switches_above_0_4():
             np.testing.assert_allclose(m1.alpha_deg, m2.alpha_deg, atol=1e-8)
             np.testing.assert_allclose(m1.a, m2.a, atol=1e-9)
             assert np.all((m1.method == 2) == (m2.a > 0.4))
-    g = wecode.method1_graphical_solution(rotor, 6, 7.0, tip)
+    g = wecode.hawt.method1_graphical_solution(rotor, 6, 7.0, tip)
     i = np.argmin(np.abs(g["alpha_deg"] - g["alpha_i"]))
     assert g["cl_airfoil"][i] == pytest.approx(g["cl_required"][i], abs=0.02)
     assert g["cl_i"] == pytest.approx(rotor.airfoil.cl(g["alpha_i"]))
@@ -379,26 +379,26 @@ def test_method1_agrees_with_method2_unstalled_and_switches_above_0_4():
 def test_method1_final_axial_induction_needs_tip_loss():
     # Erratum: the final a_i of Method 1 printed without F does not satisfy the velocity
     # triangle (3.127) with a' from (3.133) when F < 1; the form with F does.
-    rotor, tip = _design_rotor(wecode.naca4415_wf1_airfoil(), n=10, hub=0.5)
+    rotor, tip = _design_rotor(wecode.hawt.naca4415_wf1_airfoil(), n=10, hub=0.5)
     sol = rotor.solve(7.0, tip, method=1)
     phi = np.radians(sol.phi_deg)
-    ap = wecode.angular_induction(phi, sol.solidity, sol.cl, sol.F)
-    with_f = wecode.axial_induction(phi, sol.solidity, sol.cl, sol.F)
-    printed = wecode.axial_induction(phi, sol.solidity, sol.cl, 1.0)
+    ap = wecode.hawt.angular_induction(phi, sol.solidity, sol.cl, sol.F)
+    with_f = wecode.hawt.axial_induction(phi, sol.solidity, sol.cl, sol.F)
+    printed = wecode.hawt.axial_induction(phi, sol.solidity, sol.cl, 1.0)
     m1 = sol.method == 1
     tip_el = (sol.F < 0.95) & m1
     assert tip_el.any()
     np.testing.assert_allclose(
-        wecode.relative_wind_angle_from_induction(with_f, ap, sol.local_tsr)[m1], phi[m1],
+        wecode.hawt.relative_wind_angle_from_induction(with_f, ap, sol.local_tsr)[m1], phi[m1],
         atol=1e-9)
-    err = np.abs(wecode.relative_wind_angle_from_induction(printed, ap, sol.local_tsr) - phi)
+    err = np.abs(wecode.hawt.relative_wind_angle_from_induction(printed, ap, sol.local_tsr) - phi)
     assert np.all(err[tip_el] > 1e-3)
 
 
 def test_tip_node_and_hub_are_handled():
-    foil = wecode.naca4415_wf1_airfoil()
+    foil = wecode.hawt.naca4415_wf1_airfoil()
     r = np.array([0.6, 2.0, 3.5, 5.0])     # last element at the tip: F = 0
-    rotor = wecode.Rotor(5.0, 3, r, [0.5, 0.4, 0.3, 0.2], [8, 4, 1, 0], foil, hub_radius=0.5)
+    rotor = wecode.hawt.Rotor(5.0, 3, r, [0.5, 0.4, 0.3, 0.2], [8, 4, 1, 0], foil, hub_radius=0.5)
     assert rotor.dr[0] == pytest.approx(1.4 / 2 + 0.1) and rotor.dr.sum() == pytest.approx(4.5)
     sol = rotor.solve(np.array([3.0, 7.0]))
     assert sol.converged.all() and np.isfinite(sol.cp).all()
@@ -441,15 +441,15 @@ def test_shapes_scalar_and_arrays(s809_rotor):
     (dict(r=[0.5, 2.0, 6.0]), "r"), (dict(r=[3.0, 2.0, 4.0]), "r"),
     (dict(r=[0.2, 2.0, 4.0]), "r"), (dict(chord=[0.3, 0.0, 0.2]), "chord"),
     (dict(twist_deg=[1.0, np.nan, 0.0]), "twist_deg"), (dict(chord=[0.3, 0.2]), "same length"),
-    (dict(airfoil=[wecode.naca4415_wf1_airfoil()] * 2), "airfoil"),
+    (dict(airfoil=[wecode.hawt.naca4415_wf1_airfoil()] * 2), "airfoil"),
 ])
 def test_bad_rotor_input(kwargs, name):
     args = dict(radius=5.0, blades=3, r=[1.0, 2.0, 4.0], chord=[0.3, 0.25, 0.2],
-                twist_deg=[5.0, 2.0, 0.0], airfoil=wecode.naca4415_wf1_airfoil(),
+                twist_deg=[5.0, 2.0, 0.0], airfoil=wecode.hawt.naca4415_wf1_airfoil(),
                 hub_radius=0.5)
     args.update(kwargs)
     with pytest.raises(ValueError, match=name):
-        wecode.Rotor(**args)
+        wecode.hawt.Rotor(**args)
 
 
 def test_bad_operating_points():
@@ -463,7 +463,7 @@ def test_bad_operating_points():
         rotor.solve(7.0, method=3)
     for element in (-1, 5, 1.5):
         with pytest.raises(ValueError, match="element"):
-            wecode.method1_graphical_solution(rotor, element, 7.0)
+            wecode.hawt.method1_graphical_solution(rotor, element, 7.0)
 
 
 def test_one_airfoil_per_element_gives_the_same_solution():
@@ -471,8 +471,8 @@ def test_one_airfoil_per_element_gives_the_same_solution():
     foil = rotor.airfoil
     copies = [wecode.Airfoil(foil.alpha_deg, foil.cl(foil.alpha_deg), foil.cd(foil.alpha_deg))
               for _ in range(8)]
-    per = wecode.Rotor(rotor.radius, 3, rotor.r, rotor.chord, rotor.twist_deg, copies,
-                       hub_radius=rotor.hub_radius)
+    per = wecode.hawt.Rotor(rotor.radius, 3, rotor.r, rotor.chord, rotor.twist_deg, copies,
+                            hub_radius=rotor.hub_radius)
     tsr = np.array([4.0, 7.0, 10.0])
     a, b = rotor.solve(tsr, tip), per.solve(tsr, tip)
     np.testing.assert_allclose(b.a, a.a, atol=1e-12)
@@ -488,12 +488,12 @@ def test_fixed_point_starts_on_sections_without_lift():
         cylinder.design_point()
 
     class TableOnly:        # any object with cl() and cd() is an airfoil for the solver
-        cl = staticmethod(wecode.s809_airfoil().cl)
-        cd = staticmethod(wecode.s809_airfoil().cd)
+        cl = staticmethod(wecode.hawt.s809_airfoil().cl)
+        cd = staticmethod(wecode.hawt.s809_airfoil().cd)
 
     r = np.linspace(0.7, 4.9, 8)
-    foils = [cylinder, cylinder] + [TableOnly()] * 2 + [wecode.s809_airfoil()] * 4
-    rotor = wecode.Rotor(5.0, 3, r, 0.3, 8.0 * (1 - r / 5.0), foils, hub_radius=0.5)
+    foils = [cylinder, cylinder] + [TableOnly()] * 2 + [wecode.hawt.s809_airfoil()] * 4
+    rotor = wecode.hawt.Rotor(5.0, 3, r, 0.3, 8.0 * (1 - r / 5.0), foils, hub_radius=0.5)
     fp = rotor.solve([3.0, 5.0], method="fixed_point")
     ref = rotor.solve([3.0, 5.0])
     assert fp.converged.all() and ref.converged.all()
@@ -559,7 +559,7 @@ def test_results_are_frozen_and_scalars_are_floats(s809_rotor):
     assert list(frame["torque_Nm"]) == pytest.approx(list(rotor.torque([8.0, 9.0], 100.0, tip)))
     # the methods belong to the class itself: nothing is attached at import time
     for name in ("torque", "power", "operating_points", "operating_point"):
-        assert name in vars(wecode.Rotor)
+        assert name in vars(wecode.hawt.Rotor)
 
 
 def test_deprecated_names_warn_and_agree(s809_rotor):
@@ -568,7 +568,7 @@ def test_deprecated_names_warn_and_agree(s809_rotor):
         q = wecode.hawt.rotor_torque(rotor, 8.0, 100.0, tip)
     assert q == pytest.approx(rotor.torque(8.0, 100.0, tip))
     with pytest.deprecated_call():
-        assert wecode.relative_wind_angle(5.0, 2.0, 1.0) == wecode.relative_wind_angle_deg(5.0, 2.0, 1.0)
+        assert wecode.hawt.relative_wind_angle(5.0, 2.0, 1.0) == wecode.hawt.relative_wind_angle_deg(5.0, 2.0, 1.0)
     with pytest.deprecated_call():
-        assert wecode.angle_of_attack(8.0, 2.0, 1.0) == wecode.angle_of_attack_deg(8.0, 2.0, 1.0)
+        assert wecode.hawt.angle_of_attack(8.0, 2.0, 1.0) == wecode.hawt.angle_of_attack_deg(8.0, 2.0, 1.0)
     assert "relative_wind_angle" not in wecode.__all__ and "angle_of_attack" not in wecode.hawt.__all__

@@ -34,11 +34,11 @@ def rotors(draw):
                                     draw(st.floats(0.005, 0.02)), 0.0,
                                     draw(st.floats(0.0, 3e-4)))
     else:
-        base = wecode.s809_airfoil()
+        base = wecode.hawt.s809_airfoil()
         scale = draw(st.floats(0.7, 1.3))
         foil = wecode.Airfoil(base.alpha_deg, scale * base.cl(base.alpha_deg),
                               base.cd(base.alpha_deg) * draw(st.floats(0.5, 2.0)))
-    return wecode.Rotor(R, draw(st.integers(1, 4)), r, chord, twist, foil, hub_radius=hub)
+    return wecode.hawt.Rotor(R, draw(st.integers(1, 4)), r, chord, twist, foil, hub_radius=hub)
 
 
 def _largest_root_violations(rotor, sol, i, j, high_induction):
@@ -76,11 +76,11 @@ def test_random_rotors(rotor, tsr, pitch, high_induction):
     phi = np.radians(sol.phi_deg)
     mom = conv & ~sol.high_induction & ~sol.propeller_brake & (sol.F > 0) & \
         (phi > 0) & (phi < 0.5 * np.pi)
-    a = wecode.axial_induction(phi, sol.solidity, sol.cl, np.where(sol.F > 0, sol.F, 1.0))
-    ap = wecode.angular_induction(phi, sol.solidity, sol.cl, np.where(sol.F > 0, sol.F, 1.0))
+    a = wecode.hawt.axial_induction(phi, sol.solidity, sol.cl, np.where(sol.F > 0, sol.F, 1.0))
+    ap = wecode.hawt.angular_induction(phi, sol.solidity, sol.cl, np.where(sol.F > 0, sol.F, 1.0))
     np.testing.assert_allclose(a[mom], sol.a[mom], atol=1e-9)
     np.testing.assert_allclose(
-        wecode.relative_wind_angle_from_induction(a, ap, sol.local_tsr)[mom], phi[mom],
+        wecode.hawt.relative_wind_angle_from_induction(a, ap, sol.local_tsr)[mom], phi[mom],
         atol=1e-8)
     # largest-phi root, checked on a fine grid (windmill elements)
     for i, j in zip(*np.nonzero(mom)):

@@ -27,7 +27,7 @@ def test_same_induction_as_ccblade_and_faster():
 
 def test_linear_polar_matches_the_table():
     import wecode
-    foil = wecode.s809_airfoil()
+    foil = wecode.hawt.s809_airfoil()
     polar = bench.LinearPolar(foil)
     for alpha in (-3.0, 4.3, 11.0, 40.0):
         cl, cd = polar.evaluate(np.radians(alpha), 1e6)

@@ -18,11 +18,11 @@ def test_figures_draw_and_are_registered():
 
 def test_figure_3_30_marks_the_solver_alpha_on_the_intersection():
     d = example_design(linearize=True)
-    g = wecode.method1_graphical_solution(d.rotor, 13, d.tsr, d.pitch_deg)
+    g = wecode.hawt.method1_graphical_solution(d.rotor, 13, d.tsr, d.pitch_deg)
     sol = d.rotor.solve(d.tsr, d.pitch_deg)
     assert abs(g["alpha_i"] - sol.alpha_deg[13]) < 1e-8
-    req = wecode.required_lift_coefficient(np.radians(sol.phi_deg[13]), sol.local_tsr[13],
-                                           sol.solidity[13], sol.F[13])
+    req = wecode.hawt.required_lift_coefficient(np.radians(sol.phi_deg[13]), sol.local_tsr[13],
+                                                sol.solidity[13], sol.F[13])
     assert abs(req - g["cl_i"]) < 1e-8
 
 

@@ -14,16 +14,16 @@ RHO = 1.246
 
 @pytest.fixture(scope="module")
 def standard():
-    return wecode.nrel_phase_vi()
+    return wecode.hawt.nrel_phase_vi()
 
 
 @pytest.fixture(scope="module")
 def comparison():
-    return wecode.phase_vi_comparison()
+    return wecode.hawt.phase_vi_comparison()
 
 
 def test_rotor_as_tested(standard):
-    facts = wecode.nrel_phase_vi_facts()
+    facts = wecode.hawt.nrel_phase_vi_facts()
     assert standard.blades == 2
     assert standard.radius == pytest.approx(5.029)
     assert standard.hub_radius == pytest.approx(0.432)
@@ -32,21 +32,21 @@ def test_rotor_as_tested(standard):
     r, tw = standard.r, standard.twist_deg
     tip = tw[-1] + (tw[-1] - tw[-2]) / (r[-1] - r[-2]) * (standard.radius - r[-1])
     assert tip == pytest.approx(facts["tip_pitch_deg"], abs=0.02)
-    np.testing.assert_allclose(standard.dr, wecode.nrel_phase_vi_blade()["dr_m"])
+    np.testing.assert_allclose(standard.dr, wecode.hawt.nrel_phase_vi_blade()["dr_m"])
 
 
 def test_attached_flow_point_within_10_percent(comparison):
     # Section 3.13: at 7 m/s no part of the blade is stalled.  The standard modelling choice
     # (FAST's element-wise tables, tip loss, robust solver) is within 10 % of both records.
-    col = wecode.PHASE_VI_MODELS["fast"][0] + " (%)"
+    col = wecode.hawt.PHASE_VI_MODELS["fast"][0] + " (%)"
     at7 = comparison.xs(7.0, level="wind speed (m/s)")[col]
     assert set(at7.index) == {"S", "H"}
     assert np.all(np.abs(at7 - 100.0) < 10.0), at7
 
 
 def test_airfoil_treatments_agree_in_attached_flow_and_spread_in_stall(comparison):
-    cols = [wecode.PHASE_VI_MODELS[k][0] + " (%)" for k in ("fast", "fast-outboard",
-                                                            "osu-viterna")]
+    cols = [wecode.hawt.PHASE_VI_MODELS[k][0] + " (%)" for k in ("fast", "fast-outboard",
+                                                                 "osu-viterna")]
     at7 = comparison.xs((7.0, "S"))[cols]
     at15 = comparison.xs((15.0, "H"))[cols]
     assert at7.max() - at7.min() < 10.0
@@ -100,9 +100,9 @@ def test_predictions_are_continuous_in_wind_speed(standard):
 
 
 def test_every_element_converges_or_is_flagged():
-    pred = wecode.phase_vi_predictions(np.arange(5.0, 25.01, 1.0))
+    pred = wecode.hawt.phase_vi_predictions(np.arange(5.0, 25.01, 1.0))
     assert np.all(np.isfinite(pred["torque_Nm"]))
-    robust = pred[[wecode.PHASE_VI_MODELS[m][3] == "robust" for m in pred["model"]]]
+    robust = pred[[wecode.hawt.PHASE_VI_MODELS[m][3] == "robust" for m in pred["model"]]]
     assert robust["converged"].all()
     flagged = pred[~pred["converged"]]
     assert np.all(flagged["unconverged_elements"] > 0)
@@ -110,8 +110,8 @@ def test_every_element_converges_or_is_flagged():
 
 
 def test_fixed_point_agrees_with_robust_solver_where_it_converges():
-    pred = wecode.phase_vi_predictions(np.arange(5.0, 25.01, 1.0),
-                                       models=["fast", "fast-fixed-point"])
+    pred = wecode.hawt.phase_vi_predictions(np.arange(5.0, 25.01, 1.0),
+                                            models=["fast", "fast-fixed-point"])
     a = pred[pred["model"] == "fast"].reset_index(drop=True)
     b = pred[pred["model"] == "fast-fixed-point"].reset_index(drop=True)
     ok = b["converged"].to_numpy()
@@ -120,17 +120,17 @@ def test_fixed_point_agrees_with_robust_solver_where_it_converges():
 
 
 def test_tip_loss_lowers_the_torque():
-    pred = wecode.phase_vi_predictions([7.0], models=["fast", "fast-no-tip-loss"])
+    pred = wecode.hawt.phase_vi_predictions([7.0], models=["fast", "fast-no-tip-loss"])
     q = pred.set_index("model")["torque_Nm"]
     assert q["fast-no-tip-loss"] > q["fast"]
 
 
 def test_comparison_table(comparison):
-    m = wecode.nrel_phase_vi_measured()
+    m = wecode.hawt.nrel_phase_vi_measured()
     assert len(comparison) == len(m)
     assert comparison["measured (N·m)"].tolist() == m["torque_Nm"].tolist()
-    assert len(comparison.columns) == 1 + len(wecode.PHASE_VI_MODELS)
-    assert wecode.BOOK_SPREAD_7MS_PERCENT == (25.0, 175.0)
+    assert len(comparison.columns) == 1 + len(wecode.hawt.PHASE_VI_MODELS)
+    assert wecode.hawt.BOOK_SPREAD_7MS_PERCENT == (25.0, 175.0)
 
 
 @pytest.mark.parametrize("kwargs, name", [
@@ -165,6 +165,6 @@ def test_figure_3_35_draws():
     ax = fig.axes[0]
     labels = [line.get_label() for line in ax.get_lines()]
     assert any("Sequence S" in s for s in labels) and any("Sequence H" in s for s in labels)
-    for key in wecode.PHASE_VI_MODELS:
-        assert wecode.PHASE_VI_MODELS[key][0] in labels
+    for key in wecode.hawt.PHASE_VI_MODELS:
+        assert wecode.hawt.PHASE_VI_MODELS[key][0] in labels
     plt.close(fig)

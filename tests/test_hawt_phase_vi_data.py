@@ -10,7 +10,7 @@ from wecode.hawt import phase_vi
 
 
 def test_facts():
-    f = wecode.nrel_phase_vi_facts()
+    f = wecode.hawt.nrel_phase_vi_facts()
     assert f["blades"] == 2
     assert f["hub_radius_m"] == 0.432 and f["tip_radius_m"] == 5.029
     assert f["rotor_speed_rpm"] == 71.9
@@ -20,8 +20,8 @@ def test_facts():
 
 
 def test_blade_table_spans_the_blade():
-    b = wecode.nrel_phase_vi_blade()
-    f = wecode.nrel_phase_vi_facts()
+    b = wecode.hawt.nrel_phase_vi_blade()
+    f = wecode.hawt.nrel_phase_vi_facts()
     assert len(b) == 21
     assert np.all(np.diff(b["r_m"]) > 0)
     # the element spans tile the blade from hub to tip (PROVENANCE: 4.5976 vs 4.597 m)
@@ -34,8 +34,8 @@ def test_blade_table_spans_the_blade():
 
 
 def test_fast_geometry_agrees_with_report_table_a1():
-    fast = wecode.nrel_phase_vi_blade("fast")
-    rep = wecode.nrel_phase_vi_blade("report")
+    fast = wecode.hawt.nrel_phase_vi_blade("fast")
+    rep = wecode.hawt.nrel_phase_vi_blade("report")
     s809 = fast[fast["polar_csv"] != "cylinder_root.csv"]
     s809 = s809[s809["r_m"] > 1.3]  # the transition element is an average over its span
     chord = np.interp(s809["r_m"], rep["r_m"], rep["chord_m"])
@@ -47,24 +47,24 @@ def test_fast_geometry_agrees_with_report_table_a1():
 def test_polars_load_and_are_increasing():
     for name in ("outboard", "800", "600", "410", "354", "298", "242", "185", "129",
                  "cylinder", "osu", "osu-viterna"):
-        t = wecode.nrel_phase_vi_polar(name)
+        t = wecode.hawt.nrel_phase_vi_polar(name)
         assert {"alpha_deg", "cl", "cd"} <= set(t.columns)
         assert np.all(np.diff(t["alpha_deg"]) > 0), name
         assert np.all(t["cd"] > -1e-3), name
-    full = wecode.nrel_phase_vi_polar("osu-viterna")
+    full = wecode.hawt.nrel_phase_vi_polar("osu-viterna")
     assert full["alpha_deg"].iloc[0] == -180 and full["alpha_deg"].iloc[-1] == 180
 
 
 def test_fast_outboard_and_800_tables_and_inboard_stall_delay():
-    out = wecode.nrel_phase_vi_polar("outboard")
-    t800 = wecode.nrel_phase_vi_polar("800")
+    out = wecode.hawt.nrel_phase_vi_polar("outboard")
+    t800 = wecode.hawt.nrel_phase_vi_polar("800")
     # the two share the negative and back sides but differ from 5 to 90 deg
     # (PROVENANCE.md calls them identical; the files are not)
     neg = out["alpha_deg"] <= 3.1
     pd.testing.assert_frame_equal(out[neg], t800[neg])
     assert np.interp(7.1, t800["alpha_deg"], t800["cl"]) > np.interp(7.1, out["alpha_deg"],
                                                                       out["cl"]) + 0.03
-    t185 = wecode.nrel_phase_vi_polar("185")
+    t185 = wecode.hawt.nrel_phase_vi_polar("185")
     # stall delay: above ~10 deg the inboard table lifts far more than the outboard one
     a = 15.0
     assert np.interp(a, t185["alpha_deg"], t185["cl"]) > 1.3 * np.interp(a, out["alpha_deg"],
@@ -72,7 +72,7 @@ def test_fast_outboard_and_800_tables_and_inboard_stall_delay():
 
 
 def test_osu_drag_choice():
-    osu = wecode.nrel_phase_vi_polar("osu")
+    osu = wecode.hawt.nrel_phase_vi_polar("osu")
     raw = pd.read_csv(phase_vi.phase_vi_data_path("s809_osu_re750k_measured.csv"), comment="#")
     wake = raw["cdw"].notna()
     np.testing.assert_array_equal(osu.loc[wake, "cd"], raw.loc[wake, "cdw"])
@@ -81,7 +81,7 @@ def test_osu_drag_choice():
 
 
 def test_measured_torque():
-    m = wecode.nrel_phase_vi_measured()
+    m = wecode.hawt.nrel_phase_vi_measured()
     assert list(m["sequence"]) == ["S", "H", "H", "H", "H", "H", "H"]
     assert m.loc[m["sequence"] == "S", "wind_speed_ms"].tolist() == [7.0]
     # torque x Omega reproduces the recorded rotor power (PROVENANCE: within 0.01 %)
@@ -91,10 +91,10 @@ def test_measured_torque():
 
 
 def test_unsteady_time_scales():
-    b = wecode.nrel_phase_vi_blade()
-    f = wecode.nrel_phase_vi_facts()
-    tc, ti = wecode.unsteady_time_scales(b["r_m"], b["chord_m"], 71.9,
-                                         2 * f["tip_radius_m"], [7.0, 25.0])
+    b = wecode.hawt.nrel_phase_vi_blade()
+    f = wecode.hawt.nrel_phase_vi_facts()
+    tc, ti = wecode.hawt.unsteady_time_scales(b["r_m"], b["chord_m"], 71.9,
+                                              2 * f["tip_radius_m"], [7.0, 25.0])
     # tip: c/(Omega r) ~ 0.01 s, the order the book quotes for the tip of a large turbine
     assert 0.005 < tc[-1] < 0.02
     # D/U ~ 1.4 s at 7 m/s, 0.4 s at 25 m/s
@@ -103,9 +103,9 @@ def test_unsteady_time_scales():
     # a chord travels one chord length in c/(Omega r): (time) * (speed) = chord
     np.testing.assert_allclose(tc * omega * b["r_m"], b["chord_m"])
     with pytest.raises(ValueError, match="wind_speed"):
-        wecode.unsteady_time_scales(1.0, 0.5, 71.9, 10.0, 0.0)
+        wecode.hawt.unsteady_time_scales(1.0, 0.5, 71.9, 10.0, 0.0)
     with pytest.raises(ValueError, match="rotor_speed_rpm"):
-        wecode.unsteady_time_scales(1.0, 0.5, -1.0, 10.0, 5.0)
+        wecode.hawt.unsteady_time_scales(1.0, 0.5, -1.0, 10.0, 5.0)
 
 
 def test_missing_data_file_is_named():
@@ -117,31 +117,31 @@ def test_missing_packaged_file_is_named(monkeypatch, tmp_path):
     # the loaders report which packaged file is missing
     monkeypatch.setattr(phase_vi, "_DATA_DIR", ("data", "no_such_folder"))
     with pytest.raises(FileNotFoundError, match="measured_torque.csv"):
-        wecode.nrel_phase_vi_measured()
+        wecode.hawt.nrel_phase_vi_measured()
     with pytest.raises(FileNotFoundError, match="blade.csv"):
-        wecode.nrel_phase_vi_blade()
+        wecode.hawt.nrel_phase_vi_blade()
 
 
 def test_polar_file_with_non_increasing_angles(tmp_path):
     p = tmp_path / "bad_polar.csv"
     p.write_text("# a table\nalpha_deg,cl,cd\n0,0.1,0.01\n5,0.6,0.01\n4,0.5,0.02\n")
     with pytest.raises(ValueError, match="bad_polar.csv.*increasing"):
-        wecode.read_polar_csv(p)
+        wecode.hawt.read_polar_csv(p)
     q = tmp_path / "nan_polar.csv"
     q.write_text("alpha_deg,cl,cd\n0,0.1,0.01\n5,,0.01\n")
     with pytest.raises(ValueError, match="nan_polar.csv"):
-        wecode.read_polar_csv(q)
+        wecode.hawt.read_polar_csv(q)
     with pytest.raises(FileNotFoundError, match="nowhere.csv"):
-        wecode.read_polar_csv(pathlib.Path(tmp_path / "nowhere.csv"))
+        wecode.hawt.read_polar_csv(pathlib.Path(tmp_path / "nowhere.csv"))
 
 
 def test_bad_names():
     with pytest.raises(ValueError, match="polar"):
-        wecode.nrel_phase_vi_polar("naca0012")
+        wecode.hawt.nrel_phase_vi_polar("naca0012")
     with pytest.raises(ValueError, match="table"):
-        wecode.nrel_phase_vi_blade("other")
+        wecode.hawt.nrel_phase_vi_blade("other")
     with pytest.raises(ValueError, match="polars"):
-        wecode.nrel_phase_vi_airfoils("bogus")
+        wecode.hawt.nrel_phase_vi_airfoils("bogus")
 
 
 def test_data_is_inside_the_package():

@@ -6,7 +6,7 @@ import sympy as sp
 import wecode
 from wecode.derivations import simplified_method
 
-FOIL = wecode.naca4415_wf1_airfoil()
+FOIL = wecode.hawt.naca4415_wf1_airfoil()
 
 
 @pytest.mark.equation("3.140", "3.141", "3.142", "3.143", "3.144")
@@ -21,15 +21,15 @@ def test_derived_coefficients_equal_the_printed_ones():
     tp = rng.uniform(-0.1, 0.5, 40)
     lr, sig = rng.uniform(0.5, 10, 40), rng.uniform(0.01, 0.3, 40)
     F, cl0, cla = rng.uniform(0.3, 1.0, 40), rng.uniform(-0.2, 0.6, 40), rng.uniform(4, 7, 40)
-    d1 = wecode.small_angle_d1(tp, lr)
-    d2 = wecode.small_angle_d2(tp, lr)
+    d1 = wecode.hawt.small_angle_d1(tp, lr)
+    d2 = wecode.hawt.small_angle_d2(tp, lr)
     np.testing.assert_allclose(d1, sp.lambdify(args, d.d1)(tp, lr, sig, F, cl0, cla))
     np.testing.assert_allclose(d2, sp.lambdify(args, d.d2)(tp, lr, sig, F, cl0, cla))
-    np.testing.assert_allclose(wecode.simplified_q1(cl0, d1, d2, tp, sig, F),
+    np.testing.assert_allclose(wecode.hawt.simplified_q1(cl0, d1, d2, tp, sig, F),
                                q[0](tp, lr, sig, F, cl0, cla), rtol=1e-11)
-    np.testing.assert_allclose(wecode.simplified_q2(cl0, cla, d1, d2, tp, sig, F),
+    np.testing.assert_allclose(wecode.hawt.simplified_q2(cl0, cla, d1, d2, tp, sig, F),
                                q[1](tp, lr, sig, F, cl0, cla), rtol=1e-11)
-    np.testing.assert_allclose(wecode.simplified_q3(cla, d1, d2, tp, sig, F),
+    np.testing.assert_allclose(wecode.hawt.simplified_q3(cla, d1, d2, tp, sig, F),
                                q[2](tp, lr, sig, F, cl0, cla), rtol=1e-11)
     # the derivation leaves a quadratic, so (3.139) is its closed-form root
     assert sp.Poly(d.quadratic, s["alpha"]).degree() == 2
@@ -39,16 +39,16 @@ def test_derived_coefficients_equal_the_printed_ones():
 @pytest.mark.equation("3.139")
 def test_closed_form_alpha_solves_the_quadratic_and_right_root_has_a_below_half():
     lr, sig, tp, F = 4.9, 0.034, np.radians(2.0), 1.0
-    d1, d2 = wecode.small_angle_d1(tp, lr), wecode.small_angle_d2(tp, lr)
-    q1 = wecode.simplified_q1(FOIL.cl0, d1, d2, tp, sig, F)
-    q2 = wecode.simplified_q2(FOIL.cl0, FOIL.cl_alpha_per_rad, d1, d2, tp, sig, F)
-    q3 = wecode.simplified_q3(FOIL.cl_alpha_per_rad, d1, d2, tp, sig, F)
-    left, right = wecode.simplified_angle_of_attack(q1, q2, q3, root="both")
+    d1, d2 = wecode.hawt.small_angle_d1(tp, lr), wecode.hawt.small_angle_d2(tp, lr)
+    q1 = wecode.hawt.simplified_q1(FOIL.cl0, d1, d2, tp, sig, F)
+    q2 = wecode.hawt.simplified_q2(FOIL.cl0, FOIL.cl_alpha_per_rad, d1, d2, tp, sig, F)
+    q3 = wecode.hawt.simplified_q3(FOIL.cl_alpha_per_rad, d1, d2, tp, sig, F)
+    left, right = wecode.hawt.simplified_angle_of_attack(q1, q2, q3, root="both")
     for al in (left, right):
         assert q3 * al**2 + q2 * al + q1 == pytest.approx(0.0, abs=1e-12)
-    a = [wecode.axial_induction(al + tp, sig, FOIL.cl(np.degrees(al)), F) for al in (left, right)]
+    a = [wecode.hawt.axial_induction(al + tp, sig, FOIL.cl(np.degrees(al)), F) for al in (left, right)]
     assert a[1] < 0.5 < a[0]
-    assert wecode.simplified_angle_of_attack(q1, q2, q3) == right
+    assert wecode.hawt.simplified_angle_of_attack(q1, q2, q3) == right
 
 
 def test_simplified_agrees_with_method1_on_unstalled_elements():
@@ -57,10 +57,10 @@ def test_simplified_agrees_with_method1_on_unstalled_elements():
     # about 6 deg), within 0.9 deg at lambda = 4 (alpha up to 18 deg, where the small-angle
     # approximation degrades), on elements where Method 1 applies (a < 0.4).
     R = 5.0
-    r = wecode.element_midpoints(R, 10, 0.5)
+    r = wecode.hawt.element_midpoints(R, 10, 0.5)
     dp = FOIL.design_point()
-    blade = wecode.optimum_blade(7.0, 3, R, r, dp.cl, dp.alpha_deg)
-    rotor = wecode.Rotor(R, 3, r, blade.chord, blade.twist_deg, FOIL, hub_radius=0.5)
+    blade = wecode.hawt.optimum_blade(7.0, 3, R, r, dp.cl, dp.alpha_deg)
+    rotor = wecode.hawt.Rotor(R, 3, r, blade.chord, blade.twist_deg, FOIL, hub_radius=0.5)
     tip = blade.attrs["tip_pitch_deg"]
     for lam, tol_alpha, tol_a in ((7.0, 0.06, 0.002), (4.0, 0.9, 0.006)):
         for tl in (False, True):
@@ -71,13 +71,13 @@ def test_simplified_agrees_with_method1_on_unstalled_elements():
             assert np.abs(sm.alpha_deg - m1.alpha_deg)[ok].max() < tol_alpha
             assert np.abs(sm.a - m1.a)[ok].max() < tol_a
     # the element function directly, with tip loss iterated
-    res = wecode.simplified_element(FOIL, m1.local_tsr, m1.solidity,
-                                    rotor.twist_deg + tip, 3, rotor.r_over_R)
+    res = wecode.hawt.simplified_element(FOIL, m1.local_tsr, m1.solidity,
+                                         rotor.twist_deg + tip, 3, rotor.r_over_R)
     np.testing.assert_allclose(res["alpha_deg"], sm.alpha_deg)
 
 
 def test_simplified_flags_elements_without_a_real_root():
-    res = wecode.simplified_element(FOIL, 6.0, 0.1, -2.0, tip_loss=False)   # overloaded
+    res = wecode.hawt.simplified_element(FOIL, 6.0, 0.1, -2.0, tip_loss=False)   # overloaded
     assert not res["converged"] and np.isfinite(res["alpha_deg"])
     with pytest.raises(ValueError, match="LinearAirfoil"):
-        wecode.simplified_element(wecode.s809_airfoil(), 6.0, 0.05, 0.0, tip_loss=False)
+        wecode.hawt.simplified_element(wecode.hawt.s809_airfoil(), 6.0, 0.05, 0.0, tip_loss=False)

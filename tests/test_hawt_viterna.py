@@ -15,7 +15,7 @@ from wecode.hawt.viterna import (extend_polar_viterna, viterna_cd_max, viterna_c
 
 
 def _osu():
-    return wecode.nrel_phase_vi_polar("osu")
+    return wecode.hawt.nrel_phase_vi_polar("osu")
 
 
 def test_cd_max_from_aspect_ratio():
@@ -24,7 +24,7 @@ def test_cd_max_from_aspect_ratio():
     assert viterna_cd_max(50.0) == pytest.approx(2.01)
     assert viterna_cd_max(80.0) == pytest.approx(2.01)
     # the FAST table's drag at -90 deg is exactly this value for its stated AR = 11
-    fast = wecode.nrel_phase_vi_polar("outboard").set_index("alpha_deg")
+    fast = wecode.hawt.nrel_phase_vi_polar("outboard").set_index("alpha_deg")
     assert fast.loc[-90.0, "cd"] == pytest.approx(viterna_cd_max(11.0), abs=5e-5)
 
 
@@ -79,7 +79,7 @@ def test_extended_table_is_complete_and_keeps_measured_rows():
 
 def test_reproduces_fast_outboard_table_from_osu_data():
     osu = _osu()
-    fast = wecode.nrel_phase_vi_polar("outboard")
+    fast = wecode.hawt.nrel_phase_vi_polar("outboard")
     ext = extend_polar_viterna(osu["alpha_deg"], osu["cl"], osu["cd"], aspect_ratio=11.0,
                                alpha_stall_deg=20.1)
     m = fast.merge(ext[ext["source"] == "viterna"], on="alpha_deg", suffixes=("_fast", ""))
@@ -97,7 +97,7 @@ def test_reproduces_fast_outboard_table_from_osu_data():
 def test_wrong_matching_point_does_not_reproduce_fast():
     # the check above can fail: matching at the last OSU angle (26.2 deg) misses FAST's table
     osu = _osu()
-    fast = wecode.nrel_phase_vi_polar("outboard").set_index("alpha_deg")
+    fast = wecode.hawt.nrel_phase_vi_polar("outboard").set_index("alpha_deg")
     ext = extend_polar_viterna(osu["alpha_deg"], osu["cl"], osu["cd"], 11.0).set_index(
         "alpha_deg")
     angles = [-150.0, -120.0, -60.0, -30.0, 120.0, 150.0]
@@ -109,7 +109,7 @@ def test_reproduces_positive_side_drag_of_fast_800_table():
     # Mod_S809_800 (used at r/R 0.80-0.87) keeps the Viterna drag on the positive side from
     # 40 to 90 deg, which the outboard table changed
     osu = _osu()
-    t800 = wecode.nrel_phase_vi_polar("800").set_index("alpha_deg")
+    t800 = wecode.hawt.nrel_phase_vi_polar("800").set_index("alpha_deg")
     ext = extend_polar_viterna(osu["alpha_deg"], osu["cl"], osu["cd"], aspect_ratio=11.0,
                                alpha_stall_deg=20.1).set_index("alpha_deg")
     angles = [40.0, 50.0, 60.0, 70.0, 80.0, 90.0]

@@ -31,8 +31,8 @@ def test_centrifugal_force_and_moment_from_vectors():
     for r, beta, dm in [(5.0, 0.1, 3.0), (17.0, -0.4, 1.5), (30.0, 1.2, 0.2)]:
         p = _element(r, beta)
         f = -dm * np.cross(omega_vec, np.cross(omega_vec, p))   # centrifugal force
-        assert wecode.centrifugal_force(r, beta, 2.3, dm) == pytest.approx(np.linalg.norm(f))
-        assert wecode.centrifugal_moment(r, beta, 2.3, dm) == pytest.approx(np.cross(p, f)[1])
+        assert wecode.hinge_spring.centrifugal_force(r, beta, 2.3, dm) == pytest.approx(np.linalg.norm(f))
+        assert wecode.hinge_spring.centrifugal_moment(r, beta, 2.3, dm) == pytest.approx(np.cross(p, f)[1])
 
 
 @pytest.mark.equation("4.64", "4.65")
@@ -41,8 +41,8 @@ def test_gravity_force_and_moment_from_vectors():
     # cos(psi) X' + sin(psi) Y', so in the rotating frame gravity is g (cos psi, -sin psi, 0).
     for r, beta, psi, dm in [(6.0, 0.2, 0.0, 2.0), (12.0, 0.3, 2.0, 1.0), (20.0, -0.1, 4.0, 0.5)]:
         f = dm * G0 * np.array([np.cos(psi), -np.sin(psi), 0.0])
-        assert wecode.gravity_force(psi, dm) == pytest.approx(f[0])
-        assert wecode.gravity_moment(r, beta, psi, dm) == pytest.approx(
+        assert wecode.hinge_spring.gravity_force(psi, dm) == pytest.approx(f[0])
+        assert wecode.hinge_spring.gravity_moment(r, beta, psi, dm) == pytest.approx(
             np.cross(_element(r, beta), f)[1])
 
 
@@ -53,14 +53,14 @@ def test_spring_and_inertial_moments_from_energy_and_kinematics():
     for beta in (0.05, -0.2):
         h = 1e-6
         energy = [0.5 * k * (beta + d) ** 2 for d in (h, -h)]
-        assert wecode.spring_moment(k, beta) == pytest.approx((energy[0] - energy[1]) / (2 * h))
+        assert wecode.hinge_spring.spring_moment(k, beta) == pytest.approx((energy[0] - energy[1]) / (2 * h))
     # inertia: the element's acceleration for beta(t) = beta0 + bdd t^2/2 at t = 0 by finite
     # differences of its position; moment of the inertia force about the hinge
     r, dm, beta0, bdd = 14.0, 2.0, 0.3, 1.7
     h = 1e-4
     pos = [_element(r, beta0 + 0.5 * bdd * t**2) for t in (-h, 0.0, h)]
     acc = (pos[0] - 2 * pos[1] + pos[2]) / h**2
-    assert wecode.inertial_moment(r, bdd, dm) == pytest.approx(
+    assert wecode.hinge_spring.inertial_moment(r, bdd, dm) == pytest.approx(
         -np.cross(pos[1], dm * acc)[1], rel=1e-6)
 
 
@@ -68,33 +68,33 @@ def test_spring_and_inertial_moments_from_energy_and_kinematics():
 def test_centrifugal_restoring_moment_from_potential():
     # The centrifugal potential of the rotating frame, V = -Omega^2/2 int (r cos beta)^2 dm;
     # the restoring moment is -dV/dbeta, numerically.
-    r, dm = wecode.uniform_blade_elements(900.0, 15.0)
+    r, dm = wecode.hinge_spring.uniform_blade_elements(900.0, 15.0)
     omega = 3.0
     ib = float(np.sum(r**2 * dm))
     for beta in (0.01, 0.3, 1.0):
         h = 1e-6
         v = [-0.5 * omega**2 * np.sum((r * np.cos(beta + d)) ** 2 * dm) for d in (h, -h)]
-        assert wecode.centrifugal_flap_moment(beta, omega, r, dm) == pytest.approx(
+        assert wecode.hinge_spring.centrifugal_flap_moment(beta, omega, r, dm) == pytest.approx(
             -(v[0] - v[1]) / (2 * h), rel=1e-6)
     # small angle (4.53): the acceleration tends to -Omega^2 beta
     beta = 1e-5
-    assert wecode.centrifugal_flap_moment(beta, omega, r, dm) / ib == pytest.approx(
-        wecode.flap_acceleration(beta, 0.0, omega, 0.0), rel=1e-9)
-    assert wecode.flap_acceleration(beta, 0.0, omega, 0.0) == pytest.approx(-omega**2 * beta)
+    assert wecode.hinge_spring.centrifugal_flap_moment(beta, omega, r, dm) / ib == pytest.approx(
+        wecode.hinge_spring.flap_acceleration(beta, 0.0, omega, 0.0), rel=1e-9)
+    assert wecode.hinge_spring.flap_acceleration(beta, 0.0, omega, 0.0) == pytest.approx(-omega**2 * beta)
 
 
 @pytest.mark.equation("4.48", "4.49", "4.60")
 def test_nonrotating_spring_blade_oscillates_at_sqrt_k_over_i():
-    ib = wecode.uniform_blade_flap_inertia(1200.0, 18.0)
-    k = wecode.flap_spring_constant(6.0, ib)
-    wnr = wecode.nonrotating_flap_frequency(k, ib)
-    res = wecode.simulate_flapping(0.02, 0.0, k / ib, t_end=10.0, n_points=4001)
+    ib = wecode.hinge_spring.uniform_blade_flap_inertia(1200.0, 18.0)
+    k = wecode.hinge_spring.flap_spring_constant(6.0, ib)
+    wnr = wecode.hinge_spring.nonrotating_flap_frequency(k, ib)
+    res = wecode.hinge_spring.simulate_flapping(0.02, 0.0, k / ib, t_end=10.0, n_points=4001)
     # the exact solution of (4.48) with beta(0) = 0.02, beta'(0) = 0
     np.testing.assert_allclose(res.beta, 0.02 * np.cos(6.0 * res.t), atol=1e-9)
     assert wnr == pytest.approx(6.0, rel=1e-14)
     assert _frequency_from_zero_crossings(res.t, res.beta) == pytest.approx(wnr, rel=1e-5)
     # (4.48): the function is the right side of the simulated equation
-    np.testing.assert_allclose(wecode.flap_acceleration(res.beta, 0.0, 0.0, k / ib),
+    np.testing.assert_allclose(wecode.hinge_spring.flap_acceleration(res.beta, 0.0, 0.0, k / ib),
                                -36.0 * res.beta, rtol=1e-14)
 
 
@@ -102,14 +102,14 @@ def test_nonrotating_spring_blade_oscillates_at_sqrt_k_over_i():
 def test_rotating_blade_frequencies_by_time_integration():
     omega = 2.5
     # no spring, no offset: omega = Omega (4.54)
-    res = wecode.simulate_flapping(0.01, omega, 0.0, revolutions=20)
+    res = wecode.hinge_spring.simulate_flapping(0.01, omega, 0.0, revolutions=20)
     assert _frequency_from_zero_crossings(res.t, res.beta) == pytest.approx(
-        wecode.rotating_flap_frequency(0.0, omega), rel=1e-5)
-    assert wecode.rotating_flap_frequency(0.0, omega) == omega
+        wecode.hinge_spring.rotating_flap_frequency(0.0, omega), rel=1e-5)
+    assert wecode.hinge_spring.rotating_flap_frequency(0.0, omega) == omega
     # spring and rotation: omega_R^2 = omega_NR^2 + Omega^2 (4.55, 4.56)
-    res = wecode.simulate_flapping(0.01, omega, 4.0**2, revolutions=20)
+    res = wecode.hinge_spring.simulate_flapping(0.01, omega, 4.0**2, revolutions=20)
     measured = _frequency_from_zero_crossings(res.t, res.beta)
-    assert measured == pytest.approx(wecode.rotating_flap_frequency(4.0, omega), rel=1e-5)
+    assert measured == pytest.approx(wecode.hinge_spring.rotating_flap_frequency(4.0, omega), rel=1e-5)
     assert measured**2 == pytest.approx(16.0 + omega**2, rel=2e-5)
 
 
@@ -117,12 +117,12 @@ def test_rotating_blade_frequencies_by_time_integration():
 def test_offset_blade_without_gravity_oscillates_at_model_frequency():
     omega, wnr = 2.0, 3.5
     for e in (0.05, 0.15):
-        eps = wecode.offset_term(e)
-        res = wecode.simulate_flapping([0.005, 0.02], omega, wnr**2, eps, revolutions=20)
+        eps = wecode.hinge_spring.offset_term(e)
+        res = wecode.hinge_spring.simulate_flapping([0.005, 0.02], omega, wnr**2, eps, revolutions=20)
         for j in range(2):
             f = _frequency_from_zero_crossings(res.t, res.beta[:, j])
             assert f == pytest.approx(np.sqrt(omega**2 * (1 + eps) + wnr**2), rel=1e-5)
-            assert f == pytest.approx(wecode.rotating_flap_frequency(wnr, omega, eps), rel=1e-5)
+            assert f == pytest.approx(wecode.hinge_spring.rotating_flap_frequency(wnr, omega, eps), rel=1e-5)
         # linear: the response scales with the initial angle
         np.testing.assert_allclose(res.beta[:, 1], 4 * res.beta[:, 0], rtol=1e-6, atol=1e-12)
 
@@ -131,12 +131,12 @@ def test_offset_blade_without_gravity_oscillates_at_model_frequency():
 def test_gravity_keeps_response_bounded_with_1p_sidebands():
     # A realistic blade: R = 20 m, e = 0.05, Omega = 3 rad/s (29 rpm), omega_NR = 1.3 Omega.
     omega = 3.0
-    c = wecode.hinge_spring_constants(1500.0, 20.0, np.sqrt((1.3 * omega) ** 2 + 1.1 * omega**2),
-                                      1.3 * omega, omega)
+    c = wecode.hinge_spring.hinge_spring_constants(1500.0, 20.0, np.sqrt((1.3 * omega) ** 2 + 1.1 * omega**2),
+                                                   1.3 * omega, omega)
     assert 0 < c.gravity_term < 0.1 * omega**2          # G is small against Omega^2
     revs = 64
-    res = wecode.simulate_flapping(0.02, omega, c.spring_term, c.offset_term, c.gravity_term,
-                                   revolutions=revs, points_per_revolution=64)
+    res = wecode.hinge_spring.simulate_flapping(0.02, omega, c.spring_term, c.offset_term, c.gravity_term,
+                                                revolutions=revs, points_per_revolution=64)
     assert np.max(np.abs(res.beta)) < 0.03               # bounded, no parametric growth
     # spectrum: peaks at omega_0 and omega_0 +- Omega (sidebands from the cos(psi) modulation)
     w0 = float(c.rotating_frequency(omega))
@@ -157,8 +157,8 @@ def test_gravity_keeps_response_bounded_with_1p_sidebands():
         assert w == pytest.approx(side, abs=1.5 * df)
         assert a > 20 * background and a < main_a
     # without gravity there are no sidebands
-    res0 = wecode.simulate_flapping(0.02, omega, c.spring_term, c.offset_term, 0.0,
-                                    revolutions=revs, points_per_revolution=64)
+    res0 = wecode.hinge_spring.simulate_flapping(0.02, omega, c.spring_term, c.offset_term, 0.0,
+                                                 revolutions=revs, points_per_revolution=64)
     spec0 = np.abs(np.fft.rfft(res0.beta[:-1] * np.hanning(res0.beta.size - 1)))
     sel = np.abs(freq - (w0 + omega)) < 3 * df
     assert spec0[sel].max() < 0.05 * spec[sel].max()
@@ -167,13 +167,13 @@ def test_gravity_keeps_response_bounded_with_1p_sidebands():
 @pytest.mark.equation("4.72", "4.73")
 def test_linear_matches_nonlinear_at_small_beta_and_departs_at_large_beta():
     omega, k = 2.5, 9.0
-    small_lin = wecode.simulate_flapping(0.01, omega, k, gravity_term=0.6, revolutions=5)
-    small_non = wecode.simulate_flapping(0.01, omega, k, gravity_term=0.6, revolutions=5,
-                                         nonlinear=True)
+    small_lin = wecode.hinge_spring.simulate_flapping(0.01, omega, k, gravity_term=0.6, revolutions=5)
+    small_non = wecode.hinge_spring.simulate_flapping(0.01, omega, k, gravity_term=0.6, revolutions=5,
+                                                      nonlinear=True)
     assert np.max(np.abs(small_lin.beta - small_non.beta)) < 1e-3 * 0.01   # 0.1 %
-    big_lin = wecode.simulate_flapping(0.8, omega, k, gravity_term=0.6, revolutions=5)
-    big_non = wecode.simulate_flapping(0.8, omega, k, gravity_term=0.6, revolutions=5,
-                                       nonlinear=True)
+    big_lin = wecode.hinge_spring.simulate_flapping(0.8, omega, k, gravity_term=0.6, revolutions=5)
+    big_non = wecode.hinge_spring.simulate_flapping(0.8, omega, k, gravity_term=0.6, revolutions=5,
+                                                    nonlinear=True)
     assert np.max(np.abs(big_lin.beta - big_non.beta)) > 0.1
     # sin(b)cos(b) < b: the nonlinear blade is softer, oscillates more slowly
     f_lin = _frequency_from_zero_crossings(big_lin.t, big_lin.beta)
@@ -181,29 +181,29 @@ def test_linear_matches_nonlinear_at_small_beta_and_departs_at_large_beta():
     assert f_non < f_lin
     # and the functions themselves agree to O(beta^3)
     b = np.array([1e-3, 1e-2])
-    diff = np.abs(wecode.flap_acceleration_nonlinear(b, 0.3, omega, k, 0.1, 0.6)
-                  - wecode.flap_acceleration(b, 0.3, omega, k, 0.1, 0.6))
+    diff = np.abs(wecode.hinge_spring.flap_acceleration_nonlinear(b, 0.3, omega, k, 0.1, 0.6)
+                  - wecode.hinge_spring.flap_acceleration(b, 0.3, omega, k, 0.1, 0.6))
     assert diff[1] / diff[0] == pytest.approx(1000, rel=0.01)
 
 
 @pytest.mark.equation("4.57", "4.58", "4.59", "4.60", "4.74")
 def test_hinge_spring_constants_reproduce_both_frequencies():
     m, big_r, omega, wnr, wr = 2000.0, 25.0, 2.0, 4.0, 4.9
-    c = wecode.hinge_spring_constants(m, big_r, wr, wnr, omega)
-    z = wecode.rotational_stiffening_ratio(wr, wnr, omega)
+    c = wecode.hinge_spring.hinge_spring_constants(m, big_r, wr, wnr, omega)
+    z = wecode.hinge_spring.rotational_stiffening_ratio(wr, wnr, omega)
     # e is the root of Z = 1 + eps(e), found here by bracketing
-    e_root = optimize.brentq(lambda e: 1 + wecode.offset_term(e) - z, 0.0, 0.99, xtol=1e-15)
+    e_root = optimize.brentq(lambda e: 1 + wecode.hinge_spring.offset_term(e) - z, 0.0, 0.99, xtol=1e-15)
     assert c.hinge_offset == pytest.approx(e_root, rel=1e-12)
-    assert c.hinge_offset == pytest.approx(wecode.hinge_offset_from_ratio(z), rel=1e-15)
+    assert c.hinge_offset == pytest.approx(wecode.hinge_spring.hinge_offset_from_ratio(z), rel=1e-15)
     assert np.sqrt(c.spring_constant / c.flap_inertia) == pytest.approx(wnr, rel=1e-14)
     assert c.rotating_frequency(omega) == pytest.approx(wr, rel=1e-14)
     assert c.rotating_frequency(0.0) == pytest.approx(wnr, rel=1e-14)
-    r, dm = wecode.uniform_blade_elements(m, big_r, c.hinge_offset)
+    r, dm = wecode.hinge_spring.uniform_blade_elements(m, big_r, c.hinge_offset)
     assert c.flap_inertia == pytest.approx(np.sum(r**2 * dm), rel=1e-13)
-    assert c.gravity_term == pytest.approx(G0 * wecode.first_mass_moment(r, dm)
+    assert c.gravity_term == pytest.approx(G0 * wecode.hinge_spring.first_mass_moment(r, dm)
                                            / c.flap_inertia, rel=1e-13)
     # Z = 1 means no offset (4.56 holds); Z != 1 for a real blade (4.57)
-    assert wecode.hinge_offset(np.sqrt(wnr**2 + omega**2), wnr, omega) == pytest.approx(0.0,
+    assert wecode.hinge_spring.hinge_offset(np.sqrt(wnr**2 + omega**2), wnr, omega) == pytest.approx(0.0,
                                                                                       abs=1e-15)
 
 
@@ -223,13 +223,13 @@ def test_yaw_moment_from_numerical_kinematics_and_forced_response():
         acc = (pos(t0 + h)[0] - 2 * pos(t0)[0] + pos(t0 - h)[0]) / h**2
         a_z = (pos(t0)[1].T @ acc)[2]
         # moment of the inertia force -a_z dm about the hinge, per unit r^2 dm (I_b = 1)
-        assert wecode.yaw_gyroscopic_moment(q, omega, omega * t0, 1.0) == pytest.approx(
+        assert wecode.hinge_spring.yaw_gyroscopic_moment(q, omega, omega * t0, 1.0) == pytest.approx(
             -a_z / r, rel=1e-5)
     # forced response: with a steady yaw rate the blade settles on a 1P cosine response of
     # amplitude 2 q Omega / (omega_0^2 - Omega^2) (undamped, so it adds to the free motion)
     k = 16.0
-    res = wecode.simulate_flapping(0.0, omega, k, yaw_rate=q, revolutions=10,
-                                   beta_rate0=0.0)
+    res = wecode.hinge_spring.simulate_flapping(0.0, omega, k, yaw_rate=q, revolutions=10,
+                                                beta_rate0=0.0)
     w0 = np.sqrt(k + omega**2)
     amp = 2 * q * omega / (w0**2 - omega**2)
     particular = -amp * np.cos(res.azimuth)
@@ -239,27 +239,27 @@ def test_yaw_moment_from_numerical_kinematics_and_forced_response():
 
 def test_bad_input_names_the_parameter_and_why():
     with pytest.raises(ValueError, match="rotor_speed must be > 0"):
-        wecode.hinge_offset(3.0, 2.0, 0.0)
+        wecode.hinge_spring.hinge_offset(3.0, 2.0, 0.0)
     with pytest.raises(ValueError, match="rotor_speed must be > 0"):
-        wecode.rotational_stiffening_ratio(3.0, 2.0, -1.0)
+        wecode.hinge_spring.rotational_stiffening_ratio(3.0, 2.0, -1.0)
     with pytest.raises(ValueError, match="omega_rotating.*negative hinge offset"):
-        wecode.hinge_offset(2.1, 2.0, 1.0)
+        wecode.hinge_spring.hinge_offset(2.1, 2.0, 1.0)
     with pytest.raises(ValueError, match="omega_rotating.*negative hinge offset"):
-        wecode.hinge_spring_constants(1000.0, 20.0, 2.1, 2.0, 1.0)
+        wecode.hinge_spring.hinge_spring_constants(1000.0, 20.0, 2.1, 2.0, 1.0)
     with pytest.raises(ValueError, match="z must be >= 1"):
-        wecode.hinge_offset_from_ratio(0.5)
-    assert wecode.hinge_offset_from_ratio(1.0) == 0.0
+        wecode.hinge_spring.hinge_offset_from_ratio(0.5)
+    assert wecode.hinge_spring.hinge_offset_from_ratio(1.0) == 0.0
     with pytest.raises(ValueError, match="blade_mass"):
-        wecode.hinge_spring_constants(-1.0, 20.0, 3.0, 2.0, 1.5)
+        wecode.hinge_spring.hinge_spring_constants(-1.0, 20.0, 3.0, 2.0, 1.5)
     with pytest.raises(ValueError, match="radius"):
-        wecode.hinge_spring_constants(1000.0, -20.0, 3.0, 2.0, 1.5)
+        wecode.hinge_spring.hinge_spring_constants(1000.0, -20.0, 3.0, 2.0, 1.5)
     with pytest.raises(ValueError, match="rotor_speed"):
-        wecode.hinge_spring_constants(1000.0, 20.0, 3.0, 2.0, 0.0)
+        wecode.hinge_spring.hinge_spring_constants(1000.0, 20.0, 3.0, 2.0, 0.0)
     with pytest.raises(ValueError, match="hinge_offset"):
-        wecode.offset_term(1.0)
+        wecode.hinge_spring.offset_term(1.0)
     with pytest.raises(ValueError, match="blade_mass"):
-        wecode.uniform_blade_flap_inertia(-5.0, 10.0)
+        wecode.hinge_spring.uniform_blade_flap_inertia(-5.0, 10.0)
     with pytest.raises(ValueError, match="rotor_speed must be > 0"):
-        wecode.simulate_flapping(0.1, 0.0, 4.0)
+        wecode.hinge_spring.simulate_flapping(0.1, 0.0, 4.0)
     with pytest.raises(ValueError, match="spring_term"):
-        wecode.flap_acceleration(0.1, 0.0, 1.0, -1.0)
+        wecode.hinge_spring.flap_acceleration(0.1, 0.0, 1.0, -1.0)

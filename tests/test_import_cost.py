@@ -7,6 +7,8 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 from helpers import load_script
 
 HEAVY = ("sympy", "matplotlib", "matplotlib.pyplot", "pandas", "scipy.integrate",
@@ -30,12 +32,13 @@ def test_lazy_subpackages_and_names_still_work():
     got = _run("import sys, json, wecode; "
                "n = len(wecode.figures.available_figures()); "
                "d = wecode.derivations.betz.__name__; "
-               "t = list(wecode.TABLE_3_4.index); "
+               "t = list(wecode.hawt.TABLE_3_4.index); "
                "print(json.dumps([n, d, t, 'sympy' in sys.modules, 'pandas' in sys.modules]))")
     assert got[0] >= 20 and got[1] == "wecode.derivations.betz"
     assert got[2] == ["1", "2", "3", "4", ">4"] and got[3] and got[4]
 
 
+@pytest.mark.benchmark
 def test_import_cost_ratio():
     bench = load_script("benchmarks/bench_import.py")
     # the target is 1.3x (bench.MAX_RATIO, checked by `make benchmarks`); a loaded 2-core

@@ -97,8 +97,8 @@ def test_no_yaml_dependency_and_rotor_facts_from_toml():
     assert not [r for r in every if r.lower().startswith("pyyaml")]
     assert not list((ROOT / "wecode").rglob("*.yaml"))
     text = (ROOT / "wecode" / "data" / "nrel_phase_vi" / "rotor.toml").read_text("utf-8")
-    assert wecode.nrel_phase_vi_facts() == tomllib.loads(text)
-    facts = wecode.nrel_phase_vi_facts()
+    assert wecode.hawt.nrel_phase_vi_facts() == tomllib.loads(text)
+    facts = wecode.hawt.nrel_phase_vi_facts()
     assert isinstance(facts["blades"], int) and isinstance(facts["tip_radius_m"], float)
     # The derived tip pitch is the sum of the two file values it is derived from.
     assert facts["tip_pitch_deg"] == pytest.approx(facts["blade_pitch_deg"]

@@ -24,7 +24,7 @@ def test_moment_equals_quadrature_of_outboard_load():
     w, length = 350.0, 12.0
     x = np.linspace(0.0, length, 13)
     expected = [integrate.quad(lambda s: w * (s - xi), xi, length)[0] for xi in x]
-    np.testing.assert_allclose(wecode.uniform_load_bending_moment(x, w, length), expected,
+    np.testing.assert_allclose(wecode.mechanics.uniform_load_bending_moment(x, w, length), expected,
                                rtol=1e-12, atol=1e-9)
 
 
@@ -32,7 +32,7 @@ def test_moment_equals_quadrature_of_outboard_load():
 def test_moment_is_vectorised_and_zero_at_tip():
     x = np.linspace(0, 1, 5)[:, None]
     w = np.array([1.0, 2.0, 3.0])[None, :]
-    m = wecode.uniform_load_bending_moment(x, w, 1.0)
+    m = wecode.mechanics.uniform_load_bending_moment(x, w, 1.0)
     assert m.shape == (5, 3)
     np.testing.assert_array_equal(m[-1], 0.0)
     np.testing.assert_allclose(m[:, 1], 2 * m[:, 0])
@@ -41,10 +41,10 @@ def test_moment_is_vectorised_and_zero_at_tip():
 @pytest.mark.equation("4.1", "4.2")
 def test_max_moment_at_root_and_from_total_load():
     w, length = np.array([10.0, 200.0]), np.array([3.0, 40.0])
-    mmax = wecode.max_bending_moment_uniform_load(w, length)
+    mmax = wecode.mechanics.max_bending_moment_uniform_load(w, length)
     x = np.linspace(0, 1, 101)[:, None] * length
-    assert np.all(wecode.uniform_load_bending_moment(x, w, length) <= mmax * (1 + 1e-15))
-    np.testing.assert_allclose(wecode.uniform_load_bending_moment(0.0, w, length), mmax)
+    assert np.all(wecode.mechanics.uniform_load_bending_moment(x, w, length) <= mmax * (1 + 1e-15))
+    np.testing.assert_allclose(wecode.mechanics.uniform_load_bending_moment(0.0, w, length), mmax)
     total = np.array([integrate.quad(lambda s: wi, 0, li)[0] for wi, li in zip(w, length)])
     np.testing.assert_allclose(mmax, total * length / 2, rtol=1e-12)
 
@@ -55,7 +55,7 @@ def test_stress_matches_integrated_linear_stress_of_rectangle():
     # the moment M = int sigma(y) y b dy; (4.3) must give back sigma_max.
     b, h, moment = 0.3, 0.12, 4.0e4
     inertia, c = b * h**3 / 12.0, h / 2.0
-    sigma = wecode.max_bending_stress(moment, c, inertia)
+    sigma = wecode.mechanics.max_bending_stress(moment, c, inertia)
     carried, _ = integrate.quad(lambda y: sigma * y / c * y * b, -h / 2, h / 2)
     assert carried == pytest.approx(moment, rel=1e-12)
 
@@ -63,7 +63,7 @@ def test_stress_matches_integrated_linear_stress_of_rectangle():
 @pytest.mark.equation("4.3")
 def test_stress_sign_and_broadcast():
     # Linear in the moment (sign kept), inversely proportional to I, broadcast over arrays.
-    s = wecode.max_bending_stress(np.array([-1.0, 2.0])[:, None], 0.5, np.array([2.0, 4.0]))
+    s = wecode.mechanics.max_bending_stress(np.array([-1.0, 2.0])[:, None], 0.5, np.array([2.0, 4.0]))
     assert s.shape == (2, 2)
     np.testing.assert_allclose(s[1], -2.0 * s[0], rtol=1e-15)
     np.testing.assert_allclose(s[:, 1], 0.5 * s[:, 0], rtol=1e-15)
@@ -72,20 +72,20 @@ def test_stress_sign_and_broadcast():
 
 @pytest.mark.bad_input("4.1", "4.2", "4.3")
 @pytest.mark.parametrize("call, name", [
-    (lambda: wecode.uniform_load_bending_moment(0.5, 1.0, -1.0), "length"),
-    (lambda: wecode.uniform_load_bending_moment(0.5, 1.0, 0.0), "length"),
-    (lambda: wecode.uniform_load_bending_moment(2.0, 1.0, 1.0), "x"),
-    (lambda: wecode.uniform_load_bending_moment(-0.1, 1.0, 1.0), "x"),
-    (lambda: wecode.uniform_load_bending_moment(0.5, -1.0, 1.0), "load_per_length"),
-    (lambda: wecode.uniform_load_bending_moment([0.1, 0.2], 1.0, [1.0, 2.0, 3.0]), "length"),
-    (lambda: wecode.max_bending_moment_uniform_load(1.0, 0.0), "length"),
-    (lambda: wecode.max_bending_stress(1.0, 0.0, 1.0), "distance_from_neutral_axis"),
-    (lambda: wecode.max_bending_stress(1.0, 1.0, -1.0), "area_moment_of_inertia"),
-    (lambda: wecode.max_bending_stress("x", 1.0, 1.0), "moment"),
+    (lambda: wecode.mechanics.uniform_load_bending_moment(0.5, 1.0, -1.0), "length"),
+    (lambda: wecode.mechanics.uniform_load_bending_moment(0.5, 1.0, 0.0), "length"),
+    (lambda: wecode.mechanics.uniform_load_bending_moment(2.0, 1.0, 1.0), "x"),
+    (lambda: wecode.mechanics.uniform_load_bending_moment(-0.1, 1.0, 1.0), "x"),
+    (lambda: wecode.mechanics.uniform_load_bending_moment(0.5, -1.0, 1.0), "load_per_length"),
+    (lambda: wecode.mechanics.uniform_load_bending_moment([0.1, 0.2], 1.0, [1.0, 2.0, 3.0]), "length"),
+    (lambda: wecode.mechanics.max_bending_moment_uniform_load(1.0, 0.0), "length"),
+    (lambda: wecode.mechanics.max_bending_stress(1.0, 0.0, 1.0), "distance_from_neutral_axis"),
+    (lambda: wecode.mechanics.max_bending_stress(1.0, 1.0, -1.0), "area_moment_of_inertia"),
+    (lambda: wecode.mechanics.max_bending_stress("x", 1.0, 1.0), "moment"),
 ])
 def test_bending_bad_input(call, name):
-    wecode.uniform_load_bending_moment(0.5, 1.0, 1.0)
-    wecode.max_bending_moment_uniform_load(1.0, 1.0)
-    wecode.max_bending_stress(1.0, 1.0, 1.0)
+    wecode.mechanics.uniform_load_bending_moment(0.5, 1.0, 1.0)
+    wecode.mechanics.max_bending_moment_uniform_load(1.0, 1.0)
+    wecode.mechanics.max_bending_stress(1.0, 1.0, 1.0)
     with pytest.raises(ValueError, match=name):
         call()

@@ -30,7 +30,7 @@ def test_moment_vector_is_rate_of_rotated_momentum():
     for _ in range(5):
         spin, prec = rng.normal(size=3) * 30, rng.normal(size=3)
         j = rng.uniform(1e3, 1e6)
-        np.testing.assert_allclose(wecode.gyroscopic_moment_vector(prec, j, spin),
+        np.testing.assert_allclose(wecode.mechanics.gyroscopic_moment_vector(prec, j, spin),
                                    _numerical_dhdt(j, spin, prec), rtol=1e-8,
                                    atol=1e-8 * j * np.linalg.norm(spin) * np.linalg.norm(prec))
 
@@ -41,11 +41,11 @@ def test_bicycle_wheel_of_figure_4_3():
     # weight W down at arm a.  The moment of the weight about the string is a x (-W z) = W a y;
     # the wheel precesses about +z (counter-clockwise seen from above) at W a/(J Omega).
     j, spin, weight, arm = 0.12, 40.0, 25.0, 0.15
-    omega = wecode.precession_rate(weight, arm, j, spin)
+    omega = wecode.mechanics.precession_rate(weight, arm, j, spin)
     moment_weight = np.cross([arm, 0, 0], [0, 0, -weight])
-    m = wecode.gyroscopic_moment_vector([0, 0, omega], j, [spin, 0, 0])
+    m = wecode.mechanics.gyroscopic_moment_vector([0, 0, omega], j, [spin, 0, 0])
     np.testing.assert_allclose(m, moment_weight, atol=1e-12)
-    assert wecode.gyroscopic_moment(j, spin, omega) == pytest.approx(weight * arm, rel=1e-14)
+    assert wecode.mechanics.gyroscopic_moment(j, spin, omega) == pytest.approx(weight * arm, rel=1e-14)
 
 
 @pytest.mark.equation("4.12", "4.14")
@@ -53,24 +53,24 @@ def test_yawing_rotor_moment_magnitude():
     # Yaw (about vertical z) a rotor spinning about horizontal x: perpendicular axes, so the
     # vector magnitude equals the scalar J Omega omega.
     j, spin, yaw = np.array([1e6, 4e6]), 2.0, np.array([0.01, 0.05])
-    vec = wecode.gyroscopic_moment_vector(np.stack([0 * yaw, 0 * yaw, yaw], -1), j,
-                                          np.array([spin, 0, 0]))
-    np.testing.assert_allclose(np.linalg.norm(vec, axis=-1), wecode.gyroscopic_moment(j, spin, yaw))
+    vec = wecode.mechanics.gyroscopic_moment_vector(np.stack([0 * yaw, 0 * yaw, yaw], -1), j,
+                                                    np.array([spin, 0, 0]))
+    np.testing.assert_allclose(np.linalg.norm(vec, axis=-1), wecode.mechanics.gyroscopic_moment(j, spin, yaw))
 
 
 @pytest.mark.bad_input("4.12", "4.13", "4.14")
 @pytest.mark.parametrize("call, name", [
-    (lambda: wecode.gyroscopic_moment(0.0, 1.0, 1.0), "polar_inertia"),
-    (lambda: wecode.gyroscopic_moment(1.0, -1.0, 1.0), "spin_speed"),
-    (lambda: wecode.precession_rate(1.0, 0.0, 1.0, 1.0), "arm"),
-    (lambda: wecode.precession_rate(1.0, 1.0, 1.0, 0.0), "spin_speed"),
-    (lambda: wecode.precession_rate(-1.0, 1.0, 1.0, 1.0), "weight"),
-    (lambda: wecode.gyroscopic_moment_vector([0, 1], 1.0, [1, 0, 0]), "precession_rate"),
-    (lambda: wecode.gyroscopic_moment_vector([0, 0, 1], -1.0, [1, 0, 0]), "polar_inertia"),
+    (lambda: wecode.mechanics.gyroscopic_moment(0.0, 1.0, 1.0), "polar_inertia"),
+    (lambda: wecode.mechanics.gyroscopic_moment(1.0, -1.0, 1.0), "spin_speed"),
+    (lambda: wecode.mechanics.precession_rate(1.0, 0.0, 1.0, 1.0), "arm"),
+    (lambda: wecode.mechanics.precession_rate(1.0, 1.0, 1.0, 0.0), "spin_speed"),
+    (lambda: wecode.mechanics.precession_rate(-1.0, 1.0, 1.0, 1.0), "weight"),
+    (lambda: wecode.mechanics.gyroscopic_moment_vector([0, 1], 1.0, [1, 0, 0]), "precession_rate"),
+    (lambda: wecode.mechanics.gyroscopic_moment_vector([0, 0, 1], -1.0, [1, 0, 0]), "polar_inertia"),
 ])
 def test_gyroscope_bad_input(call, name):
-    wecode.gyroscopic_moment(1.0, 1.0, 1.0)
-    wecode.precession_rate(1.0, 1.0, 1.0, 1.0)
-    wecode.gyroscopic_moment_vector([0, 0, 1], 1.0, [1, 0, 0])
+    wecode.mechanics.gyroscopic_moment(1.0, 1.0, 1.0)
+    wecode.mechanics.precession_rate(1.0, 1.0, 1.0, 1.0)
+    wecode.mechanics.gyroscopic_moment_vector([0, 0, 1], 1.0, [1, 0, 0])
     with pytest.raises(ValueError, match=name):
         call()

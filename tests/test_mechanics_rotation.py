@@ -26,8 +26,8 @@ def test_angular_momentum_of_point_masses():
     r = _positions()
     v = np.cross([0.0, 0.0, omega], r)
     h = np.sum(MASSES[:, None] * np.cross(r, v), axis=0)
-    assert wecode.angular_momentum(J_BODY, omega) == pytest.approx(h[2], rel=1e-12)
-    np.testing.assert_allclose(wecode.angular_momentum(J_BODY, [0.0, 0.0, omega]), h,
+    assert wecode.mechanics.angular_momentum(J_BODY, omega) == pytest.approx(h[2], rel=1e-12)
+    np.testing.assert_allclose(wecode.mechanics.angular_momentum(J_BODY, [0.0, 0.0, omega]), h,
                                rtol=1e-12, atol=1e-12)
 
 
@@ -36,7 +36,7 @@ def test_kinetic_energy_of_point_masses():
     omega = np.array([0.5, 2.0, 10.0])
     speeds = RADII[None, :] * omega[:, None]
     expected = 0.5 * np.sum(MASSES * speeds**2, axis=1)
-    np.testing.assert_allclose(wecode.rotational_kinetic_energy(J_BODY, omega), expected,
+    np.testing.assert_allclose(wecode.mechanics.rotational_kinetic_energy(J_BODY, omega), expected,
                                rtol=1e-12)
 
 
@@ -45,7 +45,7 @@ def test_net_moment_is_rate_of_angular_momentum_with_varying_inertia():
     # H(t) = J(t) Omega(t) with J = 2 + sin t, Omega = 1 + t^2: dH/dt = cos t (1+t^2) + 2t J.
     t = np.linspace(0.0, 3.0, 3001)
     j, om = 2 + np.sin(t), 1 + t**2
-    m = wecode.net_moment_from_momentum(j * om, t)
+    m = wecode.mechanics.net_moment_from_momentum(j * om, t)
     np.testing.assert_allclose(m, np.cos(t) * om + 2 * t * j, rtol=1e-5, atol=1e-5)
 
 
@@ -57,11 +57,11 @@ def test_spin_up_work_energy():
     def rhs(t, y):
         omega = y[0]
         torques = np.array([2.0e5 * (1 + 0.3 * np.sin(t)), -4.0e4 * omega, -1.0e4])
-        return [wecode.angular_acceleration(torques, j, axis=0),
-                wecode.rotational_power(torques.sum(), omega)]
+        return [wecode.mechanics.angular_acceleration(torques, j, axis=0),
+                wecode.mechanics.rotational_power(torques.sum(), omega)]
     sol = integrate.solve_ivp(rhs, (0, 200.0), [0.2, 0.0], rtol=1e-10, atol=1e-8)
     om_end, work = sol.y[:, -1]
-    e_gain = wecode.rotational_kinetic_energy(j, om_end) - wecode.rotational_kinetic_energy(j, 0.2)
+    e_gain = wecode.mechanics.rotational_kinetic_energy(j, om_end) - wecode.mechanics.rotational_kinetic_energy(j, 0.2)
     assert work == pytest.approx(e_gain, rel=1e-7)
 
 
@@ -74,27 +74,27 @@ def test_work_energy_derivation():
 def test_balanced_torques_mean_constant_speed():
     # Rotor torque equals generator torque plus losses: no angular acceleration.
     torques = np.array([[1.2e5, -1.1e5, -1.0e4], [5.0e4, -4.0e4, -1.0e4]])
-    np.testing.assert_allclose(wecode.angular_acceleration(torques, 2.0e6, axis=1), 0.0)
-    assert wecode.angular_acceleration(10.0, 4.0) == 2.5
+    np.testing.assert_allclose(wecode.mechanics.angular_acceleration(torques, 2.0e6, axis=1), 0.0)
+    assert wecode.mechanics.angular_acceleration(10.0, 4.0) == 2.5
 
 
 @pytest.mark.bad_input("4.4", "4.5", "4.6", "4.8", "4.9")
 @pytest.mark.parametrize("call, name", [
-    (lambda: wecode.angular_momentum(0.0, 1.0), "polar_inertia"),
-    (lambda: wecode.angular_momentum(-1.0, 1.0), "polar_inertia"),
-    (lambda: wecode.angular_momentum([1.0, 2.0], [1.0, 2.0, 3.0]), "polar_inertia"),
-    (lambda: wecode.net_moment_from_momentum([1, 2, 3], [0, 1]), "angular_momentum"),
-    (lambda: wecode.net_moment_from_momentum([1, 2, 3], [0, 2, 1]), "time"),
-    (lambda: wecode.angular_acceleration(1.0, 0.0), "polar_inertia"),
-    (lambda: wecode.rotational_kinetic_energy(-2.0, 1.0), "polar_inertia"),
-    (lambda: wecode.rotational_power([1.0, 2.0], [1.0, 2.0, 3.0]), "torque"),
-    (lambda: wecode.rotational_power(np.nan, 1.0), "torque"),
+    (lambda: wecode.mechanics.angular_momentum(0.0, 1.0), "polar_inertia"),
+    (lambda: wecode.mechanics.angular_momentum(-1.0, 1.0), "polar_inertia"),
+    (lambda: wecode.mechanics.angular_momentum([1.0, 2.0], [1.0, 2.0, 3.0]), "polar_inertia"),
+    (lambda: wecode.mechanics.net_moment_from_momentum([1, 2, 3], [0, 1]), "angular_momentum"),
+    (lambda: wecode.mechanics.net_moment_from_momentum([1, 2, 3], [0, 2, 1]), "time"),
+    (lambda: wecode.mechanics.angular_acceleration(1.0, 0.0), "polar_inertia"),
+    (lambda: wecode.mechanics.rotational_kinetic_energy(-2.0, 1.0), "polar_inertia"),
+    (lambda: wecode.mechanics.rotational_power([1.0, 2.0], [1.0, 2.0, 3.0]), "torque"),
+    (lambda: wecode.mechanics.rotational_power(np.nan, 1.0), "torque"),
 ])
 def test_rotation_bad_input(call, name):
-    wecode.angular_momentum(1.0, 1.0)
-    wecode.net_moment_from_momentum([0.0, 1.0, 4.0], [0.0, 1.0, 2.0])
-    wecode.angular_acceleration(1.0, 1.0)
-    wecode.rotational_kinetic_energy(1.0, 1.0)
-    wecode.rotational_power(1.0, 1.0)
+    wecode.mechanics.angular_momentum(1.0, 1.0)
+    wecode.mechanics.net_moment_from_momentum([0.0, 1.0, 4.0], [0.0, 1.0, 2.0])
+    wecode.mechanics.angular_acceleration(1.0, 1.0)
+    wecode.mechanics.rotational_kinetic_energy(1.0, 1.0)
+    wecode.mechanics.rotational_power(1.0, 1.0)
     with pytest.raises(ValueError, match=name):
         call()

@@ -19,7 +19,7 @@ def test_catalogue_is_every_numbered_equation_of_the_seed():
 
 def test_equation_lookup_by_number():
     f = wecode.equation("3.145")
-    assert f is wecode.wilson_max_power_coefficient
+    assert f is wecode.hawt.wilson_max_power_coefficient
     assert wecode.equation("(3.145)") is f
     info = wecode.equation_info("3.145")
     assert info.section == "3.12" and info.implemented and info.latex

@@ -2,7 +2,7 @@
 (``wecode.Airfoil``) and a linear fit (``wecode.LinearAirfoil``).
 
 The table is the packaged S809 measured at Ohio State (NREL/TP-500-29955 Table A-6), extended to
-±180° by Viterna's method (``wecode.nrel_phase_vi_polar("osu-viterna")``).  S809 is a HAWT airfoil
+±180° by Viterna's method (``wecode.hawt.nrel_phase_vi_polar("osu-viterna")``).  S809 is a HAWT airfoil
 and **not symmetric** (C_l(0) ≈ 0.04, zero lift near −0.3°): it is used here because it is the
 packaged table with real stall, not because a VAWT would use it; the closed forms must refuse it.
 
@@ -20,7 +20,7 @@ from wecode import vawt
 
 
 def _s809(drag=True):
-    t = wecode.nrel_phase_vi_polar("osu-viterna")
+    t = wecode.hawt.nrel_phase_vi_polar("osu-viterna")
     cd = t["cd"].to_numpy() if drag else np.zeros(len(t))
     return wecode.Airfoil(t["alpha_deg"].to_numpy(), t["cl"].to_numpy(), cd, name="S809")
 
@@ -102,7 +102,7 @@ def test_linear_airfoil_runs_in_both_models():
     np.testing.assert_allclose(m.cp, np.sum(4 * m.a * (1 - m.a) ** 2 * w, axis=0) / np.sum(w),
                                rtol=2e-3)
     # and with its quadratic drag the momentum balance still holds at the solution
-    wf1 = wecode.naca4415_wf1_airfoil()
+    wf1 = wecode.hawt.naca4415_wf1_airfoil()
     s = vawt.single_streamtube(LAM, 0.05, wf1)
     np.testing.assert_allclose(vawt.blade_element_induction_term(LAM, s.a, 0.05, wf1),
                                s.a * (1 - s.a), rtol=1e-9)
@@ -126,7 +126,7 @@ def test_closed_forms_take_a_symmetric_linear_airfoil_and_refuse_a_cambered_one(
     sampled = vawt.closed_form_performance(LAM, SIGMA, Sampled())
     np.testing.assert_allclose(sampled.cp, perf.cp, rtol=1e-12)
     with pytest.raises(ValueError, match="C_l,0 = 0.368"):
-        vawt.closed_form_performance(LAM, SIGMA, wecode.naca4415_wf1_airfoil())
+        vawt.closed_form_performance(LAM, SIGMA, wecode.hawt.naca4415_wf1_airfoil())
     with pytest.raises(ValueError, match="symmetric"):
         vawt.linearize_airfoil(wecode.LinearAirfoil(0.0, 0.1, 0.01, cd_alpha1=0.001))
     # quadratic drag: only the constant-drag approximation (3.171) is at stake, so a warning
@@ -143,11 +143,11 @@ def test_symmetric_linear_airfoil_is_a_linear_airfoil():
     assert af.cl_alpha_per_deg == pytest.approx(5.5 * np.pi / 180, rel=1e-15)
     below = np.array([-11.0, -3.0, 0.0, 6.0, 11.9])
     # below stall it is the HAWT fit (3.137)-(3.138) with C_l,0 = 0 and constant drag
-    np.testing.assert_allclose(af.cl(below), wecode.linear_lift_coefficient(below, 0.0,
-                                                                            af.cl_alpha_per_deg),
+    np.testing.assert_allclose(af.cl(below), wecode.airfoils.linear_lift_coefficient(below, 0.0,
+                                                                                     af.cl_alpha_per_deg),
                                rtol=1e-14, atol=1e-16)
-    np.testing.assert_allclose(af.cd(below), wecode.quadratic_drag_coefficient(below, 0.02,
-                                                                               0.0, 0.0))
+    np.testing.assert_allclose(af.cd(below), wecode.airfoils.quadratic_drag_coefficient(below, 0.02,
+                                                                                        0.0, 0.0))
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         assert vawt.linearize_airfoil(af) == (5.5, 0.02)

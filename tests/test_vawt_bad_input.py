@@ -90,7 +90,7 @@ def test_closed_form_performance_warns_where_the_lift_is_not_linear():
 def test_table_airfoil_narrower_than_the_angles_seen_warns(solver):
     # the packaged OSU S809 table covers -20.1..26.2 deg; at λ = 2 the blade sees about
     # ±sin⁻¹((1 - a)/λ) ≈ 30 deg: end values are held there, only an approximation -> warning
-    t = wecode.nrel_phase_vi_polar("osu")
+    t = wecode.hawt.nrel_phase_vi_polar("osu")
     table = wecode.Airfoil(t["alpha_deg"], t["cl"], t["cd"])
     with pytest.warns(UserWarning, match=r"covers -20.1 to 26.2 deg.* tsr = 2\b"):
         res = solver(np.array([2.0, 5.0]), 0.1, table)
@@ -98,5 +98,5 @@ def test_table_airfoil_narrower_than_the_angles_seen_warns(solver):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         solver(np.array([4.0, 5.0]), 0.1, table)   # |α| <= 13 deg: inside the table
-        t = wecode.nrel_phase_vi_polar("osu-viterna")   # ±180 deg: never
+        t = wecode.hawt.nrel_phase_vi_polar("osu-viterna")   # ±180 deg: never
         solver(np.array([1.0, 2.0]), 0.1, wecode.Airfoil(t["alpha_deg"], t["cl"], t["cd"]))

@@ -32,10 +32,10 @@ def test_linear_airfoil_and_its_linearisation():
     # C_d,alpha1 = C_d,alpha2 = 0: an independent implementation
     deg = np.degrees(test_alpha)
     np.testing.assert_allclose(vawt.symmetric_lift_coefficient(test_alpha, 5.7),
-                               wecode.linear_lift_coefficient(deg, 0.0, 5.7 * np.pi / 180),
+                               wecode.airfoils.linear_lift_coefficient(deg, 0.0, 5.7 * np.pi / 180),
                                rtol=1e-13, atol=1e-16)
     np.testing.assert_allclose(vawt.constant_drag_coefficient(test_alpha, 0.012),
-                               wecode.quadratic_drag_coefficient(deg, 0.012, 0.0, 0.0))
+                               wecode.airfoils.quadratic_drag_coefficient(deg, 0.012, 0.0, 0.0))
     # the wecode class is that airfoil below stall
     af = vawt.SymmetricLinearAirfoil(5.7, 0.012, stall_deg=11.0)
     np.testing.assert_allclose(af.cl(np.degrees(test_alpha)),

@@ -11,11 +11,11 @@ from wecode.derivations import vawt_streamtube_derivation
 def _s809_osu():
     """S809 measured at OSU, clean, Re = 0.75e6 (NREL/TP-500-29955 Table A-6), packaged.
 
-    ``wecode.nrel_phase_vi_polar("osu")``: C_d is the wake-rake drag where the report has it and
+    ``wecode.hawt.nrel_phase_vi_polar("osu")``: C_d is the wake-rake drag where the report has it and
     the pressure drag elsewhere; as a ``wecode.Airfoil`` it is held constant beyond the measured
     range, -20.1 to 26.2 deg.
     """
-    t = wecode.nrel_phase_vi_polar("osu")
+    t = wecode.hawt.nrel_phase_vi_polar("osu")
     return wecode.Airfoil(t["alpha_deg"].to_numpy(), t["cl"].to_numpy(), t["cd"].to_numpy(),
                           name="S809 OSU measured")
 

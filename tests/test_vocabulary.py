@@ -45,19 +45,6 @@ def test_all_is_unique_and_every_name_resolves():
         assert getattr(wecode, name) is not None, name
 
 
-def test_every_exported_name_is_the_object_its_topic_exports():
-    exporters = _exporters()
-    checked = 0
-    for topic, pkg in exporters.items():
-        if not getattr(pkg, "EXPORT", True):
-            continue
-        for name in pkg.__all__:
-            assert name in wecode.__all__, f"{topic}.{name} missing from wecode.__all__"
-            assert getattr(wecode, name) is getattr(pkg, name), f"wecode.{name} is not {topic}'s"
-            checked += 1
-    assert checked > 150
-
-
 def test_one_name_one_meaning_across_topics():
     owners: dict[str, list[str]] = {}
     for topic, pkg in _exporters().items():
@@ -202,7 +189,7 @@ def test_vawt_does_not_import_hawt_and_airfoils_are_shared():
                 assert "hawt" not in (node.module or ""), path.name
     assert wecode.vawt.SymmetricLinearAirfoil.__mro__[1] is wecode.airfoils.LinearAirfoil
     assert wecode.LinearAirfoil is wecode.airfoils.LinearAirfoil
-    assert isinstance(wecode.s809_airfoil(), wecode.airfoils.AirfoilLike)
+    assert isinstance(wecode.hawt.s809_airfoil(), wecode.airfoils.AirfoilLike)
     with pytest.raises(TypeError, match="cd"):
         wecode.airfoils.check_airfoil(type("OnlyLift", (), {"cl": lambda self, a: a})())
 
@@ -214,28 +201,28 @@ def test_lift_slopes_carry_their_unit():
     # (3.137), per degree, and (3.165), per radian, give one lift curve
     alpha_deg = np.array([-4.0, 2.0, 7.0])
     np.testing.assert_allclose(
-        wecode.linear_lift_coefficient(alpha_deg, 0.0, foil.cl_alpha_per_deg),
+        wecode.airfoils.linear_lift_coefficient(alpha_deg, 0.0, foil.cl_alpha_per_deg),
         wecode.vawt.symmetric_lift_coefficient(np.radians(alpha_deg), foil.cl_alpha_per_rad),
         rtol=1e-14)
 
 
 def test_functions_returning_degrees_end_in_deg():
     # Eq. (3.114) and (3.113): degrees in, degrees out
-    assert wecode.section_pitch_deg(10.0, 4.0) == pytest.approx(6.0)
-    assert wecode.twist_from_section_pitch_deg(6.0, 2.0) == pytest.approx(4.0)
-    assert wecode.linear_twist_deg(1.0, 5.0, 2.0) == pytest.approx(8.0)
+    assert wecode.hawt.section_pitch_deg(10.0, 4.0) == pytest.approx(6.0)
+    assert wecode.hawt.twist_from_section_pitch_deg(6.0, 2.0) == pytest.approx(4.0)
+    assert wecode.hawt.linear_twist_deg(1.0, 5.0, 2.0) == pytest.approx(8.0)
 
 
 # ------------------------------------------------------------------ deprecated names
 @pytest.mark.parametrize("old, new, args, kwargs", [
-    ("wecode.rotor_torque_loads", "wecode.torque_from_coefficient", (0.05, 10.0, 20.0), {}),
+    ("wecode.rotor_torque_loads", "wecode.loads.torque_from_coefficient", (0.05, 10.0, 20.0), {}),
     ("wecode.vawt.rotor_torque", "wecode.vawt.torque_from_tangential_force",
      (2.0, 3.0, 4.0, 2), {}),
     ("wecode.vawt.linear_lift_coefficient", "wecode.vawt.symmetric_lift_coefficient",
      (0.05, 6.0), {}),
-    ("wecode.section_pitch", "wecode.section_pitch_deg", (10.0, 4.0), {}),
-    ("wecode.twist_from_section_pitch", "wecode.twist_from_section_pitch_deg", (6.0, 2.0), {}),
-    ("wecode.linear_twist", "wecode.linear_twist_deg", (1.0, 5.0, 2.0), {}),
+    ("wecode.hawt.section_pitch", "wecode.hawt.section_pitch_deg", (10.0, 4.0), {}),
+    ("wecode.hawt.twist_from_section_pitch", "wecode.hawt.twist_from_section_pitch_deg", (6.0, 2.0), {}),
+    ("wecode.hawt.linear_twist", "wecode.hawt.linear_twist_deg", (1.0, 5.0, 2.0), {}),
 ])
 def test_deprecated_aliases_warn_and_agree(old, new, args, kwargs):
     def get(dotted):

@@ -66,9 +66,9 @@ import importlib.metadata, json, pathlib
 import numpy as np
 import wecode
 
-facts = wecode.nrel_phase_vi_facts()
-rotor = wecode.nrel_phase_vi()
-measured = wecode.nrel_phase_vi_measured()
+facts = wecode.hawt.nrel_phase_vi_facts()
+rotor = wecode.hawt.nrel_phase_vi()
+measured = wecode.hawt.nrel_phase_vi_measured()
 sandia = wecode.vawt.sandia_5m_darrieus()
 print(json.dumps({
     "location": str(pathlib.Path(wecode.__file__).resolve()),

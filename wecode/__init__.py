@@ -1,53 +1,66 @@
 """wecode: a validated companion to *Wind Energy Explained* (Manwell, McGowan, Rogers, 2nd ed.).
 
 Sections 3.10-3.14 (rotor design and performance, the simplified method, drag and blade
-number, vertical axis rotors) and Chapter 4 up to the hinge-spring flap model.  Every numbered
-equation is findable by its number::
+number, vertical axis rotors) and Chapter 4 up to the hinge-spring flap model.
+
+The topic modules are the API, as in pvlib: :mod:`wecode.hawt`, :mod:`wecode.vawt`,
+:mod:`wecode.mechanics`, :mod:`wecode.vibrations`, :mod:`wecode.beams`, :mod:`wecode.loads`,
+:mod:`wecode.hinge_spring`, with :mod:`wecode.figures`, :mod:`wecode.derivations`,
+:mod:`wecode.validation` beside them (``wecode.hawt.Rotor``,
+``wecode.beams.myklestad_frequencies``).  This namespace keeps the cross-cutting names: every
+numbered equation is findable by its number, every figure by its::
 
     >>> import wecode
     >>> f = wecode.equation("3.145")
     >>> round(float(f(7.0, 3)), 4)
     0.5433
 
-``import wecode`` is light: pandas, matplotlib, sympy and scipy's submodules are imported when a
-function needs them, and :mod:`wecode.figures` and :mod:`wecode.derivations` on first access.
+``import wecode`` is light: the topic modules are loaded on first access (``lazy_loader``,
+SPEC 1), and pandas, matplotlib, sympy and scipy's submodules when a function needs them.
+The names that were here until 0.1.0 (``wecode.Rotor``, ...) still work for one release, with a
+:class:`DeprecationWarning` naming the new spelling (CHANGELOG.md lists them).
 """
-import importlib as _importlib
+import lazy_loader as _lazy_loader
 
-from ._errors import NoSolutionError  # noqa: F401
 from . import constants  # noqa: F401
-from . import airfoils  # noqa: F401
-from ._lazy import export as _export, resolve_lazy as _resolve_lazy
-from ._registry import (Equation, RegistryError, catalogue, equation,  # noqa: F401
-                        equation_info, implements)
-from ._topics import TOPICS as _TOPICS
-from . import errata  # noqa: F401
+from ._errors import NoSolutionError  # noqa: F401
+from ._registry import Equation, RegistryError, implements  # noqa: F401
+from .airfoils import Airfoil, AirfoilLike, DesignPoint, LinearAirfoil, check_airfoil  # noqa: F401
+from .constants import AIR_DENSITY, BETZ_LIMIT, GRAVITY  # noqa: F401
 
 __version__ = "0.1.0"  # the one place the version is written (pyproject.toml reads it)
 
-_PACKAGES = {name: _importlib.import_module(f"{__name__}.{name}") for name in _TOPICS}
-globals().update(_PACKAGES)
+_EAGER = ["Equation", "RegistryError", "implements", "NoSolutionError", "constants",
+          "AIR_DENSITY", "BETZ_LIMIT", "GRAVITY", "airfoils", "Airfoil", "AirfoilLike",
+          "DesignPoint", "LinearAirfoil", "check_airfoil"]
 
-#: Subpackages loaded on first access (they import matplotlib and sympy).
-_LAZY_SUBPACKAGES = ("figures", "derivations")
+#: The subpackages, loaded on first access.
+_SUBMODULES = ["hawt", "vawt", "mechanics", "vibrations", "beams", "loads", "hinge_spring",
+               "figures", "derivations", "validation", "errata"]
 
-_names = _export(globals(), [constants, airfoils]
-                 + [pkg for pkg in _PACKAGES.values() if pkg.EXPORT])
+_lazy_getattr, _lazy_dir, _lazy_all = _lazy_loader.attach(
+    __name__, submodules=_SUBMODULES,
+    submod_attrs={"_catalogue": ["equation", "equation_info", "catalogue"],
+                  "figures": ["figure"],
+                  "beams": ["MyklestadConvergenceError"],
+                  "vawt": ["NoMomentumSolutionError"]})
 
-__all__ = list(dict.fromkeys(
-    ["NoSolutionError", "Equation", "RegistryError", "catalogue", "equation", "equation_info",
-     "implements", "constants", "airfoils", "errata", "figures", "derivations"]
-    + [name for name, pkg in _PACKAGES.items() if not pkg.EXPORT]
-    + _names))
-del _names
+__all__ = sorted(set(_EAGER) | set(_lazy_all))
 
 
 def __getattr__(name):
-    # PEP 562: the heavy subpackages and the lazily built names (e.g. TABLE_3_4)
-    if name in _LAZY_SUBPACKAGES:
-        return _importlib.import_module(f"{__name__}.{name}")
-    return _resolve_lazy(globals(), name)
+    if name in _lazy_all:
+        return _lazy_getattr(name)
+    from ._moved import MOVED
+    if name not in MOVED:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    import importlib
+    import warnings
+    module, attr = MOVED[name].rsplit(".", 1)
+    warnings.warn(f"wecode.{name} is deprecated and will be removed in the next release; use "
+                  f"wecode.{MOVED[name]}", DeprecationWarning, stacklevel=2)
+    return getattr(importlib.import_module(f"{__name__}.{module}"), attr)
 
 
 def __dir__():
-    return sorted(set(globals()) | set(__all__))
+    return list(__all__)

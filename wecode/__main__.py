@@ -46,7 +46,7 @@ def _prog() -> str:
 
 
 def _equation(args) -> int:
-    from ._registry import equation_info
+    from ._catalogue import equation_info
 
     try:
         info = equation_info(args.number)
@@ -85,7 +85,7 @@ def _figure_kwargs(number: str, function, args) -> dict:
 
 
 def _figures_taking(keyword: str) -> list[str]:
-    from ._figures import available_figures, figure_info
+    from .figures import available_figures, figure_info
 
     return [n for n in available_figures()
             if keyword in inspect.signature(figure_info(n).function).parameters]
@@ -97,7 +97,7 @@ def _figure(args) -> int:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from ._figures import figure_info
+    from .figures import figure_info
 
     try:
         info = figure_info(args.number)
@@ -131,8 +131,8 @@ def _figure(args) -> int:
 
 
 def _list(args) -> int:
-    from ._figures import available_figures, figure_info
-    from ._registry import catalogue
+    from .figures import available_figures, figure_info
+    from ._catalogue import catalogue
 
     if args.what == "figures":
         for n in available_figures():

@@ -20,7 +20,12 @@ is the code that runs inside the solvers.
 
 Nothing is tracked at run time.  The test suite finds out which registered equations a test
 executes by watching the code objects of the registered functions and kernels
-(``tests/conftest.py``, with :func:`code_objects`).
+(``tests/conftest.py``, with :func:`wecode._catalogue.code_objects`).
+
+This module is a leaf of the import graph: every topic imports it to register its equations.
+The look-ups that need every topic loaded (:func:`wecode.equation`,
+:func:`wecode.equation_info`, :func:`wecode.catalogue`) live above the topics, in
+:mod:`wecode._catalogue`.
 """
 from __future__ import annotations
 
@@ -29,15 +34,8 @@ import inspect
 import re
 from typing import Callable
 
-__all__ = ["Equation", "RegistryError", "implements", "equation", "equation_info",
-           "catalogue", "code_objects", "equation_sort_key"]
-
-def _sections() -> tuple:
-    # (first, last, section number, section title), from the headings of the textbook; each topic
-    # declares its own (``SECTIONS`` in wecode/<topic>/__init__.py)
-    from ._topics import sections
-    return sections()
-
+__all__ = ["Equation", "RegistryError", "implements", "CATALOGUE", "equation_sort_key",
+           "registered"]
 
 def _numbers() -> list[str]:
     nums = [f"3.{i}" for i in range(110, 179)]
@@ -54,19 +52,16 @@ def equation_sort_key(number: str) -> tuple[int, int, str]:
     return int(m.group(1)), int(m.group(2)), m.group(3)
 
 
-def _section_of(number: str) -> tuple[str, str]:
-    k = equation_sort_key(number)[:2]
-    for first, last, sec, title in _sections():
-        if equation_sort_key(first)[:2] <= k <= equation_sort_key(last)[:2]:
-            return sec, title
-    raise KeyError(number)
-
-
 CATALOGUE: tuple[str, ...] = tuple(_numbers())
 
 
-class RegistryError(RuntimeError):
-    """An equation number registered twice, or a number that is not in the textbook."""
+class RegistryError(ValueError):
+    """An equation (or figure) number registered twice, or a number that is not in the textbook.
+
+    A mistake in the package's own declarations, so a :class:`ValueError` (bad input to
+    :func:`implements`), not a :class:`RuntimeError`: only :class:`wecode.NoSolutionError` and
+    its subclasses are run-time failures (the error policy, README).
+    """
 
 
 @dataclasses.dataclass(frozen=True)
@@ -150,75 +145,6 @@ def implements(number: str, title: str, latex: str, *,
     return decorate
 
 
-def _import_all() -> None:
-    # Importing the package imports every topic module, which registers its equations.
-    import wecode  # noqa: F401
-
-
-def equation_info(number: str) -> Equation:
-    """The :class:`Equation` record for ``number`` (implemented or not).
-
-    Raises
-    ------
-    KeyError
-        If ``number`` is not a numbered equation of the textbook (Sections 3.10-3.14, Chapter 4).
-    """
-    _import_all()
-    number = str(number).strip().strip("()")
-    if number in _IMPLEMENTED:
-        eq = _IMPLEMENTED[number]
-        if not eq.section:
-            sec, title = _section_of(number)
-            eq = _IMPLEMENTED[number] = dataclasses.replace(eq, section=sec, section_title=title)
-        return eq
-    if number not in CATALOGUE:
-        raise KeyError(
-            f"no equation {number!r} in Sections 3.10-3.14 or Chapter 4 of the textbook: "
-            f"wecode covers 3.110-3.178, 4.1-4.32, 4.33a, 4.33b and 4.34-4.76")
-    sec, title = _section_of(number)
-    return Equation(number, sec, title)
-
-
-def equation(number: str) -> Callable:
-    """Return the function that implements equation ``number`` of the book.
-
-    >>> import wecode
-    >>> wecode.equation("3.145").__name__
-    'wilson_max_power_coefficient'
-
-    Raises
-    ------
-    KeyError
-        If the number is not in the textbook, or is in it but not implemented yet.
-    """
-    info = equation_info(number)
-    if info.function is None:
-        raise KeyError(f"equation {info.number} (Section {info.section}) is not implemented yet")
-    return info.function
-
-
-def catalogue() -> list[Equation]:
-    """Every numbered equation of the textbook, in order, implemented or not."""
-    return [equation_info(n) for n in CATALOGUE]
-
-
-def _code_of(func) -> object | None:
-    func = inspect.unwrap(func)
-    func = getattr(func, "__func__", func)          # a staticmethod or classmethod
-    return getattr(func, "__code__", None)
-
-
-def code_objects() -> dict[object, tuple[str, ...]]:
-    """The code objects of every registered function and kernel, with the numbers each computes.
-
-    For tests: a profiler that sees one of these code objects run knows that the registered
-    equations it maps to were executed (``tests/conftest.py``).
-    """
-    _import_all()
-    codes: dict[object, set[str]] = {}
-    for number, eq in _IMPLEMENTED.items():
-        for f in (eq.function, eq.kernel):
-            code = _code_of(f) if f is not None else None
-            if code is not None:
-                codes.setdefault(code, set()).add(number)
-    return {code: tuple(sorted(numbers)) for code, numbers in codes.items()}
+def registered() -> dict[str, Equation]:
+    """The equations registered so far, by number (those of the topics imported until now)."""
+    return _IMPLEMENTED

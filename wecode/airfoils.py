@@ -118,7 +118,7 @@ class Airfoil:
     Notes
     -----
     Outside the table the end values are held (``numpy.interp``).  Tables that cover
-    −180° to 180° (such as :func:`wecode.s809_airfoil`) are needed when a rotor is analysed down to
+    −180° to 180° (such as :func:`wecode.hawt.s809_airfoil`) are needed when a rotor is analysed down to
     λ → 0, where the angle of attack approaches 90°.
     """
 

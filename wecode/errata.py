@@ -1,43 +1,28 @@
 """Errata: printed equations of the textbook that fail an independent check.
 
 Each topic keeps its entries in ``wecode/<topic>/errata.py`` as a list ``ERRATA`` of
-:class:`Erratum`; :func:`all_errata` collects them in equation order for the book's errata page.
+:class:`Erratum` (:mod:`wecode._errata`); :func:`all_errata` collects them in equation order
+for the book's errata page.
 """
 from __future__ import annotations
 
-import dataclasses
+from ._errata import Erratum
+from ._registry import equation_sort_key
+from .beams import errata as _beams
+from .hawt import errata as _hawt
+from .hinge_spring import errata as _hinge_spring
+from .loads import errata as _loads
+from .mechanics import errata as _mechanics
+from .vawt import errata as _vawt
+from .vibrations import errata as _vibrations
 
 __all__ = ["Erratum", "all_errata"]
 
-@dataclasses.dataclass(frozen=True)
-class Erratum:
-    """One printed equation that fails a check.
-
-    Attributes
-    ----------
-    number : str
-        Equation number, e.g. ``"3.139"``.
-    printed : str
-        What the book prints (LaTeX, without ``$``), as far as the extraction shows it.
-    correct : str
-        What is right, as wecode implements it (LaTeX, without ``$``).
-    shown_by : str
-        How it was shown: the derivation or test, named so a reader can run it.
-    note : str
-        Anything else the reader should know (may be empty).
-    """
-
-    number: str
-    printed: str
-    correct: str
-    shown_by: str
-    note: str = ""
+#: Every topic's errata module, in the book's order (:data:`wecode._topics.TOPICS`).
+_TOPIC_ERRATA = (_hawt, _vawt, _mechanics, _vibrations, _beams, _loads, _hinge_spring)
 
 
 def all_errata() -> list[Erratum]:
     """Every erratum of every topic, in equation order."""
-    from ._registry import equation_sort_key
-    from ._topics import topic_submodules
-
-    entries: list[Erratum] = [e for mod in topic_submodules("errata") for e in mod.ERRATA]
+    entries: list[Erratum] = [e for mod in _TOPIC_ERRATA for e in mod.ERRATA]
     return sorted(entries, key=lambda e: equation_sort_key(e.number))

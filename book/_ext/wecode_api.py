@@ -2,10 +2,11 @@
 
 At ``builder-inited`` it writes one reStructuredText page per topic into ``book/api/`` (the
 pages listed under ``book/api/index`` in ``_toc.yml``; the files are generated and ignored by
-git).  Every name of ``wecode.__all__``, ``wecode.vawt.__all__``, ``wecode.derivations.__all__``
-and the public names of ``wecode.figures`` gets an autodoc entry (numpydoc renders the
-docstrings), grouped by topic as the chapters are and, inside a topic, by the module that
-defines it.  A renamed or added function therefore appears at the next build.
+git).  Every name of each topic module's ``__all__`` (``wecode.hawt.Rotor``: the topic modules
+are the API), of ``wecode.__all__`` (the cross-cutting names: ``wecode.equation``, the errors,
+the airfoils, the constants), ``wecode.derivations.__all__`` and ``wecode.figures.__all__`` gets
+an autodoc entry (numpydoc renders the docstrings), grouped by topic as the chapters are and,
+inside a topic, by the module that defines it.  A renamed or added function therefore appears at the next build.
 
 Two kinds of links join the reference and the chapters; both are read from the sources, so
 no page has to be edited by hand:
@@ -37,8 +38,7 @@ from sphinx import addnodes
 API_DIR = "book/api"
 
 #: The topic pages: (page, title, package, chapter page docname).  Every exported name lands on
-#: the page of the subpackage whose ``__all__`` holds it; the rest of ``wecode.__all__`` on
-#: "package".
+#: the page of the subpackage whose ``__all__`` holds it; ``wecode.__all__`` on "package".
 TOPICS = [
     ("hawt", "Horizontal axis rotors (Sections 3.10-3.13)", "wecode.hawt", "book/hawt/index"),
     ("vawt", "Vertical axis rotors (Section 3.14)", "wecode.vawt", "book/vawt/index"),
@@ -55,6 +55,10 @@ TOPICS = [
     ("package", "Equations, constants, errors and errata", "wecode", None),
 ]
 
+#: Modules of wecode's namespace documented on their own pages (the topic modules, the figures
+#: and derivations; the validation cases on the book's validation page).
+_OWN_PAGES = {package for _, _, package, _ in TOPICS if package != "wecode"} | {"wecode.validation"}
+
 # Type names of other libraries (no inventory offline) and of the standard library's typing
 # helpers that autodoc writes into signatures and attribute types.
 NITPICK_IGNORE_REGEX = [
@@ -69,7 +73,7 @@ NITPICK_IGNORE_REGEX = [
 
 @dataclasses.dataclass
 class Entry:
-    name: str          # documented full name, e.g. "wecode.design_rotor"
+    name: str          # documented full name, e.g. "wecode.hawt.design_rotor"
     obj: Any
     kind: str          # "function", "class", "data", "module"
     module: str        # defining module, for grouping
@@ -98,9 +102,9 @@ def _kind(obj) -> str:
 def _defining_module(obj, name: str, candidates: list[str]) -> str:
     """The module that defines ``obj`` (data: the first candidate module whose __all__ has it)."""
     if not inspect.ismodule(obj) and (inspect.isclass(obj) or callable(obj)):
-        mod = getattr(inspect.unwrap(obj), "__module__", None)
-        if mod:
-            return mod
+mod = getattr(inspect.unwrap(obj), "__module__", None)
+if mod:
+return mod
     found = [m for m in candidates + _submodules("wecode")
              if sys.modules.get(m) is not None and getattr(sys.modules[m], name, None) is obj
              and name in getattr(sys.modules[m], "__all__", ())
@@ -116,30 +120,24 @@ def collect() -> Catalogue:
     import wecode
     import wecode.derivations
     import wecode.figures
-    import wecode.vawt
 
-    topic_of: dict[str, str] = {}
-    for page, _, package, _ in TOPICS:
-        if package not in ("wecode", "wecode.figures", "wecode.derivations", "wecode.vawt"):
-            pkg = importlib.import_module(package)
-            for n in pkg.__all__:
-                if getattr(pkg, n) is getattr(wecode, n, None):
-                    topic_of.setdefault(n, page)
-
+    # The cross-cutting names of wecode's own namespace (equation, the errors, the airfoils,
+    # the constants) come first and are documented once, as wecode.X; every topic's names are
+    # documented under the topic module, wecode.<topic>.X (the topic modules are the API), except
+    # an object that is already documented as wecode.X (e.g. wecode.hawt.Airfoil is
+    # wecode.Airfoil).
     raw: list[tuple[str, str, Any]] = []                     # (page, full name, object)
-    for n in dict.fromkeys(wecode.__all__):
-        raw.append((topic_of.get(n, "package"), f"wecode.{n}", getattr(wecode, n)))
-    # A name exported by two topics is wecode.X for one of them only (the later import wins);
-    # the other topic's object is documented under its own package, e.g. wecode.hawt.X.
+    for n in wecode.__all__:
+        raw.append(("package", f"wecode.{n}", getattr(wecode, n)))
+    top = {id(obj) for _, _, obj in raw if not isinstance(obj, (int, float))}
     for page, _, package, _ in TOPICS:
-        if package in ("wecode", "wecode.figures", "wecode.derivations", "wecode.vawt"):
+        if package in ("wecode", "wecode.figures", "wecode.derivations"):
             continue
         pkg = importlib.import_module(package)
         for n in pkg.__all__:
-            if getattr(pkg, n) is not getattr(wecode, n, None):
-                raw.append((page, f"{package}.{n}", getattr(pkg, n)))
-    for n in wecode.vawt.__all__:
-        raw.append(("vawt", f"wecode.vawt.{n}", getattr(wecode.vawt, n)))
+            obj = getattr(pkg, n)
+            if id(obj) not in top:
+                raw.append((page, f"{package}.{n}", obj))
     fig_names = getattr(wecode.figures, "__all__", None) or sorted(
         n for n in dir(wecode.figures) if not n.startswith("_")
         and not inspect.ismodule(getattr(wecode.figures, n)))
@@ -154,8 +152,7 @@ def collect() -> Catalogue:
     packages = {page: package for page, _, package, _ in TOPICS}
     for page, full, obj in raw:
         kind = _kind(obj)
-        if kind == "module" and page == "package" and full in (
-                "wecode.vawt", "wecode.figures", "wecode.derivations"):
+        if kind == "module" and page == "package" and full in _OWN_PAGES:
             names.add(full)               # these modules have their own pages
             continue
         candidates = _submodules(packages[page]) if page != "package" else []
@@ -163,7 +160,7 @@ def collect() -> Catalogue:
                                                                 candidates)
         pages[page].setdefault(module, []).append(Entry(full, obj, kind, module))
         names.add(full)
-        if kind != "data" or not isinstance(obj, (int, float)):
+if kind != "data" or not isinstance(obj, (int, float)):
             by_id.setdefault(id(obj), full)
     # A module on the package page documents only what is not documented elsewhere.
     for groups in pages.values():
@@ -174,8 +171,8 @@ def collect() -> Catalogue:
                                  if id(getattr(e.obj, n)) not in by_id
                                  or by_id[id(getattr(e.obj, n))] == f"{e.name}.{n}"]
                     for n in e.members:
-                        names.add(f"{e.name}.{n}")
-                        by_id.setdefault(id(getattr(e.obj, n)), f"{e.name}.{n}")
+names.add(f"{e.name}.{n}")
+by_id.setdefault(id(getattr(e.obj, n)), f"{e.name}.{n}")
     out = {}
     for page, groups in pages.items():
         out[page] = [(_group_title(mod), mod, entries) for mod, entries in groups.items()]
@@ -234,7 +231,7 @@ def _resolve(path: str):
 
 def names_used(code: str, cat: Catalogue) -> list[str]:
     """Documented names that a chapter's code uses, in order of first use."""
-    from wecode._figures import figure_info
+    from wecode.figures import figure_info
 
     found: list[str] = []
 
@@ -326,7 +323,7 @@ def _data_directive(entry: Entry) -> list[str]:
                      if type(obj).__module__ != "builtins" else f"   :type: {type(obj).__name__}")
     lines.append("")
     doc = _data_doc(entry) or f"A {type(obj).__name__} of the package."
-    lines += ["   " + line if line else "" for line in doc.splitlines()]
+lines += ["   " + line if line else "" for line in doc.splitlines()]
     return lines
 
 
@@ -349,23 +346,25 @@ _INTRO = {
                "options of the command line are the keyword arguments below).",
     "derivations": "Each function derives closed forms with sympy and returns the expressions, "
                    "so that the chapters can show them and the tests can assert them.",
-    "package": "The registry that finds an equation's function by its number, the constants "
-               "every topic shares, the one error hierarchy and the errata.",
+    "package": "The names of ``wecode`` itself, which every topic shares: the registry that "
+               "finds an equation's function (and a figure) by its number, the constants, the "
+               "one error hierarchy, the airfoils and the errata.  Everything else lives in "
+               "its topic module (``wecode.hawt.Rotor``, ``wecode.beams.myklestad_modes``).",
 }
 
 
 def page_text(page: str, title: str, package: str, chapter: str | None,
               groups: list[tuple[str, str, list[Entry]]]) -> str:
-    out = [".. This page is generated by book/_ext/wecode_api.py from the package's __all__;",
+out = [".. This page is generated by book/_ext/wecode_api.py from the package's __all__;",
            "   edit the docstrings, not this file.", "", f".. _api-{page.replace('_', '-')}:", "",
-           _underline(title, "="), ""]
-    if page in ("vawt", "figures", "derivations"):
+_underline(title, "="), ""]
+if page in ("vawt", "figures", "derivations"):
         out += [f".. automodule:: {package}", "   :no-members:", "",
                 ".. py:currentmodule:: None", ""]
-    if chapter:
+if chapter:
         out += [f"The chapter: :doc:`/{chapter}`.  Every name here is importable from "
-                f"``{'wecode.vawt' if page == 'vawt' else 'wecode'}``.", ""]
-    if page in _INTRO:
+                f"``{package}`` (``{package}.NAME``).", ""]
+if page in _INTRO:
         out += [_INTRO[page], ""]
     out += [".. contents:: On this page", "   :local:", "   :depth: 1", ""]
     for group_title, module, entries in groups:
@@ -417,8 +416,9 @@ def _process_docstring(app, what, name, obj, options, lines) -> None:
     """Add the equations, the figure and the chapter pages of an entry after its summary."""
     if not _STATE or what not in ("function", "class", "method"):
         return
-    from wecode._figures import _FIGURES
-    from wecode._registry import equation_info
+    from wecode.figures import registered_figures
+    _FIGURES = registered_figures()
+    from wecode import equation_info
 
     src: Sources = _STATE["sources"]
     extra: list[str] = []

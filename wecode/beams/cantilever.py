@@ -142,8 +142,15 @@ def cantilever_mode_shape(mode, x_over_L):
     return scalar_or_array(y)
 
 
+def _beam_frequency_parameter(w, ei, rho, L):
+    """Kernel of (4.30), unchecked (see :func:`beam_frequency_parameter`)."""
+    result = (rho * w**2 * L**4 / ei) ** 0.25
+    return result
+
+
 @implements("4.30", "Frequency parameter of a uniform beam from its natural frequency",
-            r"(\beta L)_i^4 = \frac{\tilde\rho\,\omega_i^2 L^4}{EI}")
+            r"(\beta L)_i^4 = \frac{\tilde\rho\,\omega_i^2 L^4}{EI}",
+            kernel=_beam_frequency_parameter)
 def beam_frequency_parameter(omega, EI, mass_per_length, length):
     r"""Dimensionless frequency parameter βL of a uniform beam, Eq. (4.30) (corrected).
 
@@ -172,8 +179,7 @@ def beam_frequency_parameter(omega, EI, mass_per_length, length):
     ei = check_positive("EI", EI)
     rho = check_positive("mass_per_length", mass_per_length)
     L = check_positive("length", length)
-    result = (rho * w**2 * L**4 / ei) ** 0.25
-    return scalar_or_array(result)
+    return scalar_or_array(_beam_frequency_parameter(w, ei, rho, L))
 
 
 @implements("4.31", "Natural frequencies of the uniform cantilever",

@@ -1,5 +1,5 @@
 """Errata of Section 4.3.2.2 (uniform cantilever and Myklestad method)."""
-from ..errata import Erratum
+from .._errata import Erratum
 
 ERRATA = [
     Erratum(

@@ -46,7 +46,7 @@ def figure_4_3_fan_plot(max_rpm: float = 60.0, n_speeds: int = 61, n_masses: int
     """Flapwise frequencies of the example blade against rotor speed, with 1P, 2P, 3P.
 
     The blade is :data:`EXAMPLE_BLADE`, lumped into ``n_masses`` stations; the frequencies
-    come from :func:`wecode.myklestad_frequencies` for all rotor speeds at once.  Where a
+    come from :func:`wecode.beams.myklestad_frequencies` for all rotor speeds at once.  Where a
     frequency curve crosses a per-rev line, excitation at that multiple of the rotor speed
     can resonate with the mode.
 

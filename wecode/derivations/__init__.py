@@ -5,12 +5,22 @@ so that the book can show them and the tests can assert them.  One module per to
 that topic's ``DERIVATIONS``.  Importing this package imports sympy, so ``import wecode`` does
 not: ``wecode.derivations`` is loaded on first access.
 """
-import importlib as _importlib
+from . import betz as _betz
+from . import simplified_method as _simplified_method
+from . import vawt as _vawt
+from . import mechanics as _mechanics
+from . import vibrations as _vibrations
+from . import beams as _beams
+from . import loads as _loads
+from . import hinge_spring as _hinge_spring
+from .betz import *  # noqa: F401,F403
+from .simplified_method import *  # noqa: F401,F403
+from .vawt import *  # noqa: F401,F403
+from .mechanics import *  # noqa: F401,F403
+from .vibrations import *  # noqa: F401,F403
+from .beams import *  # noqa: F401,F403
+from .loads import *  # noqa: F401,F403
+from .hinge_spring import *  # noqa: F401,F403
 
-from .._lazy import export as _export
-from .._topics import derivation_modules as _derivation_modules
-
-_MODULES = tuple(_importlib.import_module(f"{__name__}.{name}") for name in _derivation_modules())
-globals().update({mod.__name__.rsplit(".", 1)[1]: mod for mod in _MODULES})
-
-__all__ = _export(globals(), _MODULES)
+__all__ = (_betz.__all__ + _simplified_method.__all__ + _vawt.__all__ + _mechanics.__all__
+           + _vibrations.__all__ + _beams.__all__ + _loads.__all__ + _hinge_spring.__all__)

@@ -1,14 +1,73 @@
 """The book's figures, one function each, returning a matplotlib Figure.
 
-``wecode.figures.figure("3.33")`` draws Figure 3.33; ``available_figures()`` lists what is
-implemented.  Each topic's figures live in ``wecode/<topic>/figures.py``; this package collects
-them from every topic of ``wecode._topics.TOPICS``.  Importing it imports matplotlib, so
-``import wecode`` does not: ``wecode.figures`` is loaded on first access.
+``wecode.figures.figure("3.33")`` (also ``wecode.figure("3.33")``) draws Figure 3.33;
+``available_figures()`` lists what is implemented.  Each topic's figures live in
+``wecode/<topic>/figures.py``, registered with :func:`wecode._figures.register_figure`; this
+package imports them all (plainly: it sits above the topics in the import graph) and re-exports
+their figure functions.  Importing it imports matplotlib, so ``import wecode`` does not:
+``wecode.figures`` is loaded on first access.
 """
-from .._figures import (FigureInfo, available_figures, figure, figure_info,  # noqa: F401
-                        register_figure, save_figure)
-from .._lazy import export as _export
-from .._topics import topic_submodules as _topic_submodules
+import pathlib
+
+from .._figures import FigureInfo, register_figure, registered_figures
+from ..hawt import figures as _hawt_figures
+from ..hawt import figures_phase_vi as _hawt_figures_phase_vi
+from ..vawt import figures as _vawt_figures
+from ..mechanics import figures as _mechanics_figures
+from ..vibrations import figures as _vibrations_figures
+from ..beams import figures as _beams_figures
+from ..loads import figures as _loads_figures
+from ..hinge_spring import figures as _hinge_spring_figures
+from ..hawt.figures import *  # noqa: F401,F403
+from ..hawt.figures_phase_vi import *  # noqa: F401,F403
+from ..vawt.figures import *  # noqa: F401,F403
+from ..mechanics.figures import *  # noqa: F401,F403
+from ..vibrations.figures import *  # noqa: F401,F403
+from ..beams.figures import *  # noqa: F401,F403
+from ..loads.figures import *  # noqa: F401,F403
+from ..hinge_spring.figures import *  # noqa: F401,F403
 
 __all__ = (["FigureInfo", "available_figures", "figure", "figure_info", "register_figure",
-            "save_figure"] + _export(globals(), _topic_submodules("figures")))
+            "save_figure"]
+           + _hawt_figures.__all__ + _hawt_figures_phase_vi.__all__ + _vawt_figures.__all__ + _mechanics_figures.__all__ + _vibrations_figures.__all__ + _beams_figures.__all__ + _loads_figures.__all__ + _hinge_spring_figures.__all__)
+
+
+def figure_info(number: str) -> FigureInfo:
+    """The :class:`FigureInfo` of figure ``number``; ``KeyError`` with the known numbers."""
+    number = str(number).strip()
+    figures = registered_figures()
+    if number not in figures:
+        known = ", ".join(available_figures())
+        raise KeyError(f"no figure {number!r}; implemented figures: {known}")
+    return figures[number]
+
+
+def figure(number: str, **kwargs):
+    """Draw figure ``number`` (``"3.33"``) and return the matplotlib Figure."""
+    return figure_info(number).function(**kwargs)
+
+
+def _sort_key(number: str):
+    parts = number.replace("-", ".").split(".")
+    return tuple((0, int(p), "") if p.isdigit() else (1, 0, p) for p in parts)
+
+
+def available_figures() -> list[str]:
+    """Numbers of all registered figures, in book order."""
+    return sorted(registered_figures(), key=_sort_key)
+
+
+def save_figure(number: str, path: str | pathlib.Path, dpi: int = 150) -> pathlib.Path:
+    """Draw figure ``number`` and write it to ``path`` (png, svg or pdf, by suffix)."""
+    import matplotlib.pyplot as plt
+
+    path = pathlib.Path(path)
+    suffix = path.suffix.lower().lstrip(".")
+    if suffix not in {"png", "svg", "pdf"}:
+        raise ValueError(f"output file must end in .png, .svg or .pdf, got {path.name!r}")
+    fig = figure(number)
+    try:
+        fig.savefig(path, dpi=dpi, bbox_inches="tight")
+    finally:
+        plt.close(fig)
+    return path

@@ -3,7 +3,7 @@
 The airfoil interface and classes (:class:`~wecode.airfoils.Airfoil`,
 :class:`~wecode.airfoils.LinearAirfoil`, Eqs. (3.137)-(3.138)) live in :mod:`wecode.airfoils`,
 shared with the VAWT models; they are re-exported here.  The S809 table of the NREL Phase VI
-rotor is :func:`wecode.s809_airfoil` (in :mod:`wecode.hawt.phase_vi`).
+rotor is :func:`wecode.hawt.s809_airfoil` (in :mod:`wecode.hawt.phase_vi`).
 
 References
 ----------

@@ -630,7 +630,7 @@ class Rotor:
     >>> import numpy as np, wecode
     >>> foil = wecode.LinearAirfoil(0.368, 0.0942, 0.00994, 0.000259, 0.0001055)
     >>> r = np.linspace(0.75, 4.75, 9)
-    >>> rotor = wecode.Rotor(5.0, 3, r, 0.3, 10 * (1 - r / 5), foil)
+    >>> rotor = wecode.hawt.Rotor(5.0, 3, r, 0.3, 10 * (1 - r / 5), foil)
     >>> bool(0 < rotor.cp(7.0) < 16 / 27)
     True
     """

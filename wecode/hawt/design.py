@@ -29,10 +29,6 @@ __all__ = ["local_speed_ratio", "optimum_relative_wind_angle", "optimum_chord",
            "suggested_blade_number", "element_midpoints", "RotorDesign", "design_rotor"]
 
 
-#: Public names built on first access (pandas is imported then), by ``__getattr__`` below.
-__lazy__ = ("TABLE_3_4",)
-
-
 @functools.lru_cache(maxsize=None)
 def _table_3_4():
     # TABLE_3_4: Table 3.4 of the book, suggested blade number B for design tip speed ratio λ

@@ -1,5 +1,5 @@
 """Errata of Sections 3.10-3.13 found by wecode's checks."""
-from ..errata import Erratum
+from .._errata import Erratum
 
 ERRATA = [
     Erratum(

@@ -150,7 +150,7 @@ def figure_3_34(tsr=None, lift_to_drag=(np.inf, 100.0, 50.0, 25.0), blades=3):
 def example_design(linearize=False, *, tsr=7.0, blades=3, radius=5.0, hub_radius=0.5,
                    n_elements=20):
     """The worked example of Section 3.10: λ = 7, B = 3, R = 5 m, hub 0.5 m, 20 elements,
-    S809 (FAST table), designed by :func:`wecode.design_rotor`.
+    S809 (FAST table), designed by :func:`wecode.hawt.design_rotor`.
 
     The keywords change the design inputs; the linear blade (``linearize``) is fitted over
     50 % to 90 % of the radius (2.5 m to 4.5 m for the example).

@@ -13,7 +13,7 @@ wind tunnel in 2000; its measurements were the basis of the blind comparison of 
   inboard tables raised for stall delay, the root cylinder, and the measured OSU S809 table;
 * the measured mean low-speed shaft torque (one Sequence S point, six Sequence H points).
 
-:func:`nrel_phase_vi` builds the :class:`wecode.Rotor` with one of several airfoil
+:func:`nrel_phase_vi` builds the :class:`wecode.hawt.Rotor` with one of several airfoil
 treatments (:data:`POLAR_TREATMENTS`), and :func:`nrel_phase_vi_measured` returns the
 measurements.
 
@@ -138,7 +138,7 @@ def read_polar_csv(path) -> pd.DataFrame:
 
 
 def _checked_polar(frame: pd.DataFrame, name: str) -> pd.DataFrame:
-    """``frame`` if its columns pass :func:`wecode.check_polar`; else a ValueError naming the file."""
+    """``frame`` if its columns pass :func:`wecode.airfoils.check_polar`; else a ValueError naming the file."""
     try:
         check_polar(frame["alpha_deg"], frame["cl"], frame["cd"])
     except ValueError as err:
@@ -213,7 +213,7 @@ def nrel_phase_vi_polar(name: str) -> pd.DataFrame:
         thousandths where stall delay was applied), ``"cylinder"``, ``"osu"`` (the measured
         OSU table, −20.1° to 26.2°: ``cd`` is the wake-rake drag where measured and the
         pressure drag elsewhere, see ``cd_source``) or ``"osu-viterna"`` (that table extended
-        to ±180° by :func:`wecode.extend_polar_viterna` with AR = 11).
+        to ±180° by :func:`wecode.hawt.extend_polar_viterna` with AR = 11).
 
     Returns
     -------
@@ -264,7 +264,7 @@ def s809_airfoil() -> Airfoil:
 
     OSU measurements at Re = 0.75e6 (NREL/TP-442-7817 Appendix B) extended beyond stall by the
     Viterna method, as distributed with FAST (CertTest/UAE_VI, ``Mod_S809_Outboard.dat``).  It is
-    the Phase VI outboard table, ``wecode.nrel_phase_vi_airfoil("outboard")``, read from
+    the Phase VI outboard table, ``wecode.hawt.nrel_phase_vi_airfoil("outboard")``, read from
     ``wecode/data/nrel_phase_vi/s809_outboard.csv`` (provenance in that folder's
     ``PROVENANCE.md``).  A model input, not a measurement.
     """
@@ -316,7 +316,7 @@ def nrel_phase_vi_airfoils(polars: str = "fast") -> list:
 
 
 def nrel_phase_vi(polars: str = "fast"):
-    """The NREL Phase VI rotor as a :class:`wecode.Rotor`, as tested at NASA Ames (upwind).
+    """The NREL Phase VI rotor as a :class:`wecode.hawt.Rotor`, as tested at NASA Ames (upwind).
 
     Two blades, tip radius 5.029 m, hub radius 0.432 m, the 21 elements of the FAST model
     (:func:`nrel_phase_vi_blade`, with FAST's element spans ``dr_m`` as the widths of the
@@ -331,7 +331,7 @@ def nrel_phase_vi(polars: str = "fast"):
 
     Returns
     -------
-    wecode.Rotor
+    wecode.hawt.Rotor
         Use ``rotor.operating_point(wind_speed, 71.9)`` for the torque [N·m], power and thrust.
     """
     facts = _facts()
@@ -390,7 +390,7 @@ def unsteady_time_scales(r, chord, rotor_speed_rpm, diameter, wind_speed):
 
 
 #: The modelling choices of Figure 3.35: key -> (label, polars, tip_loss, solver).  ``solver``
-#: is ``"robust"`` (the production Method 2 solver of ``wecode.Rotor.solve``) or
+#: is ``"robust"`` (the production Method 2 solver of ``wecode.hawt.Rotor.solve``) or
 #: ``"fixed-point"`` (the book's iteration of Method 2, the reference algorithm).
 PHASE_VI_MODELS = {
     "fast": ("FAST element-wise tables (stall delay inboard)", "fast", True, "robust"),

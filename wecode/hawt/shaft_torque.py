@@ -1,8 +1,8 @@
-"""Dimensional shaft torque and power of a :class:`wecode.Rotor` (deprecated module functions).
+"""Dimensional shaft torque and power of a :class:`wecode.hawt.Rotor` (deprecated module functions).
 
-The rotor's dimensional outputs are :meth:`wecode.Rotor.operating_point` (wind speed, rotor
+The rotor's dimensional outputs are :meth:`wecode.hawt.Rotor.operating_point` (wind speed, rotor
 speed and pitch in; tip speed ratio, torque, power, thrust, C_P, C_T and convergence out, as
-a ``wecode.OperatingPoint`` with ``to_frame()``), with the thin shortcuts
+a ``wecode.hawt.OperatingPoint`` with ``to_frame()``), with the thin shortcuts
 ``rotor.torque(...)``, ``rotor.power(...)`` and ``rotor.operating_points(...)``:
 
 .. math::

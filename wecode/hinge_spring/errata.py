@@ -1,5 +1,5 @@
 """Errata of Section 4.4.2 (the linearized hinge-spring blade model)."""
-from ..errata import Erratum
+from .._errata import Erratum
 
 ERRATA = [
     Erratum(

@@ -167,7 +167,7 @@ def figure_4_4_frequency_vs_speed(match_speed=3.0, blade=None, n_stations=100):
     """Rotating flap frequency: hinge–spring model against Myklestad's method.
 
     The model's e and K_β/I_b are found from the first flap frequencies that Myklestad's
-    method (``wecode.myklestad_frequencies``, ``n_stations`` lumped masses) gives at rest and
+    method (``wecode.beams.myklestad_frequencies``, ``n_stations`` lumped masses) gives at rest and
     at ``match_speed``; the Rayleigh–Ritz solution
     :func:`rotating_cantilever_flap_frequencies` is drawn as an independent check.
 

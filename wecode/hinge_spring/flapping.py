@@ -36,6 +36,7 @@ import dataclasses
 
 import numpy as np
 
+from .._errors import NoSolutionError
 from .._registry import implements
 from ..constants import GRAVITY
 from .._validation import (as_float_array, check_nonnegative, check_positive,
@@ -66,8 +67,13 @@ def _offset(e):
 # Blade inertia and natural frequencies, (4.48)-(4.60)
 # ----------------------------------------------------------------------------------------
 
+def _nonrotating_flap_frequency(k, i):
+    """Kernel of (4.49), unchecked (see :func:`nonrotating_flap_frequency`)."""
+    return np.sqrt(k / i)
+
+
 @implements("4.49", "Non-rotating flap natural frequency of the hinge-spring blade",
-            r"\omega_{NR} = \sqrt{K_\beta/I_b}")
+            r"\omega_{NR} = \sqrt{K_\beta/I_b}", kernel=_nonrotating_flap_frequency)
 def nonrotating_flap_frequency(spring_constant, flap_inertia):
     r"""Non-rotating flap natural frequency, Eq. (4.49): :math:`\omega_{NR}=\sqrt{K_\beta/I_b}`.
 
@@ -85,11 +91,22 @@ def nonrotating_flap_frequency(spring_constant, flap_inertia):
     """
     k = check_nonnegative("spring_constant", spring_constant)
     i = check_positive("flap_inertia", flap_inertia)
-    return scalar_or_array(np.sqrt(k / i))
+    return scalar_or_array(_nonrotating_flap_frequency(k, i))
+
+
+def _flap_inertia(r, mu):
+    """Kernel of (4.50), unchecked (see :func:`flap_inertia`)."""
+    a, b = r[..., :-1], r[..., 1:]
+    mid = 0.5 * (a + b)
+    fa = a**2 * mu[..., :-1]
+    fb = b**2 * mu[..., 1:]
+    fm = mid**2 * 0.5 * (mu[..., :-1] + mu[..., 1:])
+    return np.sum((b - a) / 6.0 * (fa + 4.0 * fm + fb), axis=-1)
 
 
 @implements("4.50", "Blade mass moment of inertia about the flapping hinge as an integral",
-            r"I_b = \int_0^R r^2\,\mathrm dm = \int_0^R r^2\,\mu(r)\,\mathrm dr")
+            r"I_b = \int_0^R r^2\,\mathrm dm = \int_0^R r^2\,\mu(r)\,\mathrm dr",
+            kernel=_flap_inertia)
 def flap_inertia(r, mass_per_length):
     r"""Blade mass moment of inertia about the flapping hinge, Eq. (4.50).
 
@@ -113,18 +130,18 @@ def flap_inertia(r, mass_per_length):
         I_b [kg m²].
     """
     r, mu = check_samples("r", r, "mass_per_length", mass_per_length, nonnegative_y=True)
-    a, b = r[..., :-1], r[..., 1:]
-    mid = 0.5 * (a + b)
-    fa = a**2 * mu[..., :-1]
-    fb = b**2 * mu[..., 1:]
-    fm = mid**2 * 0.5 * (mu[..., :-1] + mu[..., 1:])
-    return scalar_or_array(np.sum((b - a) / 6.0 * (fa + 4.0 * fm + fb), axis=-1))
+    return scalar_or_array(_flap_inertia(r, mu))
+
+
+def _uniform_blade_flap_inertia(m, big_r, e):
+    """Kernel of (4.59), (4.51), unchecked (see :func:`uniform_blade_flap_inertia`)."""
+    return m * big_r**2 / 3.0 * (1.0 - e) ** 2
 
 
 @implements("4.51", "Flap inertia of a uniform blade hinged on the rotor axis",
-            r"I_b = m_B R^2/3")
+            r"I_b = m_B R^2/3", kernel=_uniform_blade_flap_inertia)
 @implements("4.59", "Flap inertia of a uniform blade hinged at eR (blade mass m_B from hinge "
-            "to tip)", r"I_b = m_B\,\frac{R^2}{3}\,(1-e)^2")
+            "to tip)", r"I_b = m_B\,\frac{R^2}{3}\,(1-e)^2", kernel=_uniform_blade_flap_inertia)
 def uniform_blade_flap_inertia(blade_mass, radius, hinge_offset=0.0):
     r"""Flap inertia of a uniform rigid blade about its hinge, Eqs. (4.51) and (4.59).
 
@@ -153,7 +170,7 @@ def uniform_blade_flap_inertia(blade_mass, radius, hinge_offset=0.0):
     m = check_nonnegative("blade_mass", blade_mass)
     big_r = check_positive("radius", radius)
     e = _offset(hinge_offset)
-    return scalar_or_array(m * big_r**2 / 3.0 * (1.0 - e) ** 2)
+    return scalar_or_array(_uniform_blade_flap_inertia(m, big_r, e))
 
 
 def uniform_blade_elements(blade_mass, radius, hinge_offset=0.0, n_elements=8):
@@ -189,11 +206,16 @@ def uniform_blade_elements(blade_mass, radius, hinge_offset=0.0, n_elements=8):
     return 0.5 * length * (x + 1.0), 0.5 * w * m
 
 
+def _rotating_flap_frequency(wnr, omega, eps):
+    """Kernel of (4.56), (4.54), unchecked (see :func:`rotating_flap_frequency`)."""
+    return np.sqrt(wnr**2 + omega**2 * (1.0 + eps))
+
+
 @implements("4.54", "Flap natural frequency of a rotating hinged blade without spring or "
-            "offset", r"\omega = \Omega")
+            "offset", r"\omega = \Omega", kernel=_rotating_flap_frequency)
 @implements("4.56", "Rotating flap natural frequency of the hinge-spring blade",
             r"\omega_R^2 = K_\beta/I_b + \Omega^2(1+\varepsilon) = \omega_{NR}^2 + "
-            r"\Omega^2(1+\varepsilon)")
+            r"\Omega^2(1+\varepsilon)", kernel=_rotating_flap_frequency)
 def rotating_flap_frequency(omega_nonrotating, rotor_speed, offset_term=0.0):
     r"""Rotating flap natural frequency of the hinge–spring blade, Eqs. (4.54) and (4.56).
 
@@ -220,7 +242,7 @@ def rotating_flap_frequency(omega_nonrotating, rotor_speed, offset_term=0.0):
     wnr = check_nonnegative("omega_nonrotating", omega_nonrotating)
     omega = check_nonnegative("rotor_speed", rotor_speed)
     eps = check_nonnegative("offset_term", offset_term)
-    return scalar_or_array(np.sqrt(wnr**2 + omega**2 * (1.0 + eps)))
+    return scalar_or_array(_rotating_flap_frequency(wnr, omega, eps))
 
 
 @implements("4.52", "Centrifugal restoring moment on a rotating hinged blade",
@@ -254,9 +276,15 @@ def centrifugal_flap_moment(beta, rotor_speed, r, dm):
     return scalar_or_array(-np.sum(centrifugal_moment(r, b, omega, dm), axis=-1))
 
 
+def _rotational_stiffening_ratio(wr, wnr, omega):
+    """Kernel of (4.57), unchecked (see :func:`rotational_stiffening_ratio`)."""
+    return (wr**2 - wnr**2) / omega**2
+
+
 @implements("4.57", "Rotational stiffening ratio Z; Z ≠ 1 when a real blade departs from "
             "the hinge-at-axis model", r"Z = \frac{\omega_R^2-\omega_{NR}^2}{\Omega^2}"
-            r"\quad(\omega_R^2 \ne \omega_{NR}^2 + \Omega^2 \Leftrightarrow Z \ne 1)")
+            r"\quad(\omega_R^2 \ne \omega_{NR}^2 + \Omega^2 \Leftrightarrow Z \ne 1)",
+            kernel=_rotational_stiffening_ratio)
 def rotational_stiffening_ratio(omega_rotating, omega_nonrotating, rotor_speed):
     r"""Ratio :math:`Z = (\omega_R^2 - \omega_{NR}^2)/\Omega^2` of the rotational stiffening.
 
@@ -282,11 +310,17 @@ def rotational_stiffening_ratio(omega_rotating, omega_nonrotating, rotor_speed):
     wnr = check_nonnegative("omega_nonrotating", omega_nonrotating)
     omega = check_positive_because("rotor_speed", rotor_speed,
                             "Z = (omega_R^2 - omega_NR^2)/Omega^2 divides by the rotor speed")
-    return scalar_or_array((wr**2 - wnr**2) / omega**2)
+    return scalar_or_array(_rotational_stiffening_ratio(wr, wnr, omega))
+
+
+def _hinge_offset_from_ratio(z):
+    """Kernel of (4.58), unchecked (see :func:`hinge_offset_from_ratio`)."""
+    return 2.0 * (z - 1.0) / (3.0 + 2.0 * (z - 1.0))
 
 
 @implements("4.58", "Non-dimensional hinge offset from the rotational stiffening ratio Z",
-            r"e = \frac{2(Z-1)}{3+2(Z-1)}, \quad Z = \frac{\omega_R^2-\omega_{NR}^2}{\Omega^2}")
+            r"e = \frac{2(Z-1)}{3+2(Z-1)}, \quad Z = \frac{\omega_R^2-\omega_{NR}^2}{\Omega^2}",
+            kernel=_hinge_offset_from_ratio)
 def hinge_offset_from_ratio(z):
     r"""Hinge offset e of the hinge–spring model from Z, Eq. (4.58).
 
@@ -310,7 +344,7 @@ def hinge_offset_from_ratio(z):
     if np.any(z < 1):
         raise ValueError("z must be >= 1: Z = (omega_R^2 - omega_NR^2)/Omega^2 < 1 would mean a "
                          f"negative hinge offset (Z = 1 is no offset), got {z[z < 1].ravel()[0]:g}")
-    return scalar_or_array(2.0 * (z - 1.0) / (3.0 + 2.0 * (z - 1.0)))
+    return scalar_or_array(_hinge_offset_from_ratio(z))
 
 
 def hinge_offset(omega_rotating, omega_nonrotating, rotor_speed):
@@ -348,7 +382,13 @@ def hinge_offset(omega_rotating, omega_nonrotating, rotor_speed):
     return hinge_offset_from_ratio(z)
 
 
-@implements("4.60", "Flapping hinge spring constant", r"K_\beta = \omega_{NR}^2\,I_b")
+def _flap_spring_constant(wnr, i):
+    """Kernel of (4.60), unchecked (see :func:`flap_spring_constant`)."""
+    return wnr**2 * i
+
+
+@implements("4.60", "Flapping hinge spring constant", r"K_\beta = \omega_{NR}^2\,I_b",
+            kernel=_flap_spring_constant)
 def flap_spring_constant(omega_nonrotating, flap_inertia):
     r"""Flapping hinge spring constant, Eq. (4.60): :math:`K_\beta = \omega_{NR}^2 I_b`.
 
@@ -366,11 +406,16 @@ def flap_spring_constant(omega_nonrotating, flap_inertia):
     """
     wnr = check_nonnegative("omega_nonrotating", omega_nonrotating)
     i = check_positive("flap_inertia", flap_inertia)
-    return scalar_or_array(wnr**2 * i)
+    return scalar_or_array(_flap_spring_constant(wnr, i))
+
+
+def _offset_term(e):
+    """Kernel of (4.74), unchecked (see :func:`offset_term`)."""
+    return 3.0 * e / (2.0 * (1.0 - e))
 
 
 @implements("4.74", "Offset term of the flapping equation for a uniform blade",
-            r"\varepsilon = \frac{m_B e r_g R}{I_b} = \frac{3e}{2(1-e)}")
+            r"\varepsilon = \frac{m_B e r_g R}{I_b} = \frac{3e}{2(1-e)}", kernel=_offset_term)
 def offset_term(hinge_offset):
     r"""Offset term ε of the flapping equation for a uniform blade, Eq. (4.74).
 
@@ -389,7 +434,7 @@ def offset_term(hinge_offset):
         ε [-], ≥ 0.
     """
     e = _offset(hinge_offset)
-    return scalar_or_array(3.0 * e / (2.0 * (1.0 - e)))
+    return scalar_or_array(_offset_term(e))
 
 
 def gravity_term(blade_mass, cg_distance, flap_inertia, gravity=GRAVITY):
@@ -425,18 +470,37 @@ def gravity_term(blade_mass, cg_distance, flap_inertia, gravity=GRAVITY):
 # Equations of free motion, (4.48), (4.53), (4.55), (4.61), (4.72), (4.73), (4.75)
 # ----------------------------------------------------------------------------------------
 
+def _linear_acceleration(b, psi, omega, k, eps, g):
+    """Kernel of (4.48), (4.53), (4.55), (4.61), (4.73), (4.75), unchecked:
+    β̈ = -[Ω²(1+ε) + G cos ψ + K_β/I_b] β."""
+    return -(omega**2 * (1.0 + eps) + g * np.cos(psi) + k) * b
+
+
+def _nonlinear_acceleration(b, psi, omega, k, eps, g):
+    """Kernel of (4.72) divided by I_b, unchecked:
+    β̈ = -[Ω² sin β (cos β + ε) + G cos ψ sin β + (K_β/I_b) β]."""
+    s = np.sin(b)
+    return -(omega**2 * s * (np.cos(b) + eps) + g * np.cos(psi) * s + k * b)
+
+
 @implements("4.48", "Flapping of a non-rotating hinge-spring blade",
-            r"\ddot\beta = -(K_\beta/I_b)\,\beta")
+            r"\ddot\beta = -(K_\beta/I_b)\,\beta",
+            kernel=_linear_acceleration)
 @implements("4.53", "Small-angle flapping of a rotating hinged blade without spring",
-            r"\ddot\beta = -\frac{\Omega^2}{I_b}\,\beta\int_0^R r^2\,\mathrm dm = -\Omega^2\beta")
+            r"\ddot\beta = -\frac{\Omega^2}{I_b}\,\beta\int_0^R r^2\,\mathrm dm = -\Omega^2\beta",
+            kernel=_linear_acceleration)
 @implements("4.55", "Flapping of a rotating hinge-spring blade without offset",
-            r"\ddot\beta + (K_\beta/I_b + \Omega^2)\,\beta = 0")
+            r"\ddot\beta + (K_\beta/I_b + \Omega^2)\,\beta = 0",
+            kernel=_linear_acceleration)
 @implements("4.61", "Free flapping of the hinge-spring blade with offset and gravity",
-            r"\ddot\beta + [\Omega^2(1+\varepsilon) + G\cos\psi + K_\beta/I_b]\,\beta = 0")
+            r"\ddot\beta + [\Omega^2(1+\varepsilon) + G\cos\psi + K_\beta/I_b]\,\beta = 0",
+            kernel=_linear_acceleration)
 @implements("4.73", "Linearised free flapping without offset",
-            r"\ddot\beta + [\Omega^2 + G\cos\psi + K_\beta/I_b]\,\beta = 0")
+            r"\ddot\beta + [\Omega^2 + G\cos\psi + K_\beta/I_b]\,\beta = 0",
+            kernel=_linear_acceleration)
 @implements("4.75", "Linearised free flapping equation with offset",
-            r"\ddot\beta + [\Omega^2(1+\varepsilon) + G\cos\psi + K_\beta/I_b]\,\beta = 0")
+            r"\ddot\beta + [\Omega^2(1+\varepsilon) + G\cos\psi + K_\beta/I_b]\,\beta = 0",
+            kernel=_linear_acceleration)
 def flap_acceleration(beta, azimuth, rotor_speed, spring_term, offset_term=0.0,
                       gravity_term=0.0):
     r"""Flap acceleration of the linearised free flapping equation, Eqs. (4.61)/(4.75).
@@ -482,18 +546,9 @@ def _flap_state(beta, azimuth, rotor_speed, spring_term, offset_term, gravity_te
             check_nonnegative("gravity_term", gravity_term))
 
 
-def _linear_acceleration(b, psi, omega, k, eps, g):
-    return -(omega**2 * (1.0 + eps) + g * np.cos(psi) + k) * b
-
-
-def _nonlinear_acceleration(b, psi, omega, k, eps, g):
-    s = np.sin(b)
-    return -(omega**2 * s * (np.cos(b) + eps) + g * np.cos(psi) * s + k * b)
-
-
 @implements("4.72", "Free flapping equation before the small-angle approximation",
             r"I_b\ddot\beta + I_b\cos\beta\,\Omega^2\sin\beta + g\cos\psi\,\sin\beta\,m_B r_g"
-            r" + K_\beta\beta = 0")
+            r" + K_\beta\beta = 0", kernel=_nonlinear_acceleration)
 def flap_acceleration_nonlinear(beta, azimuth, rotor_speed, spring_term, offset_term=0.0,
                                 gravity_term=0.0):
     r"""Flap acceleration without the small-angle approximation, Eq. (4.72) divided by I_b.
@@ -524,7 +579,13 @@ def flap_acceleration_nonlinear(beta, azimuth, rotor_speed, spring_term, offset_
 # Forces and moments on a blade element, (4.62)-(4.71)
 # ----------------------------------------------------------------------------------------
 
-@implements("4.62", "Centrifugal force on a blade element", r"F_c = r\cos\beta\,\Omega^2\,dm")
+def _centrifugal_force(r, b, omega, m):
+    """Kernel of (4.62), unchecked (see :func:`centrifugal_force`)."""
+    return r * np.cos(b) * omega**2 * m
+
+
+@implements("4.62", "Centrifugal force on a blade element", r"F_c = r\cos\beta\,\Omega^2\,dm",
+            kernel=_centrifugal_force)
 def centrifugal_force(r, beta, rotor_speed, dm):
     r"""Centrifugal force on a blade element, Eq. (4.62): :math:`F_c = r\cos\beta\,\Omega^2 dm`.
 
@@ -548,7 +609,7 @@ def centrifugal_force(r, beta, rotor_speed, dm):
     b = as_float_array("beta", beta)
     omega = check_nonnegative("rotor_speed", rotor_speed)
     m = check_nonnegative("dm", dm)
-    return scalar_or_array(r * np.cos(b) * omega**2 * m)
+    return scalar_or_array(_centrifugal_force(r, b, omega, m))
 
 
 @implements("4.63", "Moment of the centrifugal force about the flapping hinge",
@@ -573,8 +634,13 @@ def centrifugal_moment(r, beta, rotor_speed, dm):
     return scalar_or_array(check_nonnegative("r", r) * np.sin(b) * centrifugal_force(r, b, rotor_speed, dm))
 
 
+def _gravity_force(psi, m, g):
+    """Kernel of (4.64), unchecked (see :func:`gravity_force`)."""
+    return g * np.cos(psi) * m
+
+
 @implements("4.64", "Component of gravity along the blade on an element",
-            r"F_g = g\cos\psi\,dm")
+            r"F_g = g\cos\psi\,dm", kernel=_gravity_force)
 def gravity_force(azimuth, dm, gravity=GRAVITY):
     r"""Gravity force along the blade on an element, Eq. (4.64): :math:`F_g = g\cos\psi\,dm`.
 
@@ -595,7 +661,7 @@ def gravity_force(azimuth, dm, gravity=GRAVITY):
     psi = as_float_array("azimuth", azimuth)
     m = check_nonnegative("dm", dm)
     g = check_nonnegative("gravity", gravity)
-    return scalar_or_array(g * np.cos(psi) * m)
+    return scalar_or_array(_gravity_force(psi, m, g))
 
 
 @implements("4.65", "Moment of the gravity force about the flapping hinge",
@@ -714,8 +780,13 @@ def flap_moment_sum(beta, beta_ddot, azimuth, rotor_speed, spring_constant, r, d
     return scalar_or_array(np.sum(elements, axis=-1) + spring_moment(spring_constant, b))
 
 
+def _first_mass_moment(r, m):
+    """Kernel of (4.71), unchecked (see :func:`first_mass_moment`)."""
+    return np.sum(r * m, axis=-1)
+
+
 @implements("4.71", "First moment of the blade mass about the hinge",
-            r"\int_0^R r\,\mathrm dm = m_B r_g")
+            r"\int_0^R r\,\mathrm dm = m_B r_g", kernel=_first_mass_moment)
 def first_mass_moment(r, dm):
     r"""First moment of the blade mass about the hinge, Eq. (4.71): :math:`\int r\,dm = m_B r_g`.
 
@@ -731,11 +802,16 @@ def first_mass_moment(r, dm):
     """
     r = check_nonnegative("r", r)
     m = check_nonnegative("dm", dm)
-    return scalar_or_array(np.sum(r * m, axis=-1))
+    return scalar_or_array(_first_mass_moment(r, m))
+
+
+def _yaw_gyroscopic_moment(q, omega, psi, i):
+    """Kernel of (4.76), unchecked (see :func:`yaw_gyroscopic_moment`)."""
+    return -2.0 * q * omega * np.cos(psi) * i
 
 
 @implements("4.76", "Gyroscopic flap moment under a steady yaw rate",
-            r"M_{yaw} = -2\,q\,\Omega\cos\psi\,I_b")
+            r"M_{yaw} = -2\,q\,\Omega\cos\psi\,I_b", kernel=_yaw_gyroscopic_moment)
 def yaw_gyroscopic_moment(yaw_rate, rotor_speed, azimuth, flap_inertia):
     r"""Gyroscopic flap moment on a blade under a steady yaw rate q, Eq. (4.76).
 
@@ -766,7 +842,7 @@ def yaw_gyroscopic_moment(yaw_rate, rotor_speed, azimuth, flap_inertia):
     omega = check_nonnegative("rotor_speed", rotor_speed)
     psi = as_float_array("azimuth", azimuth)
     i = check_nonnegative("flap_inertia", flap_inertia)
-    return scalar_or_array(-2.0 * q * omega * np.cos(psi) * i)
+    return scalar_or_array(_yaw_gyroscopic_moment(q, omega, psi, i))
 
 
 # ----------------------------------------------------------------------------------------
@@ -933,8 +1009,8 @@ def simulate_flapping(beta0, rotor_speed, spring_term, offset_term=0.0, gravity_
     ------
     ValueError
         Bad parameters (Ω ≤ 0 with no ``t_end``, negative terms).
-    RuntimeError
-        If the integrator fails.
+    wecode.NoSolutionError
+        If the integrator fails (no answer for these inputs).
     """
     b0 = as_float_array("beta0", beta0)
     bd0 = as_float_array("beta_rate0", beta_rate0)
@@ -958,9 +1034,7 @@ def simulate_flapping(beta0, rotor_speed, spring_term, offset_term=0.0, gravity_
         raise ValueError(f"n_points must be ≥ 2, got {n}")
     t_eval = np.linspace(0.0, t_final, n)
     size = b0.size
-    # The equation integrated, evaluated once on the initial state through the registered
-    # function of (4.75)/(4.72); the integrator then calls its numpy kernel directly.
-    (flap_acceleration_nonlinear if nonlinear else flap_acceleration)(b0, psi0, omega, k, eps, g)
+    # the registered kernel of (4.75) or (4.72), which the integrator calls
     accel = _nonlinear_acceleration if nonlinear else _linear_acceleration
 
     def rhs(t, y):
@@ -974,7 +1048,7 @@ def simulate_flapping(beta0, rotor_speed, spring_term, offset_term=0.0, gravity_
     sol = solve_ivp(rhs, (0.0, t_final), np.concatenate([b0.ravel(), bd0.ravel()]),
                     method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
     if not sol.success:
-        raise RuntimeError(f"simulate_flapping: the integration failed: {sol.message}")
+        raise NoSolutionError(f"simulate_flapping: the integration failed: {sol.message}")
     beta = sol.y[:size].T.reshape((n,) + shape)
     rate = sol.y[size:].T.reshape((n,) + shape)
     return FlapResponse(t=sol.t, azimuth=psi0 + omega * sol.t, beta=beta, beta_rate=rate)

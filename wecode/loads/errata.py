@@ -1,5 +1,5 @@
 """Errata of Section 4.4.1 (loads in an ideal rotor)."""
-from ..errata import Erratum
+from .._errata import Erratum
 
 ERRATA = [
     Erratum(

@@ -45,7 +45,12 @@ def _blades(blades):
     return check_range("blades", blades, 1.0)
 
 
-@implements("4.39", "Rotor thrust", r"T = C_T\,\tfrac12\rho\pi R^2 U^2")
+def _rotor_thrust(u, r, ct, rho):
+    """Kernel of (4.39), unchecked (see :func:`rotor_thrust`)."""
+    return ct * 0.5 * rho * np.pi * r**2 * u**2
+
+
+@implements("4.39", "Rotor thrust", r"T = C_T\,\tfrac12\rho\pi R^2 U^2", kernel=_rotor_thrust)
 def rotor_thrust(wind_speed, radius, thrust_coefficient=IDEAL_THRUST_COEFFICIENT,
                  air_density=AIR_DENSITY):
     r"""Rotor thrust, Eq. (4.39): :math:`T = C_T\,\tfrac12\rho\pi R^2U^2`.
@@ -74,11 +79,16 @@ def rotor_thrust(wind_speed, radius, thrust_coefficient=IDEAL_THRUST_COEFFICIENT
     r = check_positive("radius", radius)
     ct = check_nonnegative("thrust_coefficient", thrust_coefficient)
     rho = check_positive("air_density", air_density)
-    return scalar_or_array(ct * 0.5 * rho * np.pi * r**2 * u**2)
+    return scalar_or_array(_rotor_thrust(u, r, ct, rho))
+
+
+def _root_flap_moment(t, r, b):
+    """Kernel of (4.41), unchecked (see :func:`root_flap_moment`)."""
+    return t / b * 2.0 * r / 3.0
 
 
 @implements("4.41", "Root flapwise bending moment of one blade of an ideal rotor",
-            r"M_\beta = \frac{T}{B}\,\frac{2}{3}R")
+            r"M_\beta = \frac{T}{B}\,\frac{2}{3}R", kernel=_root_flap_moment)
 def root_flap_moment(thrust, radius, blades):
     r"""Root flapwise bending moment of one blade of an ideal rotor, Eq. (4.41).
 
@@ -107,11 +117,21 @@ def root_flap_moment(thrust, radius, blades):
     t = check_nonnegative("thrust", thrust)
     r = check_positive("radius", radius)
     b = _blades(blades)
-    return scalar_or_array(t / b * 2.0 * r / 3.0)
+    return scalar_or_array(_root_flap_moment(t, r, b))
+
+
+def _root_flap_moment_integral(u, big_r, b, rho, ct, n_points):
+    """Kernel of (4.40), unchecked (see :func:`root_flap_moment_integral`)."""
+    x, w = np.polynomial.legendre.leggauss(int(n_points))
+    r = 0.5 * big_r[..., None] * (x + 1.0)                     # nodes on [0, R]
+    dt_dr = ct[..., None] * 0.5 * rho[..., None] * u[..., None] ** 2 * 2.0 * np.pi * r
+    moment = 0.5 * big_r * np.sum(w * r * dt_dr, axis=-1) / b
+    return moment
 
 
 @implements("4.40", "Root flapwise bending moment as the integral of r dT over one blade",
-            r"M_\beta = \frac{1}{B}\int_0^R r\left[\tfrac12\rho\pi\tfrac89 U^2\,2r\,dr\right]")
+            r"M_\beta = \frac{1}{B}\int_0^R r\left[\tfrac12\rho\pi\tfrac89 U^2\,2r\,dr\right]",
+            kernel=_root_flap_moment_integral)
 def root_flap_moment_integral(wind_speed, radius, blades, air_density=AIR_DENSITY,
                               thrust_coefficient=IDEAL_THRUST_COEFFICIENT, n_points=16):
     r"""Root flapwise moment of one blade by integrating the annular thrust, Eq. (4.40).
@@ -153,15 +173,16 @@ def root_flap_moment_integral(wind_speed, radius, blades, air_density=AIR_DENSIT
     if int(n_points) != n_points or n_points < 1:
         raise ValueError(f"n_points must be a positive integer, got {n_points!r}")
     u, big_r, b, rho, ct = np.broadcast_arrays(u, big_r, b, rho, ct)
-    x, w = np.polynomial.legendre.leggauss(int(n_points))
-    r = 0.5 * big_r[..., None] * (x + 1.0)                     # nodes on [0, R]
-    dt_dr = ct[..., None] * 0.5 * rho[..., None] * u[..., None] ** 2 * 2.0 * np.pi * r
-    moment = 0.5 * big_r * np.sum(w * r * dt_dr, axis=-1) / b
-    return scalar_or_array(moment)
+    return scalar_or_array(_root_flap_moment_integral(u, big_r, b, rho, ct, n_points))
+
+
+def _root_flap_stress(m, c, i):
+    """Kernel of (4.42), unchecked (see :func:`root_flap_stress`)."""
+    return m * c / i
 
 
 @implements("4.42", "Maximum flapwise bending stress at the blade root",
-            r"\sigma_{\beta,\max} = \frac{M_\beta\,c}{I_\beta}")
+            r"\sigma_{\beta,\max} = \frac{M_\beta\,c}{I_\beta}", kernel=_root_flap_stress)
 def root_flap_stress(moment, distance, area_moment):
     r"""Maximum flapwise bending stress at the root, Eq. (4.42): :math:`\sigma = M_\beta c/I`.
 
@@ -184,7 +205,7 @@ def root_flap_stress(moment, distance, area_moment):
     m = as_float_array("moment", moment)
     c = check_nonnegative("distance", distance)
     i = check_positive("area_moment", area_moment)
-    return scalar_or_array(m * c / i)
+    return scalar_or_array(_root_flap_stress(m, c, i))
 
 
 @implements("4.43", "Root flapwise shear force of one blade", r"S_\beta = T/B")
@@ -207,9 +228,14 @@ def root_flap_shear(thrust, blades):
     return scalar_or_array(t / _blades(blades))
 
 
+def _ideal_rotor_torque(u, r, omega, rho):
+    """Kernel of (4.44), unchecked (see :func:`ideal_rotor_torque`)."""
+    return 8.0 / 27.0 * rho * np.pi * r**2 * u**3 / omega
+
+
 @implements("4.44", "Torque of the ideal rotor",
             r"Q = \frac{P}{\Omega} = \frac{16}{27}\,\frac{\tfrac12\rho\pi R^2U^3}{\Omega}"
-            r" = \frac{8}{27}\,\frac{\rho\pi R^2U^3}{\Omega}")
+            r" = \frac{8}{27}\,\frac{\rho\pi R^2U^3}{\Omega}", kernel=_ideal_rotor_torque)
 def ideal_rotor_torque(wind_speed, radius, rotor_speed, air_density=AIR_DENSITY):
     r"""Mean torque of the ideal (Betz) rotor, Eq. (4.44): :math:`Q = P/\Omega`.
 
@@ -236,7 +262,7 @@ def ideal_rotor_torque(wind_speed, radius, rotor_speed, air_density=AIR_DENSITY)
     r = check_positive("radius", radius)
     omega = _rotor_speed(rotor_speed)
     rho = check_positive("air_density", air_density)
-    return scalar_or_array(8.0 / 27.0 * rho * np.pi * r**2 * u**3 / omega)
+    return scalar_or_array(_ideal_rotor_torque(u, r, omega, rho))
 
 
 def _rotor_speed(rotor_speed):
@@ -264,8 +290,13 @@ def torque_coefficient(power_coefficient, tsr):
     return scalar_or_array(cp / lam)
 
 
+def _torque_from_coefficient(cq, u, r, rho):
+    """Kernel of (4.45), unchecked (see :func:`torque_from_coefficient`)."""
+    return cq * 0.5 * rho * np.pi * r**3 * u**2
+
+
 @implements("4.45", "Rotor torque from the torque coefficient",
-            r"Q = C_Q\,\tfrac12\rho\pi R^3 U^2")
+            r"Q = C_Q\,\tfrac12\rho\pi R^3 U^2", kernel=_torque_from_coefficient)
 def torque_from_coefficient(torque_coeff, wind_speed, radius, air_density=AIR_DENSITY):
     r"""Rotor torque from the torque coefficient, Eq. (4.45) (corrected).
 
@@ -295,7 +326,7 @@ def torque_from_coefficient(torque_coeff, wind_speed, radius, air_density=AIR_DE
     u = check_nonnegative("wind_speed", wind_speed)
     r = check_positive("radius", radius)
     rho = check_positive("air_density", air_density)
-    return scalar_or_array(cq * 0.5 * rho * np.pi * r**3 * u**2)
+    return scalar_or_array(_torque_from_coefficient(cq, u, r, rho))
 
 
 @implements("4.46", "Root edgewise (lead-lag) bending moment of one blade", r"M_\zeta = Q/B")
@@ -352,8 +383,13 @@ def ideal_tangential_force_per_length(wind_speed, rotor_speed, blades,
     return scalar_or_array(IDEAL_POWER_COEFFICIENT * np.pi * rho * u**3 / (b * omega))
 
 
+def _root_edgewise_shear(r, f):
+    """Kernel of (4.47), unchecked (see :func:`root_edgewise_shear`)."""
+    return integrate.trapezoid(f, r, axis=-1)
+
+
 @implements("4.47", "Root edgewise shear force as the integral of the tangential force",
-            r"S_\zeta = \int_0^R \mathrm dF_T")
+            r"S_\zeta = \int_0^R \mathrm dF_T", kernel=_root_edgewise_shear)
 def root_edgewise_shear(r, force_per_length):
     r"""Root edgewise shear force, Eq. (4.47): :math:`S_\zeta = \int_0^R \mathrm dF_T`.
 
@@ -374,7 +410,7 @@ def root_edgewise_shear(r, force_per_length):
         S_ζ [N].
     """
     r, f = check_samples("r", r, "force_per_length", force_per_length)
-    return scalar_or_array(integrate.trapezoid(f, r, axis=-1))
+    return scalar_or_array(_root_edgewise_shear(r, f))
 
 
 def ideal_rotor_loads(wind_speed, radius, tsr, blades, air_density=AIR_DENSITY):

@@ -20,8 +20,16 @@ __all__ = ["uniform_load_bending_moment", "max_bending_moment_uniform_load",
            "max_bending_stress"]
 
 
+def _uniform_load_bending_moment(w, length, x):
+    """Kernel of (4.1), unchecked (see :func:`uniform_load_bending_moment`)."""
+    x, w, length = broadcast(x=x, load_per_length=w, length=length)
+    if np.any(x > length):
+        raise ValueError("x must be in [0, length] (distance from the fixed end)")
+    return 0.5 * w * (length - x) ** 2
+
+
 @implements("4.1", "Bending moment along a uniformly loaded cantilever",
-            r"M(x) = \frac{w}{2}\,(L - x)^2")
+            r"M(x) = \frac{w}{2}\,(L - x)^2", kernel=_uniform_load_bending_moment)
 def uniform_load_bending_moment(x, load_per_length, length):
     r"""Bending moment at a distance x from the fixed end of a uniformly loaded cantilever, Eq. (4.1).
 
@@ -48,14 +56,17 @@ def uniform_load_bending_moment(x, load_per_length, length):
     w = check_nonnegative("load_per_length", load_per_length)
     length = check_positive("length", length)
     x = check_range("x", x, 0.0)
-    x, w, length = broadcast(x=x, load_per_length=w, length=length)
-    if np.any(x > length):
-        raise ValueError("x must be in [0, length] (distance from the fixed end)")
-    return scalar_or_array(0.5 * w * (length - x) ** 2)
+    return scalar_or_array(_uniform_load_bending_moment(w, length, x))
+
+
+def _max_bending_moment_uniform_load(w, length):
+    """Kernel of (4.2), unchecked (see :func:`max_bending_moment_uniform_load`)."""
+    w, length = broadcast(load_per_length=w, length=length)
+    return 0.5 * w * length**2
 
 
 @implements("4.2", "Maximum bending moment of a uniformly loaded cantilever (at the root)",
-            r"M_{\max} = \frac{wL^2}{2} = \frac{WL}{2}")
+            r"M_{\max} = \frac{wL^2}{2} = \frac{WL}{2}", kernel=_max_bending_moment_uniform_load)
 def max_bending_moment_uniform_load(load_per_length, length):
     r"""Root bending moment of a uniformly loaded cantilever, Eq. (4.2).
 
@@ -75,12 +86,18 @@ def max_bending_moment_uniform_load(load_per_length, length):
     """
     w = check_nonnegative("load_per_length", load_per_length)
     length = check_positive("length", length)
-    w, length = broadcast(load_per_length=w, length=length)
-    return scalar_or_array(0.5 * w * length**2)
+    return scalar_or_array(_max_bending_moment_uniform_load(w, length))
+
+
+def _max_bending_stress(m, c, inertia):
+    """Kernel of (4.3), unchecked (see :func:`max_bending_stress`)."""
+    m, c, inertia = broadcast(moment=m, distance_from_neutral_axis=c,
+                              area_moment_of_inertia=inertia)
+    return m * c / inertia
 
 
 @implements("4.3", "Maximum bending stress at the outer fibre",
-            r"\sigma_{\max} = \frac{M_{\max}\,c}{I}")
+            r"\sigma_{\max} = \frac{M_{\max}\,c}{I}", kernel=_max_bending_stress)
 def max_bending_stress(moment, distance_from_neutral_axis, area_moment_of_inertia):
     r"""Bending stress at distance c from the neutral axis, Eq. (4.3).
 
@@ -104,6 +121,4 @@ def max_bending_stress(moment, distance_from_neutral_axis, area_moment_of_inerti
     m = as_float_array("moment", moment)
     c = check_positive("distance_from_neutral_axis", distance_from_neutral_axis)
     inertia = check_positive("area_moment_of_inertia", area_moment_of_inertia)
-    m, c, inertia = broadcast(moment=m, distance_from_neutral_axis=c,
-                              area_moment_of_inertia=inertia)
-    return scalar_or_array(m * c / inertia)
+    return scalar_or_array(_max_bending_stress(m, c, inertia))

@@ -27,8 +27,14 @@ __all__ = ["gear_output_torque", "gear_output_speed", "refer_to_shaft",
            "geared_system_natural_frequency"]
 
 
+def _gear_output_torque(q1, s1, s2):
+    """Kernel of (4.10), unchecked (see :func:`gear_output_torque`)."""
+    q1, s1, s2 = broadcast(torque_1=q1, speed_1=s1, speed_2=s2)
+    return q1 * s1 / s2
+
+
 @implements("4.10", "Power through an ideal gear pair: torque times speed is conserved",
-            r"Q_1\,\Omega_1 = Q_2\,\Omega_2")
+            r"Q_1\,\Omega_1 = Q_2\,\Omega_2", kernel=_gear_output_torque)
 def gear_output_torque(torque_1, speed_1, speed_2):
     r"""Torque on shaft 2 of an ideal (lossless) gear pair, from Eq. (4.10).
 
@@ -49,12 +55,17 @@ def gear_output_torque(torque_1, speed_1, speed_2):
     q1 = as_float_array("torque_1", torque_1)
     s1 = check_positive("speed_1", speed_1)
     s2 = check_positive("speed_2", speed_2)
-    q1, s1, s2 = broadcast(torque_1=q1, speed_1=s1, speed_2=s2)
-    return scalar_or_array(q1 * s1 / s2)
+    return scalar_or_array(_gear_output_torque(q1, s1, s2))
+
+
+def _gear_output_speed(s1, n1, n2):
+    """Kernel of (4.11), unchecked (see :func:`gear_output_speed`)."""
+    s1, n1, n2 = broadcast(speed_1=s1, teeth_1=n1, teeth_2=n2)
+    return s1 * n1 / n2
 
 
 @implements("4.11", "Speed ratio of two gears from their numbers of teeth",
-            r"\Omega_1/\Omega_2 = N_2/N_1")
+            r"\Omega_1/\Omega_2 = N_2/N_1", kernel=_gear_output_speed)
 def gear_output_speed(speed_1, teeth_1, teeth_2):
     r"""Speed of gear 2 meshing with gear 1, from Eq. (4.11).
 
@@ -76,8 +87,7 @@ def gear_output_speed(speed_1, teeth_1, teeth_2):
     s1 = as_float_array("speed_1", speed_1)
     n1 = check_positive("teeth_1", teeth_1)
     n2 = check_positive("teeth_2", teeth_2)
-    s1, n1, n2 = broadcast(speed_1=s1, teeth_1=n1, teeth_2=n2)
-    return scalar_or_array(s1 * n1 / n2)
+    return scalar_or_array(_gear_output_speed(s1, n1, n2))
 
 
 def refer_to_shaft(value, speed_ratio):

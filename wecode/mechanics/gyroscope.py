@@ -20,8 +20,14 @@ from .._validation import (as_float_array, broadcast, check_nonnegative, check_p
 __all__ = ["gyroscopic_moment", "precession_rate", "gyroscopic_moment_vector"]
 
 
+def _gyroscopic_moment(j, spin, prec):
+    """Kernel of (4.12), unchecked (see :func:`gyroscopic_moment`)."""
+    j, spin, prec = broadcast(polar_inertia=j, spin_speed=spin, precession_rate=prec)
+    return j * spin * prec
+
+
 @implements("4.12", "Gyroscopic moment: weight times arm balances spin momentum times "
-            "precession rate", r"W a = J\,\Omega\,\omega")
+            "precession rate", r"W a = J\,\Omega\,\omega", kernel=_gyroscopic_moment)
 def gyroscopic_moment(polar_inertia, spin_speed, precession_rate):
     r"""Magnitude of the gyroscopic moment JΩω, Eq. (4.12).
 
@@ -45,12 +51,17 @@ def gyroscopic_moment(polar_inertia, spin_speed, precession_rate):
     j = check_positive("polar_inertia", polar_inertia)
     spin = check_nonnegative("spin_speed", spin_speed)
     prec = check_nonnegative("precession_rate", precession_rate)
-    j, spin, prec = broadcast(polar_inertia=j, spin_speed=spin, precession_rate=prec)
-    return scalar_or_array(j * spin * prec)
+    return scalar_or_array(_gyroscopic_moment(j, spin, prec))
+
+
+def _precession_rate(w, a, j, spin):
+    """Kernel of (4.13), unchecked (see :func:`precession_rate`)."""
+    w, a, j, spin = broadcast(weight=w, arm=a, polar_inertia=j, spin_speed=spin)
+    return w * a / (j * spin)
 
 
 @implements("4.13", "Rate of precession of a gyroscope under a moment Wa",
-            r"\omega = \frac{W a}{J\,\Omega}")
+            r"\omega = \frac{W a}{J\,\Omega}", kernel=_precession_rate)
 def precession_rate(weight, arm, polar_inertia, spin_speed):
     r"""Rate of precession of a spinning wheel supported at one end, Eq. (4.13).
 
@@ -76,12 +87,21 @@ def precession_rate(weight, arm, polar_inertia, spin_speed):
     a = check_positive("arm", arm)
     j = check_positive("polar_inertia", polar_inertia)
     spin = check_positive("spin_speed", spin_speed)
-    w, a, j, spin = broadcast(weight=w, arm=a, polar_inertia=j, spin_speed=spin)
-    return scalar_or_array(w * a / (j * spin))
+    return scalar_or_array(_precession_rate(w, a, j, spin))
+
+
+def _gyroscopic_moment_vector(w, s, j):
+    """Kernel of (4.14), unchecked (see :func:`gyroscopic_moment_vector`)."""
+    for name, v in (("precession_rate", w), ("spin", s)):
+        if v.ndim < 1 or v.shape[-1] != 3:
+            raise ValueError(f"{name} must be a vector with last axis of length 3, "
+                             f"got shape {v.shape}")
+    w, s, j3 = broadcast(precession_rate=w, spin=s, polar_inertia=j[..., None])
+    return np.cross(w, j3 * s)
 
 
 @implements("4.14", "Gyroscopic moment vector", r"\sum \mathbf{M} = W a = "
-            r"\boldsymbol{\omega}\times J\boldsymbol{\Omega}")
+            r"\boldsymbol{\omega}\times J\boldsymbol{\Omega}", kernel=_gyroscopic_moment_vector)
 def gyroscopic_moment_vector(precession_rate, polar_inertia, spin):
     r"""Moment vector needed to precess a spinning body, Eq. (4.14).
 
@@ -107,9 +127,4 @@ def gyroscopic_moment_vector(precession_rate, polar_inertia, spin):
     w = as_float_array("precession_rate", precession_rate)
     s = as_float_array("spin", spin)
     j = check_positive("polar_inertia", polar_inertia)
-    for name, v in (("precession_rate", w), ("spin", s)):
-        if v.ndim < 1 or v.shape[-1] != 3:
-            raise ValueError(f"{name} must be a vector with last axis of length 3, "
-                             f"got shape {v.shape}")
-    w, s, j3 = broadcast(precession_rate=w, spin=s, polar_inertia=j[..., None])
-    return np.cross(w, j3 * s)
+    return _gyroscopic_moment_vector(w, s, j)

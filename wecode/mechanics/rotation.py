@@ -20,7 +20,14 @@ __all__ = ["angular_momentum", "net_moment_from_momentum", "angular_acceleration
            "rotational_kinetic_energy", "rotational_power"]
 
 
-@implements("4.4", "Angular momentum of a rotating body", r"H = J\,\Omega")
+def _angular_momentum(j, omega):
+    """Kernel of (4.4), unchecked (see :func:`angular_momentum`)."""
+    j, omega = broadcast(polar_inertia=j, rotor_speed=omega)
+    return j * omega
+
+
+@implements("4.4", "Angular momentum of a rotating body", r"H = J\,\Omega",
+            kernel=_angular_momentum)
 def angular_momentum(polar_inertia, rotor_speed):
     r"""Angular momentum H = JΩ, Eq. (4.4).
 
@@ -39,12 +46,16 @@ def angular_momentum(polar_inertia, rotor_speed):
     """
     j = check_positive("polar_inertia", polar_inertia)
     omega = as_float_array("rotor_speed", rotor_speed)
-    j, omega = broadcast(polar_inertia=j, rotor_speed=omega)
-    return scalar_or_array(j * omega)
+    return scalar_or_array(_angular_momentum(j, omega))
+
+
+def _net_moment_from_momentum(h, t):
+    """Kernel of (4.5), unchecked (see :func:`net_moment_from_momentum`)."""
+    return np.gradient(h, t, edge_order=2)
 
 
 @implements("4.5", "Sum of moments equals the rate of change of angular momentum",
-            r"\sum M = \dot{H}")
+            r"\sum M = \dot{H}", kernel=_net_moment_from_momentum)
 def net_moment_from_momentum(angular_momentum, time):
     r"""Net moment about the mass centre from a time history of angular momentum, Eq. (4.5).
 
@@ -74,7 +85,7 @@ def net_moment_from_momentum(angular_momentum, time):
         raise ValueError(f"time must have at least 3 points, got {n}")
     if np.any(np.diff(t) <= 0):
         raise ValueError("time must be strictly increasing")
-    return np.gradient(h, t, edge_order=2)
+    return _net_moment_from_momentum(h, t)
 
 
 @implements("4.6", "Sum of moments for constant inertia", r"\sum M = J\dot{\Omega} = J\alpha")
@@ -108,7 +119,14 @@ def angular_acceleration(torque, polar_inertia, axis=None):
     return scalar_or_array(q / j)
 
 
-@implements("4.8", "Kinetic energy of a rotating body", r"E = \tfrac{1}{2} J\,\Omega^2")
+def _rotational_kinetic_energy(j, omega):
+    """Kernel of (4.8), unchecked (see :func:`rotational_kinetic_energy`)."""
+    j, omega = broadcast(polar_inertia=j, rotor_speed=omega)
+    return 0.5 * j * omega**2
+
+
+@implements("4.8", "Kinetic energy of a rotating body", r"E = \tfrac{1}{2} J\,\Omega^2",
+            kernel=_rotational_kinetic_energy)
 def rotational_kinetic_energy(polar_inertia, rotor_speed):
     r"""Kinetic energy E = ½JΩ², Eq. (4.8).
 
@@ -126,11 +144,16 @@ def rotational_kinetic_energy(polar_inertia, rotor_speed):
     """
     j = check_positive("polar_inertia", polar_inertia)
     omega = as_float_array("rotor_speed", rotor_speed)
-    j, omega = broadcast(polar_inertia=j, rotor_speed=omega)
-    return scalar_or_array(0.5 * j * omega**2)
+    return scalar_or_array(_rotational_kinetic_energy(j, omega))
 
 
-@implements("4.9", "Power of a rotating shaft", r"P = Q\,\Omega")
+def _rotational_power(q, omega):
+    """Kernel of (4.9), unchecked (see :func:`rotational_power`)."""
+    q, omega = broadcast(torque=q, rotor_speed=omega)
+    return q * omega
+
+
+@implements("4.9", "Power of a rotating shaft", r"P = Q\,\Omega", kernel=_rotational_power)
 def rotational_power(torque, rotor_speed):
     r"""Power P = QΩ transmitted by a torque Q at speed Ω, Eq. (4.9).
 
@@ -148,5 +171,4 @@ def rotational_power(torque, rotor_speed):
     """
     q = as_float_array("torque", torque)
     omega = as_float_array("rotor_speed", rotor_speed)
-    q, omega = broadcast(torque=q, rotor_speed=omega)
-    return scalar_or_array(q * omega)
+    return scalar_or_array(_rotational_power(q, omega))

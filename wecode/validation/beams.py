@@ -24,7 +24,7 @@ def _unit_beam(n):
 @validation_case("euler-blevins")
 def euler_against_blevins() -> ValidationCase:
     w = _w()
-    err = float(np.max(np.abs(w.cantilever_beta_l(5) - BLEVINS_BETA_L)))
+    err = float(np.max(np.abs(w.beams.cantilever_beta_l(5) - BLEVINS_BETA_L)))
     tol = 5e-9
     return ValidationCase(
         "euler-blevins", "Euler cantilever, frequency equation", ("4.32",),
@@ -37,8 +37,8 @@ def euler_against_blevins() -> ValidationCase:
 def myklestad_against_euler() -> ValidationCase:
     w = _w()
     n = 100
-    err = np.abs(w.myklestad_frequencies(*_unit_beam(n), 0.0, 3)
-                 / w.cantilever_frequencies(1.0, 1.0, 1.0, 3) - 1)
+    err = np.abs(w.beams.myklestad_frequencies(*_unit_beam(n), 0.0, 3)
+                 / w.beams.cantilever_frequencies(1.0, 1.0, 1.0, 3) - 1)
     tol = 3e-4
     return ValidationCase(
         "myklestad-euler", "Myklestad's method", _MYK_EQS,
@@ -51,9 +51,9 @@ def myklestad_against_euler() -> ValidationCase:
 @validation_case("myklestad-wright")
 def myklestad_against_wright() -> ValidationCase:
     w = _w()
-    ref = w.rotating_uniform_beam_reference()
+    ref = w.beams.rotating_uniform_beam_reference()
     n = 200
-    f = w.myklestad_frequencies(*_unit_beam(n), ref["rotor_speed"], 3)
+    f = w.beams.myklestad_frequencies(*_unit_beam(n), ref["rotor_speed"], 3)
     err = float(np.max(np.abs(f / ref["frequencies"] - 1)))
     tol = 2.5e-3
     s = ref["rotor_speed"]
@@ -69,8 +69,8 @@ def myklestad_against_wright() -> ValidationCase:
 @validation_case("fem-wright")
 def fem_against_wright() -> ValidationCase:
     w = _w()
-    ref = w.rotating_uniform_beam_reference()
-    fem = np.array([w.fem_beam_frequencies(1.0, 1.0, 1.0, 30, s, 3) for s in ref["rotor_speed"]])
+    ref = w.beams.rotating_uniform_beam_reference()
+    fem = np.array([w.beams.fem_beam_frequencies(1.0, 1.0, 1.0, 30, s, 3) for s in ref["rotor_speed"]])
     err = float(np.max(np.abs(fem - ref["frequencies"])))
     tol = 6e-4
     return ValidationCase(
@@ -91,14 +91,14 @@ def myklestad_against_fem() -> ValidationCase:
     rho_fem = (blade["mass_per_length_root"]
                + (blade["mass_per_length_tip"] - blade["mass_per_length_root"]) * r)
     speeds = (0.0, 2.0, 5.0)
-    myk = w.myklestad_frequencies(*w.tapered_beam_stations(**blade, n_masses=200), speeds, 3)
-    fem = np.array([w.fem_beam_frequencies(ei_fem, rho_fem, blade["length"], rotor_speed=s,
-                                           n_modes=3) for s in speeds])
+    myk = w.beams.myklestad_frequencies(*w.beams.tapered_beam_stations(**blade, n_masses=200), speeds, 3)
+    fem = np.array([w.beams.fem_beam_frequencies(ei_fem, rho_fem, blade["length"], rotor_speed=s,
+                                                 n_modes=3) for s in speeds])
     err = float(np.max(np.abs(myk / fem - 1)))
     tol = 2e-3
     return ValidationCase(
         "myklestad-fem", "Myklestad's method", _MYK_EQS,
-        "finite elements with centrifugal stiffening (wecode.fem_beam_frequencies)",
+        "finite elements with centrifugal stiffening (wecode.beams.fem_beam_frequencies)",
         "independent method", "natural frequencies, modes 1-3", err, tol,
         f"max |Δω|/ω = {pct(err)}", f"≤ {pct(tol)}",
         "tapered 20 m blade (mass 120→30 kg/m, EI 2×10⁷→10⁶ N m²), Ω = 0, 2, 5 rad/s; "

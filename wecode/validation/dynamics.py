@@ -31,9 +31,9 @@ def _example_blade_frequencies():
     from ..hinge_spring.figures import EXAMPLE_BLADE as b
     ei, mu, length = b["bending_stiffness"], b["mass_per_length"], b["length"]
     speeds = np.concatenate([[0.0, _MATCH_SPEED], EXAMPLE_SPEEDS])
-    myk = w.myklestad_frequencies(*w.uniform_beam_stations(ei, mu, length, 100),
-                                  rotor_speed=speeds, n_modes=1)[:, 0]
-    ritz = w.rotating_cantilever_flap_frequencies(ei, mu, length, speeds)[:, 0]
+    myk = w.beams.myklestad_frequencies(*w.beams.uniform_beam_stations(ei, mu, length, 100),
+                                        rotor_speed=speeds, n_modes=1)[:, 0]
+    ritz = w.hinge_spring.rotating_cantilever_flap_frequencies(ei, mu, length, speeds)[:, 0]
     return b, speeds, myk, ritz
 
 
@@ -44,10 +44,10 @@ _BLADE_COND = "uniform 20 m blade (ρ̃ = 75 kg/m, EI = 1.5 × 10⁷ N m²), Ω 
 def hinge_spring_against_myklestad() -> ValidationCase:
     w = _w()
     b, speeds, myk, _ = _example_blade_frequencies()
-    c = w.hinge_spring_constants(b["mass_per_length"] * b["length"], b["length"], myk[1],
-                                 myk[0], _MATCH_SPEED)
+    c = w.hinge_spring.hinge_spring_constants(b["mass_per_length"] * b["length"], b["length"], myk[1],
+                                              myk[0], _MATCH_SPEED)
     err = float(np.max(np.abs(c.rotating_frequency(speeds[2:]) / myk[2:] - 1)))
-    no_offset = float(np.max(np.abs(w.rotating_flap_frequency(myk[0], speeds[2:]) / myk[2:] - 1)))
+    no_offset = float(np.max(np.abs(w.hinge_spring.rotating_flap_frequency(myk[0], speeds[2:]) / myk[2:] - 1)))
     tol = 0.01
     return ValidationCase(
         "hinge-spring-myklestad", "hinge–spring flap model, e and K_β from two frequencies",
@@ -75,7 +75,7 @@ def myklestad_against_rayleigh_ritz() -> ValidationCase:
 def rayleigh_ritz_against_hodges_rutkowski() -> ValidationCase:
     w = _w()
     speeds = np.array(list(HODGES_RUTKOWSKI_MODE1), float)
-    got = w.rotating_cantilever_flap_frequencies(1.0, 1.0, 1.0, speeds)[:, 0]
+    got = w.hinge_spring.rotating_cantilever_flap_frequencies(1.0, 1.0, 1.0, speeds)[:, 0]
     err = float(np.max(np.abs(got - list(HODGES_RUTKOWSKI_MODE1.values()))))
     tol = 6e-5
     return ValidationCase(
@@ -106,9 +106,9 @@ def free_vibration_against_time_integration() -> ValidationCase:
     worst = 0.0
     damping = (0.0, 0.05, 1.0, 2.5)
     for xi in damping:
-        c = xi * w.critical_damping(m, k)
+        c = xi * w.vibrations.critical_damping(m, k)
         worst = max(worst, float(np.max(np.abs(
-            w.damped_free_response(t, m, k, c, x0, v0) - _spring_mass_ivp(m, k, c, x0, v0, t)))))
+            w.vibrations.damped_free_response(t, m, k, c, x0, v0) - _spring_mass_ivp(m, k, c, x0, v0, t)))))
     tol = 1e-9
     return ValidationCase(
         "free-vibration-ivp", "free vibration, closed forms", ("4.21", "4.23"),
@@ -123,8 +123,8 @@ def free_vibration_against_time_integration() -> ValidationCase:
 def forced_vibration_against_time_integration() -> ValidationCase:
     w = _w()
     m, k, f0, xi = 2.0, 800.0, 30.0, 0.5
-    wn = w.undamped_natural_frequency(m, k)
-    c = xi * w.critical_damping(m, k)
+    wn = w.vibrations.undamped_natural_frequency(m, k)
+    c = xi * w.vibrations.critical_damping(m, k)
     worst = 0.0
     ratios = (0.5, 1.0, 2.0)
     for ratio in ratios:
@@ -133,7 +133,7 @@ def forced_vibration_against_time_integration() -> ValidationCase:
         t = np.linspace(t_end - 4 * 2 * np.pi / om, t_end, 401)
         x = _spring_mass_ivp(m, k, c, 0.0, 0.0, t, lambda tt: f0 * np.sin(om * tt))
         amp = np.max(np.abs(x))
-        worst = max(worst, float(np.max(np.abs(w.forced_response(t, m, k, c, f0, om) - x)) / amp))
+        worst = max(worst, float(np.max(np.abs(w.vibrations.forced_response(t, m, k, c, f0, om) - x)) / amp))
     tol = 1e-7
     return ValidationCase(
         "forced-vibration-ivp", "forced vibration, steady response", ("4.25", "4.26", "4.27"),
@@ -156,10 +156,10 @@ def flap_frequency_against_time_integration() -> ValidationCase:
     omega, wnr = 2.0, 3.5
     worst = 0.0
     for e in (0.15,):
-        eps = w.offset_term(e)
-        res = w.simulate_flapping(0.01, omega, wnr**2, eps, revolutions=20)
+        eps = w.hinge_spring.offset_term(e)
+        res = w.hinge_spring.simulate_flapping(0.01, omega, wnr**2, eps, revolutions=20)
         f = _frequency_from_zero_crossings(res.t, res.beta)
-        worst = max(worst, abs(f / w.rotating_flap_frequency(wnr, omega, eps) - 1))
+        worst = max(worst, abs(f / w.hinge_spring.rotating_flap_frequency(wnr, omega, eps) - 1))
     tol = 1e-5
     return ValidationCase(
         "flapping-ivp", "hinge–spring model, rotating flap frequency", ("4.61", "4.75"),
@@ -176,7 +176,7 @@ def root_flap_moment_against_quadrature() -> ValidationCase:
     from ..constants import AIR_DENSITY
     rho, u, radius, blades = AIR_DENSITY, 11.0, 30.0, 3
     quad, _ = integrate.quad(lambda x: x * (8 / 9) * 0.5 * rho * u**2 * 2 * np.pi * x, 0, radius)
-    err = float(abs(w.root_flap_moment(w.rotor_thrust(u, radius, air_density=rho), radius, blades)
+    err = float(abs(w.loads.root_flap_moment(w.loads.rotor_thrust(u, radius, air_density=rho), radius, blades)
                     / (quad / blades) - 1))
     tol = 1e-12
     return ValidationCase(

@@ -25,12 +25,12 @@ def _hawt():
 
 
 def ingram_2011_rotor():
-    """The rotor of Ingram's (2011) BEM example as a :class:`wecode.Rotor` (see INGRAM_2011)."""
+    """The rotor of Ingram's (2011) BEM example as a :class:`wecode.hawt.Rotor` (see INGRAM_2011)."""
     w = _hawt()
     d = INGRAM_2011
     foil = w.LinearAirfoil(0.0, d["cl_alpha_per_deg"], 0.0)
-    return w.Rotor(d["radius"], d["blades"], d["r"], d["chord"], 90.0 - d["gamma_deg"], foil,
-                   hub_radius=d["hub_radius"])
+    return w.hawt.Rotor(d["radius"], d["blades"], d["r"], d["chord"], 90.0 - d["gamma_deg"], foil,
+                        hub_radius=d["hub_radius"])
 
 
 def ingram_2011_solution(method=2):
@@ -83,11 +83,11 @@ def bem_ingram_inflow_angle() -> ValidationCase:
 
 def _s809_design_rotor(n=20):
     w = _hawt()
-    foil = w.s809_airfoil()
+    foil = w.hawt.s809_airfoil()
     dp = foil.design_point()
-    r = w.element_midpoints(5.0, n, 0.5)
-    blade = w.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
-    return (w.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5),
+    r = w.hawt.element_midpoints(5.0, n, 0.5)
+    blade = w.hawt.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
+    return (w.hawt.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5),
             blade.attrs["tip_pitch_deg"])
 
 
@@ -119,13 +119,13 @@ def bem_converges_to_the_ideal_rotor() -> ValidationCase:
     w = _hawt()
     foil = w.LinearAirfoil(0.0, 0.1, 0.0)
     lam, n = 6.0, 160
-    r = w.element_midpoints(1.0, n)
-    blade = w.optimum_blade(lam, 3, 1.0, r, 1.0, 10.0)
-    rotor = w.Rotor(1.0, 3, r, blade.chord, blade.twist_deg, foil)
+    r = w.hawt.element_midpoints(1.0, n)
+    blade = w.hawt.optimum_blade(lam, 3, 1.0, r, 1.0, 10.0)
+    rotor = w.hawt.Rotor(1.0, 3, r, blade.chord, blade.twist_deg, foil)
     sol = rotor.solve(lam, blade.attrs["tip_pitch_deg"], tip_loss=False)
-    cp = w.power_coefficient_equal_elements(lam, sol.local_tsr, np.radians(sol.phi_deg),
-                                            sol.cl, sol.cd, sol.F)
-    err = float(abs(cp - w.ideal_max_power_coefficient(lam)))
+    cp = w.hawt.power_coefficient_equal_elements(lam, sol.local_tsr, np.radians(sol.phi_deg),
+                                                 sol.cl, sol.cd, sol.F)
+    err = float(abs(cp - w.hawt.ideal_max_power_coefficient(lam)))
     tol = 1e-4
     return ValidationCase(
         "bem-ideal-rotor", "BEM with the power sum (3.136)", ("3.134", "3.135", "3.136"),
@@ -137,7 +137,7 @@ def bem_converges_to_the_ideal_rotor() -> ValidationCase:
 @validation_case("glauert-junction")
 def glauert_high_thrust_meets_momentum() -> ValidationCase:
     w = _hawt()
-    err = float(abs(w.axial_induction_high_thrust(0.96) - 0.4))
+    err = float(abs(w.hawt.axial_induction_high_thrust(0.96) - 0.4))
     tol = 3e-4
     return ValidationCase(
         "glauert-junction", "Glauert's empirical high-thrust relation", ("3.132",),
@@ -149,11 +149,11 @@ def glauert_high_thrust_meets_momentum() -> ValidationCase:
 @validation_case("simplified-vs-method1")
 def simplified_against_method1() -> ValidationCase:
     w = _hawt()
-    foil = w.naca4415_wf1_airfoil()
-    r = w.element_midpoints(5.0, 10, 0.5)
+    foil = w.hawt.naca4415_wf1_airfoil()
+    r = w.hawt.element_midpoints(5.0, 10, 0.5)
     dp = foil.design_point()
-    blade = w.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
-    rotor = w.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5)
+    blade = w.hawt.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
+    rotor = w.hawt.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5)
     tip = blade.attrs["tip_pitch_deg"]
     worst = 0.0
     for tl in (False, True):
@@ -177,7 +177,7 @@ def wilson_tends_to_betz() -> ValidationCase:
     tsr = np.linspace(4, 20, 9)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)    # B = 10¹² is outside the fit's range
-        cp = w.wilson_max_power_coefficient(tsr, 1e12)
+        cp = w.hawt.wilson_max_power_coefficient(tsr, 1e12)
     err = float(np.max(np.abs(cp / BETZ_LIMIT - 1)))
     tol = 1e-6
     return ValidationCase(
@@ -192,7 +192,7 @@ def ideal_cp_by_integral_over_a(tsr: float) -> float:
 
     C_P,max = (24/λ²) ∫_{1/4}^{a₂} [(1−a)(1−2a)(1−4a)/(1−3a)]² da, with a₂ the tip's axial
     induction from λ² = (1−a)(4a−1)²/(1−3a), found by ``brentq``: a method independent of
-    :func:`wecode.ideal_max_power_coefficient`.
+    :func:`wecode.hawt.ideal_max_power_coefficient`.
     """
     a2 = optimize.brentq(lambda a: (1 - a) * (4 * a - 1) ** 2 / (1 - 3 * a) - tsr**2,
                          0.25, 1 / 3 - 1e-15, xtol=1e-15)
@@ -205,7 +205,7 @@ def ideal_cp_by_integral_over_a(tsr: float) -> float:
 def ideal_rotor_against_table_3_2() -> ValidationCase:
     w = _hawt()
     tsr = np.array(list(TABLE_3_2))
-    err = float(np.max(np.abs(w.ideal_max_power_coefficient(tsr) - list(TABLE_3_2.values()))))
+    err = float(np.max(np.abs(w.hawt.ideal_max_power_coefficient(tsr) - list(TABLE_3_2.values()))))
     tol = 1.5e-3
     return ValidationCase(
         "ideal-rotor-table-3-2", "ideal rotor with wake rotation, C_P,max(λ)", (),
@@ -219,7 +219,7 @@ def ideal_rotor_against_the_integral_over_a() -> ValidationCase:
     w = _hawt()
     tsr = np.array([0.3, 1.0, 2.0, 4.0, 7.0, 12.0, 20.0])
     ref = np.array([ideal_cp_by_integral_over_a(x) for x in tsr])
-    err = float(np.max(np.abs(w.ideal_max_power_coefficient(tsr) / ref - 1)))
+    err = float(np.max(np.abs(w.hawt.ideal_max_power_coefficient(tsr) / ref - 1)))
     tol = 2e-6
     return ValidationCase(
         "ideal-rotor-integral", "ideal rotor with wake rotation, C_P,max(λ)", (),
@@ -231,7 +231,7 @@ def ideal_rotor_against_the_integral_over_a() -> ValidationCase:
 @validation_case("glauert-limit")
 def ideal_rotor_tends_to_betz() -> ValidationCase:
     w = _hawt()
-    err = float(abs(w.ideal_max_power_coefficient(500.0) - BETZ_LIMIT))
+    err = float(abs(w.hawt.ideal_max_power_coefficient(500.0) - BETZ_LIMIT))
     tol = 1e-4
     return ValidationCase(
         "glauert-limit", "ideal rotor with wake rotation, C_P,max(λ)", (),
@@ -245,10 +245,10 @@ def phase_vi_at_7ms():
     percentage of the measured torque: a DataFrame (rows: sequence; columns: model key)."""
     import pandas as pd
     w = _hawt()
-    m = w.nrel_phase_vi_measured()
+    m = w.hawt.nrel_phase_vi_measured()
     m = m[m["wind_speed_ms"] == 7.0].reset_index(drop=True)
-    pred = w.phase_vi_predictions(m["wind_speed_ms"].to_numpy(), m["rpm"].to_numpy(),
-                                  m["rho_kg_m3"].to_numpy())
+    pred = w.hawt.phase_vi_predictions(m["wind_speed_ms"].to_numpy(), m["rpm"].to_numpy(),
+                                       m["rho_kg_m3"].to_numpy())
     out = {key: 100.0 * g["torque_Nm"].to_numpy() / m["torque_Nm"].to_numpy()
            for key, g in pred.groupby("model", sort=False)}
     return pd.DataFrame(out, index=m["sequence"].to_list())

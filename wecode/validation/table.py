@@ -35,7 +35,7 @@ def _cell(text: str) -> str:
 
 def _equation_runs(numbers) -> list[list[str]]:
     """Group equation numbers into runs that are consecutive in the registry's order."""
-    from .._registry import catalogue
+    from .._catalogue import catalogue
     order = {e.number: i for i, e in enumerate(catalogue())}
     nums = sorted(numbers, key=lambda n: order.get(n, 10**6))
     runs: list[list[str]] = []

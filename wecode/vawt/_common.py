@@ -106,7 +106,7 @@ def warn_if_table_too_narrow(airfoil, max_alpha_rad, tsr, where):
             f"{where}: the airfoil table covers {lo:g} to {hi:g} deg, but the blade sees angles "
             f"of attack up to ±{need[bad].max():.3g} deg at tsr = {listed}; beyond the table the "
             "airfoil's end values are used (an approximation). Extend the table to ±180 deg, "
-            "e.g. with wecode.extend_polar_viterna.", UserWarning, stacklevel=3)
+            "e.g. with wecode.hawt.extend_polar_viterna.", UserWarning, stacklevel=3)
 
 
 def tangential_integrand(phi, lam, a, airfoil):

@@ -252,5 +252,5 @@ def _linear_fit_parameters(airfoil, amax, tol):
 
 __deprecated__ = ["linear_lift_coefficient"]
 #: Deprecated: the name of (3.165) before it was told apart from the cambered fit (3.137),
-#: ``wecode.linear_lift_coefficient`` (α in degrees, slope per degree).
+#: ``wecode.airfoils.linear_lift_coefficient`` (α in degrees, slope per degree).
 linear_lift_coefficient = deprecated_alias(symmetric_lift_coefficient, "linear_lift_coefficient")

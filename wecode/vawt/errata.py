@@ -1,5 +1,5 @@
 """Errata of Section 3.14: printed equations that fail an independent check."""
-from ..errata import Erratum
+from .._errata import Erratum
 
 ERRATA = [
     Erratum(

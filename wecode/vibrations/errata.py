@@ -5,7 +5,7 @@ angle too, so the printed equations hold; they leave the quadrant to the reader.
 it from the signs of sin φ and cos φ (two-argument arctangent); see the docstrings of
 ``free_vibration_phase`` and ``phase_angle`` and the notes in the chapter.
 """
-from ..errata import Erratum
+from .._errata import Erratum
 
 ERRATA = [
     Erratum(

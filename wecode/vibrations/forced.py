@@ -23,9 +23,17 @@ from .free import damping_ratio, undamped_natural_frequency
 __all__ = ["amplitude_ratio", "phase_angle", "forced_response"]
 
 
+def _amplitude_ratio(r, xi):
+    """Kernel of (4.27), unchecked (see :func:`amplitude_ratio`)."""
+    r, xi = broadcast(freq_ratio=r, damping_ratio=xi)
+    with np.errstate(divide="ignore"):
+        result = 1.0 / np.hypot(1.0 - r**2, 2.0 * xi * r)
+    return result
+
+
 @implements("4.27", "Non-dimensional steady-state amplitude of forced vibration",
             r"\frac{xk}{F_0} = \frac{1}{\sqrt{\left[1-(\omega/\omega_n)^2\right]^2 + "
-            r"\left[2\xi(\omega/\omega_n)\right]^2}}")
+            r"\left[2\xi(\omega/\omega_n)\right]^2}}", kernel=_amplitude_ratio)
 def amplitude_ratio(freq_ratio, damping_ratio):
     r"""Dynamic amplification x k/F₀ of the steady forced response, Eq. (4.27) (corrected).
 
@@ -49,15 +57,20 @@ def amplitude_ratio(freq_ratio, damping_ratio):
     """
     r = check_nonnegative("freq_ratio", freq_ratio)
     xi = check_nonnegative("damping_ratio", damping_ratio)
+    return scalar_or_array(_amplitude_ratio(r, xi))
+
+
+def _phase_angle(r, xi):
+    """Kernel of (4.26), unchecked (see :func:`phase_angle`)."""
     r, xi = broadcast(freq_ratio=r, damping_ratio=xi)
-    with np.errstate(divide="ignore"):
-        result = 1.0 / np.hypot(1.0 - r**2, 2.0 * xi * r)
-    return scalar_or_array(result)
+    phi = np.arctan2(2.0 * xi * r, 1.0 - r**2)
+    phi = np.where((xi == 0.0) & (r == 1.0), 0.5 * np.pi, phi)
+    return phi
 
 
 @implements("4.26", "Phase lag of the steady forced response behind the force",
             r"\phi = \tan^{-1}\left[\frac{2\xi(\omega/\omega_n)}{1-(\omega/\omega_n)^2}\right]"
-            r"\in[0,\pi]")
+            r"\in[0,\pi]", kernel=_phase_angle)
 def phase_angle(freq_ratio, damping_ratio):
     r"""Phase lag φ of the steady forced response x = X sin(ωt − φ), Eq. (4.26).
 
@@ -84,10 +97,7 @@ def phase_angle(freq_ratio, damping_ratio):
     """
     r = check_nonnegative("freq_ratio", freq_ratio)
     xi = check_nonnegative("damping_ratio", damping_ratio)
-    r, xi = broadcast(freq_ratio=r, damping_ratio=xi)
-    phi = np.arctan2(2.0 * xi * r, 1.0 - r**2)
-    phi = np.where((xi == 0.0) & (r == 1.0), 0.5 * np.pi, phi)
-    return scalar_or_array(phi)
+    return scalar_or_array(_phase_angle(r, xi))
 
 
 @implements("4.25", "Steady-state response to a harmonic force",

@@ -45,11 +45,19 @@ def undamped_natural_frequency(mass, stiffness):
     return scalar_or_array(np.sqrt(k / m))
 
 
-@implements("4.15", "Equation of motion of an undamped mass on a spring", r"m\ddot{x} = -kx")
+def _spring_mass_acceleration(x, v, m, k, c, f):
+    """Kernel of (4.24), (4.21), (4.15), unchecked (see :func:`spring_mass_acceleration`)."""
+    x, v, m, k, c, f = broadcast(displacement=x, velocity=v, mass=m, stiffness=k, damping=c,
+                                 force=f)
+    return (f - c * v - k * x) / m
+
+
+@implements("4.15", "Equation of motion of an undamped mass on a spring", r"m\ddot{x} = -kx",
+            kernel=_spring_mass_acceleration)
 @implements("4.21", "Equation of motion with viscous damping",
-            r"m\ddot{x} = -c\dot{x} - kx")
+            r"m\ddot{x} = -c\dot{x} - kx", kernel=_spring_mass_acceleration)
 @implements("4.24", "Equation of motion with harmonic forcing",
-            r"m\ddot{x} + c\dot{x} + kx = F_0\sin(\omega t)")
+            r"m\ddot{x} + c\dot{x} + kx = F_0\sin(\omega t)", kernel=_spring_mass_acceleration)
 def spring_mass_acceleration(displacement, velocity, mass, stiffness, damping=0.0, force=0.0):
     r"""Acceleration of a mass-spring-damper from Newton's second law, Eqs. (4.15), (4.21), (4.24).
 
@@ -84,9 +92,7 @@ def spring_mass_acceleration(displacement, velocity, mass, stiffness, damping=0.
     k = check_positive("stiffness", stiffness)
     c = check_nonnegative("damping", damping)
     f = as_float_array("force", force)
-    x, v, m, k, c, f = broadcast(displacement=x, velocity=v, mass=m, stiffness=k, damping=c,
-                                 force=f)
-    return scalar_or_array((f - c * v - k * x) / m)
+    return scalar_or_array(_spring_mass_acceleration(x, v, m, k, c, f))
 
 
 @implements("4.16", "Free undamped response released from rest at x0",
@@ -122,8 +128,14 @@ def undamped_free_response(t, mass, stiffness, x0, v0=0.0):
     return _common.undamped_response(t, np.asarray(undamped_natural_frequency(mass, stiffness)), x0, v0)
 
 
+def _harmonic_motion(t, c, w, p):
+    """Kernel of (4.18), unchecked (see :func:`harmonic_motion`)."""
+    t, c, w, p = broadcast(t=t, amplitude=c, frequency=w, phase=p)
+    return c * np.sin(w * t + p)
+
+
 @implements("4.18", "Free undamped response as a single sinusoid",
-            r"x = C\sin(\omega_n t + \phi)")
+            r"x = C\sin(\omega_n t + \phi)", kernel=_harmonic_motion)
 def harmonic_motion(t, amplitude, frequency, phase):
     r"""A single sinusoid x = C sin(ωt + φ), the form (4.18) of the free undamped response.
 
@@ -147,8 +159,7 @@ def harmonic_motion(t, amplitude, frequency, phase):
     c = check_nonnegative("amplitude", amplitude)
     w = check_positive("frequency", frequency)
     p = as_float_array("phase", phase)
-    t, c, w, p = broadcast(t=t, amplitude=c, frequency=w, phase=p)
-    return scalar_or_array(c * np.sin(w * t + p))
+    return scalar_or_array(_harmonic_motion(t, c, w, p))
 
 
 @implements("4.19", "Amplitude of free undamped vibration from the initial conditions",
@@ -309,9 +320,37 @@ def damped_free_amplitude_phase(x0, v0, natural_frequency, damping_ratio):
     return scalar_or_array(np.hypot(s, c)), scalar_or_array(np.arctan2(s, c))
 
 
+def _damped_free_response(t, wn, xi, x0, v0):
+    """Kernel of (4.23), unchecked (see :func:`damped_free_response`)."""
+    t, wn, xi, x0, v0 = broadcast(t=t, natural_frequency=wn, damping_ratio=xi, x0=x0, v0=v0)
+    out = np.empty(t.shape)
+    under = xi < 1.0
+    crit = xi == 1.0
+    over = xi > 1.0
+    if np.any(under):
+        tt, w, z, a, b = (v[under] for v in (t, wn, xi, x0, v0))
+        wd = w * np.sqrt(1.0 - z**2)
+        out[under] = np.exp(-z * w * tt) * (a * np.cos(wd * tt)
+                                            + (b + z * w * a) / wd * np.sin(wd * tt))
+    if np.any(crit):
+        tt, w, a, b = (v[crit] for v in (t, wn, x0, v0))
+        out[crit] = (a + (b + w * a) * tt) * np.exp(-w * tt)
+    if np.any(over):
+        tt, w, z, a, b = (v[over] for v in (t, wn, xi, x0, v0))
+        # x = e^{-xi wn t}[x0 cosh(rho t) + (v0 + xi wn x0) sinh(rho t)/rho], written with
+        # the slow exponential factored out and expm1, so that it stays accurate both for
+        # large t and as xi -> 1+ (rho -> 0).
+        rho = w * np.sqrt(z**2 - 1.0)
+        slow = np.exp((rho - z * w) * tt)
+        fast_ratio = np.exp(-2.0 * rho * tt)
+        sinh_over_rho = -np.expm1(-2.0 * rho * tt) / (2.0 * rho)
+        out[over] = slow * (0.5 * a * (1.0 + fast_ratio) + (b + z * w * a) * sinh_over_rho)
+    return out
+
+
 @implements("4.23", "Free response of an underdamped system",
             r"x = C e^{-\xi\omega_n t}\sin(\omega_d t + \phi), \quad "
-            r"\omega_d = \omega_n\sqrt{1-\xi^2}")
+            r"\omega_d = \omega_n\sqrt{1-\xi^2}", kernel=_damped_free_response)
 def damped_free_response(t, mass, stiffness, damping, x0, v0=0.0):
     r"""Free response of a damped mass on a spring, Eq. (4.23), for any damping.
 
@@ -351,27 +390,4 @@ def damped_free_response(t, mass, stiffness, damping, x0, v0=0.0):
     xi = np.asarray(damping_ratio(damping, mass, stiffness))
     x0 = as_float_array("x0", x0)
     v0 = as_float_array("v0", v0)
-    t, wn, xi, x0, v0 = broadcast(t=t, natural_frequency=wn, damping_ratio=xi, x0=x0, v0=v0)
-    out = np.empty(t.shape)
-    under = xi < 1.0
-    crit = xi == 1.0
-    over = xi > 1.0
-    if np.any(under):
-        tt, w, z, a, b = (v[under] for v in (t, wn, xi, x0, v0))
-        wd = w * np.sqrt(1.0 - z**2)
-        out[under] = np.exp(-z * w * tt) * (a * np.cos(wd * tt)
-                                            + (b + z * w * a) / wd * np.sin(wd * tt))
-    if np.any(crit):
-        tt, w, a, b = (v[crit] for v in (t, wn, x0, v0))
-        out[crit] = (a + (b + w * a) * tt) * np.exp(-w * tt)
-    if np.any(over):
-        tt, w, z, a, b = (v[over] for v in (t, wn, xi, x0, v0))
-        # x = e^{-xi wn t}[x0 cosh(rho t) + (v0 + xi wn x0) sinh(rho t)/rho], written with
-        # the slow exponential factored out and expm1, so that it stays accurate both for
-        # large t and as xi -> 1+ (rho -> 0).
-        rho = w * np.sqrt(z**2 - 1.0)
-        slow = np.exp((rho - z * w) * tt)
-        fast_ratio = np.exp(-2.0 * rho * tt)
-        sinh_over_rho = -np.expm1(-2.0 * rho * tt) / (2.0 * rho)
-        out[over] = slow * (0.5 * a * (1.0 + fast_ratio) + (b + z * w * a) * sinh_over_rho)
-    return scalar_or_array(out)
+    return scalar_or_array(_damped_free_response(t, wn, xi, x0, v0))

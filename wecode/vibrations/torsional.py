@@ -21,8 +21,15 @@ __all__ = ["torsional_acceleration", "torsional_natural_frequency", "torsional_f
 _NAMES = ("polar_inertia", "torsional_stiffness")
 
 
+def _torsional_acceleration(th, polar_inertia, torsional_stiffness):
+    """Kernel of (4.28), unchecked (see :func:`torsional_acceleration`)."""
+    j, k = _common.mass_and_stiffness(polar_inertia, torsional_stiffness, _NAMES)
+    th, j, k = broadcast(angle=th, polar_inertia=j, torsional_stiffness=k)
+    return -k * th / j
+
+
 @implements("4.28", "Equation of motion of a disc on a torsional spring",
-            r"J\ddot{\theta} = -k_\theta\,\theta")
+            r"J\ddot{\theta} = -k_\theta\,\theta", kernel=_torsional_acceleration)
 def torsional_acceleration(angle, polar_inertia, torsional_stiffness):
     r"""Angular acceleration of a disc on a torsional spring, Eq. (4.28).
 
@@ -43,9 +50,7 @@ def torsional_acceleration(angle, polar_inertia, torsional_stiffness):
         θ̈ [rad/s²].
     """
     th = as_float_array("angle", angle)
-    j, k = _common.mass_and_stiffness(polar_inertia, torsional_stiffness, _NAMES)
-    th, j, k = broadcast(angle=th, polar_inertia=j, torsional_stiffness=k)
-    return scalar_or_array(-k * th / j)
+    return scalar_or_array(_torsional_acceleration(th, polar_inertia, torsional_stiffness))
 
 
 def torsional_natural_frequency(polar_inertia, torsional_stiffness):
