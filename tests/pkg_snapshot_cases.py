@@ -90,7 +90,7 @@ def _hinge_spring():
     res = h.simulate_flapping(np.array([0.02, 0.05]), 3.0, 10.0, 0.1, 0.5, yaw_rate=0.05,
                               revolutions=3)
     out["flap_yaw_beta"] = res.beta
-    out["yaw_gyroscopic_moment"] = h.yaw_gyroscopic_moment(0.05, 3.0, 0.0, 1e5)
+    out["yaw_gyroscopic_moment"] = h.yaw_gyroscopic_moment(0.05, 3.0, azimuth=0.0, flap_inertia=1e5)
     out["rotational_stiffening_ratio"] = h.rotational_stiffening_ratio(3.0, 2.5, 1.6)
     return out
 

@@ -128,7 +128,7 @@ def test_beta_l_relation_dimensions_and_inverse(euler):
 @pytest.mark.equation("4.31")
 def test_cantilever_frequencies_against_finite_elements_and_scaling():
     w = wecode.beams.cantilever_frequencies(1.0, 1.0, 1.0, 3)
-    np.testing.assert_allclose(w, wecode.beams.fem_beam_frequencies(1.0, 1.0, 1.0, 40, n_modes=3),
+    np.testing.assert_allclose(w, wecode.beams.fem_beam_frequencies(1.0, 1.0, 1.0, n_elements=40, n_modes=3),
                                rtol=2e-6)
     # Broadcasting: one row per beam, frequencies along the last axis; ω ∝ 1/L².
     rows = wecode.beams.cantilever_frequencies([1.0, 4.0], 1.0, [1.0, 2.0], 2)

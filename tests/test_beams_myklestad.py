@@ -135,8 +135,8 @@ def test_residual_root_by_brentq_and_clamp_conditions():
     assert np.all(np.abs(modes.slope[:, -1]) < 1e-7)
     np.testing.assert_allclose(modes.deflection[:, 0], 1.0)
     # (4.38) from two explicit passes of the sequence at a frequency.
-    p1 = wecode.beams.myklestad_sequence(freqs[0], m, ei, ln, 4.0, 1.0, 0.0)
-    p2 = wecode.beams.myklestad_sequence(freqs[0], m, ei, ln, 4.0, 0.0, 1.0)
+    p1 = wecode.beams.myklestad_sequence(freqs[0], m, ei, ln, 4.0, y1=1.0, theta1=0.0)
+    p2 = wecode.beams.myklestad_sequence(freqs[0], m, ei, ln, 4.0, y1=0.0, theta1=1.0)
     yn = p1.deflection[-1] - p2.deflection[-1] * p1.slope[-1] / p2.slope[-1]
     assert abs(yn) < 1e-8 and abs(wecode.beams.myklestad_residual(freqs[0], m, ei, ln, 4.0)) < 1e-8
 
@@ -191,7 +191,8 @@ def test_rotating_uniform_beam_against_wright_bir():
 def test_fem_against_wright_bir():
     # The independent method itself, against the published table.
     ref = wecode.beams.rotating_uniform_beam_reference()
-    fem = np.array([wecode.beams.fem_beam_frequencies(1.0, 1.0, 1.0, 30, s, 3)
+    fem = np.array([wecode.beams.fem_beam_frequencies(1.0, 1.0, 1.0, n_elements=30, rotor_speed=s,
+                                                      n_modes=3)
                     for s in ref["rotor_speed"]])
     np.testing.assert_allclose(fem, ref["frequencies"], rtol=0, atol=6e-4)
 
@@ -235,8 +236,8 @@ def test_no_frequency_skipped_or_repeated():
     top = 1.02 * freqs[-1]
 
     def delta(w):
-        p1 = wecode.beams.myklestad_sequence(w, m, ei, ln, 2.0, 1.0, 0.0)
-        p2 = wecode.beams.myklestad_sequence(w, m, ei, ln, 2.0, 0.0, 1.0)
+        p1 = wecode.beams.myklestad_sequence(w, m, ei, ln, 2.0, y1=1.0, theta1=0.0)
+        p2 = wecode.beams.myklestad_sequence(w, m, ei, ln, 2.0, y1=0.0, theta1=1.0)
         return p1.deflection[..., -1] * p2.slope[..., -1] - p2.deflection[..., -1] * p1.slope[..., -1]
 
     grid = np.linspace(0, top, 20001)
@@ -290,7 +291,7 @@ def test_myklestad_bad_input(kwargs, name):
     (lambda: wecode.beams.uniform_beam_stations(1.0, 1.0, 1.0, 0), "n_masses"),
     (lambda: wecode.beams.uniform_beam_stations(1.0, 0.0, 1.0, 5), "mass_per_length"),
     (lambda: wecode.beams.tapered_beam_stations(1.0, 1.0, 1.0, 1.0, -1.0, 5), "EI_tip"),
-    (lambda: wecode.beams.fem_beam_frequencies(1.0, 1.0, 1.0, 2, n_modes=5), "n_modes"),
+    (lambda: wecode.beams.fem_beam_frequencies(1.0, 1.0, 1.0, n_elements=2, n_modes=5), "n_modes"),
     (lambda: wecode.beams.fem_beam_frequencies(1.0, 1.0, -1.0), "length"),
 ])
 def test_station_helpers_bad_input(call, name):

@@ -198,7 +198,8 @@ def test_ex_4_4_2_2_offset_raises_the_frequency():
 def test_ex_4_4_2_3_yaw_rate_for_one_meganewton_metre():
     c = _big()
     q = 1e6 / (2 * 1.6 * c.flap_inertia)
-    assert abs(wecode.hinge_spring.yaw_gyroscopic_moment(q, 1.6, 0.0, c.flap_inertia)) == pytest.approx(1e6)
+    assert abs(wecode.hinge_spring.yaw_gyroscopic_moment(q, 1.6, azimuth=0.0,
+                                                         flap_inertia=c.flap_inertia)) == pytest.approx(1e6)
     assert np.rad2deg(q) == pytest.approx(4.11, abs=0.01)
 
 

@@ -87,9 +87,11 @@ def test_flapping_equation_4_70_to_4_73():
                                                               gravity_term=big_g)
         assert got == pytest.approx(bdd_72, rel=1e-12)
         # the element moments (4.68)-(4.70), summed over the blade, balance at this beta-ddot
-        residual = wecode.hinge_spring.flap_moment_sum(beta, got, 0.7, 2.1, 3.0e5, r, dm)
+        residual = wecode.hinge_spring.flap_moment_sum(beta, got, 0.7, 2.1, spring_constant=3.0e5, r=r,
+                                                        dm=dm)
         assert abs(residual) < 1e-10 * inertia * abs(got)
-        assert abs(wecode.hinge_spring.flap_moment_sum(beta, 1.01 * got, 0.7, 2.1, 3.0e5, r, dm)) > (
+        assert abs(wecode.hinge_spring.flap_moment_sum(beta, 1.01 * got, 0.7, 2.1,
+                                                       spring_constant=3.0e5, r=r, dm=dm)) > (
             1e-3 * inertia * abs(got))
         lin = wecode.hinge_spring.flap_acceleration(beta, 0.7, 2.1, 3.0e5 / inertia, gravity_term=big_g)
         assert abs(lin - bdd_72) <= 1.2 * abs(float(d.remainder.subs(vals)))
@@ -145,5 +147,5 @@ def test_yaw_moment_from_element_kinematics():
     q, om, ib = 0.05, 2.0, 3.0e4
     psi = np.linspace(0, 2 * np.pi, 7)
     fn = sp.lambdify((s["q"], s["Omega"], s["psi"], s["I_b"]), expected, "numpy")
-    np.testing.assert_allclose(wecode.hinge_spring.yaw_gyroscopic_moment(q, om, psi, ib), fn(q, om, psi, ib),
+    np.testing.assert_allclose(wecode.hinge_spring.yaw_gyroscopic_moment(q, om, azimuth=psi, flap_inertia=ib), fn(q, om, psi, ib),
                                rtol=1e-13, atol=1e-9)

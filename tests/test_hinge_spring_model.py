@@ -74,11 +74,11 @@ def test_centrifugal_restoring_moment_from_potential():
     for beta in (0.01, 0.3, 1.0):
         h = 1e-6
         v = [-0.5 * omega**2 * np.sum((r * np.cos(beta + d)) ** 2 * dm) for d in (h, -h)]
-        assert wecode.hinge_spring.centrifugal_flap_moment(beta, omega, r, dm) == pytest.approx(
+        assert wecode.hinge_spring.centrifugal_flap_moment(beta, omega, r=r, dm=dm) == pytest.approx(
             -(v[0] - v[1]) / (2 * h), rel=1e-6)
     # small angle (4.53): the acceleration tends to -Omega^2 beta
     beta = 1e-5
-    assert wecode.hinge_spring.centrifugal_flap_moment(beta, omega, r, dm) / ib == pytest.approx(
+    assert wecode.hinge_spring.centrifugal_flap_moment(beta, omega, r=r, dm=dm) / ib == pytest.approx(
         wecode.hinge_spring.flap_acceleration(beta, 0.0, omega, 0.0), rel=1e-9)
     assert wecode.hinge_spring.flap_acceleration(beta, 0.0, omega, 0.0) == pytest.approx(-omega**2 * beta)
 
@@ -223,7 +223,8 @@ def test_yaw_moment_from_numerical_kinematics_and_forced_response():
         acc = (pos(t0 + h)[0] - 2 * pos(t0)[0] + pos(t0 - h)[0]) / h**2
         a_z = (pos(t0)[1].T @ acc)[2]
         # moment of the inertia force -a_z dm about the hinge, per unit r^2 dm (I_b = 1)
-        assert wecode.hinge_spring.yaw_gyroscopic_moment(q, omega, omega * t0, 1.0) == pytest.approx(
+        assert wecode.hinge_spring.yaw_gyroscopic_moment(q, omega, azimuth=omega * t0,
+                                                         flap_inertia=1.0) == pytest.approx(
             -a_z / r, rel=1e-5)
     # forced response: with a steady yaw rate the blade settles on a 1P cosine response of
     # amplitude 2 q Omega / (omega_0^2 - Omega^2) (undamped, so it adds to the free motion)

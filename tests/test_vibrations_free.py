@@ -175,7 +175,7 @@ def test_free_responses_broadcast():
     (lambda: wecode.vibrations.free_vibration_amplitude(0.1, 0.2, 0.0), "natural_frequency"),
     (lambda: wecode.vibrations.free_vibration_phase(0.1, np.nan, 1.0), "v0"),
     (lambda: wecode.vibrations.critical_damping(-1.0, 1.0), "mass"),
-    (lambda: wecode.vibrations.damping_ratio(-1.0, 1.0, 1.0), "damping"),
+    (lambda: wecode.vibrations.damping_ratio(1.0, 1.0, -1.0), "damping"),
     (lambda: wecode.vibrations.damped_natural_frequency(1.0, -0.1), "damping_ratio"),
     (lambda: wecode.vibrations.damped_natural_frequency(1.0, 1.0), "damping_ratio"),
     (lambda: wecode.vibrations.damped_free_response(1.0, 1.0, 1.0, -0.5, 0.1), "damping"),

@@ -27,7 +27,7 @@ linalg = lazy_module("scipy.linalg")  # imported at first use
 __all__ = ["fem_beam_frequencies"]
 
 
-def fem_beam_frequencies(EI, mass_per_length, length, n_elements=20, rotor_speed=0.0,
+def fem_beam_frequencies(EI, mass_per_length, length, *, n_elements=20, rotor_speed=0.0,
                          n_modes=3, hub_radius=0.0):
     """Flapwise natural frequencies of a rotating cantilever by finite elements, in rad/s.
 

@@ -391,7 +391,7 @@ def _attachment_values(lam, co):
     return np.stack([state[:, 0, :K], state[:, 1, :K], state[:, 0, K:], state[:, 1, K:]])
 
 
-def myklestad_sequence(omega, masses, EI, lengths, rotor_speed=0.0, y1=1.0, theta1=0.0,
+def myklestad_sequence(omega, masses, EI, lengths, rotor_speed=0.0, *, y1=1.0, theta1=0.0,
                        hub_radius=0.0):
     r"""One pass of the Myklestad sequence equations (4.33b)-(4.37) from the free end.
 

@@ -248,7 +248,7 @@ def rotating_flap_frequency(omega_nonrotating, rotor_speed, offset_term=0.0):
 @implements("4.52", "Centrifugal restoring moment on a rotating hinged blade",
             r"I_b\ddot\beta = \int_0^R[-r\sin\beta]\,\mathrm dF_c = "
             r"\int_0^R[r\cos\beta\,\Omega^2][-r\sin\beta]\,\rho_{blade}\,\mathrm dr")
-def centrifugal_flap_moment(beta, rotor_speed, r, dm):
+def centrifugal_flap_moment(beta, rotor_speed, *, r, dm):
     r"""Centrifugal restoring moment about a hinge on the rotor axis, the integral of (4.52).
 
     .. math:: I_b\ddot\beta = \int_0^R[-r\sin\beta]\,\mathrm dF_c
@@ -612,8 +612,13 @@ def centrifugal_force(r, beta, rotor_speed, dm):
     return scalar_or_array(_centrifugal_force(r, b, omega, m))
 
 
+def _centrifugal_moment(r, b, omega, m):
+    """Kernel of (4.63), unchecked (see :func:`centrifugal_moment`)."""
+    return r * np.sin(b) * _centrifugal_force(r, b, omega, m)
+
+
 @implements("4.63", "Moment of the centrifugal force about the flapping hinge",
-            r"M_c = r\sin\beta\,[r\cos\beta\,\Omega^2\,dm]")
+            r"M_c = r\sin\beta\,[r\cos\beta\,\Omega^2\,dm]", kernel=_centrifugal_moment)
 def centrifugal_moment(r, beta, rotor_speed, dm):
     r"""Moment of the centrifugal force about the hinge, Eq. (4.63).
 
@@ -630,8 +635,11 @@ def centrifugal_moment(r, beta, rotor_speed, dm):
     numpy.ndarray or float
         M_c [N m].
     """
+    r = check_nonnegative("r", r)
     b = as_float_array("beta", beta)
-    return scalar_or_array(check_nonnegative("r", r) * np.sin(b) * centrifugal_force(r, b, rotor_speed, dm))
+    omega = check_nonnegative("rotor_speed", rotor_speed)
+    m = check_nonnegative("dm", dm)
+    return scalar_or_array(_centrifugal_moment(r, b, omega, m))
 
 
 def _gravity_force(psi, m, g):
@@ -664,8 +672,13 @@ def gravity_force(azimuth, dm, gravity=GRAVITY):
     return scalar_or_array(_gravity_force(psi, m, g))
 
 
+def _gravity_moment(r, b, psi, m, g):
+    """Kernel of (4.65), unchecked (see :func:`gravity_moment`)."""
+    return r * np.sin(b) * _gravity_force(psi, m, g)
+
+
 @implements("4.65", "Moment of the gravity force about the flapping hinge",
-            r"M_g = r\sin\beta\,[g\cos\psi\,dm]")
+            r"M_g = r\sin\beta\,[g\cos\psi\,dm]", kernel=_gravity_moment)
 def gravity_moment(r, beta, azimuth, dm, gravity=GRAVITY):
     r"""Moment of the gravity component about the hinge, Eq. (4.65):
     :math:`M_g = r\sin\beta\,g\cos\psi\,dm`.
@@ -686,10 +699,18 @@ def gravity_moment(r, beta, azimuth, dm, gravity=GRAVITY):
     """
     r = check_nonnegative("r", r)
     b = as_float_array("beta", beta)
-    return scalar_or_array(r * np.sin(b) * gravity_force(azimuth, dm, gravity))
+    psi = as_float_array("azimuth", azimuth)
+    m = check_nonnegative("dm", dm)
+    g = check_nonnegative("gravity", gravity)
+    return scalar_or_array(_gravity_moment(r, b, psi, m, g))
 
 
-@implements("4.66", "Hinge spring moment", r"M_s = K_\beta\,\beta")
+def _spring_moment(k, b):
+    """Kernel of (4.66), unchecked (see :func:`spring_moment`)."""
+    return k * b
+
+
+@implements("4.66", "Hinge spring moment", r"M_s = K_\beta\,\beta", kernel=_spring_moment)
 def spring_moment(spring_constant, beta):
     r"""Moment of the hinge spring, Eq. (4.66): :math:`M_s = K_\beta\beta`.
 
@@ -706,11 +727,17 @@ def spring_moment(spring_constant, beta):
         M_s [N m].
     """
     k = check_nonnegative("spring_constant", spring_constant)
-    return scalar_or_array(k * as_float_array("beta", beta))
+    b = as_float_array("beta", beta)
+    return scalar_or_array(_spring_moment(k, b))
+
+
+def _inertial_moment(r, a, m):
+    """Kernel of (4.67), unchecked (see :func:`inertial_moment`)."""
+    return r**2 * a * m
 
 
 @implements("4.67", "Moment of the flapping inertia force of an element",
-            r"M_f = r^2\ddot\beta\,dm")
+            r"M_f = r^2\ddot\beta\,dm", kernel=_inertial_moment)
 def inertial_moment(r, beta_ddot, dm):
     r"""Moment of the element's flapping inertia force, Eq. (4.67): :math:`M_f = r^2\ddot\beta dm`.
 
@@ -730,17 +757,27 @@ def inertial_moment(r, beta_ddot, dm):
     """
     r = check_nonnegative("r", r)
     a = as_float_array("beta_ddot", beta_ddot)
-    return scalar_or_array(r**2 * a * check_nonnegative("dm", dm))
+    m = check_nonnegative("dm", dm)
+    return scalar_or_array(_inertial_moment(r, a, m))
+
+
+def _flap_moment_sum(b, bdd, psi, omega, k, r, m, g):
+    """Kernel of (4.68)-(4.70), unchecked (see :func:`flap_moment_sum`): the element moments
+    (4.63), (4.65), (4.67) summed over the elements (last axis of ``r``, ``m``) plus (4.66)."""
+    e = (b[..., None], bdd[..., None], psi[..., None], omega[..., None])
+    elements = (_inertial_moment(r, e[1], m) + _centrifugal_moment(r, e[0], e[3], m)
+                + _gravity_moment(r, e[0], e[2], m, g))
+    return np.sum(elements, axis=-1) + _spring_moment(k, b)
 
 
 @implements("4.68", "Sum of the moments about the flapping hinge (free motion)",
-            r"\sum M = M_f + M_c + M_g + M_s = 0")
+            r"\sum M = M_f + M_c + M_g + M_s = 0", kernel=_flap_moment_sum)
 @implements("4.69", "Moment balance integrated over the blade",
-            r"\int_0^R (M_f + M_c + M_g) + M_s = 0")
+            r"\int_0^R (M_f + M_c + M_g) + M_s = 0", kernel=_flap_moment_sum)
 @implements("4.70", "Moment balance with the element moments written out",
             r"\int_0^R[r^2\ddot\beta + r\cos\beta\,r\sin\beta\,\Omega^2 + r g\cos\psi\sin\beta]"
-            r"\,\mathrm dm + K_\beta\beta = 0")
-def flap_moment_sum(beta, beta_ddot, azimuth, rotor_speed, spring_constant, r, dm,
+            r"\,\mathrm dm + K_\beta\beta = 0", kernel=_flap_moment_sum)
+def flap_moment_sum(beta, beta_ddot, azimuth, rotor_speed, *, spring_constant, r, dm,
                     gravity=GRAVITY):
     r"""Sum of the moments about the flapping hinge, Eqs. (4.68)-(4.70).
 
@@ -774,10 +811,11 @@ def flap_moment_sum(beta, beta_ddot, azimuth, rotor_speed, spring_constant, r, d
     bdd = as_float_array("beta_ddot", beta_ddot)
     psi = as_float_array("azimuth", azimuth)
     omega = check_nonnegative("rotor_speed", rotor_speed)
-    e = (b[..., None], bdd[..., None], psi[..., None], omega[..., None])
-    elements = (inertial_moment(r, e[1], dm) + centrifugal_moment(r, e[0], e[3], dm)
-                + gravity_moment(r, e[0], e[2], dm, gravity))
-    return scalar_or_array(np.sum(elements, axis=-1) + spring_moment(spring_constant, b))
+    k = check_nonnegative("spring_constant", spring_constant)
+    r = check_nonnegative("r", r)
+    m = check_nonnegative("dm", dm)
+    g = check_nonnegative("gravity", gravity)
+    return scalar_or_array(_flap_moment_sum(b, bdd, psi, omega, k, r, m, g))
 
 
 def _first_mass_moment(r, m):
@@ -812,7 +850,7 @@ def _yaw_gyroscopic_moment(q, omega, psi, i):
 
 @implements("4.76", "Gyroscopic flap moment under a steady yaw rate",
             r"M_{yaw} = -2\,q\,\Omega\cos\psi\,I_b", kernel=_yaw_gyroscopic_moment)
-def yaw_gyroscopic_moment(yaw_rate, rotor_speed, azimuth, flap_inertia):
+def yaw_gyroscopic_moment(yaw_rate, rotor_speed, *, azimuth, flap_inertia):
     r"""Gyroscopic flap moment on a blade under a steady yaw rate q, Eq. (4.76).
 
     .. math:: M_{yaw} = -2\,q\,\Omega\cos\psi\,I_b
@@ -924,12 +962,13 @@ def hinge_spring_constants(blade_mass, radius, omega_rotating, omega_nonrotating
     big_r = float(check_positive("radius", radius))
     wnr = float(check_nonnegative("omega_nonrotating", omega_nonrotating))
     e = float(hinge_offset(omega_rotating, wnr, rotor_speed))
-    ib = float(uniform_blade_flap_inertia(m, big_r, e))
+    # the registered kernels of (4.59), (4.60), (4.74)
+    ib = float(_uniform_blade_flap_inertia(m, big_r, e))
     if ib <= 0:
         raise ValueError("blade_mass must be > 0 for the model's flap inertia to be positive")
-    k = float(flap_spring_constant(wnr, ib))
+    k = float(_flap_spring_constant(wnr, ib))
     return HingeSpringConstants(hinge_offset=e, flap_inertia=ib, spring_constant=k,
-                                offset_term=float(offset_term(e)),
+                                offset_term=float(_offset_term(e)),
                                 gravity_term=float(gravity_term(m, 0.5 * big_r * (1.0 - e),
                                                                 ib, gravity)),
                                 omega_nonrotating=wnr)

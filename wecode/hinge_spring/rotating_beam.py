@@ -20,19 +20,22 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._deprecation import renamed_keyword
 from .._validation import check_nonnegative, check_positive
 
 __all__ = ["rotating_cantilever_flap_frequencies"]
 
 
-def rotating_cantilever_flap_frequencies(bending_stiffness, mass_per_length, length,
-                                         rotor_speed, hub_radius=0.0, n_modes=1, n_terms=8):
+@renamed_keyword("bending_stiffness", "EI")
+def rotating_cantilever_flap_frequencies(EI, mass_per_length, length, rotor_speed, *,
+                                         hub_radius=0.0, n_modes=1, n_terms=8):
     """Flap natural frequencies of a rotating uniform cantilever blade (Rayleigh–Ritz).
 
     Parameters
     ----------
-    bending_stiffness : float
-        Flapwise EI [N m²], > 0.
+    EI : float
+        Flapwise bending stiffness EI [N m²], > 0 (``bending_stiffness=`` is its deprecated
+        name).
     mass_per_length : float
         μ [kg/m], > 0.
     length : float
@@ -51,7 +54,7 @@ def rotating_cantilever_flap_frequencies(bending_stiffness, mass_per_length, len
     numpy.ndarray
         Natural frequencies [rad/s], shape ``np.shape(rotor_speed) + (n_modes,)``.
     """
-    ei = float(check_positive("bending_stiffness", bending_stiffness))
+    ei = float(check_positive("EI", EI))
     mu = float(check_positive("mass_per_length", mass_per_length))
     big_l = float(check_positive("length", length))
     r0 = float(check_nonnegative("hub_radius", hub_radius))

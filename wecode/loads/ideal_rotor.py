@@ -208,7 +208,13 @@ def root_flap_stress(moment, distance, area_moment):
     return scalar_or_array(_root_flap_stress(m, c, i))
 
 
-@implements("4.43", "Root flapwise shear force of one blade", r"S_\beta = T/B")
+def _root_flap_shear(t, b):
+    """Kernel of (4.43), unchecked (see :func:`root_flap_shear`)."""
+    return t / b
+
+
+@implements("4.43", "Root flapwise shear force of one blade", r"S_\beta = T/B",
+            kernel=_root_flap_shear)
 def root_flap_shear(thrust, blades):
     r"""Root shear force of one blade, Eq. (4.43): :math:`S_\beta = T/B`.
 
@@ -225,7 +231,8 @@ def root_flap_shear(thrust, blades):
         S_β [N].
     """
     t = check_nonnegative("thrust", thrust)
-    return scalar_or_array(t / _blades(blades))
+    b = _blades(blades)
+    return scalar_or_array(_root_flap_shear(t, b))
 
 
 def _ideal_rotor_torque(u, r, omega, rho):
@@ -329,7 +336,13 @@ def torque_from_coefficient(torque_coeff, wind_speed, radius, air_density=AIR_DE
     return scalar_or_array(_torque_from_coefficient(cq, u, r, rho))
 
 
-@implements("4.46", "Root edgewise (lead-lag) bending moment of one blade", r"M_\zeta = Q/B")
+def _root_edgewise_moment(q, b):
+    """Kernel of (4.46), unchecked (see :func:`root_edgewise_moment`)."""
+    return q / b
+
+
+@implements("4.46", "Root edgewise (lead-lag) bending moment of one blade", r"M_\zeta = Q/B",
+            kernel=_root_edgewise_moment)
 def root_edgewise_moment(torque, blades):
     r"""Root edgewise (lead–lag) bending moment of one blade, Eq. (4.46): :math:`M_\zeta = Q/B`.
 
@@ -346,7 +359,8 @@ def root_edgewise_moment(torque, blades):
         M_ζ [N m].
     """
     q = as_float_array("torque", torque)
-    return scalar_or_array(q / _blades(blades))
+    b = _blades(blades)
+    return scalar_or_array(_root_edgewise_moment(q, b))
 
 
 def ideal_tangential_force_per_length(wind_speed, rotor_speed, blades,
@@ -444,22 +458,24 @@ def ideal_rotor_loads(wind_speed, radius, tsr, blades, air_density=AIR_DENSITY):
     big_r = check_positive("radius", radius)
     lam = check_positive("tsr", tsr)
     b = _blades(blades)
+    rho = check_positive("air_density", air_density)
     u, big_r, lam, b = np.broadcast_arrays(u, big_r, lam, b)
+    # the registered kernels of (4.39)-(4.47), composed
     omega = lam * u / big_r
-    thrust = rotor_thrust(u, big_r, air_density=air_density)
-    torque = ideal_rotor_torque(u, big_r, omega, air_density)
-    shear_z = root_edgewise_shear(
-        np.stack([np.zeros_like(big_r), big_r], axis=-1),
-        np.repeat(np.asarray(ideal_tangential_force_per_length(u, omega, b, air_density),
-                             float)[..., None], 2, axis=-1))
-    return {"thrust": thrust,
-            "flap_moment": root_flap_moment(thrust, big_r, b),
-            "flap_shear": root_flap_shear(thrust, b),
-            "rotor_speed": scalar_or_array(omega),
-            "torque": torque,
-            "torque_coefficient": torque_coefficient(IDEAL_POWER_COEFFICIENT, lam),
-            "edgewise_moment": root_edgewise_moment(torque, b),
-            "edgewise_shear": shear_z}
+    thrust = _rotor_thrust(u, big_r, IDEAL_THRUST_COEFFICIENT, rho)
+    torque = _ideal_rotor_torque(u, big_r, omega, rho)
+    force = np.asarray(ideal_tangential_force_per_length(u, omega, b, rho), float)
+    shear_z = _root_edgewise_shear(np.stack([np.zeros_like(big_r), big_r], axis=-1),
+                                   np.repeat(force[..., None], 2, axis=-1))
+    loads = {"thrust": thrust,
+             "flap_moment": _root_flap_moment(thrust, big_r, b),
+             "flap_shear": _root_flap_shear(thrust, b),
+             "rotor_speed": omega,
+             "torque": torque,
+             "torque_coefficient": torque_coefficient(IDEAL_POWER_COEFFICIENT, lam),
+             "edgewise_moment": _root_edgewise_moment(torque, b),
+             "edgewise_shear": shear_z}
+    return {key: scalar_or_array(value) for key, value in loads.items()}
 
 
 __deprecated__ = ["rotor_torque"]

@@ -22,9 +22,6 @@ __all__ = ["uniform_load_bending_moment", "max_bending_moment_uniform_load",
 
 def _uniform_load_bending_moment(w, length, x):
     """Kernel of (4.1), unchecked (see :func:`uniform_load_bending_moment`)."""
-    x, w, length = broadcast(x=x, load_per_length=w, length=length)
-    if np.any(x > length):
-        raise ValueError("x must be in [0, length] (distance from the fixed end)")
     return 0.5 * w * (length - x) ** 2
 
 
@@ -56,12 +53,14 @@ def uniform_load_bending_moment(x, load_per_length, length):
     w = check_nonnegative("load_per_length", load_per_length)
     length = check_positive("length", length)
     x = check_range("x", x, 0.0)
+    x, w, length = broadcast(x=x, load_per_length=w, length=length)
+    if np.any(x > length):
+        raise ValueError("x must be in [0, length] (distance from the fixed end)")
     return scalar_or_array(_uniform_load_bending_moment(w, length, x))
 
 
 def _max_bending_moment_uniform_load(w, length):
     """Kernel of (4.2), unchecked (see :func:`max_bending_moment_uniform_load`)."""
-    w, length = broadcast(load_per_length=w, length=length)
     return 0.5 * w * length**2
 
 
@@ -86,13 +85,12 @@ def max_bending_moment_uniform_load(load_per_length, length):
     """
     w = check_nonnegative("load_per_length", load_per_length)
     length = check_positive("length", length)
+    w, length = broadcast(load_per_length=w, length=length)
     return scalar_or_array(_max_bending_moment_uniform_load(w, length))
 
 
 def _max_bending_stress(m, c, inertia):
     """Kernel of (4.3), unchecked (see :func:`max_bending_stress`)."""
-    m, c, inertia = broadcast(moment=m, distance_from_neutral_axis=c,
-                              area_moment_of_inertia=inertia)
     return m * c / inertia
 
 
@@ -121,4 +119,6 @@ def max_bending_stress(moment, distance_from_neutral_axis, area_moment_of_inerti
     m = as_float_array("moment", moment)
     c = check_positive("distance_from_neutral_axis", distance_from_neutral_axis)
     inertia = check_positive("area_moment_of_inertia", area_moment_of_inertia)
+    m, c, inertia = broadcast(moment=m, distance_from_neutral_axis=c,
+                              area_moment_of_inertia=inertia)
     return scalar_or_array(_max_bending_stress(m, c, inertia))

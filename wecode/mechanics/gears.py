@@ -29,7 +29,6 @@ __all__ = ["gear_output_torque", "gear_output_speed", "refer_to_shaft",
 
 def _gear_output_torque(q1, s1, s2):
     """Kernel of (4.10), unchecked (see :func:`gear_output_torque`)."""
-    q1, s1, s2 = broadcast(torque_1=q1, speed_1=s1, speed_2=s2)
     return q1 * s1 / s2
 
 
@@ -55,12 +54,12 @@ def gear_output_torque(torque_1, speed_1, speed_2):
     q1 = as_float_array("torque_1", torque_1)
     s1 = check_positive("speed_1", speed_1)
     s2 = check_positive("speed_2", speed_2)
+    q1, s1, s2 = broadcast(torque_1=q1, speed_1=s1, speed_2=s2)
     return scalar_or_array(_gear_output_torque(q1, s1, s2))
 
 
 def _gear_output_speed(s1, n1, n2):
     """Kernel of (4.11), unchecked (see :func:`gear_output_speed`)."""
-    s1, n1, n2 = broadcast(speed_1=s1, teeth_1=n1, teeth_2=n2)
     return s1 * n1 / n2
 
 
@@ -87,6 +86,7 @@ def gear_output_speed(speed_1, teeth_1, teeth_2):
     s1 = as_float_array("speed_1", speed_1)
     n1 = check_positive("teeth_1", teeth_1)
     n2 = check_positive("teeth_2", teeth_2)
+    s1, n1, n2 = broadcast(speed_1=s1, teeth_1=n1, teeth_2=n2)
     return scalar_or_array(_gear_output_speed(s1, n1, n2))
 
 

@@ -22,7 +22,6 @@ __all__ = ["gyroscopic_moment", "precession_rate", "gyroscopic_moment_vector"]
 
 def _gyroscopic_moment(j, spin, prec):
     """Kernel of (4.12), unchecked (see :func:`gyroscopic_moment`)."""
-    j, spin, prec = broadcast(polar_inertia=j, spin_speed=spin, precession_rate=prec)
     return j * spin * prec
 
 
@@ -51,12 +50,12 @@ def gyroscopic_moment(polar_inertia, spin_speed, precession_rate):
     j = check_positive("polar_inertia", polar_inertia)
     spin = check_nonnegative("spin_speed", spin_speed)
     prec = check_nonnegative("precession_rate", precession_rate)
+    j, spin, prec = broadcast(polar_inertia=j, spin_speed=spin, precession_rate=prec)
     return scalar_or_array(_gyroscopic_moment(j, spin, prec))
 
 
 def _precession_rate(w, a, j, spin):
     """Kernel of (4.13), unchecked (see :func:`precession_rate`)."""
-    w, a, j, spin = broadcast(weight=w, arm=a, polar_inertia=j, spin_speed=spin)
     return w * a / (j * spin)
 
 
@@ -87,16 +86,12 @@ def precession_rate(weight, arm, polar_inertia, spin_speed):
     a = check_positive("arm", arm)
     j = check_positive("polar_inertia", polar_inertia)
     spin = check_positive("spin_speed", spin_speed)
+    w, a, j, spin = broadcast(weight=w, arm=a, polar_inertia=j, spin_speed=spin)
     return scalar_or_array(_precession_rate(w, a, j, spin))
 
 
-def _gyroscopic_moment_vector(w, s, j):
+def _gyroscopic_moment_vector(w, s, j3):
     """Kernel of (4.14), unchecked (see :func:`gyroscopic_moment_vector`)."""
-    for name, v in (("precession_rate", w), ("spin", s)):
-        if v.ndim < 1 or v.shape[-1] != 3:
-            raise ValueError(f"{name} must be a vector with last axis of length 3, "
-                             f"got shape {v.shape}")
-    w, s, j3 = broadcast(precession_rate=w, spin=s, polar_inertia=j[..., None])
     return np.cross(w, j3 * s)
 
 
@@ -127,4 +122,9 @@ def gyroscopic_moment_vector(precession_rate, polar_inertia, spin):
     w = as_float_array("precession_rate", precession_rate)
     s = as_float_array("spin", spin)
     j = check_positive("polar_inertia", polar_inertia)
-    return _gyroscopic_moment_vector(w, s, j)
+    for name, v in (("precession_rate", w), ("spin", s)):
+        if v.ndim < 1 or v.shape[-1] != 3:
+            raise ValueError(f"{name} must be a vector with last axis of length 3, "
+                             f"got shape {v.shape}")
+    w, s, j3 = broadcast(precession_rate=w, spin=s, polar_inertia=j[..., None])
+    return _gyroscopic_moment_vector(w, s, j3)

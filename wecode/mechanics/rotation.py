@@ -88,8 +88,15 @@ def net_moment_from_momentum(angular_momentum, time):
     return _net_moment_from_momentum(h, t)
 
 
-@implements("4.6", "Sum of moments for constant inertia", r"\sum M = J\dot{\Omega} = J\alpha")
-@implements("4.7", "Sum of torques and angular acceleration", r"\sum Q = J\alpha")
+def _angular_acceleration(q, j):
+    """Kernel of (4.6), (4.7), unchecked (see :func:`angular_acceleration`)."""
+    return q / j
+
+
+@implements("4.6", "Sum of moments for constant inertia", r"\sum M = J\dot{\Omega} = J\alpha",
+            kernel=_angular_acceleration)
+@implements("4.7", "Sum of torques and angular acceleration", r"\sum Q = J\alpha",
+            kernel=_angular_acceleration)
 def angular_acceleration(torque, polar_inertia, axis=None):
     r"""Angular acceleration α from the applied torques, Eqs. (4.6)-(4.7).
 
@@ -116,7 +123,7 @@ def angular_acceleration(torque, polar_inertia, axis=None):
         q = q.sum(axis=axis)
     j = check_positive("polar_inertia", polar_inertia)
     q, j = broadcast(torque=q, polar_inertia=j)
-    return scalar_or_array(q / j)
+    return scalar_or_array(_angular_acceleration(q, j))
 
 
 def _rotational_kinetic_energy(j, omega):

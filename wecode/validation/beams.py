@@ -70,7 +70,8 @@ def myklestad_against_wright() -> ValidationCase:
 def fem_against_wright() -> ValidationCase:
     w = _w()
     ref = w.beams.rotating_uniform_beam_reference()
-    fem = np.array([w.beams.fem_beam_frequencies(1.0, 1.0, 1.0, 30, s, 3) for s in ref["rotor_speed"]])
+    fem = np.array([w.beams.fem_beam_frequencies(1.0, 1.0, 1.0, n_elements=30, rotor_speed=s,
+                                               n_modes=3) for s in ref["rotor_speed"]])
     err = float(np.max(np.abs(fem - ref["frequencies"])))
     tol = 6e-4
     return ValidationCase(

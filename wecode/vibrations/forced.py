@@ -25,7 +25,6 @@ __all__ = ["amplitude_ratio", "phase_angle", "forced_response"]
 
 def _amplitude_ratio(r, xi):
     """Kernel of (4.27), unchecked (see :func:`amplitude_ratio`)."""
-    r, xi = broadcast(freq_ratio=r, damping_ratio=xi)
     with np.errstate(divide="ignore"):
         result = 1.0 / np.hypot(1.0 - r**2, 2.0 * xi * r)
     return result
@@ -57,12 +56,12 @@ def amplitude_ratio(freq_ratio, damping_ratio):
     """
     r = check_nonnegative("freq_ratio", freq_ratio)
     xi = check_nonnegative("damping_ratio", damping_ratio)
+    r, xi = broadcast(freq_ratio=r, damping_ratio=xi)
     return scalar_or_array(_amplitude_ratio(r, xi))
 
 
 def _phase_angle(r, xi):
     """Kernel of (4.26), unchecked (see :func:`phase_angle`)."""
-    r, xi = broadcast(freq_ratio=r, damping_ratio=xi)
     phi = np.arctan2(2.0 * xi * r, 1.0 - r**2)
     phi = np.where((xi == 0.0) & (r == 1.0), 0.5 * np.pi, phi)
     return phi
@@ -97,6 +96,7 @@ def phase_angle(freq_ratio, damping_ratio):
     """
     r = check_nonnegative("freq_ratio", freq_ratio)
     xi = check_nonnegative("damping_ratio", damping_ratio)
+    r, xi = broadcast(freq_ratio=r, damping_ratio=xi)
     return scalar_or_array(_phase_angle(r, xi))
 
 
@@ -134,7 +134,7 @@ def forced_response(t, mass, stiffness, damping, force_amplitude, forcing_freque
     """
     t = as_float_array("t", t)
     wn = np.asarray(undamped_natural_frequency(mass, stiffness))
-    xi = np.asarray(damping_ratio(damping, mass, stiffness))
+    xi = np.asarray(damping_ratio(mass, stiffness, damping))
     f0 = as_float_array("force_amplitude", force_amplitude)
     w = check_nonnegative("forcing_frequency", forcing_frequency)
     k = as_float_array("stiffness", stiffness)
@@ -144,6 +144,6 @@ def forced_response(t, mass, stiffness, damping, force_amplitude, forcing_freque
     if np.any((r == 1.0) & (xi == 0.0)):
         raise ValueError("undamped forcing at resonance (forcing_frequency equal to the "
                          "natural frequency with damping = 0) has no steady state")
-    amp = np.asarray(amplitude_ratio(r, xi))
-    phi = np.asarray(phase_angle(r, xi))
+    amp = _amplitude_ratio(r, xi)
+    phi = _phase_angle(r, xi)
     return scalar_or_array(f0 / k * amp * np.sin(w * t - phi))

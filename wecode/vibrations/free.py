@@ -47,8 +47,6 @@ def undamped_natural_frequency(mass, stiffness):
 
 def _spring_mass_acceleration(x, v, m, k, c, f):
     """Kernel of (4.24), (4.21), (4.15), unchecked (see :func:`spring_mass_acceleration`)."""
-    x, v, m, k, c, f = broadcast(displacement=x, velocity=v, mass=m, stiffness=k, damping=c,
-                                 force=f)
     return (f - c * v - k * x) / m
 
 
@@ -92,6 +90,8 @@ def spring_mass_acceleration(displacement, velocity, mass, stiffness, damping=0.
     k = check_positive("stiffness", stiffness)
     c = check_nonnegative("damping", damping)
     f = as_float_array("force", force)
+    x, v, m, k, c, f = broadcast(displacement=x, velocity=v, mass=m, stiffness=k, damping=c,
+                                 force=f)
     return scalar_or_array(_spring_mass_acceleration(x, v, m, k, c, f))
 
 
@@ -130,7 +130,6 @@ def undamped_free_response(t, mass, stiffness, x0, v0=0.0):
 
 def _harmonic_motion(t, c, w, p):
     """Kernel of (4.18), unchecked (see :func:`harmonic_motion`)."""
-    t, c, w, p = broadcast(t=t, amplitude=c, frequency=w, phase=p)
     return c * np.sin(w * t + p)
 
 
@@ -159,6 +158,7 @@ def harmonic_motion(t, amplitude, frequency, phase):
     c = check_nonnegative("amplitude", amplitude)
     w = check_positive("frequency", frequency)
     p = as_float_array("phase", phase)
+    t, c, w, p = broadcast(t=t, amplitude=c, frequency=w, phase=p)
     return scalar_or_array(_harmonic_motion(t, c, w, p))
 
 
@@ -243,17 +243,17 @@ def critical_damping(mass, stiffness):
     return scalar_or_array(2.0 * np.sqrt(k * m))
 
 
-def damping_ratio(damping, mass, stiffness):
+def damping_ratio(mass, stiffness, damping):
     r"""Damping ratio ξ = c/c_c (defined after Eq. 4.22).
 
     Parameters
     ----------
-    damping : array_like
-        c [N·s/m], ≥ 0.
     mass : array_like
         m [kg], > 0.
     stiffness : array_like
         k [N/m], > 0.
+    damping : array_like
+        c [N·s/m], ≥ 0.
 
     Returns
     -------
@@ -322,7 +322,6 @@ def damped_free_amplitude_phase(x0, v0, natural_frequency, damping_ratio):
 
 def _damped_free_response(t, wn, xi, x0, v0):
     """Kernel of (4.23), unchecked (see :func:`damped_free_response`)."""
-    t, wn, xi, x0, v0 = broadcast(t=t, natural_frequency=wn, damping_ratio=xi, x0=x0, v0=v0)
     out = np.empty(t.shape)
     under = xi < 1.0
     crit = xi == 1.0
@@ -387,7 +386,8 @@ def damped_free_response(t, mass, stiffness, damping, x0, v0=0.0):
     """
     t = check_nonnegative("t", t)
     wn = np.asarray(undamped_natural_frequency(mass, stiffness))
-    xi = np.asarray(damping_ratio(damping, mass, stiffness))
+    xi = np.asarray(damping_ratio(mass, stiffness, damping))
     x0 = as_float_array("x0", x0)
     v0 = as_float_array("v0", v0)
+    t, wn, xi, x0, v0 = broadcast(t=t, natural_frequency=wn, damping_ratio=xi, x0=x0, v0=v0)
     return scalar_or_array(_damped_free_response(t, wn, xi, x0, v0))

@@ -21,10 +21,8 @@ __all__ = ["torsional_acceleration", "torsional_natural_frequency", "torsional_f
 _NAMES = ("polar_inertia", "torsional_stiffness")
 
 
-def _torsional_acceleration(th, polar_inertia, torsional_stiffness):
+def _torsional_acceleration(th, j, k):
     """Kernel of (4.28), unchecked (see :func:`torsional_acceleration`)."""
-    j, k = _common.mass_and_stiffness(polar_inertia, torsional_stiffness, _NAMES)
-    th, j, k = broadcast(angle=th, polar_inertia=j, torsional_stiffness=k)
     return -k * th / j
 
 
@@ -50,7 +48,9 @@ def torsional_acceleration(angle, polar_inertia, torsional_stiffness):
         θ̈ [rad/s²].
     """
     th = as_float_array("angle", angle)
-    return scalar_or_array(_torsional_acceleration(th, polar_inertia, torsional_stiffness))
+    j, k = _common.mass_and_stiffness(polar_inertia, torsional_stiffness, _NAMES)
+    th, j, k = broadcast(angle=th, polar_inertia=j, torsional_stiffness=k)
+    return scalar_or_array(_torsional_acceleration(th, j, k))
 
 
 def torsional_natural_frequency(polar_inertia, torsional_stiffness):
