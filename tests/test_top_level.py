@@ -22,7 +22,7 @@ EXPECTED = {
     "NoSolutionError", "MyklestadConvergenceError", "NoMomentumSolutionError",
     "airfoils", "Airfoil", "LinearAirfoil", "AirfoilLike", "check_airfoil", "DesignPoint",
     "hawt", "vawt", "mechanics", "vibrations", "beams", "loads", "hinge_spring",
-    "figures", "derivations", "validation", "errata",
+    "figures", "derivations", "validation", "exercises", "errata",
 }
 
 
@@ -32,8 +32,7 @@ def _resolve(dotted):
 
 
 def test_at_most_40_top_level_names():
-    # "exercises" joins the submodules with the exercises branch
-    assert set(wecode.__all__) - {"exercises"} == EXPECTED
+    assert set(wecode.__all__) == EXPECTED
     assert len(wecode.__all__) <= 40
     assert sorted(dir(wecode)) == sorted(wecode.__all__)
 

@@ -6,7 +6,7 @@ number, vertical axis rotors) and Chapter 4 up to the hinge-spring flap model.
 The topic modules are the API, as in pvlib: :mod:`wecode.hawt`, :mod:`wecode.vawt`,
 :mod:`wecode.mechanics`, :mod:`wecode.vibrations`, :mod:`wecode.beams`, :mod:`wecode.loads`,
 :mod:`wecode.hinge_spring`, with :mod:`wecode.figures`, :mod:`wecode.derivations`,
-:mod:`wecode.validation` beside them (``wecode.hawt.Rotor``,
+:mod:`wecode.validation` and :mod:`wecode.exercises` beside them (``wecode.hawt.Rotor``,
 ``wecode.beams.myklestad_frequencies``).  This namespace keeps the cross-cutting names: every
 numbered equation is findable by its number, every figure by its::
 
@@ -36,7 +36,7 @@ _EAGER = ["Equation", "RegistryError", "implements", "NoSolutionError", "constan
 
 #: The subpackages, loaded on first access.
 _SUBMODULES = ["hawt", "vawt", "mechanics", "vibrations", "beams", "loads", "hinge_spring",
-               "figures", "derivations", "validation", "errata"]
+               "figures", "derivations", "validation", "exercises", "errata"]
 
 _lazy_getattr, _lazy_dir, _lazy_all = _lazy_loader.attach(
     __name__, submodules=_SUBMODULES,
