@@ -106,11 +106,18 @@ def equation_labels(book_dir: pathlib.Path = ROOT / "book") -> set[str]:
 
 
 def public_name(e) -> str:
-    """The shortest public name of an equation's function (``wecode.x`` or ``wecode.vawt.x``)."""
+    """The public name of an equation's function: in its topic module (``wecode.hawt.x``), or
+    ``wecode.x`` for the few cross-cutting names (the airfoils' (3.137), (3.138) are
+    ``wecode.airfoils.x``)."""
+    from wecode._topics import TOPICS
+
     name = e.function.__name__
-    for prefix, namespace in (("wecode", wecode), ("wecode.vawt", wecode.vawt)):
+    if name in wecode.__all__ and getattr(wecode, name) is e.function:
+        return f"wecode.{name}"
+    for prefix in ("airfoils",) + TOPICS:
+        namespace = getattr(wecode, prefix)
         if getattr(namespace, name, None) is e.function:
-            return f"{prefix}.{name}"
+            return f"wecode.{prefix}.{name}"
     return e.qualname
 
 

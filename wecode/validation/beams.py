@@ -18,7 +18,7 @@ def _w():
 
 
 def _unit_beam(n):
-    return _w().uniform_beam_stations(1.0, 1.0, 1.0, n)
+    return _w().beams.uniform_beam_stations(1.0, 1.0, 1.0, n)
 
 
 @validation_case("euler-blevins")
