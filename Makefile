@@ -27,7 +27,7 @@ export PYTHONPATH := $(CURDIR)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .PHONY: all book test install unit notebooks chromium benchmarks pages clean refresh-notebooks \
-	test-min test-wheel wheel student-notebooks lab pdf
+	test-min test-wheel wheel student-notebooks lab pdf student-book
 
 all: test
 
@@ -57,6 +57,14 @@ pages: install
 book: install $(MATHJAX)
 	rm -rf _build/html _build/jupyter_execute
 	$(VENV)/bin/jupyter-book build . --warningiserror --nitpick --keep-going --quiet
+
+# The student edition of the HTML book, _build/student-html/: every page and exercise, no
+# solution (sphinx-exercise's hide_solutions), for a lecturer to publish.  Nothing is executed
+# again: the pages executed by `make book` (_build/jupyter_execute) are reused through a
+# jupyter-cache (book/student_book.py), so build the book first after a change.
+student-book: install
+	@test -f _build/html/index.html -a -d _build/jupyter_execute || $(MAKE) book
+	$(PY) book/student_book.py
 
 # The whole book as one PDF, _build/pdf/wecode.pdf: the HTML book printed page by page by headless
 # Chromium, joined by pypdf with a contents page and an outline.  Builds the book if there is none;
