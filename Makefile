@@ -66,11 +66,14 @@ student-book: install
 	@test -f _build/html/index.html -a -d _build/jupyter_execute || $(MAKE) book
 	$(PY) book/student_book.py
 
-# The whole book as one PDF, _build/pdf/wecode.pdf: the HTML book printed page by page by headless
-# Chromium, joined by pypdf with a contents page and an outline.  Builds the book if there is none;
-# after a change run `make book` first (the PDF prints the current HTML build).
+# The book as two PDFs in _build/pdf/: wecode-student.pdf (the student edition, no solutions)
+# and wecode-instructor.pdf (every solution worked): the chapters, Nomenclature, Validation and
+# Errata printed page by page by headless Chromium from the HTML builds, joined by pypdf with a
+# contents page and an outline; the notebooks they link are shipped beside them
+# (_build/pdf/notebooks/).  Builds what is missing; after a change run `make book` first.
 pdf: install chromium
 	@test -f _build/html/index.html || $(MAKE) book
+	@test _build/student-html/index.html -nt _build/html/index.html || $(MAKE) student-book
 	$(PY) book/make_pdf.py
 
 # Chromium (or Chrome) and ChromeDriver for the browser test: found wherever they are

@@ -1,20 +1,32 @@
-"""The whole book as one PDF: ``_build/pdf/wecode.pdf`` (``make pdf``).
+"""The book as two printable PDFs in ``_build/pdf/`` (``make pdf``).
 
-The HTML book (``make book``) is printed page by page by headless Chromium (the Debian
-``chromium`` with ``chromedriver``, as for the browser test), so the math is MathJax's and the
-figures are the book's own.  For each page, in the order of ``_toc.yml``:
+* ``wecode-student.pdf``: the student edition (``make student-book``, ``_build/student-html``):
+  the chapters, Nomenclature, Validation and limits and Errata (each page's references at its
+  end), the exercises without solutions;
+* ``wecode-instructor.pdf``: the same pages of the full book (``make book``, ``_build/html``),
+  with every solution worked.
 
-1. load it from ``file://``, wait for MathJax and the images;
-2. lay it out for print at the width of the printed column (A4), with the print rules below
-   (no navigation, code wrapped instead of scrolled, figures kept whole) and display equations
-   wider than the column scaled down to fit;
+The API reference, the Equation index and the test listings (:data:`HTML_ONLY`) stay in the
+HTML book.  Each page of an edition is printed by headless Chromium (the Debian ``chromium``
+with ``chromedriver``, as for the browser test), so the math and the figures are the HTML
+book's own.  For each page, in the order of ``_toc.yml``:
+
+1. load it from ``file://``, wait for the math and the images;
+2. open every fold (:data:`OPEN_FOLDS`: the solver explanations, the checks, and in the
+   instructor's edition the solutions; the student edition has none), lay the page out for
+   print at the width of the printed column (A4), with the print rules below (no navigation,
+   code wrapped instead of scrolled, figures kept whole), display equations wider than the
+   column scaled down to fit;
 3. print it with ``Page.printToPDF`` and Chromium's outline of its headings.
 
 pypdf then joins the pages behind a title page with a table of contents (page numbers), adds
 page numbers and running titles to every page, a PDF outline (parts, chapters, sections and
-each page's headings), and turns links between the book's pages into links inside the PDF.
+each page's headings, each once), turns links between the printed pages into links inside the
+PDF, links a classroom notebook to its copy shipped beside the PDF (``_build/pdf/notebooks/``;
+the student edition's copies without the cells tagged ``solution``), drops every other link
+into the build (a page left out, a figure's image file), and compresses the content streams.
 
-Run ``python book/make_pdf.py [--html _build/html] [--output _build/pdf/wecode.pdf]``.
+Run ``python book/make_pdf.py [--edition student|instructor ...] [--out-dir _build/pdf]``.
 """
 from __future__ import annotations
 
@@ -25,6 +37,7 @@ import datetime
 import functools
 import html
 import io
+import json
 import os
 import pathlib
 import shutil
@@ -34,6 +47,33 @@ import time
 import urllib.parse
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+OUT_DIR = ROOT / "_build" / "pdf"
+
+
+@dataclasses.dataclass(frozen=True)
+class Edition:
+    name: str
+    html: pathlib.Path      # the HTML build it prints
+    filename: str           # in the output folder
+    subtitle: str           # on its title page
+    max_pages: int          # what the edition may take, checked by tests/test_pdf.py
+
+
+#: The two printed editions: the student's (no solutions) and the instructor's.
+EDITIONS = {
+    "student": Edition("student", ROOT / "_build" / "student-html", "wecode-student.pdf",
+                       "Student edition: the exercises without their solutions", 250),
+    "instructor": Edition("instructor", ROOT / "_build" / "html", "wecode-instructor.pdf",
+                          "Instructor's edition: every exercise with its worked solution", 300),
+}
+
+#: Pages of the HTML book that are not printed: the API reference, the Equation index and the
+#: test listings (long listings for the screen, searched rather than read).  A docname, or a
+#: folder ending in "/".
+HTML_ONLY = ("book/api/", "book/equation_index", "book/reference/test_sources")
+
+#: A notebook cell with this tag is a worked solution (left out of the student's copies).
+SOLUTION_TAG = "solution"
 
 # A4 with 14 mm side margins: the printed column is 182 mm = 688 CSS px wide.
 PAPER_MM = (210.0, 297.0)
@@ -68,7 +108,25 @@ mjx-container[display="true"] { overflow: visible !important; max-width: 100% !i
 table { font-size: 8.5pt !important; max-width: 100% !important; }
 table td, table th { overflow-wrap: anywhere; }
 a { color: #1a4f8b !important; text-decoration: none !important; }
-details:not([open]) > *:not(summary) { display: none; }
+/* Folds print open (OPEN_FOLDS): their title stays, as a heading, without the controls. */
+details > summary { list-style: none !important; cursor: auto !important; }
+details > summary::-webkit-details-marker, details > summary::marker { display: none !important; }
+details > summary .sd-summary-state-marker, details > summary .expanded,
+details > summary svg, details > summary i, button.toggle-button, .toggle-button-hidden
+  { display: none !important; }
+details > summary .collapsed { display: block !important; }
+.toggle-hidden { visibility: visible !important; opacity: 1 !important; height: auto !important; }
+"""
+
+# Every fold of the page opens for print, the same way throughout: the <details> of the
+# solver explanations (sphinx-design dropdowns) and of the hidden code cells ("How this is
+# checked"), and the toggled admonitions (the solutions, where the edition has them).
+OPEN_FOLDS = """
+const main = document.querySelector('main') || document.body;
+let n = 0;
+main.querySelectorAll('details').forEach(d => { if (!d.open) { d.open = true; n += 1; } });
+main.querySelectorAll('.toggle-hidden').forEach(e => { e.classList.remove('toggle-hidden'); n += 1; });
+return n;
 """
 
 # After MathJax: shrink display equations (and wide tables) that are wider than the column.
@@ -96,9 +154,12 @@ const images = () => Promise.all(Array.from(document.images).map(img =>
 const math = () => new Promise(resolve => {
   let k = 0;
   const poll = () => {
+    const maths = Array.from(document.querySelectorAll('.math'));
     if (window.MathJax && MathJax.startup && MathJax.startup.promise) {
       MathJax.startup.promise.then(() => resolve('mathjax'), e => resolve('error: ' + e));
-    } else if (!document.querySelector('.math') || ++k > 400) {
+    } else if (maths.length && maths.every(m => m.querySelector('.katex, math'))) {
+      resolve('prerendered');
+    } else if (!maths.length || ++k > 400) {
       resolve(document.querySelector('.math') ? 'mathjax did not load' : 'none');
     } else { setTimeout(poll, 25); }
   };
@@ -108,12 +169,29 @@ Promise.all([math(), images(), document.fonts ? document.fonts.ready : null])
   .then(r => done(r[0]), e => done('error: ' + e));
 """
 
+# The text of a heading as a reader would say it: the math as its MathML text (MathJax's
+# assistive MathML, KaTeX's MathML without the TeX annotation), once, without the "#" link.
 INSPECT = """
 const main = document.querySelector('main') || document.body;
+const textOf = el => {
+  const c = el.cloneNode(true);
+  c.querySelectorAll('.headerlink, annotation').forEach(e => e.remove());
+  c.querySelectorAll('mjx-container').forEach(m => {
+    const mml = m.querySelector('mjx-assistive-mml');
+    m.replaceWith(document.createTextNode(mml ? mml.textContent : ''));
+  });
+  c.querySelectorAll('.katex').forEach(k => {
+    const mml = k.querySelector('.katex-mathml');
+    k.replaceWith(document.createTextNode(mml ? mml.textContent : k.textContent));
+  });
+  return c.textContent.replace(/[#¶]/g, '').replace(/\s+/g, ' ').trim();
+};
 const h1 = main.querySelector('h1');
-return {title: h1 ? h1.textContent.replace(/[#¶]/g, '').trim() : document.title,
+const headings = Array.from(main.querySelectorAll('h1, h2, h3, h4, h5, h6'))
+  .filter(h => h.getClientRects().length).map(textOf);
+return {title: h1 ? textOf(h1) : document.title, headings: headings,
         raw_tex: Array.from(document.querySelectorAll('.math'))
-                   .filter(e => !e.querySelector('mjx-container')).length};
+                   .filter(e => !e.querySelector('mjx-container, .katex')).length};
 """
 
 
@@ -126,6 +204,17 @@ class Page:
     pdf: bytes = b""
     n_pages: int = 0
     start: int = 0      # index of its first page in the final PDF
+    headings: list = dataclasses.field(default_factory=list)   # as printed, math included
+
+
+def is_html_only(docname: str) -> bool:
+    """Whether a page stays in the HTML book (:data:`HTML_ONLY`)."""
+    return any(docname.startswith(p) if p.endswith("/") else docname == p for p in HTML_ONLY)
+
+
+def edition_pages(root: pathlib.Path = ROOT) -> list[Page]:
+    """The pages that are printed, in the order of ``_toc.yml``: all but :data:`HTML_ONLY`."""
+    return [p for p in toc_pages(root) if not is_html_only(p.docname)]
 
 
 def toc_pages(root: pathlib.Path = ROOT) -> list[Page]:
@@ -189,7 +278,9 @@ def print_loaded(driver, *, css: str = PRINT_CSS, outline: bool = True,
     emulate_print(driver)
     driver.execute_script("const s = document.createElement('style'); s.textContent = "
                           "arguments[0]; document.head.appendChild(s);", css)
+    opened = driver.execute_script(OPEN_FOLDS) if css else 0
     info = driver.execute_script(INSPECT)
+    info["opened"] = opened
     info["fitted"] = driver.execute_script(FIT_WIDE)
     m = MARGIN_MM if margins is None else margins
     result = _cdp(driver, "Page.printToPDF", printBackground=True, preferCSSPageSize=False,
@@ -204,7 +295,8 @@ def print_loaded(driver, *, css: str = PRINT_CSS, outline: bool = True,
 def record_page(page: Page, pdf: bytes, info: dict, problems: list[str]) -> None:
     """Keep a printed page's PDF, title and page count; note what went wrong in ``problems``."""
     page.pdf, page.title, page.n_pages = pdf, info["title"], _count(pdf)
-    if info.get("mathjax") not in ("mathjax", "none") or info["raw_tex"]:
+    page.headings = list(info.get("headings", []))
+    if info.get("mathjax") not in ("mathjax", "prerendered", "none") or info["raw_tex"]:
         problems.append(f"{page.docname}: math {info.get('mathjax')}, {info['raw_tex']} raw")
 
 
@@ -313,13 +405,41 @@ html, body {{ margin: 0; padding: 0; background: transparent; }}
 </style></head><body>{divs}</body></html>"""
 
 
-def _import_outline(writer, reader, items, offset, parent):
-    """Copy ``reader``'s outline under ``parent``, shifting its pages by ``offset``."""
+def _squash(text: str) -> str:
+    return "".join(text.split())
+
+
+def _heading_title(title: str, headings: list[str]) -> str:
+    """The title of a heading of Chromium's outline, with its math: the first of the page's
+    ``headings`` (:data:`INSPECT`) that reads the same once its math is left out."""
+    plain = _squash(title)
+    for k, full in enumerate(headings):
+        if _squash(full) == plain:
+            return headings.pop(k)
+    for k, full in enumerate(headings):
+        rest = _squash(full)
+        i = 0
+        for ch in rest:             # the title's characters appear in order in the heading
+            if i < len(plain) and ch == plain[i]:
+                i += 1
+        if plain and i == len(plain) and rest.startswith(plain[:4]):
+            return headings.pop(k)
+    return title
+
+
+def _import_outline(writer, reader, items, offset, parent, headings=None):
+    """Copy ``reader``'s outline under ``parent``, shifting its pages by ``offset``; the titles
+    are the page's ``headings`` with their math (Chromium's outline leaves math out), and the
+    page's own list of contents ("Contents") is left out."""
+    headings = [] if headings is None else headings
     current = None
     for item in items:
         if isinstance(item, list):
             if current is not None:
-                _import_outline(writer, reader, item, offset, current)
+                _import_outline(writer, reader, item, offset, current, headings)
+            continue
+        if str(item.title).strip() == "Contents":
+            current = None
             continue
         try:
             page = reader.get_destination_page_number(item)
@@ -327,52 +447,113 @@ def _import_outline(writer, reader, items, offset, parent):
             continue
         if page is None or page < 0:
             continue
-        current = writer.add_outline_item(title=str(item.title).strip(),
-                                          page_number=offset + page, parent=parent)
+        current = writer.add_outline_item(
+            title=_heading_title(str(item.title).strip(), headings),
+            page_number=offset + page, parent=parent)
 
 
-def _relink(writer, html_dir: pathlib.Path, starts: dict[str, int]) -> int:
-    """Links to the book's own pages (file://…/x.html#a) become links to the page inside the PDF."""
-    from pypdf.generic import ArrayObject, DictionaryObject, NameObject, NumberObject
+def _uri_path(uri: str) -> tuple[pathlib.Path, str]:
+    parsed = urllib.parse.urlparse(uri)
+    return pathlib.Path(urllib.parse.unquote(parsed.path)).resolve(), parsed.fragment
 
-    n = 0
+
+def ship_notebook(source: pathlib.Path, rel: str, notebooks: pathlib.Path,
+                  edition: str | None) -> str | None:
+    """Copy a notebook the book links (``rel``: its path in the HTML build) beside the PDF.
+
+    Returns its path relative to the PDF's folder (``notebooks/...``), or ``None`` when the
+    student edition links an instructor's notebook (the link is then dropped).  The HTML
+    build's ``notebooks/<edition>/x.ipynb`` keeps its place; a ``_downloads/<hash>/x.ipynb``
+    goes to ``notebooks/<edition>/x.ipynb``.  The student edition's copies lose the cells
+    tagged ``solution``.
+    """
+    parts = pathlib.PurePosixPath(rel).parts
+    if parts[0] == "notebooks":
+        target = pathlib.PurePosixPath(*parts)
+    else:
+        target = pathlib.PurePosixPath("notebooks", edition or "instructor", parts[-1])
+    if edition == "student" and "instructor" in target.parts[1:-1]:
+        return None
+    nb = json.loads(source.read_text("utf-8"))
+    if edition == "student":
+        nb["cells"] = [c for c in nb["cells"]
+                       if SOLUTION_TAG not in c.get("metadata", {}).get("tags", [])]
+    out = notebooks.parent / target
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(nb, indent=1, ensure_ascii=False) + "\n", "utf-8")
+    return target.as_posix()
+
+
+def _relink(writer, html_dir: pathlib.Path, starts: dict[str, int],
+            notebooks: pathlib.Path | None = None, edition: str | None = None) -> dict:
+    """Rewrite the links into the build (``file://``), so that none points at this machine.
+
+    A link to a printed page becomes a link to that page inside the PDF; a link to a notebook
+    becomes a relative link to its copy in ``notebooks`` (:func:`ship_notebook`; without
+    ``notebooks`` it is dropped); any other ``file:`` link (a page that is not printed, an
+    image, anything outside the build) is dropped, its text left as it is.  Returns the
+    counts of each.
+    """
+    from pypdf.generic import ArrayObject, DictionaryObject, NameObject, NumberObject, TextStringObject
+
+    counts = {"pages": 0, "notebooks": 0, "dropped": 0}
     base = html_dir.resolve()
+    shipped: dict[pathlib.Path, str | None] = {}
     for page in writer.pages:
-        for annot in page.get("/Annots") or []:
-            a = annot.get_object()
+        annots = page.get("/Annots")
+        if not annots:
+            continue
+        keep = ArrayObject()
+        for ref in annots:
+            a = ref.get_object()
             action = a.get("/A")
-            if action is None:
-                continue
-            action = action.get_object()
-            uri = str(action.get("/URI", ""))
+            uri = str(action.get_object().get("/URI", "")) if action is not None else ""
             if not uri.startswith("file:"):
+                keep.append(ref)
                 continue
-            path = pathlib.Path(urllib.parse.unquote(urllib.parse.urlparse(uri).path))
+            path, _ = _uri_path(uri)
             try:
-                rel = path.resolve().relative_to(base).with_suffix("").as_posix()
+                rel = path.relative_to(base).as_posix()
             except ValueError:
+                rel = None
+            if rel is not None and rel.endswith(".html") and rel[:-5] in starts:
+                target = writer.pages[starts[rel[:-5]]].indirect_reference
+                a[NameObject("/A")] = DictionaryObject({
+                    NameObject("/S"): NameObject("/GoTo"),
+                    NameObject("/D"): ArrayObject([target, NameObject("/XYZ"), NumberObject(0),
+                                                   NumberObject(842), NumberObject(0)])})
+                counts["pages"] += 1
+                keep.append(ref)
                 continue
-            if rel not in starts:
-                continue
-            target = writer.pages[starts[rel]].indirect_reference
-            a[NameObject("/A")] = DictionaryObject({
-                NameObject("/S"): NameObject("/GoTo"),
-                NameObject("/D"): ArrayObject([target, NameObject("/XYZ"), NumberObject(0),
-                                               NumberObject(842), NumberObject(0)])})
-            n += 1
-    return n
+            if rel is not None and rel.endswith(".ipynb") and notebooks is not None:
+                if path not in shipped:
+                    shipped[path] = ship_notebook(path, rel, notebooks, edition)
+                if shipped[path] is not None:
+                    a[NameObject("/A")] = DictionaryObject({
+                        NameObject("/S"): NameObject("/URI"),
+                        NameObject("/URI"): TextStringObject(shipped[path])})
+                    counts["notebooks"] += 1
+                    keep.append(ref)
+                    continue
+            counts["dropped"] += 1
+        page[NameObject("/Annots")] = keep
+    return counts
 
 
 def build(html_dir: pathlib.Path = ROOT / "_build" / "html",
-          output: pathlib.Path = ROOT / "_build" / "pdf" / "wecode.pdf",
-          pages: list[Page] | None = None, quiet: bool = False) -> dict:
-    """Print the built HTML book to one PDF; return a summary (pages, size, time, checks)."""
+          output: pathlib.Path = OUT_DIR / EDITIONS["instructor"].filename,
+          pages: list[Page] | None = None, quiet: bool = False,
+          edition: str = "instructor", printer: Printer | None = None) -> dict:
+    """Print one edition of the built HTML book to one PDF; return a summary (pages, size,
+    time, links, problems).  ``pages`` defaults to :func:`edition_pages`."""
     t0 = time.perf_counter()
     html_dir = pathlib.Path(html_dir)
     if not (html_dir / "index.html").exists():
-        raise SystemExit(f"make_pdf: no built book in {html_dir} (run `make book` first)")
-    pages = toc_pages() if pages is None else pages
-    printer = Printer()
+        raise SystemExit(f"make_pdf: no built book in {html_dir} (run `make book` and "
+                         f"`make student-book` first)")
+    pages = edition_pages() if pages is None else pages
+    own = printer is None
+    printer = Printer() if own else printer
     problems: list[str] = []
     try:
         for p in pages:
@@ -382,19 +563,24 @@ def build(html_dir: pathlib.Path = ROOT / "_build" / "html",
             record_page(p, *printer.print_url(path.resolve().as_uri()), problems)
             if not quiet:
                 print(f"  {p.n_pages:3d} pages  {p.docname}", flush=True)
-        summary = assemble(printer, pages, output, html_dir)
+        summary = assemble(printer, pages, output, html_dir, edition=edition,
+                           notebooks=pathlib.Path(output).parent / "notebooks")
     finally:
-        printer.close()
+        if own:
+            printer.close()
     summary.update(seconds=time.perf_counter() - t0, problems=problems)
     return summary
 
 
 def assemble(printer: Printer, pages: list[Page], output: pathlib.Path,
-             html_dir: pathlib.Path = ROOT / "_build" / "html") -> dict:
+             html_dir: pathlib.Path = ROOT / "_build" / "html", *,
+             edition: str | None = None, notebooks: pathlib.Path | None = None) -> dict:
     """Join printed pages (:func:`record_page`) behind a contents page into one PDF at ``output``.
 
-    ``printer`` prints the contents and the running feet.  Returns a summary: the output, its
-    pages, the HTML pages, its size and the links turned into links inside the file.
+    ``printer`` prints the contents and the running feet; ``edition`` (a key of
+    :data:`EDITIONS`) names the edition on the title page; ``notebooks`` is where the
+    notebooks the pages link are shipped (:func:`_relink`).  Returns a summary: the output,
+    its pages, the HTML pages, its size and the links rewritten.
     """
     import yaml
     from pypdf import PdfReader, PdfWriter
@@ -408,6 +594,8 @@ def assemble(printer: Printer, pages: list[Page], output: pathlib.Path,
     title = config.get("title", "wecode")
     subtitle = (f"A companion to Wind Energy Explained (2nd ed.), Sections 3.10-3.14 and "
                 f"Chapter 4 · wecode {__version__}")
+    if edition in EDITIONS:
+        subtitle += f". {EDITIONS[edition].subtitle}."
     front = printer.print_html(contents_html(title, subtitle, pages, 0))
     n_front = _count(front)
     front = printer.print_html(contents_html(title, subtitle, pages, n_front))
@@ -447,40 +635,56 @@ def assemble(printer: Printer, pages: list[Page], output: pathlib.Path,
         # Chromium's outline: the page's h1 first, its sections below it.
         if len(outline) >= 1 and not isinstance(outline[0], list):
             inner = outline[1] if len(outline) > 1 and isinstance(outline[1], list) else []
-            _import_outline(writer, reader, inner, offset, item)
+            _import_outline(writer, reader, inner, offset, item, list(p.headings[1:]))
     for k, page in enumerate(writer.pages):
         if k >= n_front:
             page.merge_page(overlay.pages[k])
-    linked = _relink(writer, html_dir, starts)
+    links = _relink(writer, html_dir, starts, notebooks, edition)
     writer.page_mode = "/UseOutlines"
-    writer.add_metadata({"/Title": config.get("title", "wecode"),
+    writer.add_metadata({"/Title": title + (f" ({edition} edition)" if edition else ""),
                          "/Author": config.get("author", ""),
                          "/Subject": "Wind Energy Explained, Sections 3.10-3.14 and Chapter 4"})
-    try:
-        writer.compress_identical_objects(remove_identicals=True, remove_orphans=True)
-    except Exception:  # noqa: BLE001 - older pypdf
-        pass
+    for page in writer.pages:
+        page.compress_content_streams()
+    if hasattr(writer, "compress_identical_objects"):   # pypdf >= 4.3; by default it merges
+        writer.compress_identical_objects()             # duplicates and drops orphans
     output = pathlib.Path(output)
     output.parent.mkdir(parents=True, exist_ok=True)
     with open(output, "wb") as f:
         writer.write(f)
     summary = {"output": str(output), "pages": len(writer.pages), "html_pages": len(pages),
-               "bytes": output.stat().st_size, "links": linked}
+               "bytes": output.stat().st_size, "links": links["pages"],
+               "notebook_links": links["notebooks"], "dropped_links": links["dropped"],
+               "edition": edition}
     return summary
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="make_pdf", description=__doc__.split("\n\n")[0])
-    ap.add_argument("--html", default=str(ROOT / "_build" / "html"))
-    ap.add_argument("--output", default=str(ROOT / "_build" / "pdf" / "wecode.pdf"))
+    ap.add_argument("--edition", action="append", choices=sorted(EDITIONS),
+                    help="an edition to print (repeat for both; default: both)")
+    ap.add_argument("--out-dir", default=str(OUT_DIR))
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args(argv)
-    s = build(pathlib.Path(args.html), pathlib.Path(args.output), quiet=args.quiet)
-    print(f"{s['output']}: {s['pages']} pages from {s['html_pages']} HTML pages, "
-          f"{s['bytes'] / 1e6:.1f} MB, {s['links']} internal links, {s['seconds']:.0f} s")
-    for p in s["problems"]:
-        print(f"make_pdf: {p}", file=sys.stderr)
-    return 1 if s["problems"] else 0
+    out_dir = pathlib.Path(args.out_dir)
+    shutil.rmtree(out_dir / "notebooks", ignore_errors=True)
+    status = 0
+    printer = Printer()
+    try:
+        for name in args.edition or ["student", "instructor"]:
+            e = EDITIONS[name]
+            s = build(e.html, out_dir / e.filename, quiet=args.quiet, edition=name,
+                      printer=printer)
+            print(f"{s['output']}: {s['pages']} pages from {s['html_pages']} HTML pages, "
+                  f"{s['bytes'] / 1e6:.1f} MB, {s['links']} internal links, "
+                  f"{s['notebook_links']} notebook links, {s['dropped_links']} links dropped, "
+                  f"{s['seconds']:.0f} s")
+            for p in s["problems"]:
+                print(f"make_pdf: {p}", file=sys.stderr)
+            status = status or bool(s["problems"])
+    finally:
+        printer.close()
+    return int(status)
 
 
 if __name__ == "__main__":

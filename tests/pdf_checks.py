@@ -2,7 +2,7 @@
 
 Used by ``tests/test_book_browser.py``, which prints the pages it loads for its own checks and
 joins them into two PDFs (the chapters, the reference part), and by ``tests/test_pdf.py`` on the
-whole-book PDF of ``make pdf``.  Each check takes a :class:`Printed`: the file, the printed
+two editions of ``make pdf`` (the student's and the instructor's).  Each check takes a :class:`Printed`: the file, the printed
 HTML pages (``make_pdf.Page``) and what printing reported (``None`` when the PDF was printed
 elsewhere, by ``make pdf``).
 
@@ -28,11 +28,19 @@ LISTINGS = {f"book/api/{topic}" for topic in ("hawt", "vawt", "mechanics", "vibr
     "book/equation_index", "book/reference/test_sources"}
 
 
+#: Text that a TeX renderer (MathJax, KaTeX) prints instead of an equation it cannot typeset.
+RENDERER_ERRORS = ("\\tag not allowed", "katex-error", "KaTeX parse error", "ParseError:",
+                   "Undefined control sequence", "Math input error", "Misplaced &",
+                   "Missing open brace", "Missing close brace", "Extra close brace",
+                   "Double subscripts", "Double superscripts", "Unknown environment")
+
+
 @dataclasses.dataclass
 class Printed:
     path: pathlib.Path
     pages: list              # make_pdf.Page, in print order
     summary: dict | None     # make_pdf.assemble()'s summary and the printing problems, or None
+    html: pathlib.Path = HTML    # the HTML build that was printed
 
     @functools.cached_property
     def texts(self) -> list[str]:
@@ -53,14 +61,14 @@ class Printed:
         return PdfReader(self.path)
 
 
-def _html(page) -> str:
-    return (HTML / f"{page.docname}.html").read_text("utf-8")
+def _html(page, html: pathlib.Path = HTML) -> str:
+    return (html / f"{page.docname}.html").read_text("utf-8")
 
 
-def html_titles(pages) -> dict[str, str]:
+def html_titles(pages, html: pathlib.Path = HTML) -> dict[str, str]:
     titles = {}
     for p in pages:
-        m = re.search(r"<h1[^>]*>(.*?)</h1>", _html(p), re.S)
+        m = re.search(r"<h1[^>]*>(.*?)</h1>", _html(p, html), re.S)
         titles[p.docname] = re.sub(r"\s+", " ", re.sub(r"<[^>]+>|#|¶", "", m.group(1))).strip()
     return titles
 
@@ -78,13 +86,13 @@ def page_count_and_contents(pdf: Printed) -> None:
     assert "Contents" in front
     # the contents list each printed page of the HTML book with its page number
     squashed = re.sub(r"\s+", "", front)
-    for docname, title in html_titles(pdf.pages).items():
+    for docname, title in html_titles(pdf.pages, pdf.html).items():
         assert re.sub(r"\s+", "", title)[:30] in squashed, (docname, title)
 
 
 def every_page_is_in_the_text(pdf: Printed) -> None:
     body = re.sub(r"\s+", "", "".join(pdf.texts[2:]))
-    for docname, title in html_titles(pdf.pages).items():
+    for docname, title in html_titles(pdf.pages, pdf.html).items():
         assert re.sub(r"\s+", "", title)[:30] in body, (docname, title)
 
 
@@ -99,7 +107,7 @@ def equation_numbers_and_no_raw_tex(pdf: Printed, numbers=()) -> None:
 def figures_are_present(pdf: Printed, at_least: int = 1) -> None:
     from pypdf.generic import DictionaryObject
 
-    n_html_images = sum(len(re.findall(r"<img\b", _html(p))) for p in pdf.pages)
+    n_html_images = sum(len(re.findall(r"<img\b", _html(p, pdf.html))) for p in pdf.pages)
     drawn = 0
     for page in pdf.reader.pages:
         xobjects = page.get("/Resources", DictionaryObject()).get("/XObject")
@@ -143,3 +151,181 @@ def code_is_wrapped_not_clipped(pdf: Printed) -> None:
     finally:
         doc.close()
     assert not overflow, overflow[:5]
+
+
+# --- The two editions of `make pdf` (tests/test_pdf.py) ----------------------------------------
+
+def no_renderer_errors(pdf: Printed) -> None:
+    """No page shows the error text of a TeX renderer instead of an equation."""
+    found = [(k + 1, err) for k, text in enumerate(pdf.texts) for err in RENDERER_ERRORS
+             if err in text]
+    assert not found, f"renderer errors printed (page, text): {found[:10]} of {len(found)}"
+
+
+def size_and_pages(pdf: Printed, max_pages: int, max_bytes: float = 15e6) -> None:
+    size = pdf.path.stat().st_size
+    assert size <= max_bytes, f"{pdf.path.name}: {size / 1e6:.1f} MB > {max_bytes / 1e6:.0f} MB"
+    assert len(pdf.texts) <= max_pages, f"{pdf.path.name}: {len(pdf.texts)} > {max_pages} pages"
+    # the content streams are compressed
+    raw = [k for k, page in enumerate(pdf.reader.pages[:50])
+           if _uncompressed(page.get("/Contents"))]
+    assert not raw, f"uncompressed content streams on pages {raw[:10]}"
+
+
+def _uncompressed(contents) -> bool:
+    if contents is None:
+        return False
+    contents = contents.get_object()
+    streams = contents if isinstance(contents, list) else [contents]
+    return any("/Filter" not in s.get_object() for s in streams)
+
+
+def _outline_titles(items, depth=0):
+    """(depth, title, titles of its siblings) for every item of a pypdf outline."""
+    siblings = [str(i.title) for i in items if not isinstance(i, list)]
+    for item in items:
+        if isinstance(item, list):
+            yield from _outline_titles(item, depth + 1)
+        else:
+            yield depth, str(item.title), siblings
+
+
+def outline_titles_once(pdf: Printed) -> None:
+    """Every outline title says its heading once: not doubled ("AB" with A == B), not twice
+    among its siblings, not empty, and with its math (no gap where an equation was)."""
+    bad = []
+    for depth, title, siblings in _outline_titles(pdf.reader.outline):
+        t = title.strip()
+        half = len(t) // 2
+        if not t:
+            bad.append(("empty", depth, title))
+        elif len(t) % 2 == 0 and t[:half] == t[half:]:
+            bad.append(("doubled", depth, title))
+        elif siblings.count(title) > 1:
+            bad.append(("repeated", depth, title))
+        elif "  " in title or re.search(r"(\s(and|for|of|the|to|with)|[(:–-])$", t):
+            bad.append(("math left out", depth, title))
+    assert not bad, bad[:10]
+
+
+def no_link_to_the_build_machine(pdf: Printed, notebooks: int = 1) -> None:
+    """No ``file:`` link and no path of this checkout; every relative link (a notebook) goes to
+    a file shipped beside the PDF, and there are at least ``notebooks`` of them."""
+    relative, bad = [], []
+    for k, page in enumerate(pdf.reader.pages):
+        for ref in page.get("/Annots") or []:
+            action = ref.get_object().get("/A")
+            uri = str(action.get_object().get("/URI", "")) if action is not None else ""
+            if not uri:
+                continue
+            if uri.startswith("file:") or str(ROOT) in uri:
+                bad.append((k + 1, uri))
+            elif "://" not in uri and not uri.startswith("mailto:"):
+                relative.append(uri)
+                if not (pdf.path.parent / uri).is_file():
+                    bad.append((k + 1, f"{uri}: not shipped beside the PDF"))
+    assert not bad, bad[:10]
+    assert len(relative) >= notebooks, relative
+    text = "\n".join(pdf.texts)
+    assert "file://" not in text and str(ROOT) not in text
+
+
+def shipped_notebooks(pdf: Printed) -> list[pathlib.Path]:
+    """The notebooks the PDF links (relative links), as files."""
+    out = []
+    for page in pdf.reader.pages:
+        for ref in page.get("/Annots") or []:
+            action = ref.get_object().get("/A")
+            uri = str(action.get_object().get("/URI", "")) if action is not None else ""
+            if uri.endswith(".ipynb") and "://" not in uri:
+                out.append(pdf.path.parent / uri)
+    return sorted(set(out))
+
+
+@functools.lru_cache(maxsize=None)
+def _soup(path: pathlib.Path):
+    from bs4 import BeautifulSoup
+
+    return BeautifulSoup(path.read_text("utf-8"), "html.parser")
+
+
+def _squash(text: str) -> str:
+    return re.sub(r"\s+", "", unicodedata.normalize("NFKC", text))
+
+
+def _plain_piece(el, minimum: int = 20) -> str | None:
+    """The longest run of plain text (no math, no inline code) of ``el``, squashed."""
+    import copy
+
+    el = copy.copy(el)
+    for m in el.select(".math, mjx-container, .katex, code, sup, sub, a"):
+        m.replace_with("\x00")
+    pieces = [_squash(t) for t in re.split(r"[\x00\n]", el.get_text())]
+    best = max(pieces, key=len, default="")
+    return best if len(best) >= minimum else None
+
+
+def _code_piece(el, minimum: int = 20) -> str | None:
+    """The first code line of ``el`` long enough to be its own, squashed."""
+    for pre in el.select("div.cell_input pre"):
+        for line in pre.get_text().splitlines():
+            if len(_squash(line)) >= minimum:
+                return _squash(line)
+    return None
+
+
+def _pieces(pdf: Printed, html: pathlib.Path, selector: str):
+    """(docname, id, pieces) for each element matched by ``selector`` on the printed pages of
+    ``html``: a code line and the plain text of each of its paragraphs."""
+    for p in pdf.pages:
+        main = _soup(html / f"{p.docname}.html").find("main")
+        for el in main.select(selector) if main else []:
+            pieces = [_code_piece(el)] + [_plain_piece(para) for para in el.select("p")]
+            yield p.docname, el.get("id") or el.get("class"), [x for x in pieces if x]
+
+
+def solutions(pdf: Printed, present: bool, full_html: pathlib.Path = HTML) -> int:
+    """The worked solutions of the full book (``full_html``) are all printed (``present``),
+    their code and prose, or none of them is (the student edition).  Returns their number."""
+    body = _squash("".join(pdf.texts))
+    n, wrong = 0, []
+    for docname, label, pieces in _pieces(pdf, full_html, "div.solution"):
+        n += 1
+        assert pieces, (docname, label)
+        # a solution's prose may repeat a sentence of the page: count it gone only if most is
+        found = [x in body for x in pieces]
+        if present and not all(found):
+            wrong.append((docname, label, [x for x, f in zip(pieces, found) if not f][:2]))
+        if not present and sum(found) > len(found) // 2:
+            wrong.append((docname, label, [x for x, f in zip(pieces, found) if f][:2]))
+    assert n >= 30, n
+    assert not wrong, (f"solutions {'missing' if present else 'printed'}", wrong[:5])
+    assert ("Solution to" in "".join(pdf.texts)) == present
+    return n
+
+
+def exercises(pdf: Printed) -> int:
+    """Every exercise of the printed pages is printed."""
+    body = _squash("".join(pdf.texts))
+    n, missing = 0, []
+    for docname, label, pieces in _pieces(pdf, pdf.html, "div.exercise"):
+        n += 1
+        if not pieces or not all(x in body for x in pieces):
+            missing.append((docname, label))
+    assert n >= 30, n
+    assert not missing, missing[:5]
+    return n
+
+
+def folds_printed_open(pdf: Printed) -> int:
+    """Every fold of the printed pages other than a solution (the solver explanations, the
+    hidden checks) prints open: its content is in the PDF.  Returns their number."""
+    body = _squash("".join(pdf.texts))
+    n, closed = 0, []
+    for docname, label, pieces in _pieces(pdf, pdf.html, "details.sd-dropdown, details.hide"):
+        n += 1
+        if not pieces or not all(x in body for x in pieces):
+            closed.append((docname, label, pieces[:2]))
+    assert n >= 10, n
+    assert not closed, closed[:5]
+    return n
