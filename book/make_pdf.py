@@ -184,7 +184,7 @@ const textOf = el => {
     const mml = k.querySelector('.katex-mathml');
     k.replaceWith(document.createTextNode(mml ? mml.textContent : k.textContent));
   });
-  return c.textContent.replace(/[#¶]/g, '').replace(/\s+/g, ' ').trim();
+  return c.textContent.replace(/[#¶]/g, '').replace(/\\s+/g, ' ').trim();
 };
 const h1 = main.querySelector('h1');
 const headings = Array.from(main.querySelectorAll('h1, h2, h3, h4, h5, h6'))
@@ -410,21 +410,30 @@ def _squash(text: str) -> str:
 
 
 def _heading_title(title: str, headings: list[str]) -> str:
-    """The title of a heading of Chromium's outline, with its math: the first of the page's
-    ``headings`` (:data:`INSPECT`) that reads the same once its math is left out."""
-    plain = _squash(title)
+    """The title of a heading of Chromium's outline, once and with its math.
+
+    Chromium's outline leaves the math out of a title and doubles some titles ("DragDrag");
+    the title is the first of the page's ``headings`` (:data:`INSPECT`, in page order, each
+    used once) that reads the same, or that holds the title's characters in order (the math
+    left out).
+    """
+    t = title.strip()
+    half = len(t) // 2
+    if len(t) % 2 == 0 and t[:half] == t[half:]:
+        t = t[:half]
+    plain = _squash(t)
     for k, full in enumerate(headings):
         if _squash(full) == plain:
             return headings.pop(k)
     for k, full in enumerate(headings):
         rest = _squash(full)
         i = 0
-        for ch in rest:             # the title's characters appear in order in the heading
+        for ch in rest:
             if i < len(plain) and ch == plain[i]:
                 i += 1
-        if plain and i == len(plain) and rest.startswith(plain[:4]):
+        if plain and i == len(plain) and rest[:1] == plain[:1]:
             return headings.pop(k)
-    return title
+    return t
 
 
 def _import_outline(writer, reader, items, offset, parent, headings=None):
