@@ -158,13 +158,15 @@ benchmarks: install
 refresh-notebooks: install
 	$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace notebooks/*.ipynb
 
-# Student copies of the classroom notebooks: the cells tagged `solution` removed (outputs of
-# the demonstrations kept), by book/editions.py, which the book's build also uses to publish the
-# student and instructor's editions.  STUDENT_DIR may be overridden (tests/test_student_notebooks.py does).
+# Student copies of the classroom notebooks and of the build-it-yourself track (build/): the
+# cells tagged `solution` removed (outputs of the demonstrations kept), by book/editions.py, which
+# the book's build also uses to publish the student and instructor's editions.  STUDENT_DIR may
+# be overridden (tests/test_student_notebooks.py does).
 STUDENT_DIR ?= _build/student-notebooks
 student-notebooks: $(if $(filter no,$(INSTALL)),,$(STAMP))
 	rm -rf $(STUDENT_DIR) && mkdir -p $(STUDENT_DIR)
 	$(PY) book/editions.py student $(STUDENT_DIR) notebooks/*.ipynb
+	$(PY) book/editions.py student $(STUDENT_DIR)/build notebooks/build/*.ipynb
 
 # JupyterLab (the `notebooks` extra) on the classroom notebooks.
 lab: $(if $(filter no,$(INSTALL)),,$(STAMP))

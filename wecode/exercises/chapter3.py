@@ -11,10 +11,8 @@ import functools
 import numpy as np
 
 from ..constants import AIR_DENSITY
-
 from ._core import Exercise, Part, Slip, _choice, _design, _design_cp, _s809
 
-N = "number"
 V = "vector"
 
 
