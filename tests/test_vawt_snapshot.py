@@ -41,7 +41,7 @@ def _solve(model, tsr, sigma, foil, **kw):
 
 
 def _s809():
-    t = wecode.nrel_phase_vi_polar("osu-viterna")
+    t = wecode.hawt.nrel_phase_vi_polar("osu-viterna")
     return wecode.Airfoil(t["alpha_deg"], t["cl"], t["cd"], name="S809")
 
 
