@@ -62,7 +62,8 @@ def exercise(label: str) -> Exercise:
     try:
         return _ALL[label]
     except KeyError:
-        raise KeyError(f"unknown exercise {label!r}; wecode.exercises.labels() lists them") from None
+        raise KeyError(f"unknown exercise {label!r}; wecode.exercises.labels() lists "
+                       "them") from None
 
 
 def level(label: str) -> str:

@@ -222,8 +222,9 @@ def myklestad_determinant(omega, masses, EI, lengths, rotor_speed=0.0):
             S = S - m[i] * omega**2 * y                                              # (4.34)
             M = (M - S * (ln[i] - F * ln[i]**3 / (3 * ei[i])) + F * theta * ln[i]) \
                 / (1 - F * ln[i]**2 / (2 * ei[i]))                                     # (4.35)
-            y = y + theta * ln[i] + M * ln[i]**2 / (2 * ei[i]) + S * ln[i]**3 / (3 * ei[i])  # (4.37)
-            theta = theta + M * ln[i] / ei[i] + S * ln[i]**2 / (2 * ei[i])               # (4.36)
+            # (4.37) and (4.36), both with the slope theta_i of the station before
+            y = y + theta * ln[i] + M * ln[i]**2 / (2 * ei[i]) + S * ln[i]**3 / (3 * ei[i])
+            theta = theta + M * ln[i] / ei[i] + S * ln[i]**2 / (2 * ei[i])
         ends.append((y, theta))
     (y1, t1), (y2, t2) = ends
     return y1 * t2 - y2 * t1

@@ -228,9 +228,10 @@ def _solve_4_4_2_3(p):
     from scipy.optimize import brentq
     c = _big(p)
     # the yaw rate at which the amplitude of (4.76) (at psi = 0) reaches the moment
-    q = brentq(lambda q: abs(hinge_spring.yaw_gyroscopic_moment(q, p["rotor_speed"], 0.0,
-                                                                c.flap_inertia)) - p["moment"],
-               0.0, 10.0)
+    def excess(q):
+        return abs(hinge_spring.yaw_gyroscopic_moment(q, p["rotor_speed"], azimuth=0.0,
+                                                      flap_inertia=c.flap_inertia)) - p["moment"]
+    q = brentq(excess, 0.0, 10.0)
     return dict(yaw_rate_deg=float(np.rad2deg(q)))
 
 

@@ -142,7 +142,8 @@ def _crossing(p_harmonic, blade):
 
     from .. import beams
     st = beams.tapered_beam_stations(**blade, n_masses=100)
-    gap = lambda rpm: beams.myklestad_frequencies(*st, rpm * RPM, 1)[0] - p_harmonic * rpm * RPM  # noqa: E731,E501
+    def gap(rpm):
+        return beams.myklestad_frequencies(*st, rpm * RPM, 1)[0] - p_harmonic * rpm * RPM
     return brentq(gap, 1.0, 200.0, xtol=1e-6)
 
 
@@ -208,7 +209,8 @@ def _solve_4_4_2_b(p):
     from .. import hinge_spring, loads
     target = 0.1 * loads.ideal_rotor_loads(12.0, 35.0, 7.0, 3)["flap_moment"]
     ib = _section_2_blade().flap_inertia
-    q = brentq(lambda q: abs(hinge_spring.yaw_gyroscopic_moment(q, 2.4, 0.0, ib)) - target,
+    q = brentq(lambda q: abs(hinge_spring.yaw_gyroscopic_moment(q, 2.4, azimuth=0.0,
+                                                                flap_inertia=ib)) - target,
                0.0, 10.0)
     return dict(yaw_rate_deg=float(np.degrees(q)))
 
