@@ -51,7 +51,8 @@ def _notebook(section, seed, key: bool) -> dict:
                  "where a choice is asked), then run the check cell: it says which parts are "
                  "right and gives a hint for the others, never the answer. Explain the trends "
                  "in a markdown cell of your own.\n")),
-        _cell("code", f"from wecode import exercises\n\nSEED = {seed}"),
+        _cell("code", "import numpy as np\n\nimport wecode\nfrom wecode import exercises\n\n"
+              f"SEED = {seed}  # your numbers: keep it with your answers"),
     ]
     for i, label in enumerate(names, 1):
         ex = exercise(label)
