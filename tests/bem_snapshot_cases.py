@@ -127,8 +127,8 @@ SOLUTION_FIELDS = {"a": "a", "a_prime": "a_prime", "phi_deg": "phi_deg",
                    "alpha_deg": "alpha_deg", "cl": "cl", "cd": "cd", "F": "F",
                    "ct_local": "ct_local", "converged": "converged",
                    "high_induction": "high_induction", "propeller_brake": "propeller_brake",
-                   "method": "method", "cn": "cn", "ct": "ct", "w": "w", "cp": "cp",
-                   "cp_torque": "cp_torque", "ct_rotor": "ct_rotor"}
+                   "method": "element_method", "cn": "c_normal", "ct": "c_tangential",
+                   "w": "w", "cp": "cp_3_134", "cp_torque": "cp", "ct_rotor": "ct"}
 #: OperatingPoint fields stored (snapshot name -> name now).
 OPERATING_FIELDS = {"tsr": "tsr", "torque": "torque", "power": "power", "thrust": "thrust",
                     "cp": "cp", "ct": "ct", "cp_3_134": "cp_3_134", "converged": "converged",
@@ -176,16 +176,16 @@ def book_values():
         out[f"{key}/coefficients"] = np.array([b.linear.a1, b.linear.b1, b.linear.a2,
                                                b.pitch_deg])
         out[f"{key}/cp_curve"] = np.asarray(b.rotor.cp(np.linspace(2.0, 14.0, 241),
-                                                       b.pitch_deg))
+                                                       b.pitch_deg, formula="3.134"))
     rotor = design.rotor
     for label, kw in (("bracketed", {}), ("method1", dict(method="method1")),
                       ("fixed_point", dict(method="fixed_point")),
                       ("no_tip_loss", dict(tip_loss=False)),
-                      ("book_high_induction", dict(high_induction="book")),
+                      ("book_high_induction", dict(high_induction_model="book")),
                       ("induction_drag", dict(induction_drag=True))):
         _solution(f"3.10/solve/{label}", rotor.solve(7.0, design.pitch_deg, **kw), out)
     tsr = np.linspace(1.0, 15.0, 8)
-    out["3.10/cp_curve_8"] = np.asarray(rotor.cp(tsr, design.pitch_deg))
+    out["3.10/cp_curve_8"] = np.asarray(rotor.cp(tsr, design.pitch_deg, formula="3.134"))
     grid = np.linspace(0.5, 16.0, 63)
     for label, kw in (("bracketed", {}), ("method1", dict(method="method1")),
                       ("fixed_point", dict(method="fixed_point"))):
@@ -195,13 +195,13 @@ def book_values():
                                                       formula="torque"))
     for tsr_d in (7.0, 6.0):
         d = wecode.hawt.design_rotor(tsr_d, 3, 5.0, foil, n_elements=20, hub_radius=0.5)
-        out[f"3.10/ex1/{tsr_d}"] = np.array([d.rotor.solve(tsr_d, d.pitch_deg).cp,
+        out[f"3.10/ex1/{tsr_d}"] = np.array([d.rotor.solve(tsr_d, d.pitch_deg).cp_3_134,
                                              d.rotor.solve(tsr_d, d.pitch_deg,
-                                                           tip_loss=False).cp])
+                                                           tip_loss=False).cp_3_134])
     d2 = wecode.hawt.design_rotor(7.0, 2, 5.0, foil, n_elements=20, hub_radius=0.5)
-    out["3.10/ex2/two_blades"] = np.array([d2.rotor.solve(7.0, d2.pitch_deg).cp,
+    out["3.10/ex2/two_blades"] = np.array([d2.rotor.solve(7.0, d2.pitch_deg).cp_3_134,
                                            d2.rotor.solve(7.0, d2.pitch_deg,
-                                                          tip_loss=False).cp])
+                                                          tip_loss=False).cp_3_134])
     r = np.array([0.2, 1, 2, 3, 4, 5])
     gamma = np.array([61.0, 74.31002131, 84.89805553, 89.07195504, 91.25038415, 92.58003871])
     chord = np.array([0.7, 0.706025153, 0.436187551, 0.304517933, 0.232257636, 0.187279622])

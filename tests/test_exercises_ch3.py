@@ -69,7 +69,7 @@ def test_ex_3_11_3_difference_grows(wf1):
     for tsr in (7.0, 6.0, 5.0):
         m1 = design.rotor.solve(tsr, design.pitch_deg, method="method1")
         sm = design.rotor.solve(tsr, design.pitch_deg, method="simplified")
-        ok = m1.method == 1
+        ok = m1.element_method == 1
         got.append((m1.alpha_deg[ok].max(), np.abs(sm.alpha_deg - m1.alpha_deg)[ok].max()))
     (a7, d7), (a6, d6), (a5, d5) = got
     assert (round(d7, 2), round(d6, 2), round(d5, 2)) == (0.05, 0.12, 0.32)
@@ -77,7 +77,7 @@ def test_ex_3_11_3_difference_grows(wf1):
     assert 6 < d5 / d7 < 8          # "multiplies the error by about seven"
     # and at lambda = 4 the lift line is far past any real stall (the page's warning)
     m1 = design.rotor.solve(4.0, design.pitch_deg, method="method1")
-    amax = m1.alpha_deg[m1.method == 1].max()
+    amax = m1.alpha_deg[m1.element_method == 1].max()
     assert amax == pytest.approx(17.7, abs=0.05)
     assert float(foil.cl(amax)) == pytest.approx(2.0, abs=0.05)
 

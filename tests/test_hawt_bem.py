@@ -172,14 +172,14 @@ def test_book_switch_has_no_windmill_solution_at_the_design_tip():
     # windmill-state solution at the design point: neither branch of the book's switch has a
     # root that satisfies it (F ~ 0.5 there, momentum theory stays below C_T = 0.96).
     rotor, tip = _design_rotor()
-    sol = rotor.solve(7.0, tip, high_induction="book")
+    sol = rotor.solve(7.0, tip, high_induction_model="book")
     assert sol.propeller_brake[-1] and not sol.propeller_brake[:-1].any()
     sub = wecode.Rotor(rotor.radius, 3, rotor.r[-1:], rotor.chord[-1:], rotor.twist_deg[-1:],
                        rotor.airfoil)
     phi = np.linspace(1e-6, np.pi / 2, 100001)
     for branch in (kernel.Branch.MOMENTUM, kernel.Branch.HIGH_THRUST):
         st = _kernel_state(sub, 0, phi, sol.local_tsr[-1], rotor.twist_deg[-1] + tip, branch,
-                           high_induction="book")
+                           high_induction_model="book")
         R = st.residual
         ok = np.isfinite(R[1:]) & np.isfinite(R[:-1])
         cross = ok & (np.sign(R[1:]) != np.sign(R[:-1]))
@@ -192,7 +192,7 @@ def test_book_switch_has_no_windmill_solution_at_the_design_tip():
 
 def test_high_induction_elements_satisfy_3_132(s809_rotor):
     rotor, tip = s809_rotor
-    sol = rotor.solve(np.linspace(8, 14, 7), tip - 3.0, tip_loss=False, high_induction="book")
+    sol = rotor.solve(np.linspace(8, 14, 7), tip - 3.0, tip_loss=False, high_induction_model="book")
     hi = sol.high_induction & sol.converged
     assert hi.any()
     assert np.all(sol.ct_local[hi] > 0.96)
@@ -285,19 +285,18 @@ def test_fixed_point_reference_agrees_where_it_converges_unstalled(s809_rotor):
             np.testing.assert_allclose(br.a_prime[both], fp.a_prime[both], atol=1e-8)
 
 
-def test_where_several_solutions_exist_both_satisfy_the_equations(s809_rotor):
+def test_where_several_solutions_exist_the_fixed_point_flags_the_other_root(s809_rotor):
     # In stall the equations of Method 2 can have several solutions; the fixed point may land
-    # on another one.  Both then satisfy the velocity triangle with the book's a and a', and
-    # the bracketed solver returns the one with the largest phi (least induction).
+    # on another one than the documented largest-phi root.  It then reports the element as
+    # not converged (NaN), and wherever it converged it is the bracketed root (issue 22).
     rotor, _ = s809_rotor
     tsr = np.linspace(0.5, 20.0, 141)
     fp = rotor.solve(tsr, 0.0, method="fixed_point")
     br = rotor.solve(tsr, 0.0)
-    both = fp.converged & br.converged
-    differ = both & (np.abs(fp.a - br.a) > 1e-7)
-    assert differ.any()
-    np.testing.assert_allclose(br.a[both & ~differ], fp.a[both & ~differ], atol=1e-8)
-    assert np.all(fp.phi_deg[differ] < br.phi_deg[differ])
+    assert fp.converged.sum() > 0.8 * fp.converged.size
+    np.testing.assert_allclose(fp.a[fp.converged], br.a[fp.converged], rtol=0, atol=1e-6)
+    assert np.all(br.converged[fp.converged])
+    assert np.isnan(fp.a[~fp.converged]).all()
     phi = np.radians(fp.phi_deg)
     a = wecode.axial_induction(phi, fp.solidity, fp.cl, fp.F)
     ap = wecode.angular_induction(phi, fp.solidity, fp.cl, fp.F)
@@ -314,7 +313,7 @@ def test_naive_bracket_finds_the_spurious_root():
     lam = 7.0
     phi = np.linspace(1e-4, np.pi / 2, 200001)
     st = _kernel_state(rotor, 0, phi, lam * 0.7, 2.0, kernel.Branch.MOMENTUM, tip_loss=False,
-                       high_induction="book")
+                       high_induction_model="book")
     res = st.residual
     cross = np.flatnonzero(np.sign(res[1:]) != np.sign(res[:-1]))
     assert cross.size == 2
@@ -337,11 +336,16 @@ def test_sweep_converges_everywhere(s809_rotor):
     pitch = np.array([-5.0, 0.0, 10.0, 30.0])
     T, P = np.meshgrid(tsr, pitch)
     for hi in ("book", "buhl"):
-        sol = rotor.solve(T.ravel(), P.ravel(), high_induction=hi)
-        assert sol.converged.all()
+        sol = rotor.solve(T.ravel(), P.ravel(), high_induction_model=hi)
+        # every element converges, or is flagged as solved only by the propeller brake state
+        # (beyond momentum theory: converged False, NaN)
+        assert np.all(sol.converged | sol.propeller_brake)
         if hi == "buhl":
             assert not sol.propeller_brake[sol.tsr < 12].any()
-        assert np.isfinite(sol.cp).all() and np.all(sol.cp < 16 / 27)
+        ok = sol.unconverged_elements == 0
+        assert ok.mean() > 0.9
+        assert np.isfinite(sol.cp[ok]).all() and np.all(sol.cp[ok] < 16 / 27)
+        assert np.isnan(sol.cp[~ok]).all()
         # each accepted element solves the velocity triangle (3.127)
         np.testing.assert_allclose(
             np.arctan2(1 - sol.a, (1 + sol.a_prime) * sol.local_tsr)[sol.phi_deg < 90],
@@ -403,7 +407,11 @@ def test_tip_node_and_hub_are_handled():
     sol = rotor.solve(np.array([3.0, 7.0]))
     assert sol.converged.all() and np.isfinite(sol.cp).all()
     assert np.all(sol.F[:, -1] == 0) and np.all(sol.a[:, -1] == 0)
-    assert np.all(sol.cn[:, -1] == 0) and np.all(sol.ct[:, -1] == 0)
+    assert np.all(sol.c_normal[:, -1] == 0) and np.all(sol.c_tangential[:, -1] == 0)
+    # the tip node: no load, no induction, phi of the undisturbed triangle atan(1/lambda)
+    np.testing.assert_allclose(sol.phi_deg[:, -1], np.degrees(np.arctan(1.0 / sol.tsr)),
+                               rtol=1e-14)
+    assert np.all(sol.a_prime[:, -1] == 0)
 
 
 def test_loads_are_dimensional_cp():

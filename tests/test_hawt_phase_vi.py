@@ -101,7 +101,8 @@ def test_predictions_are_continuous_in_wind_speed(standard):
 
 def test_every_element_converges_or_is_flagged():
     pred = wecode.phase_vi_predictions(np.arange(5.0, 25.01, 1.0))
-    assert np.all(np.isfinite(pred["torque_Nm"]))
+    # NaN exactly where an element was flagged, never silently
+    assert np.array_equal(np.isfinite(pred["torque_Nm"]), pred["converged"])
     robust = pred[[wecode.PHASE_VI_MODELS[m][3] == "robust" for m in pred["model"]]]
     assert robust["converged"].all()
     flagged = pred[~pred["converged"]]

@@ -66,7 +66,7 @@ def test_simplified_agrees_with_method1_on_unstalled_elements():
         for tl in (False, True):
             m1 = rotor.solve(lam, tip, method=1, tip_loss=tl)
             sm = rotor.solve(lam, tip, method="simplified", tip_loss=tl)
-            ok = m1.method == 1
+            ok = m1.element_method == 1
             assert ok.sum() >= 8 and sm.converged[ok].all()
             assert np.abs(sm.alpha_deg - m1.alpha_deg)[ok].max() < tol_alpha
             assert np.abs(sm.a - m1.a)[ok].max() < tol_a

@@ -32,6 +32,10 @@ import enum
 
 import numpy as np
 
+from .elements import (_angle_of_attack_deg, _angular_induction, _axial_induction,
+                       _local_thrust_coefficient, _tip_loss_factor,
+                       optimum_relative_wind_angle_kernel)
+
 #: Local thrust coefficient above which (3.132) replaces (3.131).
 HIGH_THRUST_SWITCH = 0.96
 _SWITCH_TOL = 1e-2
@@ -115,31 +119,22 @@ def phi_grid():
     return windmill, brake, upper
 
 
-def tip_loss(b, x, phi):
-    """Prandtl's factor (3.120) without input checks; |sin φ| so that φ < 0 works too."""
-    s = np.abs(np.sin(phi))
-    num = 0.5 * b * (1.0 - x)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        f = np.where(num > 0, num / (x * s), 0.0)   # 0/0 at the tip -> 0 (F = 0)
-    return 2.0 / np.pi * np.arccos(np.exp(-f))
-
-
-def optimum_phi(local_tsr):
-    """(3.111) φ = (2/3) atan(1/λ_r) [rad] without input checks (shared with ``design``)."""
-    return 2.0 / 3.0 * np.arctan2(1.0, local_tsr)
+#: Prandtl's factor (3.120)/(3.128) and the start (3.121)/(3.124): the registered kernels.
+tip_loss = _tip_loss_factor
+optimum_phi = optimum_relative_wind_angle_kernel
 
 
 # ------------------------------------------------------------------ high-thrust relations
 
-def momentum_branch_valid(k, ct_low, high_induction):
-    """Where (3.131) holds under the high-induction switch, ``k = σ'C_n/(4F sin²φ)``.
+def momentum_branch_valid(a, ct_low, high_induction):
+    """Where (3.131) holds under the high-induction switch, at the momentum ``a``.
 
     Book: C_T,r ≤ 0.96 within ``_SWITCH_TOL`` (the printed branches do not meet exactly, and
-    (3.130) carries drag that (3.131) leaves out); Buhl: a ≤ 0.4, i.e. k ≤ 0.4/0.6.
+    (3.130) carries drag that (3.131) leaves out); Buhl: a ≤ 0.4.
     """
     if high_induction == "book":
         return ct_low <= HIGH_THRUST_SWITCH + _SWITCH_TOL
-    return k <= (0.4 / 0.6)
+    return a <= 0.4
 
 
 def high_thrust_branch(K, F, high_induction):
@@ -208,11 +203,11 @@ class Terms:
     """The λ-free part of the element state at φ: R = first − num/λ_r."""
 
     first: np.ndarray      #: sin φ/(1 − a) of the branch
-    num: np.ndarray        #: cos φ − q C_t,i  (so that cos φ/(λ_r(1 + a′)) = num/λ_r)
+    num: np.ndarray        #: cos φ/(1 + a′)  (so that cos φ/(λ_r(1 + a′)) = num/λ_r)
     valid: np.ndarray
     defined: np.ndarray
     a: np.ndarray
-    kp: np.ndarray         #: q C_t,i/cos φ (a′ = kp/(1 − kp))
+    a_prime: np.ndarray    #: a′ (3.133)
     F: np.ndarray
     alpha_deg: np.ndarray
     cl: np.ndarray
@@ -224,6 +219,10 @@ class Terms:
 
 def element_terms(phi, pts, branch, opts, foils, blades):
     """The λ-free element relations at ``phi`` (broadcast against ``pts``), Eqs. (3.128)-(3.133).
+
+    Composed of the registered kernels: α (3.129), the airfoil, F (3.128), a (3.131) or the
+    high-thrust branch, a′ (3.133).  R = first − num/λ_r with first = sin φ/(1 − a) and
+    num = cos φ/(1 + a′) is (3.127) written as a residual (Ning 2014).
 
     Parameters
     ----------
@@ -242,79 +241,74 @@ def element_terms(phi, pts, branch, opts, foils, blades):
     -------
     Terms
     """
-    alpha = np.degrees(phi) - pts.theta                         # (3.129)
+    alpha = _angle_of_attack_deg(np.degrees(phi), pts.theta)                  # (3.129)
     cl, cd = foils(alpha, pts.el)
-    s, c = np.sin(phi), np.cos(phi)
-    F = tip_loss(blades, pts.x, phi) if opts.tip_loss else np.ones(np.shape(phi))  # (3.128)
+    F = _tip_loss_factor(blades, pts.x, phi) if opts.tip_loss else np.ones(np.shape(phi))
     Fs = np.where(F > 0, F, 1.0)          # F = 0 (tip node) is handled by the caller
-    cn = cl * c + cd * s
-    cT = cl * s - cd * c
-    cn_i = cn if opts.induction_drag else cl * c
-    cT_i = cT if opts.induction_drag else cl * s
-    q = pts.sig / (4.0 * Fs * s)          # σ'/(4F sin φ)
-    k = q * cn_i / s                      # a = k/(1 + k), (3.131)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        kp = q * cT_i / c                 # 1/(1 + a') = 1 − kp, (3.133)
+    cd_i = cd if opts.induction_drag else 0.0
+    s, c = np.sin(phi), np.cos(phi)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        a_m = _axial_induction(phi, pts.sig, cl, Fs, cd_i)                       # (3.131)
+        a_prime = _angular_induction(phi, pts.sig, cl, Fs, cd_i)                 # (3.133)
+        cn = cl * c + cd * s
         if np.ndim(branch) == 0 and branch in (_MOMENTUM, _HIGH):
-            first, a, valid, defined, high = _one_branch(int(branch), s, k, q, cn, cn_i, Fs,
-                                                         pts.sig, opts.high_induction)
+            first, a, valid, defined, high = _one_branch(int(branch), phi, s, a_m, cl, cd, cn,
+                                                         Fs, pts.sig, opts.high_induction)
         else:
-            first, a, valid, defined, high = _any_branch(np.asarray(branch), s, k, q, cn,
-                                                         cn_i, Fs, pts.sig,
+            first, a, valid, defined, high = _any_branch(np.asarray(branch), phi, s, a_m, cl,
+                                                         cd, cn, Fs, pts.sig,
                                                          opts.high_induction)
-    return Terms(first=first, num=c - q * cT_i, valid=valid, defined=defined, a=a, kp=kp, F=F,
-                 alpha_deg=alpha, cl=cl, cd=cd, cn=cn, ct=cT, high=high)
+        num = c / (1.0 + a_prime)
+    return Terms(first=first, num=num, valid=valid, defined=defined, a=a, a_prime=a_prime,
+                 F=F, alpha_deg=alpha, cl=cl, cd=cd, cn=cn, ct=cl * s - cd * c, high=high)
 
 
 _MOMENTUM, _HIGH, _AUTO, _BRAKE = (int(Branch.MOMENTUM), int(Branch.HIGH_THRUST),
                                    int(Branch.AUTO), int(Branch.PROPELLER_BRAKE))
 
 
-def _one_branch(branch, s, k, q, cn, cn_i, Fs, sig, high_induction):
+def _one_branch(branch, phi, s, a_m, cl, cd, cn, Fs, sig, high_induction):
     """(first, a, valid, defined, high) of the momentum or the high-thrust branch alone."""
     if branch == _MOMENTUM:
-        ct_low = sig * cn / (s * s * (1.0 + k) ** 2) if high_induction == "book" else None
-        return (s + q * cn_i, k / (1.0 + k), momentum_branch_valid(k, ct_low, high_induction),
+        ct_low = (_local_thrust_coefficient(sig, a_m, phi, cl, cd)
+                  if high_induction == "book" else None)                     # (3.130)
+        return (s / (1.0 - a_m), a_m, momentum_branch_valid(a_m, ct_low, high_induction),
                 True, False)
     a_h, ok, high_ok = high_thrust_branch(sig * cn / (s * s), Fs, high_induction)
     return s / (1.0 - a_h), a_h, high_ok, ok, True
 
 
-def _any_branch(br, s, k, q, cn, cn_i, Fs, sig, high_induction):
+def _any_branch(br, phi, s, a_m, cl, cd, cn, Fs, sig, high_induction):
     """(first, a, valid, defined, high) for a branch per entry (Branch codes in ``br``)."""
-    ct_low = sig * cn / (s * s * (1.0 + k) ** 2)      # (3.130) at the momentum a
-    low_ok = momentum_branch_valid(k, ct_low, high_induction)
-    a_low = k / (1.0 + k)
-    first_low = s + q * cn_i              # sin φ/(1 − a) = sin φ (1 + k)
+    ct_low = _local_thrust_coefficient(sig, a_m, phi, cl, cd)      # (3.130) at the momentum a
+    low_ok = momentum_branch_valid(a_m, ct_low, high_induction)
+    first_low = s / (1.0 - a_m)
     a_h, ok, high_ok = high_thrust_branch(sig * cn / (s * s), Fs, high_induction)
     first_high = s / (1.0 - a_h)
     use_high = (br == _HIGH) | ((br == _AUTO) & ~low_ok & high_ok)
     first = np.where(use_high, first_high, first_low)
-    a = np.where(use_high, a_h, a_low)
+    a = np.where(use_high, a_h, a_m)
     if np.any(br == _BRAKE):
+        # propeller brake (CCBlade): C_T = 4Fa(a − 1), i.e. a = k/(k − 1), k = a_m/(1 − a_m)
         brake = br == _BRAKE
+        k = a_m / (1.0 - a_m)
         a = np.where(brake, np.where(k > 1.0, k / (k - 1.0), 0.0), a)
         first = np.where(brake, np.where(k > 1.0, s * (1.0 - k), s), first)
     valid = np.select([br == int(Branch.PHYSICAL), br == _HIGH, br == _MOMENTUM],
-                      [low_ok & (a_low <= 0.5), high_ok, low_ok], True)
+                      [low_ok & (a_m <= 0.5), high_ok, low_ok], True)
     return first, a, valid, np.where(br == _HIGH, ok, True), use_high
 
 
 def element_residual(phi, pts, branch, opts, foils, blades):
-    """R(φ) of :func:`element_state` alone (the root search's inner loop).
+    """R(φ) of :func:`element_state` alone (the root search's inner loop)."""
+    t = element_terms(phi, pts, branch, opts, foils, blades)
+    return np.where(t.defined, t.first - t.num / pts.lr, np.nan)
 
-    For the momentum branch only the terms of R are formed; other branches go through
-    :func:`element_state`.
-    """
-    if not (np.ndim(branch) == 0 and branch == _MOMENTUM):
-        return element_state(phi, pts, branch, opts, foils, blades).residual
-    cl, cd = foils(np.degrees(phi) - pts.theta, pts.el)
-    s, c = np.sin(phi), np.cos(phi)
-    F = tip_loss(blades, pts.x, phi) if opts.tip_loss else 1.0
-    q = pts.sig / (4.0 * np.where(F > 0, F, 1.0) * s)
-    cn_i = cl * c + cd * s if opts.induction_drag else cl * c
-    cT_i = cl * s - cd * c if opts.induction_drag else cl * s
-    return (s + q * cn_i) - (c - q * cT_i) / pts.lr
+
+def consistent_triangle(phi, a, a_prime):
+    """True where the velocity triangle of (3.127) is physical: sin φ has the sign of 1 − a
+    and cos φ that of 1 + a′ (the residual is also zero at φ + π with both flipped)."""
+    return (np.sin(phi) * (1.0 - a) > 0) & (np.cos(phi) * (1.0 + a_prime) > 0)
 
 
 def element_state(phi, pts, branch, opts, foils, blades) -> ElementState:
@@ -341,9 +335,8 @@ def element_state(phi, pts, branch, opts, foils, blades) -> ElementState:
     """
     t = element_terms(phi, pts, branch, opts, foils, blades)
     second = t.num / pts.lr
-    with np.errstate(divide="ignore", invalid="ignore"):
-        a_prime = t.kp / (1.0 - t.kp)
     return ElementState(residual=np.where(t.defined, t.first - second, np.nan),
-                        scale=np.abs(t.first) + np.abs(second), valid=t.valid, a=t.a,
-                        a_prime=a_prime, F=t.F, alpha_deg=t.alpha_deg, cl=t.cl, cd=t.cd,
+                        scale=np.abs(t.first) + np.abs(second),
+                        valid=t.valid & consistent_triangle(phi, t.a, t.a_prime), a=t.a,
+                        a_prime=t.a_prime, F=t.F, alpha_deg=t.alpha_deg, cl=t.cl, cd=t.cd,
                         cn=t.cn, ct=t.ct, high=t.high)

@@ -11,9 +11,18 @@ import dataclasses
 
 import numpy as np
 
+from .._errors import NoSolutionError
 from .._roots import scan_refine, sign_changes
-from ._bem_kernel import (HIGH_THRUST_SWITCH, _values, Branch, Method, Options, Points, buhl_a_from_ct,
-                          element_residual, element_state, element_terms, optimum_phi, phi_grid, tip_loss)
+from ._bem_kernel import (HIGH_THRUST_SWITCH, _values, Branch, Method, Options, Points,
+                          buhl_a_from_ct, consistent_triangle, element_residual, element_state,
+                          element_terms, phi_grid)
+from .elements import (_angle_of_attack_deg, _angular_induction, _axial_induction,
+                       _axial_induction_high_thrust, _initial_angular_induction,
+                       _initial_axial_induction, _local_thrust_coefficient, _power_coefficient,
+                       _relative_wind_angle_deg, _relative_wind_angle_from_induction,
+                       _required_lift_coefficient, _tip_loss_factor,
+                       optimum_relative_wind_angle_kernel)
+from .simplified import simplified_rotor_solution
 
 #: Element-operating points solved together (sized so the scan tables stay in cache).
 BLOCK_POINTS = 8192
@@ -176,9 +185,7 @@ def bracketed(rotor, lam, pitch, opts, need=None):
     phi[rows] = phi_m
     conv[rows] = ok_m
     if not ok_m.all():      # no root: the grid point of least |R|, never NaN
-        absR = np.abs(R_m)
-        absR[np.isnan(absR)] = np.inf
-        phi[rows[~ok_m]] = _WINDMILL[np.argmin(absR, axis=1)]
+        phi[rows[~ok_m]] = _least_residual(R_m)
     tab_h = _tables(rotor, pitch, Branch.HIGH_THRUST, opts)
     top = _last_valid_cell(tab_h, P, rows)
     hi_rows = np.flatnonzero((top >= 0) & (~ok_m | (top >= cell_m)))
@@ -208,7 +215,7 @@ def method1(rotor, lam, pitch, opts, max_iter=50, tol=1e-11):
     P = _flat(points(rotor, lam, pitch))
     shape = (lam.size, rotor.n_elements)
     t, _, tab_of = _tables(rotor, pitch, Branch.MOMENTUM, Options(opts.tip_loss, False, "buhl"))
-    phi = optimum_phi(P.lr)                                           # (3.121)
+    phi = optimum_relative_wind_angle_kernel(P.lr)                    # (3.121)
     conv = np.zeros(phi.size, bool)
     active = np.arange(phi.size)
     for _ in range(max_iter):
@@ -221,23 +228,23 @@ def method1(rotor, lam, pitch, opts, max_iter=50, tol=1e-11):
         active = active[~done]
         if not found[~done].any():
             break
-    return Raw(phi.reshape(shape), conv.reshape(shape), np.full(shape, Branch.MOMENTUM),
-               np.full(shape, Method.METHOD1))
+    raw = Raw(phi.reshape(shape), conv.reshape(shape), np.full(shape, Branch.MOMENTUM),
+              np.full(shape, Method.METHOD1))
+    return _same_root(rotor, lam, pitch, Options(opts.tip_loss, False, opts.high_induction), raw)
 
 
 def _method1_step(rotor, P, rows, phi, cl_grid, opts):
     """One step of Method 1 for the points ``rows``: F at ``phi`` (3.122), then the largest-φ
     intersection of C_l(α) with (3.117); the grid point of least |R| where there is none."""
-    F = tip_loss(rotor.blades, P.x[rows], phi) if opts.tip_loss else np.ones(rows.size)
-    s, c = np.sin(_WINDMILL), np.cos(_WINDMILL)
+    F = (_tip_loss_factor(rotor.blades, P.x[rows], phi) if opts.tip_loss    # (3.122)
+         else np.ones(rows.size))
     lr, sig = P.lr[rows, None], P.sig[rows, None]
-    R = cl_grid - 4.0 * F[:, None] * s * (c - lr * s) / (sig * (s + lr * c))      # (3.117)
+    R = cl_grid - _required_lift_coefficient(_WINDMILL, lr, sig, F[:, None])  # (3.117)
 
     def resid(x, sel):
         pts = P.take(rows[sel])
-        cl, _ = rotor.airfoils(np.degrees(x[:, None]) - pts.theta, pts.el)
-        sx, cx = np.sin(x[:, None]), np.cos(x[:, None])
-        req = 4.0 * F[sel, None] * sx * (cx - pts.lr * sx) / (pts.sig * (sx + pts.lr * cx))
+        cl, _ = rotor.airfoils(_angle_of_attack_deg(np.degrees(x[:, None]), pts.theta), pts.el)
+        req = _required_lift_coefficient(x[:, None], pts.lr, pts.sig, F[sel, None])
         return cl[:, 0] - req[:, 0], np.abs(cl[:, 0]) + np.abs(req[:, 0])
 
     def accept(x, sel):
@@ -247,65 +254,96 @@ def _method1_step(rotor, P, rows, phi, cl_grid, opts):
     new, found, _ = scan_refine(lambda x, sel: resid(x, sel)[0], accept, _WINDMILL, R,
                                 sign_changes(R))
     if not found.all():
-        absR = np.abs(R[~found])
-        absR[np.isnan(absR)] = np.inf
-        new[~found] = _WINDMILL[np.argmin(absR, axis=1)]
+        new[~found] = _least_residual(R[~found])
+    # (3.123): φ_{j+1} = θ_p,i + α_j, α_j of the intersection (3.129)
+    theta = P.theta[rows]
+    new = np.radians(_relative_wind_angle_deg(_angle_of_attack_deg(np.degrees(new), theta),
+                                              theta))
     return new, found
+
+
+def _least_residual(R):
+    """The windmill grid point of least |R| in each row (NaN never chosen): the placeholder φ
+    of an element without a root (flagged)."""
+    absR = np.abs(R)
+    absR[np.isnan(absR)] = np.inf
+    return _WINDMILL[np.argmin(absR, axis=1)]
 
 
 def fixed_point(rotor, lam, pitch, opts, max_iter=2000, tol=1e-10, relaxation=1.0):
     """The book's Method 2 iteration (3.124)-(3.133), every element at once (the reference).
 
-    The airfoil data, tip loss and force coefficients at each φ come from the element kernel;
-    the update of a and a′ is the book's: (3.130) with the current a, then (3.131) or (3.132)
-    by the local thrust coefficient, and (3.133).
+    Every step is the registered kernels: φ from (3.127), α (3.129), the airfoil, F (3.128),
+    C_T,r (3.130) with the current a, then a from (3.131) or, above the switch, (3.132)
+    (Buhl's relation by default), and a′ (3.133); ``relaxation`` under-relaxes both updates.
+
+    The start is (3.124)-(3.126).  (3.126), a′₁ = (1 − 3a₁)/(4a₁ − 1), is the optimum-rotor
+    relation of Section 3.5 and holds only for 1/4 < a₁ ≤ 1/3; it is singular at a₁ = 1/4
+    (a′₁ = 20.7 at a₁ = 0.2529, so that the first φ is 0.7° and a → 1, the spurious fixed
+    point).  Where it gives a′₁ outside (−1, 1] the iteration starts from a′₁ = 0 instead.
+
+    An element has converged where the step is below ``tol`` **and** the fixed point is the
+    root the bracketed solver documents (the largest-φ physical root; the iteration can also
+    settle on another root of the same equations, e.g. the turbulent-wake root near a = 1):
+    elsewhere it is flagged.
     """
     P = points(rotor, lam, pitch)
     lr, sig = P.lr, P.sig
     cl_des = rotor.airfoils.design_lift_coefficients()
-    phi = optimum_phi(lr)                                               # (3.124)
+    has_design = np.isfinite(cl_des)[None, :]
+    phi = optimum_relative_wind_angle_kernel(lr)                        # (3.124)
     # (3.125) with the design C_l; a section without a design point starts from a = 1/3
-    num = sig * np.nan_to_num(cl_des)[None, :] * np.cos(phi)
-    a = np.where(np.isfinite(cl_des)[None, :], num / (num + 4.0 * np.sin(phi) ** 2), 1.0 / 3.0)
-    ap = (1.0 - 3.0 * a) / (4.0 * a - 1.0)                              # (3.126)
+    a = np.where(has_design, _initial_axial_induction(phi, sig, np.nan_to_num(cl_des)[None, :]),
+                 1.0 / 3.0)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        ap = _initial_angular_induction(a)                              # (3.126)
+    # (3.126) blows up at a₁ = 1/4: outside −1 < a′₁ ≤ 1 start without wake rotation
+    ap = np.where(np.isfinite(ap) & (ap > -1.0) & (ap <= 1.0), ap, 0.0)
     conv = np.zeros(lr.shape, bool)
+    cd_i = opts.induction_drag
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         for _ in range(max_iter):
-            phi = np.arctan2(1.0 - a, (1.0 + ap) * lr)                  # (3.127)
-            t = element_terms(phi, P, Branch.MOMENTUM, opts, rotor.airfoils, rotor.blades)
-            F, cl, cd = t.F, t.cl, t.cd
-            s, c = np.sin(phi), np.cos(phi)
-            ct_loc = sig * (1.0 - a) ** 2 * (cl * c + cd * s) / s**2   # (3.130)
-            cn_i = cl * c + cd * s if opts.induction_drag else cl * c
-            cT_i = cl * s - cd * c if opts.induction_drag else cl * s
-            a_low = sig * cn_i / (sig * cn_i + 4.0 * F * s**2)         # (3.131)
+            phi = _relative_wind_angle_from_induction(a, ap, lr)       # (3.127)
+            alpha = _angle_of_attack_deg(np.degrees(phi), P.theta)      # (3.129)
+            cl, cd = rotor.airfoils(alpha, P.el)
+            F = (_tip_loss_factor(rotor.blades, P.x, phi) if opts.tip_loss  # (3.128)
+                 else np.ones(lr.shape))
+            F = np.where(F > 0, F, 1.0)
+            ct_loc = _local_thrust_coefficient(sig, a, phi, cl, cd)    # (3.130)
+            a_low = _axial_induction(phi, sig, cl, F, cd if cd_i else 0.0)  # (3.131)
             if opts.high_induction == "book":
-                arg = np.maximum(0.0203 - 0.6427 * (0.889 - ct_loc), 0.0)
-                a_new = np.where(ct_loc > HIGH_THRUST_SWITCH, (0.143 + np.sqrt(arg)) / F,
-                                 a_low)                                 # (3.132)
+                a_new = np.where(ct_loc > HIGH_THRUST_SWITCH,
+                                 _axial_induction_high_thrust(ct_loc, F), a_low)  # (3.132)
             else:
                 a_new = np.where(ct_loc > HIGH_THRUST_SWITCH * F, buhl_a_from_ct(ct_loc, F),
                                  a_low)
-            ap_new = sig * cT_i / (4.0 * F * s * c - sig * cT_i)       # (3.133)
+            ap_new = _angular_induction(phi, sig, cl, F, cd if cd_i else 0.0)  # (3.133)
             a_new = a + relaxation * (a_new - a)
             ap_new = ap + relaxation * (ap_new - ap)
             dif = np.maximum(np.abs(a_new - a), np.abs(ap_new - ap))
             a, ap = a_new, ap_new
-            # a' = -1 (φ = 90°, λ_r(1 + a') = 0) is a degenerate fixed point, not a solution
-            conv = np.isfinite(dif) & (dif < tol) & (np.abs(1.0 + ap) > 1e-6)
+            conv = np.isfinite(dif) & (dif < tol)
             if conv.all():
                 break
-        phi = np.arctan2(1.0 - a, (1.0 + ap) * lr)
-    conv &= np.isfinite(phi)
+        phi = _relative_wind_angle_from_induction(a, ap, lr)
+    conv &= np.isfinite(phi) & consistent_triangle(phi, a, ap)
     phi = np.where(np.isfinite(phi), phi, np.arctan2(1.0, lr))
     shape = lr.shape
-    return Raw(phi, conv, np.full(shape, Branch.AUTO), np.full(shape, Method.METHOD2),
-               np.where(conv, a, 0.0), np.where(conv, ap, 0.0))
+    raw = Raw(phi, conv, np.full(shape, Branch.AUTO), np.full(shape, Method.METHOD2), a, ap)
+    return _same_root(rotor, lam, pitch, opts, raw)
+
+
+def _same_root(rotor, lam, pitch, opts, raw, tol=1e-7):
+    """``raw`` with ``converged`` False where its φ is not the bracketed (documented) root."""
+    if not raw.converged.any():
+        return raw
+    ref = bracketed(rotor, lam, pitch, opts, need=raw.converged)
+    same = raw.converged & ref.converged & (np.abs(raw.phi - ref.phi) <= tol)
+    return dataclasses.replace(raw, converged=same)
 
 
 def simplified(rotor, lam, pitch, opts):
     """Section 3.11's closed form for every element (needs linear airfoils)."""
-    from .simplified import simplified_rotor_solution
     phi, conv = simplified_rotor_solution(rotor, lam, pitch, opts.tip_loss)
     shape = phi.shape
     return Raw(phi, conv, np.full(shape, Branch.MOMENTUM), np.full(shape, Method.METHOD1))
@@ -325,8 +363,7 @@ def _element_outputs(rotor, lam, pitch, raw, opts, name):
     a, high = st.a, st.high
     if name in ("method1", "simplified"):
         F = np.where(st.F > 0, st.F, 1.0)
-        num = P.sig * st.cl * np.cos(raw.phi)
-        a = num / (num + 4.0 * F * np.sin(raw.phi) ** 2)  # (3.131) with F: Method 1's final a
+        a = _axial_induction(raw.phi, P.sig, st.cl, F)   # (3.131) with F: Method 1's final a
         need = (a > 0.4) if name == "method1" else ((a > 0.4) | ~raw.converged)
         high = np.zeros(a.shape, bool)
         if need.any():
@@ -344,62 +381,71 @@ def _element_outputs(rotor, lam, pitch, raw, opts, name):
         # the switch of the iteration itself: C_T,r > 0.96 (book), > 0.96F (Buhl)
         switch = HIGH_THRUST_SWITCH * (F if opts.high_induction == "buhl" else 1.0)
         with np.errstate(divide="ignore", invalid="ignore"):
-            high = _local_thrust(P.sig, a, phi, cl, cd) > switch
+            high = _local_thrust_coefficient(P.sig, a, phi, cl, cd) > switch      # (3.130)
     unloaded = F <= 0.0
     if unloaded.any():
         # The tip node (r = R with tip loss): F = 0, no load, no induction.
-        phi_free = np.arctan2(1.0, P.lr)
+        phi_free = _relative_wind_angle_from_induction(0.0, 0.0, P.lr)            # (3.127)
         phi = np.where(unloaded, phi_free, phi)
         a, ap = np.where(unloaded, 0.0, a), np.where(unloaded, 0.0, ap)
-        clf, cdf = rotor.airfoils(np.degrees(phi_free) - P.theta, P.el)
+        clf, cdf = rotor.airfoils(_angle_of_attack_deg(np.degrees(phi_free), P.theta), P.el)
         cl, cd = np.where(unloaded, clf, cl), np.where(unloaded, cdf, cd)
         conv, high = conv | unloaded, high & ~unloaded
     return dict(P=P, phi=phi, a=a, ap=ap, cl=cl, cd=cd, F=F, conv=conv, high=high,
                 unloaded=unloaded, branch=raw.branch, method=raw.method)
 
 
-def _local_thrust(sig, a, phi, cl, cd):
-    """(3.130) without input checks."""
-    s, c = np.sin(phi), np.cos(phi)
-    return sig * (1.0 - a) ** 2 * (cl * c + cd * s) / s**2
-
-
 def assemble(rotor, lam, pitch, raw, opts, name):
-    """The fields of :class:`~wecode.hawt.bem.BEMSolution` for one block, as a dict."""
-    from .bem import power_coefficient
+    """The fields of :class:`~wecode.hawt.bem.BEMSolution` for one block, as a dict.
+
+    An element that did not converge, or that is solved only by the propeller brake state
+    (φ < 0, a > 1: beyond momentum theory), is flagged (``converged`` False) and has NaN in
+    every field; the rotor sums of an operating point with such an element are NaN too.
+    """
     e = _element_outputs(rotor, lam, pitch, raw, opts, name)
-    P, phi, a, ap, cl, cd, unloaded = (e[k] for k in ("P", "phi", "a", "ap", "cl", "cd",
+    P, phi, a, ap, cl, cd, F, unloaded = (e[k] for k in ("P", "phi", "a", "ap", "cl", "cd", "F",
                                                         "unloaded"))
+    brake = (e["branch"] == Branch.PROPELLER_BRAKE) & ~unloaded
+    conv = e["conv"] & ~brake
+    for arr in (a, ap, phi):
+        conv = conv & np.isfinite(arr)        # never a silent NaN: flagged
+    conv = conv & (unloaded | consistent_triangle(phi, a, ap))
     s, c = np.sin(phi), np.cos(phi)
     cn = np.where(unloaded, 0.0, cl * c + cd * s)
     cT = np.where(unloaded, 0.0, cl * s - cd * c)
     w = np.sqrt((1.0 - a) ** 2 + ((1.0 + ap) * P.lr) ** 2)
     with np.errstate(divide="ignore", invalid="ignore"):
-        ct_loc = np.where(unloaded, 0.0, _local_thrust(P.sig, a, phi, cl, cd))
+        ct_loc = np.where(unloaded, 0.0, _local_thrust_coefficient(P.sig, a, phi, cl, cd))
     B, R = rotor.blades, rotor.radius
     torque_terms = B * lam[:, None] / (np.pi * R**3) * w**2 * rotor.chord * cT * rotor.r * \
         rotor.dr
     # (3.134) is built on the momentum relations of Method 1 (drag out of the induction); on
-    # elements in another state (high thrust, propeller brake, φ outside (0, 90°), drag in the
-    # induction) its term is the element's blade element torque, which (3.134) equals where
-    # those relations hold.
-    brake = (e["branch"] == Branch.PROPELLER_BRAKE) & ~unloaded
-    use134 = (~unloaded & ~e["high"] & ~brake & (phi > 0) & (phi < 0.5 * np.pi)
+    # elements in another state (high thrust, φ outside (0, 90°), drag in the induction) its
+    # term is the element's blade element torque, which (3.134) equals where those relations
+    # hold.
+    use134 = (~unloaded & ~e["high"] & (phi > 0) & (phi < 0.5 * np.pi)
               & (not opts.induction_drag))
-    cp = np.asarray(power_coefficient(lam, P.lr, phi, cl, cd, np.where(use134, e["F"], 0.0),
-                                      d_local_tsr=lam[:, None] * rotor.dr[None, :] / R)) + \
-        np.sum(np.where(use134, 0.0, torque_terms), axis=-1)
-    conv = e["conv"]
-    for arr in (a, ap, phi):
-        conv = conv & np.isfinite(arr)        # never a silent NaN: flagged
-    if not np.all(np.isfinite(cp)):
-        raise RuntimeError("BEM: non-finite power coefficient")
-    return dict(tsr=lam, pitch_deg=pitch, local_tsr=P.lr, solidity=np.array(P.sig), a=a,
-                a_prime=ap, phi_deg=np.degrees(phi), alpha_deg=np.degrees(phi) - P.theta,
-                cl=cl, cd=cd, F=e["F"], ct_local=ct_loc, converged=conv,
-                high_induction=e["high"], propeller_brake=brake, method=np.asarray(e["method"], int),
-                cn=cn, ct=cT, w=w, cp=cp, cp_torque=np.sum(torque_terms, axis=-1),
-                ct_rotor=B / (np.pi * R**2) * np.sum(w**2 * rotor.chord * cn * rotor.dr, axis=-1))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cp_134 = _power_coefficient(lam, P.lr, phi, cl, cd, np.where(use134, F, 0.0),
+                                    lam[:, None] * rotor.dr[None, :] / R) + \
+            np.sum(np.where(use134, 0.0, torque_terms), axis=-1)                  # (3.134)
+    bad = ~conv
+    all_ok = ~bad.any(axis=-1)
+    nan = np.nan
+    out = dict(tsr=lam, pitch_deg=pitch, local_tsr=P.lr, solidity=np.array(P.sig),
+               a=a, a_prime=ap, phi_deg=np.degrees(phi),
+               alpha_deg=_angle_of_attack_deg(np.degrees(phi), P.theta),         # (3.129)
+               cl=cl, cd=cd, F=F, ct_local=ct_loc, c_normal=cn, c_tangential=cT, w=w)
+    out = {k: (np.where(bad, nan, v) if k not in ("tsr", "pitch_deg", "local_tsr", "solidity")
+               else v) for k, v in out.items()}
+    out.update(converged=conv, high_induction=e["high"] & conv, propeller_brake=brake,
+               element_method=np.asarray(e["method"], int),
+               cp=np.where(all_ok, np.sum(torque_terms, axis=-1), nan),
+               cp_3_134=np.where(all_ok, cp_134, nan),
+               ct=np.where(all_ok, B / (np.pi * R**2)
+                           * np.sum(w**2 * rotor.chord * cn * rotor.dr, axis=-1), nan),
+               unconverged_elements=bad.sum(axis=-1))
+    return out
 
 
 def solve(rotor, lam, pitch, name, opts, fields=None, **extra):
@@ -436,7 +482,7 @@ def check_options(rotor, method, induction_drag, high_induction, max_iter, relax
         raise ValueError("method must be 'bracketed' (or 2), 'method1' (or 1), 'fixed_point' or "
                          f"'simplified', got {method!r}")
     if high_induction not in ("book", "buhl"):
-        raise ValueError(f"high_induction must be 'book' or 'buhl', got {high_induction!r}")
+        raise ValueError(f"high_induction_model must be 'book' or 'buhl', got {high_induction!r}")
     if induction_drag and name in ("method1", "simplified"):
         raise ValueError(f"induction_drag must be False with method={method!r}: it neglects "
                          "drag in the induction")

@@ -58,11 +58,22 @@ import numpy as np
 
 from . import _bem_solve
 from .._deprecation import deprecated_alias, renamed_keyword
-from .._registry import implements
+from .._errors import NoSolutionError
 from .._validation import as_float_array, check_positive, check_range, scalar_or_array
 from ..constants import AIR_DENSITY
-from ._bem_kernel import HIGH_THRUST_SWITCH, Options, tip_loss
+from ._bem_kernel import HIGH_THRUST_SWITCH, Options
+from ._checks import MAX_TSR, check_angle_deg, check_blades, check_tsr
+from .elements import (local_solidity, required_lift_coefficient, relative_wind_angle_deg,  # noqa: F401
+                       tip_loss_factor, axial_induction_final, initial_axial_induction,
+                       initial_angular_induction, relative_wind_angle_from_induction,
+                       angle_of_attack_deg, local_thrust_coefficient, axial_induction,
+                       axial_induction_high_thrust, angular_induction, power_coefficient,
+                       equal_element_local_speed_ratio_step, power_coefficient_equal_elements)
 from ..airfoils import Airfoil, LinearAirfoil, check_airfoil
+
+relative_wind_angle = deprecated_alias(relative_wind_angle_deg, "relative_wind_angle")
+angle_of_attack = deprecated_alias(angle_of_attack_deg, "angle_of_attack")
+__deprecated__ = ["relative_wind_angle", "angle_of_attack"]
 
 __all__ = ["local_solidity", "required_lift_coefficient", "relative_wind_angle_deg",
            "tip_loss_factor", "axial_induction_final", "initial_axial_induction",
@@ -70,301 +81,9 @@ __all__ = ["local_solidity", "required_lift_coefficient", "relative_wind_angle_d
            "local_thrust_coefficient", "axial_induction", "axial_induction_high_thrust",
            "angular_induction", "power_coefficient", "equal_element_local_speed_ratio_step",
            "power_coefficient_equal_elements", "Rotor", "BEMSolution", "OperatingPoint", "HIGH_THRUST_SWITCH",
+           "BEMConvergenceError", "MAX_TSR",
            "method1_graphical_solution"]
 
-
-
-# ------------------------------------------------------------------ element equations
-
-@implements("3.118", "Local solidity", r"\sigma'_i = \frac{B c_i}{2\pi r_i}")
-def local_solidity(blades, chord, r):
-    r"""Local solidity :math:`\sigma' = Bc/(2\pi r)`, Eq. (3.118).
-
-    Parameters
-    ----------
-    blades : float
-        Number of blades B, ≥ 1.
-    chord : array_like
-        Chord c [m], > 0.
-    r : array_like
-        Radius r [m], > 0.
-    """
-    b = check_range("blades", blades, 1.0)
-    c = check_positive("chord", chord)
-    rr = check_positive("r", r)
-    return b * c / (2.0 * np.pi * rr)
-
-
-@implements("3.117", "Lift coefficient required by momentum and blade element theory (Method 1)",
-            r"C_{l,i} = 4F_i\,\frac{\sin\varphi_i(\cos\varphi_i - \lambda_{r,i}\sin\varphi_i)}"
-            r"{\sigma'_i(\sin\varphi_i + \lambda_{r,i}\cos\varphi_i)}")
-def required_lift_coefficient(phi, local_tsr, solidity, tip_loss=1.0):
-    r"""Lift coefficient that satisfies momentum and blade element theory at φ, Eq. (3.117).
-
-    .. math:: C_l = 4F\frac{\sin\varphi(\cos\varphi - \lambda_r\sin\varphi)}
-              {\sigma'(\sin\varphi + \lambda_r\cos\varphi)}
-
-    (drag neglected in the induction, as in the book).  Where it meets the airfoil's
-    C_l(α) with φ = α + θ_T + θ_p,0 the element is solved (Method 1, Figure 3.30).
-
-    Parameters
-    ----------
-    phi : array_like
-        Angle of the relative wind φ [rad].
-    local_tsr : array_like
-        Local speed ratio λ_r [-].
-    solidity : array_like
-        Local solidity σ' [-], > 0.
-    tip_loss : array_like, default 1
-        Tip loss factor F [-].
-    """
-    ph = as_float_array("phi", phi)
-    lr = as_float_array("local_tsr", local_tsr)
-    s, c = np.sin(ph), np.cos(ph)
-    return 4.0 * tip_loss * s * (c - lr * s) / (solidity * (s + lr * c))
-
-
-@implements("3.119", "Relative wind angle from angle of attack, twist and tip pitch",
-            r"\varphi_i = \alpha_i + \theta_{T,i} + \theta_{p,0}")
-@implements("3.123", "Next estimate of the relative wind angle (Method 1)",
-            r"\varphi_{i,j+1} = \theta_{p,i} + \alpha_{i,j}")
-def relative_wind_angle_deg(alpha_deg, twist_deg, pitch_deg=0.0):
-    r"""Angle of the relative wind :math:`\varphi = \alpha + \theta_T + \theta_{p,0}` [deg].
-
-    Eq. (3.119); with the section pitch :math:`\theta_{p,i} = \theta_{T,i} + \theta_{p,0}`
-    it is also the update (3.123) of Method 1, :math:`\varphi_{j+1} = \theta_{p,i} + \alpha_j`.
-    """
-    return (as_float_array("alpha_deg", alpha_deg) + as_float_array("twist_deg", twist_deg)
-            + as_float_array("pitch_deg", pitch_deg))
-
-
-@implements("3.129", "Angle of attack from the relative wind angle and the section pitch",
-            r"\alpha_{i,j} = \varphi_{i,j} - \theta_{p,i}")
-def angle_of_attack_deg(phi_deg, twist_deg, pitch_deg=0.0):
-    r"""Angle of attack :math:`\alpha = \varphi - \theta_{p,i}` with
-    :math:`\theta_{p,i} = \theta_{T,i} + \theta_{p,0}`, Eq. (3.129) [deg]."""
-    return (as_float_array("phi_deg", phi_deg) - as_float_array("twist_deg", twist_deg)
-            - as_float_array("pitch_deg", pitch_deg))
-
-
-relative_wind_angle = deprecated_alias(relative_wind_angle_deg, "relative_wind_angle")
-angle_of_attack = deprecated_alias(angle_of_attack_deg, "angle_of_attack")
-__deprecated__ = ["relative_wind_angle", "angle_of_attack"]
-
-
-@implements("3.120", "Prandtl tip loss factor",
-            r"F_i = \frac{2}{\pi}\cos^{-1}\left[\exp\left(-\frac{(B/2)\,[1 - r_i/R]}"
-            r"{(r_i/R)\sin\varphi_i}\right)\right]")
-@implements("3.122", "Tip loss factor for the next iteration (Method 1)",
-            r"F_{i,j} = \frac{2}{\pi}\cos^{-1}\left[\exp\left(-\frac{(B/2)\,[1 - r_i/R]}"
-            r"{(r_i/R)\sin\varphi_{i,j}}\right)\right]")
-@implements("3.128", "Tip loss factor in the iteration of Method 2",
-            r"F_{i,j} = \frac{2}{\pi}\cos^{-1}\left[\exp\left(-\frac{(B/2)\,[1 - r_i/R]}"
-            r"{(r_i/R)\sin\varphi_{i,j}}\right)\right]")
-def tip_loss_factor(blades, r_over_R, phi):
-    r"""Prandtl tip loss factor, Eqs. (3.120), (3.122), (3.128).
-
-    .. math:: F = \frac{2}{\pi}\cos^{-1}\left[\exp\left(-\frac{(B/2)(1 - r/R)}
-              {(r/R)\sin\varphi}\right)\right]
-
-    Parameters
-    ----------
-    blades : float
-        Number of blades B, ≥ 1.
-    r_over_R : array_like
-        Non-dimensional radius r/R in (0, 1].
-    phi : array_like
-        Angle of the relative wind φ [rad].
-
-    Returns
-    -------
-    numpy.ndarray
-        F in [0, 1]: 0 at the tip (r = R), → 1 as sin φ → 0 inboard of the tip.
-        The absolute value of sin φ is used so the factor is also defined for φ < 0.
-    """
-    b = check_range("blades", blades, 1.0)
-    x = check_range("r_over_R", r_over_R, 0.0, 1.0, low_inclusive=False)
-    return tip_loss(b, x, as_float_array("phi", phi))
-
-
-@implements("3.125", "First estimate of the axial induction factor (Method 2)",
-            r"a_{i,1} = \left[1 + \frac{4\sin^2\varphi_{i,1}}{\sigma'_i C_{l,\mathrm{design}}"
-            r"\cos\varphi_{i,1}}\right]^{-1}")
-def initial_axial_induction(phi, solidity, cl_design):
-    r"""Starting value of a for Method 2 from the design condition, Eq. (3.125)."""
-    ph = as_float_array("phi", phi)
-    num = solidity * cl_design * np.cos(ph)
-    return num / (num + 4.0 * np.sin(ph) ** 2)
-
-
-@implements("3.126", "First estimate of the angular induction factor (Method 2)",
-            r"a'_{i,1} = \frac{1 - 3a_{i,1}}{4a_{i,1} - 1}")
-def initial_angular_induction(a):
-    r"""Starting value of a' for Method 2, :math:`a' = (1-3a)/(4a-1)`, Eq. (3.126).
-
-    The optimum-rotor relation of Section 3.5 (1/4 < a < 1/3 gives a' > 0)."""
-    a = as_float_array("a", a)
-    return (1.0 - 3.0 * a) / (4.0 * a - 1.0)
-
-
-@implements("3.127", "Relative wind angle from the induction factors",
-            r"\tan\varphi_{i,j} = \frac{1 - a_{i,j}}{(1 + a'_{i,j})\,\lambda_{r,i}}")
-def relative_wind_angle_from_induction(a, a_prime, local_tsr):
-    r"""Angle of the relative wind from the velocity triangle, Eq. (3.127) [rad].
-
-    :math:`\tan\varphi = U(1-a)/(\Omega r(1+a')) = (1-a)/((1+a')\lambda_r)`; evaluated with
-    ``arctan2`` so that the quadrant is right for any signs.
-    """
-    a = as_float_array("a", a)
-    ap = as_float_array("a_prime", a_prime)
-    lr = as_float_array("local_tsr", local_tsr)
-    return np.arctan2(1.0 - a, (1.0 + ap) * lr)
-
-
-@implements("3.130", "Local thrust coefficient",
-            r"C_{T_r,i,j} = \frac{\sigma'_i (1-a_{i,j})^2 (C_{l,i,j}\cos\varphi_{i,j} + "
-            r"C_{d,i,j}\sin\varphi_{i,j})}{\sin^2\varphi_{i,j}}")
-def local_thrust_coefficient(solidity, a, phi, cl, cd):
-    r"""Local thrust coefficient from blade element theory, Eq. (3.130).
-
-    .. math:: C_{T_r} = \frac{\sigma'(1-a)^2(C_l\cos\varphi + C_d\sin\varphi)}{\sin^2\varphi}
-
-    The element thrust :math:`dT = B\tfrac12\rho U_{rel}^2(C_l\cos\varphi + C_d\sin\varphi)c\,dr`
-    with :math:`U_{rel} = U(1-a)/\sin\varphi`, normalised by :math:`\tfrac12\rho U^2 2\pi r\,dr`.
-    """
-    ph = as_float_array("phi", phi)
-    a = as_float_array("a", a)
-    s, c = np.sin(ph), np.cos(ph)
-    return solidity * (1.0 - a) ** 2 * (cl * c + cd * s) / s**2
-
-
-@implements("3.131", "Axial induction factor from momentum with tip loss (C_T < 0.96)",
-            r"a_{i,j+1} = \left[1 + \frac{4F_{i,j}\sin^2\varphi_{i,j}}{\sigma'_i C_{l,i,j}"
-            r"\cos\varphi_{i,j}}\right]^{-1}")
-def axial_induction(phi, solidity, cl, tip_loss=1.0):
-    r"""Axial induction factor from momentum and blade element theory, Eq. (3.131).
-
-    .. math:: a = \left[1 + \frac{4F\sin^2\varphi}{\sigma' C_l\cos\varphi}\right]^{-1}
-
-    written as :math:`\sigma'C_l\cos\varphi/(\sigma'C_l\cos\varphi + 4F\sin^2\varphi)`, which
-    is finite for C_l = 0.  The same form (with F) ends Method 1; see the errata.
-    """
-    ph = as_float_array("phi", phi)
-    num = solidity * cl * np.cos(ph)
-    return num / (num + 4.0 * tip_loss * np.sin(ph) ** 2)
-
-
-#: Name used in Method 1, where the book prints the same relation (without F, see errata).
-axial_induction_final = axial_induction
-
-
-@implements("3.132", "Axial induction factor in the high-thrust (turbulent wake) state",
-            r"a_{i,j+1} = \frac{1}{F_{i,j}}\left[0.143 + \sqrt{0.0203 - 0.6427\,"
-            r"(0.889 - C_{T_r,i,j})}\right]")
-def axial_induction_high_thrust(ct_local, tip_loss=1.0):
-    r"""Axial induction from Glauert's empirical thrust relation with tip loss, Eq. (3.132).
-
-    .. math:: a = \frac{1}{F}\left[0.143 + \sqrt{0.0203 - 0.6427(0.889 - C_{T_r})}\right]
-
-    Used where :math:`C_{T_r} > 0.96`.  At F = 1 and C_T = 0.96 it gives a = 0.3998, where
-    momentum theory :math:`C_T = 4a(1-a)` gives 0.4: the two branches meet (nearly) there.
-
-    Parameters
-    ----------
-    ct_local : array_like
-        Local thrust coefficient C_T,r [-], ≥ 0.857 (where the root is real).
-    tip_loss : array_like, default 1
-        F [-], > 0.
-    """
-    ct = as_float_array("ct_local", ct_local)
-    arg = 0.0203 - 0.6427 * (0.889 - ct)
-    if np.any(arg < 0):
-        raise ValueError("ct_local must be >= 0.8574 for (3.132) to be real")
-    return (0.143 + np.sqrt(arg)) / tip_loss
-
-
-@implements("3.133", "Angular induction factor",
-            r"a'_{i,j+1} = \left[\frac{4F_{i,j}\cos\varphi_{i,j}}{\sigma'_i C_{l,i,j}} - 1"
-            r"\right]^{-1}")
-def angular_induction(phi, solidity, cl, tip_loss=1.0):
-    r"""Angular induction factor, Eq. (3.133).
-
-    .. math:: a' = \left[\frac{4F\cos\varphi}{\sigma' C_l} - 1\right]^{-1}
-              = \frac{\sigma'C_l}{4F\cos\varphi - \sigma'C_l}
-    """
-    ph = as_float_array("phi", phi)
-    num = solidity * cl
-    return num / (4.0 * tip_loss * np.cos(ph) - num)
-
-
-@implements("3.134", "Power coefficient as a sum over blade elements",
-            r"C_P = \frac{8\Delta\lambda_r}{\lambda^2}\sum_{i=1}^{N} F_i\sin^2\varphi_i"
-            r"(\cos\varphi_i - \lambda_{r,i}\sin\varphi_i)(\sin\varphi_i + \lambda_{r,i}"
-            r"\cos\varphi_i)\left[1 - \frac{C_d}{C_l}\cot\varphi_i\right]\lambda_{r,i}^2")
-def power_coefficient(tsr, local_tsr, phi, cl, cd, tip_loss=1.0, d_local_tsr=None):
-    r"""Power coefficient from the element solution, Eq. (3.134).
-
-    .. math:: C_P = \frac{8}{\lambda^2}\sum_i \Delta\lambda_{r,i} F_i\sin^2\varphi_i
-              (\cos\varphi_i - \lambda_{r,i}\sin\varphi_i)(\sin\varphi_i + \lambda_{r,i}
-              \cos\varphi_i)\left[1 - \frac{C_{d,i}}{C_{l,i}}\cot\varphi_i\right]
-              \lambda_{r,i}^2
-
-    a midpoint sum of :math:`C_P = (8/\lambda^2)\int F a'(1-a)\lambda_r^3[1-(C_d/C_l)\cot
-    \varphi]\,d\lambda_r` with a and a' of Method 1.  The last axis is the element axis.
-
-    Parameters
-    ----------
-    tsr : array_like
-        λ [-], > 0, one per operating point (broadcast against the leading axes).
-    local_tsr, phi, cl, cd, tip_loss : array_like
-        Element values (φ in rad), last axis = elements.
-    d_local_tsr : array_like, optional
-        Δλ_r per element (λ Δr/R); default λ/N with N the number of elements, (3.135).
-
-    Returns
-    -------
-    numpy.ndarray or float
-        C_P [-].  An element with C_l = 0 carries no lift, and (3.117) makes its first factors
-        zero with it; its drag term is taken as zero instead of 0/0.
-    """
-    lam = check_positive("tsr", tsr)
-    lr = as_float_array("local_tsr", local_tsr)
-    ph = as_float_array("phi", phi)
-    cl = as_float_array("cl", cl)
-    cd = as_float_array("cd", cd)
-    n = lr.shape[-1]
-    lam_b = lam[..., None] if lam.ndim else lam
-    dlr = lam_b / n if d_local_tsr is None else as_float_array("d_local_tsr", d_local_tsr)
-    s, c = np.sin(ph), np.cos(ph)
-    ratio = np.divide(cd, cl, out=np.zeros(np.broadcast(cd, cl).shape), where=cl != 0)
-    term = tip_loss * s**2 * (c - lr * s) * (s + lr * c) * (1.0 - ratio * c / s) * lr**2
-    result = 8.0 / lam**2 * np.sum(dlr * term, axis=-1)
-    return scalar_or_array(result)
-
-
-@implements("3.135", "Local speed ratio step of N equal elements", r"\Delta\lambda_r = \lambda/N")
-def equal_element_local_speed_ratio_step(tsr, n_elements):
-    r""":math:`\Delta\lambda_r = \lambda_{r,i} - \lambda_{r,i-1} = \lambda/N`, Eq. (3.135), for
-    hub plus blade divided into N equal elements."""
-    return check_positive("tsr", tsr) / float(check_range("n_elements", n_elements, 1))
-
-
-@implements("3.136", "Power coefficient with N equal elements from the first airfoil element k",
-            r"C_P = \frac{8}{\lambda N}\sum_{i=k}^{N} F_i\sin^2\varphi_i(\cos\varphi_i - "
-            r"\lambda_{r,i}\sin\varphi_i)(\sin\varphi_i + \lambda_{r,i}\cos\varphi_i)\left[1 - "
-            r"\frac{C_d}{C_l}\cot\varphi_i\right]\lambda_{r,i}^2")
-def power_coefficient_equal_elements(tsr, local_tsr, phi, cl, cd, tip_loss=1.0, n_elements=None):
-    r"""Power coefficient with hub plus blade in N equal elements, Eq. (3.136).
-
-    The arrays hold the blade elements k…N only (those with an airfoil); ``n_elements`` is N,
-    the count including the hub elements (default: the number of elements given, k = 1).
-    It is (3.134) with Δλ_r = λ/N from (3.135).
-    """
-    lr = as_float_array("local_tsr", local_tsr)
-    n = lr.shape[-1] if n_elements is None else n_elements
-    step = equal_element_local_speed_ratio_step(tsr, n)
-    step = step[..., None] if np.ndim(step) else step
-    return power_coefficient(tsr, lr, phi, cl, cd, tip_loss, d_local_tsr=step)
 
 
 # ------------------------------------------------------------------ the rotor
@@ -478,8 +197,11 @@ class BEMSolution:
     """Element solution of a rotor at one or several operating points.
 
     Element arrays have shape (n_operating_points, n_elements), or (n_elements,) when a
-    single tip speed ratio and pitch were given; ``cp``, ``cp_torque`` and ``ct_rotor`` have
-    one value per operating point (Python floats for a single one).
+    single tip speed ratio and pitch were given; ``cp``, ``cp_3_134``, ``ct`` and
+    ``unconverged_elements`` have one value per operating point (Python numbers for a single
+    one).  An element that did not converge (or that only the propeller brake state solves)
+    has ``converged`` False and NaN in every field; the rotor sums of its operating point are
+    NaN, and ``unconverged_elements`` counts such elements.
     """
 
     tsr: np.ndarray            #: tip speed ratio λ [-]
@@ -497,21 +219,49 @@ class BEMSolution:
     ct_local: np.ndarray       #: local thrust coefficient (3.130) [-]
     converged: np.ndarray      #: True where the element equations are satisfied to tolerance
     high_induction: np.ndarray  #: True where the high-thrust relation is used ((3.132) or Buhl's)
-    propeller_brake: np.ndarray  #: True where only a propeller brake state (φ < 0, a > 1) solves the element
-    method: np.ndarray         #: method that solved each element (1 or 2; 2 where Method 1 gave a > 0.4)
-    cn: np.ndarray             #: force coefficient normal to the rotor plane, C_l cosφ + C_d sinφ (0 where F = 0)
-    ct: np.ndarray             #: force coefficient tangential (torque direction), C_l sinφ − C_d cosφ (0 where F = 0)
+    propeller_brake: np.ndarray  #: True where only a propeller brake state (φ < 0, a > 1) solves the element (flagged)
+    element_method: np.ndarray  #: method that solved each element (1 or 2; 2 where Method 1 gave a > 0.4)
+    c_normal: np.ndarray       #: force coefficient normal to the rotor plane, C_l cosφ + C_d sinφ (0 where F = 0)
+    c_tangential: np.ndarray   #: force coefficient tangential (torque direction), C_l sinφ − C_d cosφ (0 where F = 0)
     w: np.ndarray              #: relative wind speed over the free-stream speed, U_rel/U [-]
-    cp: np.ndarray             #: power coefficient by (3.134); elements not in the momentum state by their torque [-]
-    cp_torque: np.ndarray      #: power coefficient from the blade element torque [-]
-    ct_rotor: np.ndarray       #: rotor thrust coefficient from the blade element thrust [-]
+    cp: np.ndarray             #: power coefficient from the blade element torque, P/(½ρπR²U³) [-]
+    cp_3_134: np.ndarray       #: power coefficient by the book's sum (3.134); elements not in the momentum state by their torque [-]
+    ct: np.ndarray             #: rotor thrust coefficient from the blade element thrust, T/(½ρπR²U²) [-]
+    unconverged_elements: np.ndarray  #: number of flagged elements at each operating point
+
+    # Deprecated names (one release): see CHANGELOG.md
+    @property
+    def cn(self):
+        """Deprecated: ``c_normal``."""
+        return _deprecated_field(self, "cn", "c_normal")
+
+    @property
+    def cp_torque(self):
+        """Deprecated: ``cp`` (the blade element torque value)."""
+        return _deprecated_field(self, "cp_torque", "cp")
+
+    @property
+    def ct_rotor(self):
+        """Deprecated: ``ct`` (the rotor thrust coefficient)."""
+        return _deprecated_field(self, "ct_rotor", "ct")
+
+    @property
+    def method(self):
+        """Deprecated: ``element_method``."""
+        return _deprecated_field(self, "method", "element_method")
 
     @classmethod
     def from_fields(cls, fields, r, scalar):
         """The solution from the solver's arrays; one operating point's values if ``scalar``."""
         if scalar:
-            fields = {k: (v[0] if v.ndim == 2 else float(v[0])) for k, v in fields.items()}
+            fields = {k: (v[0] if v.ndim == 2 else v[0].item()) for k, v in fields.items()}
         return cls(r=r, **fields)
+
+
+def _deprecated_field(obj, old, new):
+    warnings.warn(f"{type(obj).__name__}.{old} is deprecated; use .{new}", DeprecationWarning,
+                  stacklevel=3)
+    return getattr(obj, new)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -530,23 +280,24 @@ class OperatingPoint:
     torque: np.ndarray           #: low-speed shaft torque Q = P/Ω [N·m]
     power: np.ndarray            #: rotor power P = C_P ½ρπR²U³ [W]
     thrust: np.ndarray           #: rotor thrust T = C_T ½ρπR²U² [N]
-    cp: np.ndarray               #: power coefficient (blade element torque) [-]
-    ct: np.ndarray               #: thrust coefficient (blade element thrust) [-]
+    cp: np.ndarray               #: power coefficient from the blade element torque [-] (as BEMSolution.cp)
+    ct: np.ndarray               #: rotor thrust coefficient (blade element thrust) [-] (as BEMSolution.ct)
     cp_3_134: np.ndarray         #: power coefficient by the book's sum (3.134) [-]
     converged: np.ndarray        #: True where every element converged
     unconverged_elements: np.ndarray  #: number of elements that did not converge
 
     @classmethod
     def from_solution(cls, rotor, u, n, p, rho, lam, out):
-        """The operating points from the solver's ``cp_torque``, ``ct_rotor``, ``converged``."""
+        """The operating points from the solver's ``cp``, ``ct``, ``cp_3_134`` and
+        ``unconverged_elements`` (NaN outputs where an element was flagged)."""
         shape = u.shape
         q = 0.5 * rho * u**2 * np.pi * rotor.radius**2
-        cp, ct = out["cp_torque"].reshape(shape), out["ct_rotor"].reshape(shape)
+        cp, ct = out["cp"].reshape(shape), out["ct"].reshape(shape)
         power = cp * q * u
-        bad = (~out["converged"]).sum(axis=-1).reshape(shape)
+        bad = out["unconverged_elements"].reshape(shape)
         vals = dict(wind_speed=u, rotor_speed_rpm=n, pitch_deg=p, air_density=rho, tsr=lam,
                     torque=power / (n * np.pi / 30.0), power=power, thrust=ct * q, cp=cp, ct=ct,
-                    cp_3_134=out["cp"].reshape(shape))
+                    cp_3_134=out["cp_3_134"].reshape(shape))
         vals = {k: scalar_or_array(v) for k, v in vals.items()}
         if shape:
             return cls(**vals, converged=bad == 0, unconverged_elements=bad)
@@ -572,7 +323,7 @@ class OperatingPoint:
 
 def _check_rotor_inputs(radius, blades, r, chord, twist_deg, hub_radius):
     R = float(check_positive("radius", radius))
-    b = float(check_range("blades", blades, 1.0))
+    b = float(check_blades(blades))
     h = float(check_range("hub_radius", hub_radius, 0.0, R, high_inclusive=False))
     rr = check_range("r", r, h, R, low_inclusive=False).ravel()
     if rr.size < 1:
@@ -580,7 +331,7 @@ def _check_rotor_inputs(radius, blades, r, chord, twist_deg, hub_radius):
     if np.any(np.diff(rr) <= 0):
         raise ValueError("r must be strictly increasing")
     c = check_positive("chord", chord).ravel()
-    tw = as_float_array("twist_deg", twist_deg).ravel()
+    tw = check_angle_deg("twist_deg", twist_deg).ravel()
     c = np.broadcast_to(c, rr.shape).astype(float) if c.size == 1 else c
     tw = np.broadcast_to(tw, rr.shape).astype(float) if tw.size == 1 else tw
     if c.size != rr.size or tw.size != rr.size:
@@ -657,8 +408,8 @@ class Rotor:
 
     # -------------------------------------------------------------- operating points
     def _operating_points(self, tsr, pitch_deg):
-        lam = check_positive("tsr", tsr)
-        pitch = as_float_array("pitch_deg", pitch_deg)
+        lam = check_tsr("tsr", tsr)
+        pitch = check_angle_deg("pitch_deg", pitch_deg)
         scalar = lam.ndim == 0 and pitch.ndim == 0
         try:
             lam, pitch = np.broadcast_arrays(np.atleast_1d(lam), np.atleast_1d(pitch))
@@ -667,8 +418,9 @@ class Rotor:
         return lam.ravel().astype(float), pitch.ravel().astype(float), scalar
 
     # -------------------------------------------------------------- solving
-    def solve(self, tsr, pitch_deg=0.0, method="bracketed", tip_loss=True,
-              induction_drag=False, high_induction="buhl", max_iter=None,
+    @renamed_keyword("high_induction", "high_induction_model")
+    def solve(self, tsr, pitch_deg=0.0, *, method="bracketed", tip_loss=True,
+              induction_drag=False, high_induction_model="buhl", max_iter=None,
               relaxation=None) -> BEMSolution:
         """Solve every element at every operating point.
 
@@ -692,7 +444,7 @@ class Rotor:
             Include drag in the induction (C_l cosφ + C_d sinφ and C_l sinφ − C_d cosφ in
             place of C_l cosφ and C_l sinφ in (3.131) and (3.133)), as CCBlade and AeroDyn
             do.  The book neglects it (and Method 1 and the simplified method cannot take it).
-        high_induction : {"buhl", "book"}, default "buhl"
+        high_induction_model : {"buhl", "book"}, default "buhl"
             The turbulent-wake (high thrust) relation.  "buhl": Buhl's (2005)
             :math:`C_T = 8/9 + (4F - 40/9)a + (50/9 - 4F)a^2` for a > 0.4, which at F = 1 is
             (3.132) of the book to its printed digits and joins momentum theory smoothly at
@@ -715,15 +467,16 @@ class Rotor:
             Bad operating points, or an unknown or inapplicable option (named), before any
             solving.
         """
-        name, extra = _bem_solve.check_options(self, method, induction_drag, high_induction,
-                                               max_iter, relaxation)
+        name, extra = _bem_solve.check_options(self, method, induction_drag,
+                                               high_induction_model, max_iter, relaxation)
         lam, pitch, scalar = self._operating_points(tsr, pitch_deg)
-        opts = Options(bool(tip_loss), bool(induction_drag), high_induction)
+        opts = Options(bool(tip_loss), bool(induction_drag), high_induction_model)
         out = _bem_solve.solve(self, lam, pitch, name, opts, **extra)
         return BEMSolution.from_fields(out, self.r, scalar)
 
-    def cp(self, tsr, pitch_deg=0.0, method="bracketed", tip_loss=True, induction_drag=False,
-           formula="3.134", high_induction="buhl"):
+    @renamed_keyword("high_induction", "high_induction_model")
+    def cp(self, tsr, pitch_deg=0.0, *, method="bracketed", tip_loss=True, induction_drag=False,
+           formula="torque", high_induction_model="buhl", errors="flag"):
         """Power coefficient at each tip speed ratio (and pitch).
 
         Solved in blocks of operating points, keeping only C_P, so that memory stays flat
@@ -731,34 +484,42 @@ class Rotor:
 
         Parameters
         ----------
-        tsr, pitch_deg, method, tip_loss, induction_drag, high_induction
+        tsr, pitch_deg, method, tip_loss, induction_drag, high_induction_model
             As for :meth:`solve`.
-        formula : {"3.134", "torque"}
-            The book's sum (3.134) (default) or the blade element torque
-            :math:`C_P = (B\\lambda/\\pi R^3)\\sum_i w_i^2 c_i C_{t,i} r_i\\,\\Delta r_i`.
-            They are equal where drag is left out of the induction and no element is in the
-            high-induction state.
+        formula : {"torque", "3.134"}
+            The blade element torque (default, ``BEMSolution.cp``),
+            :math:`C_P = (B\\lambda/\\pi R^3)\\sum_i w_i^2 c_i C_{t,i} r_i\\,\\Delta r_i`,
+            or the book's sum (3.134) (``BEMSolution.cp_3_134``).  They are equal where drag
+            is left out of the induction and no element is in the high-induction state.
+        errors : {"flag", "raise"}, default "flag"
+            At an operating point with an element that did not converge: NaN and a
+            ``RuntimeWarning`` saying how many points ("flag"), or
+            :class:`BEMConvergenceError` ("raise").
 
         Returns
         -------
         numpy.ndarray or float
-            C_P [-].  ``solve(...).converged`` says which elements converged.
+            C_P [-]; NaN (flagged) where an element did not converge.
         """
-        field = {"3.134": "cp", "torque": "cp_torque"}.get(formula)
+        field = {"3.134": "cp_3_134", "torque": "cp"}.get(formula)
         if field is None:
-            raise ValueError(f"formula must be '3.134' or 'torque', got {formula!r}")
-        name, extra = _bem_solve.check_options(self, method, induction_drag, high_induction,
-                                               None, None)
+            raise ValueError(f"formula must be 'torque' or '3.134', got {formula!r}")
+        if errors not in ("flag", "raise"):
+            raise ValueError(f"errors must be 'flag' or 'raise', got {errors!r}")
+        name, extra = _bem_solve.check_options(self, method, induction_drag,
+                                               high_induction_model, None, None)
         lam, pitch, scalar = self._operating_points(tsr, pitch_deg)
-        opts = Options(bool(tip_loss), bool(induction_drag), high_induction)
+        opts = Options(bool(tip_loss), bool(induction_drag), high_induction_model)
         out = _bem_solve.solve(self, lam, pitch, name, opts, fields=(field,), **extra)[field]
+        _report_unconverged(out, errors)
         return float(out[0]) if scalar else out
 
     # -------------------------------------------------------------- dimensional outputs
     @renamed_keyword("rho", "air_density")
+    @renamed_keyword("high_induction", "high_induction_model")
     def operating_point(self, wind_speed, rotor_speed_rpm, pitch_deg=0.0,
                         air_density=AIR_DENSITY, *, method="bracketed", tip_loss=True,
-                        induction_drag=False, high_induction="buhl") -> "OperatingPoint":
+                        induction_drag=False, high_induction_model="buhl") -> "OperatingPoint":
         r"""Torque, power and thrust at wind speeds and rotor speeds: the rotor's outputs.
 
         .. math:: \lambda = \frac{\Omega R}{U},\quad
@@ -779,7 +540,7 @@ class Rotor:
             Blade pitch θ_p,0 [deg] (broadcast too).
         air_density : array_like, default ``wecode.constants.AIR_DENSITY``
             ρ [kg/m³], > 0 (broadcast too).
-        method, tip_loss, high_induction
+        method, tip_loss, high_induction_model
             As for :meth:`solve`.
         induction_drag : bool, default False
             Drag left out of the induction, as in the book and in FAST/AeroDyn's Phase VI
@@ -793,7 +554,7 @@ class Rotor:
         u = check_positive("wind_speed", wind_speed)
         n = check_positive("rotor_speed_rpm", rotor_speed_rpm)
         rho = check_positive("air_density", air_density)
-        p = as_float_array("pitch_deg", pitch_deg)
+        p = check_angle_deg("pitch_deg", pitch_deg)
         try:
             u, n, p, rho = np.broadcast_arrays(u, n, p, rho)
         except ValueError:
@@ -801,11 +562,12 @@ class Rotor:
                              "broadcast to one shape") from None
         omega = n * np.pi / 30.0
         lam = omega * self.radius / u
-        name, extra = _bem_solve.check_options(self, method, induction_drag, high_induction,
-                                               None, None)
-        opts = Options(bool(tip_loss), bool(induction_drag), high_induction)
+        check_tsr("tip speed ratio ΩR/U", lam)
+        name, extra = _bem_solve.check_options(self, method, induction_drag,
+                                               high_induction_model, None, None)
+        opts = Options(bool(tip_loss), bool(induction_drag), high_induction_model)
         out = _bem_solve.solve(self, lam.ravel(), p.ravel().astype(float), name, opts,
-                               fields=("cp", "cp_torque", "ct_rotor", "converged"), **extra)
+                               fields=("cp", "cp_3_134", "ct", "unconverged_elements"), **extra)
         return OperatingPoint.from_solution(self, u, n, p, rho, lam, out)
 
     def torque(self, wind_speed, rotor_speed_rpm, pitch_deg=0.0, air_density=AIR_DENSITY,
@@ -842,11 +604,28 @@ class Rotor:
         p = np.atleast_1d(as_float_array("pitch_deg", pitch_deg))
         u, n, p = (v.ravel() for v in np.broadcast_arrays(u, n, p))
         op = self.operating_point(u, n, p, air_density, method=method, tip_loss=tip_loss,
-                                  induction_drag=induction_drag, high_induction=high_induction)
+                                  induction_drag=induction_drag,
+                                  high_induction_model=high_induction)
         sol = self.solve(op.tsr, p, method=method, tip_loss=tip_loss,
-                         induction_drag=induction_drag, high_induction=high_induction)
+                         induction_drag=induction_drag, high_induction_model=high_induction)
         return dict(tsr=op.tsr, torque=op.torque, power=op.power, thrust=op.thrust, cp=op.cp,
                     ct=op.ct, solution=sol)
+
+
+class BEMConvergenceError(NoSolutionError):
+    """An operating point of a BEM sweep has an element without a solution (``errors="raise"``)."""
+
+
+def _report_unconverged(values, errors):
+    """Flag (warn) or raise for the NaN operating points of a rotor sum."""
+    bad = int(np.count_nonzero(np.isnan(values)))
+    if not bad:
+        return
+    msg = (f"{bad} of {values.size} operating points have an element that did not converge "
+           "(C_P is NaN there; Rotor.solve(...).converged says which)")
+    if errors == "raise":
+        raise BEMConvergenceError(msg)
+    warnings.warn(msg, RuntimeWarning, stacklevel=3)
 
 
 def method1_graphical_solution(rotor: Rotor, element: int, tsr, pitch_deg=0.0, tip_loss=True,
@@ -878,13 +657,13 @@ def method1_graphical_solution(rotor: Rotor, element: int, tsr, pitch_deg=0.0, t
     i = int(check_range("element", element, 0, rotor.n_elements - 1))
     if i != element:
         raise ValueError(f"element must be an integer index, got {element!r}")
-    sol = rotor.solve(float(tsr), pitch_deg, method=1, tip_loss=tip_loss)
+    sol = rotor.solve(float(tsr), pitch_deg, method="method1", tip_loss=tip_loss)
     lr = float(sol.local_tsr[i])
     theta = rotor.twist_deg[i] + float(pitch_deg)
-    phi = np.radians(relative_wind_angle_deg(alpha, rotor.twist_deg[i], pitch_deg))
+    phi = np.radians(relative_wind_angle_deg(alpha, rotor.twist_deg[i], pitch_deg))  # (3.119)
     foil = rotor.airfoils.foil(i)
     req = required_lift_coefficient(phi, lr, rotor.solidity[i], float(sol.F[i]))
     return dict(alpha_deg=alpha, cl_airfoil=np.asarray(foil.cl(alpha)), cl_required=req,
                 alpha_i=float(sol.alpha_deg[i]), cl_i=float(sol.cl[i]), a_i=float(sol.a[i]),
                 F=float(sol.F[i]), local_tsr=lr, section_pitch_deg=theta,
-                method=int(sol.method[i]))
+                method=int(sol.element_method[i]))

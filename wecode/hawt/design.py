@@ -20,7 +20,7 @@ from .._lazy import pandas as pd
 from .._deprecation import deprecated_alias
 from .._registry import implements
 from .._validation import as_float_array, check_positive, check_range
-from ._bem_kernel import optimum_phi
+from .elements import optimum_relative_wind_angle_kernel as optimum_phi
 
 __all__ = ["local_speed_ratio", "optimum_relative_wind_angle", "optimum_chord",
            "twist_from_section_pitch_deg", "section_pitch_deg", "linear_chord",
@@ -106,11 +106,11 @@ def local_speed_ratio(tsr, r, radius):
 
 
 @implements("3.111", "Relative wind angle of the optimum rotor with wake rotation",
-            r"\varphi_i = \tfrac{2}{3}\tan^{-1}(1/\lambda_{r,i})")
+            r"\varphi_i = \tfrac{2}{3}\tan^{-1}(1/\lambda_{r,i})", kernel=optimum_phi)
 @implements("3.121", "First estimate of the relative wind angle (Method 1)",
-            r"\varphi_{i,1} = \tfrac{2}{3}\tan^{-1}(1/\lambda_{r,i})")
+            r"\varphi_{i,1} = \tfrac{2}{3}\tan^{-1}(1/\lambda_{r,i})", kernel=optimum_phi)
 @implements("3.124", "First estimate of the relative wind angle (Method 2)",
-            r"\varphi_{i,1} = \tfrac{2}{3}\tan^{-1}(1/\lambda_{r,i})")
+            r"\varphi_{i,1} = \tfrac{2}{3}\tan^{-1}(1/\lambda_{r,i})", kernel=optimum_phi)
 def optimum_relative_wind_angle(local_tsr):
     r"""Angle of the relative wind of the optimum rotor, Eq. (3.111) [rad].
 

@@ -251,7 +251,7 @@ def figure_3_31(tsr=None, design_tsr=7.0, blades=3, radius=5.0, hub_radius=0.5,
     for lin, color, label in ((False, "C0", "Optimum blade (3.110)-(3.114)"),
                               (True, "C1", "Linearised blade (3.115)-(3.116)")):
         d = example_design(linearize=lin, **design)
-        cp = d.rotor.cp(tsr, d.pitch_deg)
+        cp = d.rotor.cp(tsr, d.pitch_deg, formula="3.134")
         ax.plot(np.concatenate([[0.0], tsr]), np.concatenate([[0.0], cp]), color=color, lw=2,
                 label=f"{label}: max {cp.max():.3f} at λ = {tsr[cp.argmax()]:.1f}")
     ax.axhline(BETZ_LIMIT, color="0.3", lw=1.0, ls=":", label="Betz limit, 16/27")

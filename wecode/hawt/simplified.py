@@ -20,7 +20,7 @@ import numpy as np
 from .._registry import implements
 from .._validation import as_float_array, check_positive
 from .airfoil import LinearAirfoil
-from .bem import axial_induction, tip_loss_factor
+from .elements import _axial_induction, tip_loss_factor
 
 __all__ = ["small_angle_d1", "small_angle_d2", "simplified_q1", "simplified_q2",
            "simplified_q3", "simplified_angle_of_attack", "simplified_required_lift_coefficient",
@@ -189,7 +189,7 @@ def simplified_element(airfoil: LinearAirfoil, local_tsr, solidity, section_pitc
     cl = airfoil.cl(alpha_deg)
     cd = airfoil.cd(alpha_deg)
     phi = alpha + tp
-    a = axial_induction(phi, sig, cl, F)
+    a = _axial_induction(phi, sig, cl, F)   # (3.131) with F
     return dict(alpha_deg=alpha_deg, phi_deg=np.degrees(phi), cl=cl, cd=cd, F=F, a=a,
                 converged=conv)
 

@@ -159,7 +159,7 @@ def simplified_against_method1() -> ValidationCase:
     for tl in (False, True):
         m1 = rotor.solve(7.0, tip, method=1, tip_loss=tl)
         sm = rotor.solve(7.0, tip, method="simplified", tip_loss=tl)
-        ok = m1.method == 1
+        ok = m1.element_method == 1
         worst = max(worst, float(np.abs(sm.alpha_deg - m1.alpha_deg)[ok].max()))
     tol = 0.06
     return ValidationCase(

@@ -65,7 +65,7 @@ def _simplified_low_tsr_error():
     tip = blade.attrs["tip_pitch_deg"]
     m1 = rotor.solve(4.0, tip, method=1)
     sm = rotor.solve(4.0, tip, method="simplified")
-    ok = m1.method == 1
+    ok = m1.element_method == 1
     return float(np.abs(sm.alpha_deg - m1.alpha_deg)[ok].max()), float(m1.alpha_deg[ok].max())
 
 
