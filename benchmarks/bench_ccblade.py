@@ -32,6 +32,7 @@ import sys
 import time
 import tracemalloc
 import types
+import warnings
 
 import numpy as np
 
@@ -131,6 +132,12 @@ def _case(ccb, rotor, tsr, pitch, repeats, cc_stride):
 
 
 def memory_and_scaling(points=100_000, small=1_000):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)     # the flagged points, counted
+        return _memory_and_scaling(points, small)
+
+
+def _memory_and_scaling(points, small):
     """Extra memory of a ``points``-point Phase VI λ × pitch map (tracemalloc peak, MB) and
     the time per element-point at ``points`` over that at ``small`` points."""
     rotor = wecode.nrel_phase_vi()
@@ -149,13 +156,15 @@ def memory_and_scaling(points=100_000, small=1_000):
     cp = rotor.cp(tb, pb)
     t_big = time.process_time() - t0
     rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    assert np.isfinite(cp).all()
+    # points with a flagged element (propeller brake state, no root) are NaN, never silent
+    flagged = int(np.count_nonzero(np.isnan(cp)))
+    assert flagged < 1e-3 * cp.size
     # tracemalloc on a tenth of the map: numpy's own allocations, peak over the call
     tracemalloc.start()
     rotor.cp(tb[::10], pb[::10])
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
-    return {"map_points": int(tb.size), "map_seconds": t_big,
+    return {"map_points": int(tb.size), "map_flagged_points": flagged, "map_seconds": t_big,
             "map_peak_rss_growth_MB": (rss1 - rss0) / 1e3,
             "map_tenth_tracemalloc_peak_MB": peak / 1e6,
             "us_per_element_point_1000": t_small / (ts.size * rotor.n_elements) * 1e6,

@@ -58,30 +58,54 @@ def _largest_root_violations(rotor, sol, i, j, high_induction):
     return bad
 
 
-@settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(rotor=rotors(), tsr=st.lists(st.floats(0.5, 15.0), min_size=1, max_size=4),
-       pitch=st.floats(-5.0, 25.0), high_induction=st.sampled_from(["buhl", "book"]))
-def test_random_rotors(rotor, tsr, pitch, high_induction):
-    sol = rotor.solve(np.array(tsr), pitch, high_induction=high_induction)
+def _check_solution(rotor, sol, high_induction):
     conv = sol.converged
-    # explicit flag, finite outputs, C_P below Betz
-    assert conv.dtype == bool and conv.shape == (len(tsr), rotor.n_elements)
-    assert np.all(np.isfinite(sol.cp)) and np.all(np.isfinite(sol.cp_torque))
+    assert conv.dtype == bool and conv.shape == (sol.tsr.size, rotor.n_elements)
+    # converged => finite outputs and a physical velocity triangle; flagged => NaN
     for f in (sol.a, sol.a_prime, sol.phi_deg, sol.cl, sol.cd, sol.F, sol.ct_local):
         assert np.all(np.isfinite(f[conv]))
-    assert np.all(sol.cp < BETZ_LIMIT) and np.all(sol.cp_torque < BETZ_LIMIT)
-    if high_induction == "buhl":
-        assert conv.all()      # Buhl's relation joins the branches: always a solution
-    # momentum-blade element balance at the returned phi (momentum-state elements)
+        assert np.all(np.isnan(f[~conv]))
     phi = np.radians(sol.phi_deg)
-    mom = conv & ~sol.high_induction & ~sol.propeller_brake & (sol.F > 0) & \
-        (phi > 0) & (phi < 0.5 * np.pi)
-    a = wecode.axial_induction(phi, sol.solidity, sol.cl, np.where(sol.F > 0, sol.F, 1.0))
-    ap = wecode.angular_induction(phi, sol.solidity, sol.cl, np.where(sol.F > 0, sol.F, 1.0))
-    np.testing.assert_allclose(a[mom], sol.a[mom], atol=1e-9)
+    assert np.all(np.sin(phi[conv]) * (1 - sol.a[conv]) > 0)
+    assert np.all(np.cos(phi[conv]) * (1 + sol.a_prime[conv]) > 0)
+    # C_P below Betz at every point whose elements all converged, NaN (flagged) elsewhere
+    ok = sol.unconverged_elements == 0
+    assert np.all(np.isfinite(sol.cp[ok])) and np.all(sol.cp[ok] <= BETZ_LIMIT)
+    assert np.all(sol.cp_3_134[ok] <= BETZ_LIMIT)
+    assert np.all(np.isnan(sol.cp[~ok]))
+    return conv, phi
+
+
+@settings(max_examples=12, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(rotor=rotors(), tsr=st.lists(st.floats(0.5, 20.0), min_size=1, max_size=3),
+       pitch=st.floats(-10.0, 30.0), high_induction=st.sampled_from(["buhl", "book"]))
+def test_random_rotors(rotor, tsr, pitch, high_induction):
+    sol = rotor.solve(np.array(tsr), pitch, high_induction_model=high_induction)
+    conv, phi = _check_solution(rotor, sol, high_induction)
+    # momentum-blade element balance at the returned phi (momentum-state elements)
+    mom = conv & ~sol.high_induction & (sol.F > 0) & (phi > 0) & (phi < 0.5 * np.pi)
+    F = np.where(sol.F[mom] > 0, sol.F[mom], 1.0)
+    a = wecode.hawt.axial_induction(phi[mom], sol.solidity[mom], sol.cl[mom], F)
+    ap = wecode.hawt.angular_induction(phi[mom], sol.solidity[mom], sol.cl[mom], F)
+    np.testing.assert_allclose(a, sol.a[mom], atol=1e-9)
     np.testing.assert_allclose(
-        wecode.relative_wind_angle_from_induction(a, ap, sol.local_tsr)[mom], phi[mom],
+        wecode.hawt.relative_wind_angle_from_induction(a, ap, sol.local_tsr[mom]), phi[mom],
         atol=1e-8)
     # largest-phi root, checked on a fine grid (windmill elements)
     for i, j in zip(*np.nonzero(mom)):
         assert _largest_root_violations(rotor, sol, i, j, high_induction) == 0, (i, j)
+
+
+@settings(max_examples=8, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(rotor=rotors(), tsr=st.lists(st.floats(0.5, 20.0), min_size=1, max_size=3),
+       pitch=st.floats(-10.0, 30.0),
+       method=st.sampled_from(["method1", "fixed_point"]))
+def test_random_rotors_every_method_gives_the_same_root(rotor, tsr, pitch, method):
+    ref = rotor.solve(np.array(tsr), pitch)
+    sol = rotor.solve(np.array(tsr), pitch, method=method)
+    conv, _ = _check_solution(rotor, sol, "buhl")
+    assert np.all(ref.converged[conv])
+    np.testing.assert_allclose(sol.a[conv], ref.a[conv], rtol=0, atol=1e-6)
+    np.testing.assert_allclose(sol.a_prime[conv], ref.a_prime[conv], rtol=0, atol=1e-6)

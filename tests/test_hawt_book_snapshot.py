@@ -18,7 +18,22 @@ import bem_snapshot_cases as cases
 SNAP = np.load(cases.BOOK_SNAPSHOT)
 
 #: key pattern -> why the number changed (CHANGELOG.md, "Unreleased", changed numbers).
-CHANGED = {}
+CHANGED = {
+    # the fixed point: elements that settled on a root other than the bracketed (largest-φ)
+    # one, or that did not converge, are now flagged with NaN (issue 22); the (3.126) start is
+    # replaced where it leaves (−1, 1]
+    r"3\.1[013]/.*fixed_point.*": "fixed point flags other roots (issue 22)",
+    r"3\.13/comparison/.*fixed-point.*": "fixed point flags other roots (issue 22)",
+    # Method 1: the Phase VI tip element at 11.5 m/s settled 7.5e-4° from the bracketed root
+    # (a 0.36412 against 0.36415): flagged, with the rotor sums of that point
+    r"3\.13/(solve|operating)/method1/.*": "Method 1 differs from the bracketed root: flagged",
+    # (3.132) as printed: the tip element is solved only by the propeller brake state
+    # (a = 1.069, φ = −0.58°), beyond momentum theory: flagged
+    r"3\.10/solve/book_high_induction/.*": "propeller brake state flagged (issue 22)",
+    # the linear blade at λ = 12.25: the root element's largest-φ root was hidden between two
+    # grid points; C_P (3.134) 0.14843 -> 0.14394
+    r"3\.10/linear_2\.5/cp_curve": "largest-φ root no longer hidden by the grid (issue 22)",
+}
 
 
 @pytest.fixture(scope="module")

@@ -69,8 +69,8 @@ def test_torque_times_rotor_speed_is_the_solver_power(standard):
     np.testing.assert_allclose(frame["cp_3_134"], frame["cp"], rtol=1e-2)
     # with either high-induction relation, the torque is the solver's C_P dimensionalised
     for mode in ("book", "buhl"):
-        q_mode = standard.torque(u, RPM, air_density=RHO, high_induction=mode)
-        cp_mode = standard.cp(tsr, formula="torque", high_induction=mode)
+        q_mode = standard.torque(u, RPM, air_density=RHO, high_induction_model=mode)
+        cp_mode = standard.cp(tsr, formula="torque", high_induction_model=mode)
         np.testing.assert_allclose(q_mode * omega, cp_mode * 0.5 * RHO * np.pi
                                    * standard.radius ** 2 * u ** 3, rtol=1e-10)
 

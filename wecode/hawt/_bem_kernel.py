@@ -120,7 +120,11 @@ def phi_grid():
 
 
 #: Prandtl's factor (3.120)/(3.128) and the start (3.121)/(3.124): the registered kernels.
-tip_loss = _tip_loss_factor
+def tip_loss(b, x, phi):
+    """Prandtl's F at φ (the kernel of (3.120)/(3.128) at sin φ)."""
+    return _tip_loss_factor(b, x, np.sin(phi))
+
+
 optimum_phi = optimum_relative_wind_angle_kernel
 
 
@@ -243,19 +247,19 @@ def element_terms(phi, pts, branch, opts, foils, blades):
     """
     alpha = _angle_of_attack_deg(np.degrees(phi), pts.theta)                  # (3.129)
     cl, cd = foils(alpha, pts.el)
-    F = _tip_loss_factor(blades, pts.x, phi) if opts.tip_loss else np.ones(np.shape(phi))
+    s, c = np.sin(phi), np.cos(phi)
+    F = _tip_loss_factor(blades, pts.x, s) if opts.tip_loss else np.ones(np.shape(phi))
     Fs = np.where(F > 0, F, 1.0)          # F = 0 (tip node) is handled by the caller
     cd_i = cd if opts.induction_drag else 0.0
-    s, c = np.sin(phi), np.cos(phi)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        a_m = _axial_induction(phi, pts.sig, cl, Fs, cd_i)                       # (3.131)
-        a_prime = _angular_induction(phi, pts.sig, cl, Fs, cd_i)                 # (3.133)
+        a_m = _axial_induction(s, c, pts.sig, cl, Fs, cd_i)                      # (3.131)
+        a_prime = _angular_induction(s, c, pts.sig, cl, Fs, cd_i)                # (3.133)
         cn = cl * c + cd * s
         if np.ndim(branch) == 0 and branch in (_MOMENTUM, _HIGH):
-            first, a, valid, defined, high = _one_branch(int(branch), phi, s, a_m, cl, cd, cn,
+            first, a, valid, defined, high = _one_branch(int(branch), c, s, a_m, cl, cd, cn,
                                                          Fs, pts.sig, opts.high_induction)
         else:
-            first, a, valid, defined, high = _any_branch(np.asarray(branch), phi, s, a_m, cl,
+            first, a, valid, defined, high = _any_branch(np.asarray(branch), c, s, a_m, cl,
                                                          cd, cn, Fs, pts.sig,
                                                          opts.high_induction)
         num = c / (1.0 + a_prime)
@@ -267,10 +271,10 @@ _MOMENTUM, _HIGH, _AUTO, _BRAKE = (int(Branch.MOMENTUM), int(Branch.HIGH_THRUST)
                                    int(Branch.AUTO), int(Branch.PROPELLER_BRAKE))
 
 
-def _one_branch(branch, phi, s, a_m, cl, cd, cn, Fs, sig, high_induction):
+def _one_branch(branch, c, s, a_m, cl, cd, cn, Fs, sig, high_induction):
     """(first, a, valid, defined, high) of the momentum or the high-thrust branch alone."""
     if branch == _MOMENTUM:
-        ct_low = (_local_thrust_coefficient(sig, a_m, phi, cl, cd)
+        ct_low = (_local_thrust_coefficient(sig, a_m, s, c, cl, cd)
                   if high_induction == "book" else None)                     # (3.130)
         return (s / (1.0 - a_m), a_m, momentum_branch_valid(a_m, ct_low, high_induction),
                 True, False)
@@ -278,9 +282,9 @@ def _one_branch(branch, phi, s, a_m, cl, cd, cn, Fs, sig, high_induction):
     return s / (1.0 - a_h), a_h, high_ok, ok, True
 
 
-def _any_branch(br, phi, s, a_m, cl, cd, cn, Fs, sig, high_induction):
+def _any_branch(br, c, s, a_m, cl, cd, cn, Fs, sig, high_induction):
     """(first, a, valid, defined, high) for a branch per entry (Branch codes in ``br``)."""
-    ct_low = _local_thrust_coefficient(sig, a_m, phi, cl, cd)      # (3.130) at the momentum a
+    ct_low = _local_thrust_coefficient(sig, a_m, s, c, cl, cd)     # (3.130) at the momentum a
     low_ok = momentum_branch_valid(a_m, ct_low, high_induction)
     first_low = s / (1.0 - a_m)
     a_h, ok, high_ok = high_thrust_branch(sig * cn / (s * s), Fs, high_induction)

@@ -12,7 +12,7 @@ import dataclasses
 import numpy as np
 
 from .._errors import NoSolutionError
-from .._roots import scan_refine, sign_changes
+from .._roots import illinois, scan_refine, sign_changes
 from ._bem_kernel import (HIGH_THRUST_SWITCH, _values, Branch, Method, Options, Points,
                           buhl_a_from_ct, consistent_triangle, element_residual, element_state,
                           element_terms, phi_grid)
@@ -27,6 +27,10 @@ from .simplified import simplified_rotor_solution
 #: Element-operating points solved together (sized so the scan tables stay in cache).
 BLOCK_POINTS = 8192
 _WINDMILL, _BRAKE, _UPPER = phi_grid()
+_SIN, _COS = np.sin(_WINDMILL), np.cos(_WINDMILL)
+#: Largest |R|/(|first| + |second|) at a grid point where a hidden root pair is looked for
+#: (three grid steps of 1° times a residual slope of order one per radian).
+_PAIR_DEPTH = 0.05
 
 
 @dataclasses.dataclass(frozen=True)
@@ -74,12 +78,37 @@ def _tables(rotor, pitch, branch, opts):
     return t, allowed, (inv.ravel() * rotor.n_elements).repeat(rotor.n_elements)
 
 
-def _branch_roots(rotor, P, rows, tab, branch, opts):
+def _dips(first, second, positive, alw):
+    """Flat row and grid index of the grid points where R = first − second is positive,
+    below 2 ``_PAIR_DEPTH`` first (``first`` is about half the residual's size near a root)
+    and below its neighbours, in cells where a root may be accepted: where a hidden pair of
+    roots may be.  Shapes (..., G) (``alw`` (..., G − 1)), broadcast; ``positive`` is R > 0.
+
+    Only the few grid points near zero are gathered (no float array of the grid's size)."""
+    near = positive & (second > (1.0 - 2.0 * _PAIR_DEPTH) * first)
+    near[..., 0] = near[..., -1] = False
+    idx = np.nonzero(near)
+    j, lead = idx[-1], idx[:-1]
+    shape = near.shape
+    first, second = np.broadcast_to(first, shape), np.broadcast_to(second, shape)
+    alw = np.broadcast_to(alw, shape[:-1] + (shape[-1] - 1,))
+
+    def r_at(k):
+        return first[lead + (k,)] - second[lead + (k,)]
+
+    Rj = r_at(j)
+    ok = (Rj < r_at(j - 1)) & (Rj <= r_at(j + 1)) & alw[lead + (j - 1,)] & alw[lead + (j,)]
+    row = np.ravel_multi_index(lead, shape[:-1]) if lead else np.zeros(j.size, int)
+    return row[ok], j[ok]
+
+
+def _branch_roots(rotor, P, rows, tab, branch, opts, pairs=False):
     """Largest-φ root of one branch for the flat points ``rows`` from the tabulated terms.
 
     The sign of the residual R = first − num/λ_r on the grid is found from the table (one
     comparison per grid point); R itself is evaluated only at the ends of the cells refined.
-    Returns (root, found, cell, R(rows_without_root) on the grid).
+    Returns (root, found, cell, R(rows_without_root) on the grid), and with ``pairs`` the
+    (row, grid index) of the dips of R where a hidden pair of roots may be (:func:`_dips`).
     """
     t, allowed, tab_of = tab
     tr = tab_of[rows] + P.el[rows]                        # table row of every point
@@ -92,12 +121,20 @@ def _branch_roots(rotor, P, rows, tab, branch, opts):
         alw = allowed.reshape(-1, n_el, G - 1)
         if first.shape[0] > 1:
             first, num, alw = first[u], num[u], alw[u]
-        le = first <= num * y.reshape(shape[:2] + (1,))  # R ≤ 0 on the grid
-        cells = ((le[..., :-1] != le[..., 1:]) & alw).reshape(-1, G - 1)
+        second = num * y.reshape(shape[:2] + (1,))
+        alw_all = alw
     else:
-        le = t.first[tr] <= t.num[tr] * y[:, None]
-        cells = (le[:, :-1] != le[:, 1:]) & allowed[tr]
-    del le
+        first, second, alw_all = t.first[tr], t.num[tr] * y[:, None], allowed[tr]
+    if pairs:
+        with np.errstate(invalid="ignore", over="ignore"):
+            positive = second < first                     # R > 0 on the grid
+            dip = _dips(first, second, positive, alw_all)
+        le = ~positive
+        del positive
+    else:
+        le = first <= second                              # R ≤ 0 on the grid
+    cells = ((le[..., :-1] != le[..., 1:]) & alw_all).reshape(-1, G - 1)
+    del le, first, second
 
     def ends(r, cell):
         j, yr = tr[r], y[r]
@@ -121,7 +158,70 @@ def _branch_roots(rotor, P, rows, tab, branch, opts):
     with np.errstate(divide="ignore", invalid="ignore"):
         R = np.where(t.defined[tr[miss]], t.first[tr[miss]] - t.num[tr[miss]] * y[miss, None],
                      np.nan)
+    if pairs:
+        pr, pj = dip
+        keep = pj > np.where(found, cell, -1)[pr] + 1          # above the root found
+        return root, found, cell, R, (pr[keep], pj[keep])
     return root, found, cell, R
+
+
+def _hidden_pairs(rotor, P, rows, branch, opts, root, found, cell, dips, levels=3, n_sub=16):
+    """Roots above ``root`` that the grid hides: two roots inside one or two cells.
+
+    At each dip of R on the grid above the root found (``dips`` from :func:`_branch_roots`:
+    R positive, below its neighbours and small against its size), the two cells around it
+    are scanned on ``n_sub`` sub-steps, and again around the least R, ``levels`` times (down
+    to 2°/16³ ≈ 0.0005°).  Where R turns negative the dip holds a pair of roots: the upper
+    one (the larger φ) is refined and, if accepted, replaces ``root`` (the documented
+    largest-φ root).  Returns (root, found, cell).
+    """
+    pr, pj = dips
+    if pr.size == 0:
+        return root, found, cell
+    pts = Points(*(v[rows[pr]] for v in _values(P)))      # flat, one per dip
+    lo, hi = _WINDMILL[pj - 1], _WINDMILL[pj + 1]
+    t = np.linspace(0.0, 1.0, n_sub + 1)[None, :]
+    b_lo, b_hi = np.full(pr.size, np.nan), np.full(pr.size, np.nan)
+    f_lo, f_hi = np.full(pr.size, np.nan), np.full(pr.size, np.nan)
+    act = np.arange(pr.size)
+    for _ in range(levels):
+        xs = lo[act, None] + (hi[act] - lo[act])[:, None] * t
+        fx = element_residual(xs, pts.take(act), branch, opts, rotor.airfoils, rotor.blades)
+        with np.errstate(invalid="ignore"):
+            neg = fx < 0
+        got = neg.any(axis=1)
+        if got.any():
+            # the top sign change: the last negative sub-point and the next one up
+            k = np.minimum(n_sub - np.argmax(neg[got, ::-1], axis=1), n_sub - 1)
+            g = act[got]
+            rr = np.arange(k.size)
+            b_lo[g], f_lo[g] = xs[got][rr, k], fx[got][rr, k]
+            b_hi[g], f_hi[g] = xs[got][rr, k + 1], fx[got][rr, k + 1]
+        act, xs, fx = act[~got], xs[~got], fx[~got]
+        if act.size == 0:
+            break
+        k = np.clip(np.nanargmin(np.where(np.isnan(fx), np.inf, fx), axis=1), 1, n_sub - 1)
+        rr = np.arange(act.size)
+        lo, hi = lo.copy(), hi.copy()
+        lo[act], hi[act] = xs[rr, k - 1], xs[rr, k + 1]
+    pair = np.flatnonzero(np.isfinite(b_lo) & (f_hi > 0))
+    if pair.size == 0:
+        return root, found, cell
+
+    def f(x, sel):
+        return element_residual(x[:, None], pts.take(pair[sel]), branch, opts,
+                                rotor.airfoils, rotor.blades)[:, 0]
+
+    x = illinois(f, b_lo[pair], b_hi[pair], f_lo[pair], f_hi[pair], 60)
+    st = element_state(x[:, None], pts.take(pair), branch, opts, rotor.airfoils, rotor.blades)
+    ok = ((np.abs(st.residual[:, 0]) <= 1e-9 * np.maximum(st.scale[:, 0], 1.0))
+          & st.valid[:, 0])
+    root, found, cell = root.copy(), found.copy(), cell.copy()
+    for k in np.flatnonzero(ok):                 # few: the largest accepted per row
+        i = pr[pair[k]]
+        if not found[i] or x[k] > root[i]:
+            root[i], found[i], cell[i] = x[k], True, pj[pair[k]]
+    return root, found, cell
 
 
 def _last_valid_cell(tab, P, rows):
@@ -181,11 +281,15 @@ def bracketed(rotor, lam, pitch, opts, need=None):
     phi, conv = np.full(n, np.nan), np.zeros(n, bool)
     branch = np.full(n, Branch.MOMENTUM)
     tab_m = _tables(rotor, pitch, Branch.MOMENTUM, opts)
-    phi_m, ok_m, cell_m, R_m = _branch_roots(rotor, P, rows, tab_m, Branch.MOMENTUM, opts)
+    phi_m, ok_m, cell_m, R_m, dips = _branch_roots(rotor, P, rows, tab_m, Branch.MOMENTUM,
+                                                   opts, pairs=True)
+    miss = ~ok_m
+    phi_m, ok_m, cell_m = _hidden_pairs(rotor, P, rows, Branch.MOMENTUM, opts, phi_m, ok_m,
+                                        cell_m, dips)
     phi[rows] = phi_m
     conv[rows] = ok_m
     if not ok_m.all():      # no root: the grid point of least |R|, never NaN
-        phi[rows[~ok_m]] = _least_residual(R_m)
+        phi[rows[~ok_m]] = _least_residual(R_m[~ok_m[miss]])
     tab_h = _tables(rotor, pitch, Branch.HIGH_THRUST, opts)
     top = _last_valid_cell(tab_h, P, rows)
     hi_rows = np.flatnonzero((top >= 0) & (~ok_m | (top >= cell_m)))
@@ -236,15 +340,16 @@ def method1(rotor, lam, pitch, opts, max_iter=50, tol=1e-11):
 def _method1_step(rotor, P, rows, phi, cl_grid, opts):
     """One step of Method 1 for the points ``rows``: F at ``phi`` (3.122), then the largest-φ
     intersection of C_l(α) with (3.117); the grid point of least |R| where there is none."""
-    F = (_tip_loss_factor(rotor.blades, P.x[rows], phi) if opts.tip_loss    # (3.122)
+    F = (_tip_loss_factor(rotor.blades, P.x[rows], np.sin(phi)) if opts.tip_loss   # (3.122)
          else np.ones(rows.size))
     lr, sig = P.lr[rows, None], P.sig[rows, None]
-    R = cl_grid - _required_lift_coefficient(_WINDMILL, lr, sig, F[:, None])  # (3.117)
+    R = cl_grid - _required_lift_coefficient(_SIN, _COS, lr, sig, F[:, None])   # (3.117)
 
     def resid(x, sel):
         pts = P.take(rows[sel])
         cl, _ = rotor.airfoils(_angle_of_attack_deg(np.degrees(x[:, None]), pts.theta), pts.el)
-        req = _required_lift_coefficient(x[:, None], pts.lr, pts.sig, F[sel, None])
+        req = _required_lift_coefficient(np.sin(x[:, None]), np.cos(x[:, None]), pts.lr,
+                                         pts.sig, F[sel, None])
         return cl[:, 0] - req[:, 0], np.abs(cl[:, 0]) + np.abs(req[:, 0])
 
     def accept(x, sel):
@@ -293,8 +398,8 @@ def fixed_point(rotor, lam, pitch, opts, max_iter=2000, tol=1e-10, relaxation=1.
     has_design = np.isfinite(cl_des)[None, :]
     phi = optimum_relative_wind_angle_kernel(lr)                        # (3.124)
     # (3.125) with the design C_l; a section without a design point starts from a = 1/3
-    a = np.where(has_design, _initial_axial_induction(phi, sig, np.nan_to_num(cl_des)[None, :]),
-                 1.0 / 3.0)
+    a = np.where(has_design, _initial_axial_induction(np.sin(phi), np.cos(phi), sig,
+                                                      np.nan_to_num(cl_des)[None, :]), 1.0 / 3.0)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         ap = _initial_angular_induction(a)                              # (3.126)
     # (3.126) blows up at a₁ = 1/4: outside −1 < a′₁ ≤ 1 start without wake rotation
@@ -306,18 +411,19 @@ def fixed_point(rotor, lam, pitch, opts, max_iter=2000, tol=1e-10, relaxation=1.
             phi = _relative_wind_angle_from_induction(a, ap, lr)       # (3.127)
             alpha = _angle_of_attack_deg(np.degrees(phi), P.theta)      # (3.129)
             cl, cd = rotor.airfoils(alpha, P.el)
-            F = (_tip_loss_factor(rotor.blades, P.x, phi) if opts.tip_loss  # (3.128)
+            s, c = np.sin(phi), np.cos(phi)
+            F = (_tip_loss_factor(rotor.blades, P.x, s) if opts.tip_loss    # (3.128)
                  else np.ones(lr.shape))
             F = np.where(F > 0, F, 1.0)
-            ct_loc = _local_thrust_coefficient(sig, a, phi, cl, cd)    # (3.130)
-            a_low = _axial_induction(phi, sig, cl, F, cd if cd_i else 0.0)  # (3.131)
+            ct_loc = _local_thrust_coefficient(sig, a, s, c, cl, cd)   # (3.130)
+            a_low = _axial_induction(s, c, sig, cl, F, cd if cd_i else 0.0)  # (3.131)
             if opts.high_induction == "book":
                 a_new = np.where(ct_loc > HIGH_THRUST_SWITCH,
                                  _axial_induction_high_thrust(ct_loc, F), a_low)  # (3.132)
             else:
                 a_new = np.where(ct_loc > HIGH_THRUST_SWITCH * F, buhl_a_from_ct(ct_loc, F),
                                  a_low)
-            ap_new = _angular_induction(phi, sig, cl, F, cd if cd_i else 0.0)  # (3.133)
+            ap_new = _angular_induction(s, c, sig, cl, F, cd if cd_i else 0.0)  # (3.133)
             a_new = a + relaxation * (a_new - a)
             ap_new = ap + relaxation * (ap_new - ap)
             dif = np.maximum(np.abs(a_new - a), np.abs(ap_new - ap))
@@ -363,7 +469,7 @@ def _element_outputs(rotor, lam, pitch, raw, opts, name):
     a, high = st.a, st.high
     if name in ("method1", "simplified"):
         F = np.where(st.F > 0, st.F, 1.0)
-        a = _axial_induction(raw.phi, P.sig, st.cl, F)   # (3.131) with F: Method 1's final a
+        a = _axial_induction(np.sin(raw.phi), np.cos(raw.phi), P.sig, st.cl, F)  # (3.131), F
         need = (a > 0.4) if name == "method1" else ((a > 0.4) | ~raw.converged)
         high = np.zeros(a.shape, bool)
         if need.any():
@@ -381,7 +487,8 @@ def _element_outputs(rotor, lam, pitch, raw, opts, name):
         # the switch of the iteration itself: C_T,r > 0.96 (book), > 0.96F (Buhl)
         switch = HIGH_THRUST_SWITCH * (F if opts.high_induction == "buhl" else 1.0)
         with np.errstate(divide="ignore", invalid="ignore"):
-            high = _local_thrust_coefficient(P.sig, a, phi, cl, cd) > switch      # (3.130)
+            high = _local_thrust_coefficient(P.sig, a, np.sin(phi), np.cos(phi), cl,
+                                             cd) > switch                           # (3.130)
     unloaded = F <= 0.0
     if unloaded.any():
         # The tip node (r = R with tip loss): F = 0, no load, no induction.
@@ -415,7 +522,7 @@ def assemble(rotor, lam, pitch, raw, opts, name):
     cT = np.where(unloaded, 0.0, cl * s - cd * c)
     w = np.sqrt((1.0 - a) ** 2 + ((1.0 + ap) * P.lr) ** 2)
     with np.errstate(divide="ignore", invalid="ignore"):
-        ct_loc = np.where(unloaded, 0.0, _local_thrust_coefficient(P.sig, a, phi, cl, cd))
+        ct_loc = np.where(unloaded, 0.0, _local_thrust_coefficient(P.sig, a, s, c, cl, cd))
     B, R = rotor.blades, rotor.radius
     torque_terms = B * lam[:, None] / (np.pi * R**3) * w**2 * rotor.chord * cT * rotor.r * \
         rotor.dr
@@ -426,7 +533,7 @@ def assemble(rotor, lam, pitch, raw, opts, name):
     use134 = (~unloaded & ~e["high"] & (phi > 0) & (phi < 0.5 * np.pi)
               & (not opts.induction_drag))
     with np.errstate(divide="ignore", invalid="ignore"):
-        cp_134 = _power_coefficient(lam, P.lr, phi, cl, cd, np.where(use134, F, 0.0),
+        cp_134 = _power_coefficient(lam, P.lr, s, c, cl, cd, np.where(use134, F, 0.0),
                                     lam[:, None] * rotor.dr[None, :] / R) + \
             np.sum(np.where(use134, 0.0, torque_terms), axis=-1)                  # (3.134)
     bad = ~conv

@@ -625,7 +625,7 @@ def _report_unconverged(values, errors):
            "(C_P is NaN there; Rotor.solve(...).converged says which)")
     if errors == "raise":
         raise BEMConvergenceError(msg)
-    warnings.warn(msg, RuntimeWarning, stacklevel=3)
+    warnings.warn(msg, RuntimeWarning, stacklevel=4)   # past cp and its keyword wrapper
 
 
 def method1_graphical_solution(rotor: Rotor, element: int, tsr, pitch_deg=0.0, tip_loss=True,

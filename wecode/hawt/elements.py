@@ -55,9 +55,11 @@ def _local_solidity(blades, chord, r):
     return blades * chord / (2.0 * np.pi * r)
 
 
-def _required_lift_coefficient(phi, local_tsr, solidity, tip_loss_factor):
+# The kernels of relations in φ take sin φ and cos φ (``s``, ``c``), computed once per trial φ
+# by the solvers for all the element relations.
+
+def _required_lift_coefficient(s, c, local_tsr, solidity, tip_loss_factor):
     """(3.117) C_l = 4F sinφ (cosφ − λ_r sinφ)/(σ'(sinφ + λ_r cosφ))."""
-    s, c = np.sin(phi), np.cos(phi)
     return 4.0 * tip_loss_factor * s * (c - local_tsr * s) / (solidity * (s + local_tsr * c))
 
 
@@ -71,9 +73,10 @@ def _angle_of_attack_deg(phi_deg, section_pitch_deg):
     return phi_deg - section_pitch_deg
 
 
-def _tip_loss_factor(blades, r_over_R, phi):
-    """(3.120), (3.122), (3.128) Prandtl's F; |sin φ| so that φ < 0 works too; F = 0 at r = R."""
-    s = np.abs(np.sin(phi))
+def _tip_loss_factor(blades, r_over_R, s):
+    """(3.120), (3.122), (3.128) Prandtl's F from s = sin φ; |sin φ| so that φ < 0 works too;
+    F = 0 at r = R."""
+    s = np.abs(s)
     num = 0.5 * blades * (1.0 - r_over_R)
     with np.errstate(divide="ignore", invalid="ignore"):
         f = np.where(num > 0, num / (r_over_R * s), 0.0)   # 0/0 at the tip -> 0 (F = 0)
@@ -86,10 +89,10 @@ def optimum_relative_wind_angle_kernel(local_tsr):
     return 2.0 / 3.0 * np.arctan2(1.0, local_tsr)
 
 
-def _initial_axial_induction(phi, solidity, cl_design):
+def _initial_axial_induction(s, c, solidity, cl_design):
     """(3.125) a₁ = [1 + 4 sin²φ₁/(σ' C_l,design cos φ₁)]⁻¹."""
-    num = solidity * cl_design * np.cos(phi)
-    return num / (num + 4.0 * np.sin(phi) ** 2)
+    num = solidity * cl_design * c
+    return num / (num + 4.0 * s * s)
 
 
 def _initial_angular_induction(a):
@@ -102,15 +105,13 @@ def _relative_wind_angle_from_induction(a, a_prime, local_tsr):
     return np.arctan2(1.0 - a, (1.0 + a_prime) * local_tsr)
 
 
-def _local_thrust_coefficient(solidity, a, phi, cl, cd):
+def _local_thrust_coefficient(solidity, a, s, c, cl, cd):
     """(3.130) C_T,r = σ'(1 − a)²(C_l cos φ + C_d sin φ)/sin²φ."""
-    s, c = np.sin(phi), np.cos(phi)
     return solidity * (1.0 - a) ** 2 * (cl * c + cd * s) / s**2
 
 
-def _axial_induction(phi, solidity, cl, tip_loss_factor, cd=0.0):
+def _axial_induction(s, c, solidity, cl, tip_loss_factor, cd=0.0):
     """(3.131) a = σ'C_n/(σ'C_n + 4F sin²φ), C_n = C_l cos φ (+ C_d sin φ with drag)."""
-    s, c = np.sin(phi), np.cos(phi)
     num = solidity * (cl * c + cd * s)
     return num / (num + 4.0 * tip_loss_factor * s * s)
 
@@ -121,22 +122,20 @@ def _axial_induction_high_thrust(ct_local, tip_loss_factor):
     return (0.143 + np.sqrt(np.maximum(arg, 0.0))) / tip_loss_factor
 
 
-def _angular_induction(phi, solidity, cl, tip_loss_factor, cd=0.0):
+def _angular_induction(s, c, solidity, cl, tip_loss_factor, cd=0.0):
     """(3.133) a′ = σ'C_t/(4F sinφ cosφ − σ'C_t), C_t = C_l sin φ (− C_d cos φ with drag).
 
     At C_d = 0 it is the book's [4F cos φ/(σ'C_l) − 1]⁻¹ multiplied through by sin φ (finite
     where C_l = 0)."""
-    s, c = np.sin(phi), np.cos(phi)
     num = solidity * (cl * s - cd * c)
     return num / (4.0 * tip_loss_factor * s * c - num)
 
 
-def _power_coefficient(tsr, local_tsr, phi, cl, cd, tip_loss_factor, d_local_tsr):
+def _power_coefficient(tsr, local_tsr, s, c, cl, cd, tip_loss_factor, d_local_tsr):
     """(3.134) C_P = (8/λ²) Σ Δλ_r F sin²φ (cosφ − λ_r sinφ)(sinφ + λ_r cosφ)[1 − (C_d/C_l)cotφ]λ_r².
 
     The last axis is the element axis; ``tsr`` has the leading shape; the drag term of an
     element with C_l = 0 is taken as zero."""
-    s, c = np.sin(phi), np.cos(phi)
     ratio = np.divide(cd, cl, out=np.zeros(np.broadcast(cd, cl).shape), where=cl != 0)
     term = tip_loss_factor * s**2 * (c - local_tsr * s) * (s + local_tsr * c) * \
         (1.0 - ratio * c / s) * local_tsr**2
@@ -148,11 +147,12 @@ def _equal_element_local_speed_ratio_step(tsr, n_elements):
     return tsr / n_elements
 
 
-def _power_coefficient_equal_elements(tsr, local_tsr, phi, cl, cd, tip_loss_factor, n_elements):
+def _power_coefficient_equal_elements(tsr, local_tsr, s, c, cl, cd, tip_loss_factor,
+                                      n_elements):
     """(3.136): (3.134) with the step (3.135)."""
     step = _equal_element_local_speed_ratio_step(tsr, n_elements)
     step = step[..., None] if np.ndim(step) else step
-    return _power_coefficient(tsr, local_tsr, phi, cl, cd, tip_loss_factor, step)
+    return _power_coefficient(tsr, local_tsr, s, c, cl, cd, tip_loss_factor, step)
 
 
 # ------------------------------------------------------------------ public functions
@@ -200,7 +200,8 @@ def required_lift_coefficient(phi, local_tsr, solidity, tip_loss_factor=1.0, **d
         Tip loss factor F [-].
     """
     F = _tip_loss_keyword("required_lift_coefficient", tip_loss_factor, deprecated)
-    return _required_lift_coefficient(as_float_array("phi", phi),
+    ph = as_float_array("phi", phi)
+    return _required_lift_coefficient(np.sin(ph), np.cos(ph),
                                       as_float_array("local_tsr", local_tsr),
                                       check_positive("solidity", solidity),
                                       check_range("tip_loss_factor", F, 0.0, 1.0))
@@ -268,7 +269,7 @@ def tip_loss_factor(blades, r_over_R, phi):
     """
     b = check_blades(blades)
     x = check_range("r_over_R", r_over_R, 0.0, 1.0, low_inclusive=False)
-    return _tip_loss_factor(b, x, as_float_array("phi", phi))
+    return _tip_loss_factor(b, x, np.sin(as_float_array("phi", phi)))
 
 
 @implements("3.125", "First estimate of the axial induction factor (Method 2)",
@@ -276,7 +277,8 @@ def tip_loss_factor(blades, r_over_R, phi):
             r"\cos\varphi_{i,1}}\right]^{-1}", kernel=_initial_axial_induction)
 def initial_axial_induction(phi, solidity, cl_design):
     r"""Starting value of a for Method 2 from the design condition, Eq. (3.125)."""
-    return _initial_axial_induction(as_float_array("phi", phi),
+    ph = as_float_array("phi", phi)
+    return _initial_axial_induction(np.sin(ph), np.cos(ph),
                                     check_positive("solidity", solidity),
                                     as_float_array("cl_design", cl_design))
 
@@ -317,8 +319,9 @@ def local_thrust_coefficient(solidity, a, phi, cl, cd):
     The element thrust :math:`dT = B\tfrac12\rho U_{rel}^2(C_l\cos\varphi + C_d\sin\varphi)c\,dr`
     with :math:`U_{rel} = U(1-a)/\sin\varphi`, normalised by :math:`\tfrac12\rho U^2 2\pi r\,dr`.
     """
+    ph = as_float_array("phi", phi)
     return _local_thrust_coefficient(check_positive("solidity", solidity), as_float_array("a", a),
-                                     as_float_array("phi", phi), as_float_array("cl", cl),
+                                     np.sin(ph), np.cos(ph), as_float_array("cl", cl),
                                      as_float_array("cd", cd))
 
 
@@ -334,7 +337,8 @@ def axial_induction(phi, solidity, cl, tip_loss_factor=1.0, **deprecated):
     is finite for C_l = 0.  The same form (with F) ends Method 1; see the errata.
     """
     F = _tip_loss_keyword("axial_induction", tip_loss_factor, deprecated)
-    return _axial_induction(as_float_array("phi", phi), check_positive("solidity", solidity),
+    ph = as_float_array("phi", phi)
+    return _axial_induction(np.sin(ph), np.cos(ph), check_positive("solidity", solidity),
                             as_float_array("cl", cl), check_range("tip_loss_factor", F, 0.0, 1.0))
 
 
@@ -378,7 +382,8 @@ def angular_induction(phi, solidity, cl, tip_loss_factor=1.0, **deprecated):
               = \frac{\sigma'C_l}{4F\cos\varphi - \sigma'C_l}
     """
     F = _tip_loss_keyword("angular_induction", tip_loss_factor, deprecated)
-    return _angular_induction(as_float_array("phi", phi), check_positive("solidity", solidity),
+    ph = as_float_array("phi", phi)
+    return _angular_induction(np.sin(ph), np.cos(ph), check_positive("solidity", solidity),
                               as_float_array("cl", cl), check_range("tip_loss_factor", F, 0.0, 1.0))
 
 
@@ -419,7 +424,8 @@ def power_coefficient(tsr, local_tsr, phi, cl, cd, tip_loss_factor=1.0, d_local_
     n = lr.shape[-1]
     lam_b = lam[..., None] if lam.ndim else lam
     dlr = lam_b / n if d_local_tsr is None else as_float_array("d_local_tsr", d_local_tsr)
-    return scalar_or_array(_power_coefficient(lam, lr, as_float_array("phi", phi),
+    ph = as_float_array("phi", phi)
+    return scalar_or_array(_power_coefficient(lam, lr, np.sin(ph), np.cos(ph),
                                               as_float_array("cl", cl), as_float_array("cd", cd),
                                               check_range("tip_loss_factor", F, 0.0, 1.0), dlr))
 
@@ -447,8 +453,9 @@ def power_coefficient_equal_elements(tsr, local_tsr, phi, cl, cd, tip_loss_facto
     F = _tip_loss_keyword("power_coefficient_equal_elements", tip_loss_factor, deprecated)
     lr = as_float_array("local_tsr", local_tsr)
     n = lr.shape[-1] if n_elements is None else n_elements
+    ph = as_float_array("phi", phi)
     return scalar_or_array(_power_coefficient_equal_elements(
-        check_positive("tsr", tsr), lr, as_float_array("phi", phi), as_float_array("cl", cl),
+        check_positive("tsr", tsr), lr, np.sin(ph), np.cos(ph), as_float_array("cl", cl),
         as_float_array("cd", cd), check_range("tip_loss_factor", F, 0.0, 1.0),
         float(check_range("n_elements", n, 1))))
 

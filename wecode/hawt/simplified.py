@@ -189,7 +189,7 @@ def simplified_element(airfoil: LinearAirfoil, local_tsr, solidity, section_pitc
     cl = airfoil.cl(alpha_deg)
     cd = airfoil.cd(alpha_deg)
     phi = alpha + tp
-    a = _axial_induction(phi, sig, cl, F)   # (3.131) with F
+    a = _axial_induction(np.sin(phi), np.cos(phi), sig, cl, F)   # (3.131) with F
     return dict(alpha_deg=alpha_deg, phi_deg=np.degrees(phi), cl=cl, cd=cd, F=F, a=a,
                 converged=conv)
 
