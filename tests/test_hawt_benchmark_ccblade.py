@@ -3,7 +3,7 @@
 ``make benchmarks`` installs CCBlade (``pip install --no-deps wisdem==4.2.9``) and runs the
 full benchmark (141 tip speed ratios, both rotors, required ratio 20, and the memory and
 scaling figures of a 100 000-point map).  Here CCBlade runs on every 10th tip speed ratio and
-the asserted ratio leaves room for a loaded machine; absolute times are not asserted.
+only the same-answer part is asserted: timing ratios belong to ``make benchmarks``.
 """
 import numpy as np
 import pytest
@@ -16,13 +16,12 @@ needs_ccblade = pytest.mark.skipif(bench.load_ccblade() is None,
 
 
 @needs_ccblade
-def test_same_induction_as_ccblade_and_faster():
-    out = bench.run(n_tsr=141, repeats=3, cc_stride=10, memory=False)
+def test_same_induction_as_ccblade():
+    out = bench.run(n_tsr=141, repeats=1, cc_stride=10, memory=False)
     assert out["required_ratio"] == 20.0
     for case in ("a", "b"):
         # the same model gives the same element solution (CCBlade: Ning 2014, Buhl, tip loss)
         assert out[f"{case}_max_abs_a_difference"] < 1e-8
-        assert out[f"{case}_ratio"] > 10.0, out
 
 
 def test_linear_polar_matches_the_table():
