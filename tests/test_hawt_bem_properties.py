@@ -34,11 +34,11 @@ def rotors(draw):
                                     draw(st.floats(0.005, 0.02)), 0.0,
                                     draw(st.floats(0.0, 3e-4)))
     else:
-        base = wecode.s809_airfoil()
+        base = wecode.hawt.s809_airfoil()
         scale = draw(st.floats(0.7, 1.3))
         foil = wecode.Airfoil(base.alpha_deg, scale * base.cl(base.alpha_deg),
                               base.cd(base.alpha_deg) * draw(st.floats(0.5, 2.0)))
-    return wecode.Rotor(R, draw(st.integers(1, 4)), r, chord, twist, foil, hub_radius=hub)
+    return wecode.hawt.Rotor(R, draw(st.integers(1, 4)), r, chord, twist, foil, hub_radius=hub)
 
 
 def _largest_root_violations(rotor, sol, i, j, high_induction):
