@@ -31,7 +31,7 @@ TWO_PI = 2 * np.pi
 
 
 def _foil(cd0=0.01, stall=None):
-    return vawt.SymmetricLinearAirfoil(TWO_PI, cd0, stall_deg=stall)
+    return vawt.SymmetricLinearAirfoil(TWO_PI, cd0, stall)
 
 
 def _solve(model, tsr, sigma, foil, **kw):
@@ -86,7 +86,7 @@ def _solver_cases():
                                   "measured_peak": np.array(c.measured_peak)}
     # the classroom notebook
     sigma = 3 * 0.25 / 3.0
-    nb_foil = vawt.SymmetricLinearAirfoil(TWO_PI, 0.012, stall_deg=12.0)
+    nb_foil = vawt.SymmetricLinearAirfoil(TWO_PI, 0.012, 12.0)
     nb_linear = vawt.SymmetricLinearAirfoil(TWO_PI, 0.012)
     lam = np.linspace(1.0, 8.0, 141)
     out["notebook/single"] = _solve("single", lam, sigma, nb_foil)

@@ -1,4 +1,6 @@
-"""Shared kernels of the VAWT models: unvalidated numpy kernels, results and errors.
+"""Shared helpers of the VAWT models: airfoil look-ups, azimuth nodes, results and errors.
+
+The equations' kernels are in :mod:`wecode.vawt._kernels`.
 
 Azimuth φ is measured, as in the book's Figure 3.36, between the blade's radius and the wind
 direction; the blade turns counter-clockwise seen from above with the wind from the left.  With
@@ -16,18 +18,6 @@ from .._errors import NoSolutionError
 from .._roots import first_root  # noqa: F401  (the solvers' root search)
 from .._validation import check_positive, scalar_or_array  # noqa: F401  (the return rule)
 from ..airfoils import check_airfoil
-
-
-def w2(phi, tsr, a):
-    """(U_rel/U)² from (3.147), any broadcastable shapes."""
-    s = tsr + (1.0 - a) * np.sin(phi)
-    n = (1.0 - a) * np.cos(phi)
-    return s * s + n * n
-
-
-def alpha(phi, tsr, a):
-    """Angle of attack (3.149) [rad]; ``arctan2`` so that it stays right where λ + (1−a)sin φ < 0."""
-    return np.arctan2((1.0 - a) * np.cos(phi), tsr + (1.0 - a) * np.sin(phi))
 
 
 def _checked(values, deg, name):
@@ -109,24 +99,11 @@ def warn_if_table_too_narrow(airfoil, max_alpha_rad, tsr, where):
             "e.g. with wecode.extend_polar_viterna.", UserWarning, stacklevel=3)
 
 
-def tangential_integrand(phi, lam, a, airfoil):
-    """(U_rel/U)² (C_l sin α − C_d cos α) = r (C_l n − C_d s): the chordwise force on U².
-
-    s = λ + (1−a) sin φ and n = (1−a) cos φ are the chordwise and normal components of
-    U_rel/U, r its length, so sin α = n/r and cos α = s/r.
-    """
-    s = lam + (1.0 - a) * np.sin(phi)
-    n = (1.0 - a) * np.cos(phi)
-    cl, cd = coefficients(airfoil, np.arctan2(n, s))
-    return np.sqrt(s * s + n * n) * (cl * n - cd * s)
-
-
 # --------------------------------------------------------------------------- results and errors
-class NoMomentumSolutionError(NoSolutionError, ValueError):
+class NoMomentumSolutionError(NoSolutionError):
     """No induction factor a < 1/2 satisfies the momentum balance at some tip speed ratios.
 
-    A :class:`wecode.NoSolutionError` (so a ``RuntimeError``); also a ``ValueError``, which it
-    was before the package had one error hierarchy.
+    A :class:`wecode.NoSolutionError` (one base; it was also a ``ValueError`` before 0.2).
 
     Attributes
     ----------
@@ -159,9 +136,14 @@ class StreamtubeResult:
         (multiple stream tube; row i is the tube at ``azimuth[i]``).
     cp : numpy.ndarray
         Power coefficient on the projected area 2RH, shape of ``tsr``.
+    ct : numpy.ndarray
+        Thrust coefficient on 2RH, the streamwise force of momentum theory over ½ρ(2RH)U²,
+        shape of ``tsr``: 4a(1−a) from (3.154) for the single stream tube, the sum of (3.175)
+        over the tubes for the multiple stream tube.  The same quantity as ``ct`` of the HAWT
+        results.
     converged : numpy.ndarray of bool
-        True where a solution with 0 ≤ a < 1/2 was found (in every tube); ``a`` and ``cp`` are
-        NaN where it is False (returned only with ``errors="flag"``).
+        True where a solution with 0 ≤ a < 1/2 was found (in every tube); ``a``, ``cp`` and
+        ``ct`` are NaN where it is False (returned with ``errors="flag"``, the default).
     azimuth : numpy.ndarray or None
         Multiple stream tube: azimuth φ [rad] of each tube's centre, in (−π/2, π/2); the
         blade crosses the tube there (downwind half) and at π − φ (upwind half).
@@ -172,13 +154,9 @@ class StreamtubeResult:
     solidity: float
     a: np.ndarray
     cp: np.ndarray
+    ct: np.ndarray
     converged: np.ndarray
     azimuth: np.ndarray | None = None
-
-    @property
-    def ct(self):
-        """Thrust coefficient of momentum theory, 4a(1−a) (per tube for the multiple stream tube)."""
-        return 4.0 * self.a * (1.0 - self.a)
 
 
 def streamtube_inputs(tsr, solidity, airfoil, errors):
@@ -187,8 +165,8 @@ def streamtube_inputs(tsr, solidity, airfoil, errors):
     if sigma.ndim:
         raise ValueError("solidity must be a scalar (one rotor per call)")
     check_airfoil(airfoil)
-    if errors not in ("raise", "flag"):
-        raise ValueError(f"errors must be 'raise' or 'flag', got {errors!r}")
+    if errors not in ("flag", "raise"):
+        raise ValueError(f"errors must be 'flag' or 'raise', got {errors!r}")
     return lam, float(sigma)
 
 
@@ -199,7 +177,31 @@ def report_unconverged(result, errors, what):
         raise NoMomentumSolutionError(
             f"{result.model} stream tube, solidity {result.solidity:g}: no induction factor "
             f"0 <= a < 1/2 {what} at tsr = {listed}. Momentum theory does not hold there "
-            "(the rotor is too heavily loaded, or the lift gives no thrust); pass errors='flag' "
-            "to get the other tip speed ratios with result.converged marking these.",
+            "(the rotor is too heavily loaded, or the lift gives no thrust); with "
+            "errors='flag' (the default) the other tip speed ratios are returned, with "
+            "result.converged marking these.",
             bad, result)
     return result
+
+
+# --------------------------------------------------------------------------- deprecated keywords
+def deprecated_keyword(deprecated, func, old, new, value, default, *, required=False):
+    """The value of keyword ``new``, or of its deprecated spelling ``old`` if that was given.
+
+    ``deprecated`` is the function's ``**deprecated`` (the old keywords it still accepts for one
+    release, CHANGELOG.md); ``value`` is what ``new`` received and ``default`` its default.
+    Warns with :class:`DeprecationWarning` for ``old``; ``TypeError`` for both spellings, for
+    any other keyword and, if ``required``, where neither was given (``value`` is ``None``).
+    """
+    if deprecated:
+        unknown = sorted(set(deprecated) - {old})
+        if unknown:
+            raise TypeError(f"{func}() got an unexpected keyword argument {unknown[0]!r}")
+        if value is not default:
+            raise TypeError(f"{func}() got both {old!r} (deprecated) and {new!r}")
+        warnings.warn(f"{func}(): keyword {old!r} is deprecated and will be removed in the next "
+                      f"release; use {new!r}", DeprecationWarning, stacklevel=3)
+        value = deprecated[old]
+    if required and value is None:
+        raise TypeError(f"{func}() missing required argument {new!r}")
+    return value

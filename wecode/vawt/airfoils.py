@@ -23,17 +23,27 @@ import numpy as np
 from .._registry import implements
 from .._validation import (as_float_array, check_nonnegative, check_positive, check_range,
                            scalar_or_array)
-from .._deprecation import deprecated_alias, renamed_keyword
+from .._deprecation import deprecated_alias
 from ..airfoils import LinearAirfoil, check_airfoil
+from ._common import deprecated_keyword
 
 __all__ = ["SymmetricLinearAirfoil", "symmetric_lift_coefficient",
            "constant_drag_coefficient", "linearize_airfoil", "check_airfoil"]
 
 
+def _symmetric_lift(alpha, cl_alpha_per_rad):
+    """(3.165): C_l = C_l,α α, α in radians."""
+    return cl_alpha_per_rad * alpha
+
+
+def _constant_drag(alpha, cd0):
+    """(3.171): C_d = C_d,0 with the shape of ``alpha``."""
+    return np.full(np.shape(alpha), cd0)
+
+
 @implements("3.165", "Lift coefficient of a symmetric airfoil below stall (linear lift curve)",
-            r"C_l = C_{l,\alpha}\,\alpha")
-@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
-def symmetric_lift_coefficient(alpha, cl_alpha_per_rad):
+            r"C_l = C_{l,\alpha}\,\alpha", kernel=_symmetric_lift)
+def symmetric_lift_coefficient(alpha, cl_alpha_per_rad=None, **deprecated):
     r"""Lift coefficient of a symmetric airfoil below stall, Eq. (3.165): :math:`C_l = C_{l,\alpha}\alpha`.
 
     Parameters
@@ -41,7 +51,8 @@ def symmetric_lift_coefficient(alpha, cl_alpha_per_rad):
     alpha : array_like
         Angle of attack α [rad].
     cl_alpha_per_rad : array_like
-        Slope of the lift curve C_l,α [1/rad], > 0 (thin-airfoil theory: 2π).
+        Slope of the lift curve C_l,α [1/rad], > 0 (thin-airfoil theory: 2π); required
+        (``cl_alpha=`` is its deprecated spelling).
 
     Returns
     -------
@@ -49,12 +60,14 @@ def symmetric_lift_coefficient(alpha, cl_alpha_per_rad):
         C_l [-].
     """
     alpha = as_float_array("alpha", alpha)
-    slope = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
-    result = slope * alpha
-    return scalar_or_array(result)
+    slope = deprecated_keyword(deprecated, "symmetric_lift_coefficient", "cl_alpha",
+                               "cl_alpha_per_rad", cl_alpha_per_rad, None, required=True)
+    slope = check_positive("cl_alpha_per_rad", slope)
+    return scalar_or_array(_symmetric_lift(alpha, slope))
 
 
-@implements("3.171", "Drag coefficient taken as constant", r"C_d(\alpha) \approx C_{d,0}")
+@implements("3.171", "Drag coefficient taken as constant", r"C_d(\alpha) \approx C_{d,0}",
+            kernel=_constant_drag)
 def constant_drag_coefficient(alpha, cd0):
     r"""Drag coefficient taken as independent of the angle of attack, Eq. (3.171).
 
@@ -72,21 +85,20 @@ def constant_drag_coefficient(alpha, cd0):
     """
     alpha = as_float_array("alpha", alpha)
     cd0 = float(check_nonnegative("cd0", cd0))
-    result = np.full(alpha.shape, cd0)
-    return scalar_or_array(result)
+    return scalar_or_array(_constant_drag(alpha, cd0))
 
 
 class SymmetricLinearAirfoil(LinearAirfoil):
     r"""Symmetric airfoil with a linear lift curve and constant drag, optionally with stall.
 
-    Below stall (or everywhere, without ``stall_deg``)
+    Below stall (or everywhere, without ``alpha_stall_deg``)
 
     .. math:: C_l = C_{l,\alpha}\,\alpha, \qquad C_d = C_{d,0},
 
     which is the airfoil of the closed forms (3.165) and (3.171).  It is the HAWT code's
     :class:`wecode.LinearAirfoil` with C_l,0 = 0 and no α-dependent drag, given its slope per
-    radian; with ``stall_deg`` it stalls abruptly at :math:`|\alpha| = \alpha_s`: beyond it the
-    lift and drag of a flat plate, :math:`C_l = \sin 2\alpha` and
+    radian; with ``alpha_stall_deg`` it stalls abruptly at :math:`|\alpha| = \alpha_s`: beyond
+    it the lift and drag of a flat plate, :math:`C_l = \sin 2\alpha` and
     :math:`C_d = C_{d,0} + 2\sin^2\alpha` (a crude post-stall model, enough to show what
     stall does to a vertical axis rotor; it is not data).
 
@@ -96,8 +108,10 @@ class SymmetricLinearAirfoil(LinearAirfoil):
         Lift-curve slope C_l,α [1/rad], > 0.
     cd0 : float
         Drag coefficient C_d,0 [-], ≥ 0.
-    stall_deg : float, optional
+    alpha_stall_deg : float, optional
         Stall angle α_s [deg], in (0, 90); ``None`` for no stall (linear lift at every angle).
+        The name of the stall angle across the package (``wecode.hawt.viterna_coefficients``);
+        ``stall_deg=`` is its deprecated spelling.
 
     Notes
     -----
@@ -108,26 +122,35 @@ class SymmetricLinearAirfoil(LinearAirfoil):
 
     symmetric = True
 
-    def __init__(self, cl_alpha_per_rad=2 * np.pi, cd0=0.0, stall_deg=None):
+    def __init__(self, cl_alpha_per_rad=2 * np.pi, cd0=0.0, alpha_stall_deg=None, **deprecated):
         slope = float(check_positive("cl_alpha_per_rad", cl_alpha_per_rad))
         cd0 = float(check_nonnegative("cd0", cd0))
-        if stall_deg is not None:
-            stall_deg = float(check_range("stall_deg", stall_deg, 0.0, 90.0,
-                                          low_inclusive=False, high_inclusive=False))
+        stall = deprecated_keyword(deprecated, "SymmetricLinearAirfoil", "stall_deg",
+                                   "alpha_stall_deg", alpha_stall_deg, None)
+        if stall is not None:
+            stall = float(check_range("alpha_stall_deg", stall, 0.0, 90.0,
+                                      low_inclusive=False, high_inclusive=False))
         super().__init__(0.0, slope * np.pi / 180.0, cd0, 0.0, 0.0,
-                         name="symmetric linear" + ("" if stall_deg is None
-                                                    else f", stall at {stall_deg:g} deg"))
+                         name="symmetric linear" + ("" if stall is None
+                                                    else f", stall at {stall:g} deg"))
         self._slope_per_rad = slope
-        self.stall_deg = stall_deg
+        self.alpha_stall_deg = stall
 
     @property
     def cl_alpha_per_rad(self) -> float:
         """Lift curve slope [1/rad], as given."""
         return self._slope_per_rad
 
+    @property
+    def stall_deg(self):
+        """Deprecated: the stall angle [deg], now :attr:`alpha_stall_deg`."""
+        warnings.warn("SymmetricLinearAirfoil.stall_deg is deprecated; use alpha_stall_deg",
+                      DeprecationWarning, stacklevel=2)
+        return self.alpha_stall_deg
+
     def __repr__(self):
         return (f"SymmetricLinearAirfoil(cl_alpha_per_rad={self._slope_per_rad:g}, "
-                f"cd0={self.cd0:g}, stall_deg={self.stall_deg!r})")
+                f"cd0={self.cd0:g}, alpha_stall_deg={self.alpha_stall_deg!r})")
 
     @staticmethod
     def _wrap(alpha_deg):
@@ -137,37 +160,38 @@ class SymmetricLinearAirfoil(LinearAirfoil):
         return (alpha + 180.0) % 360.0 - 180.0
 
     def _stalled(self, alpha_deg):
-        if self.stall_deg is None:
+        if self.alpha_stall_deg is None:
             return np.zeros(np.shape(alpha_deg), dtype=bool)
-        return np.abs(alpha_deg) > self.stall_deg
+        return np.abs(alpha_deg) > self.alpha_stall_deg
 
     def cl(self, alpha_deg):
-        """Lift coefficient at ``alpha_deg`` [deg]: (3.137) with C_l,0 = 0 below stall."""
+        """Lift coefficient at ``alpha_deg`` [deg]: (3.165) below stall."""
         alpha = self._wrap(alpha_deg)
-        # C_l,0 + C_l,α α of LinearAirfoil with C_l,0 = 0, written out: this is the solvers'
-        # innermost call, and the parent's argument checks would double its cost
-        if self.stall_deg is None:
-            return alpha * self.cl_alpha_per_deg
+        # the (3.165) kernel, without the parent's argument checks: this is the solvers'
+        # innermost call
+        if self.alpha_stall_deg is None:
+            return _symmetric_lift(alpha, self.cl_alpha_per_deg)
         rad = alpha * (np.pi / 180.0)
-        return np.where(self._stalled(alpha), np.sin(2.0 * rad), self._slope_per_rad * rad)
+        return np.where(self._stalled(alpha), np.sin(2.0 * rad),
+                        _symmetric_lift(rad, self._slope_per_rad))
 
     def design_point(self, alpha_range_deg=(-5.0, 20.0)):
         """Angle of greatest C_l/C_d: with constant drag, the largest unstalled angle.
 
         Without stall this is the upper end of ``alpha_range_deg``, as for any
         :class:`wecode.LinearAirfoil` without quadratic drag; with stall it is at most
-        ``stall_deg`` (beyond it the flat-plate drag takes over).
+        ``alpha_stall_deg`` (beyond it the flat-plate drag takes over).
         """
         lo, hi = alpha_range_deg
-        if self.stall_deg is not None:
-            hi = min(hi, self.stall_deg)
+        if self.alpha_stall_deg is not None:
+            hi = min(hi, self.alpha_stall_deg)
         return super().design_point((lo, max(lo, hi)))
 
     def cd(self, alpha_deg):
-        """Drag coefficient at ``alpha_deg`` [deg]."""
+        """Drag coefficient at ``alpha_deg`` [deg]: (3.171) below stall."""
         alpha = self._wrap(alpha_deg)
-        if self.stall_deg is None:
-            return np.full(alpha.shape, self.cd0)
+        if self.alpha_stall_deg is None:
+            return _constant_drag(alpha, self.cd0)
         rad = alpha * (np.pi / 180.0)
         return np.where(self._stalled(alpha), self.cd0 + 2.0 * np.sin(rad) ** 2, self.cd0)
 

@@ -26,11 +26,11 @@ import warnings
 
 import numpy as np
 
-from .._deprecation import renamed_keyword
 from .._registry import implements
 from .._validation import check_nonnegative, check_positive, check_range
-from . import _common
-from .airfoils import linearize_airfoil
+from . import _common, _kernels
+from ._common import deprecated_keyword
+from .airfoils import linearize_airfoil, _symmetric_lift
 
 __all__ = ["small_angle_induction_integral", "expanded_induction_integral",
            "reduced_induction_integral", "induction_closed_form", "high_tsr_induction",
@@ -42,21 +42,95 @@ __all__ = ["small_angle_induction_integral", "expanded_induction_integral",
 _ret = _common.scalar_or_array
 
 
-def _inputs(y, solidity, cl_alpha_per_rad, n_azimuth):
+def _lift_slope(deprecated, func, cl_alpha_per_rad):
+    """C_l,α [1/rad], checked; ``cl_alpha=`` is its deprecated spelling (CHANGELOG.md)."""
+    cla = deprecated_keyword(deprecated, func, "cl_alpha", "cl_alpha_per_rad", cl_alpha_per_rad,
+                             None, required=True)
+    return check_positive("cl_alpha_per_rad", cla)
+
+
+def _inputs(deprecated, func, y, solidity, cl_alpha_per_rad, n_azimuth):
     y = check_positive("y", y)
     sigma = check_positive("solidity", solidity)
-    cla = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
+    cla = _lift_slope(deprecated, func, cl_alpha_per_rad)
     phi = _common.periodic_azimuth(_common.check_count("n_azimuth", n_azimuth, 8))
     y, sigma, cla = np.broadcast_arrays(y, sigma, cla)
-    return y[..., None], sigma, cla[..., None], phi
+    return y, sigma, cla, phi
+
+
+# --------------------------------------------------------------------------- kernels
+def _small_angle_induction_integral(y, sigma, cla, phi):
+    """(3.166): 1/(1−a) by quadrature on the nodes ``phi``; y, σ, C_l,α of the result's shape.
+
+    C_l from (3.165) at the high-λ angle of attack (3.150) with (1−a)/λ = 1/y.
+    """
+    y, cla = np.asarray(y, float)[..., None], np.asarray(cla, float)[..., None]
+    alpha = _kernels.angle_of_attack_high_tsr(phi, y, 0.0)
+    bracket = (y + np.sin(phi)) ** 2 + np.cos(phi) ** 2
+    integrand = bracket * _symmetric_lift(alpha, cla) * np.cos(phi)
+    return 1.0 + sigma / 8.0 * np.mean(integrand, axis=-1)
+
+
+def _expanded_induction_integral(y, sigma, cla, phi):
+    """(3.167): 1/(1−a) by quadrature on the nodes ``phi``."""
+    y, cla = np.asarray(y, float)[..., None], np.asarray(cla, float)[..., None]
+    s, c = np.sin(phi), np.cos(phi)
+    integrand = (y**2 + 2 * y * s + s**2 + c**2) * cla / y * c**2
+    return 1.0 + sigma / 16.0 * 2.0 * np.mean(integrand, axis=-1)
+
+
+def _reduced_induction_integral(y, sigma, cla, phi):
+    """(3.168): 1/(1−a) by quadrature on the nodes ``phi``."""
+    y, cla = np.asarray(y, float)[..., None], np.asarray(cla, float)[..., None]
+    integrand = (y + 2 * np.sin(phi) + 1 / y) * cla * np.cos(phi) ** 2
+    return 1.0 + sigma / 16.0 * 2.0 * np.mean(integrand, axis=-1)
+
+
+def _induction_closed_form(y, sigma, cla, high_tsr):
+    """(3.169): 1/(1−a) = 1 + σC_l,α(y + 1/y)/16, or ≈ 1 + σC_l,α y/16 with ``high_tsr``."""
+    return 1.0 + sigma * cla / 16.0 * (y if high_tsr else y + 1.0 / y)
+
+
+def _high_tsr_induction(lam, sigma, cla):
+    """(3.170): a ≈ σC_l,α λ/16."""
+    return sigma * cla * lam / 16.0
+
+
+def _small_angle_power_coefficient(lam, a, sigma, cla, cd0):
+    """(3.172), corrected: C_P with linear lift, constant drag and small angles, y = λ/(1−a)."""
+    y = lam / (1.0 - a)
+    return (0.25 * sigma * cla / lam * (1 - a) ** 4 * (y**2 + 1)
+            - 0.5 * sigma * cd0 * lam * (1 - a) ** 2 * (y**2 + 1))
+
+
+def _high_tsr_power_coefficient(lam, a, sigma, cd0):
+    """(3.173): C_P ≈ 4a(1−a)² − ½σC_d,0 λ³."""
+    return 4.0 * a * (1.0 - a) ** 2 - 0.5 * sigma * cd0 * lam**3
+
+
+def _closed_form_optimum(sigma, cla, cd0):
+    """(3.174) and its drag form: (λ_opt, a, C_P,max) of (3.173) with a from (3.170).
+
+    With k = σC_l,α/16 (a = kλ) and β = (3/2)σC_d,0/k³, the root in (0, 1/3] of
+    (12 − β) a² − 16a + 4 = 0, written without cancellation.
+    """
+    k = sigma * cla / 16.0
+    beta = 1.5 * sigma * cd0 / k**3
+    a = 8.0 / (16.0 + np.sqrt(64.0 + 16.0 * beta))
+    lam = a / k
+    return lam, a, _high_tsr_power_coefficient(lam, a, sigma, cd0)
+
+
+# --------------------------------------------------------------------------- public functions
 
 
 @implements("3.166", "Single stream tube induction with linear lift at small angles",
             r"\frac{1}{1-a} = 1 + \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}"
             r"\left\{(y+\sin\varphi)^2+\cos^2\varphi\right\}C_{l,\alpha}\,\alpha\cos\varphi\,"
-            r"d\varphi,\quad \alpha = \frac{\cos\varphi}{y}")
-@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
-def small_angle_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):
+            r"d\varphi,\quad \alpha = \frac{\cos\varphi}{y}",
+            kernel=_small_angle_induction_integral)
+def small_angle_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64,
+                                   **deprecated):
     r"""1/(1−a) from (3.157) with C_l = C_l,α α and cos(φ+α) ≈ cos φ, Eq. (3.166).
 
     .. math:: \frac{1}{1-a} = 1 + \frac18\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}
@@ -82,18 +156,17 @@ def small_angle_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):
     numpy.ndarray or float
         1/(1−a) [-].
     """
-    y, sigma, cla, phi = _inputs(y, solidity, cl_alpha_per_rad, n_azimuth)
-    alpha = np.cos(phi) / y
-    integrand = ((y + np.sin(phi)) ** 2 + np.cos(phi) ** 2) * cla * alpha * np.cos(phi)
-    return _ret(1.0 + sigma / 8.0 * np.mean(integrand, axis=-1))
+    y, sigma, cla, phi = _inputs(deprecated, "small_angle_induction_integral", y, solidity,
+                                 cl_alpha_per_rad, n_azimuth)
+    return _ret(_small_angle_induction_integral(y, sigma, cla, phi))
 
 
 @implements("3.167", "The bracket of (3.166) expanded, with α = cos φ / y",
             r"\frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac{1}{\pi}\int_0^{2\pi}"
             r"\left\{y^2 + 2y\sin\varphi + \sin^2\varphi + \cos^2\varphi\right\}C_{l,\alpha}"
-            r"\frac{1}{y}\cos^2\varphi\,d\varphi")
-@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
-def expanded_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):
+            r"\frac{1}{y}\cos^2\varphi\,d\varphi",
+            kernel=_expanded_induction_integral)
+def expanded_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64, **deprecated):
     r"""1/(1−a) in the expanded form (3.167), by quadrature.
 
     .. math:: \frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac1\pi\int_0^{2\pi}
@@ -102,17 +175,16 @@ def expanded_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):
 
     Parameters and return as in :func:`small_angle_induction_integral`.
     """
-    y, sigma, cla, phi = _inputs(y, solidity, cl_alpha_per_rad, n_azimuth)
-    s, c = np.sin(phi), np.cos(phi)
-    integrand = (y**2 + 2 * y * s + s**2 + c**2) * cla / y * c**2
-    return _ret(1.0 + sigma / 16.0 * 2.0 * np.mean(integrand, axis=-1))
+    y, sigma, cla, phi = _inputs(deprecated, "expanded_induction_integral", y, solidity,
+                                 cl_alpha_per_rad, n_azimuth)
+    return _ret(_expanded_induction_integral(y, sigma, cla, phi))
 
 
 @implements("3.168", "The bracket of (3.167) reduced with sin² + cos² = 1",
             r"\frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac{1}{\pi}\int_0^{2\pi}"
-            r"\left\{y + 2\sin\varphi + \frac{1}{y}\right\}C_{l,\alpha}\cos^2\varphi\,d\varphi")
-@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
-def reduced_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):
+            r"\left\{y + 2\sin\varphi + \frac{1}{y}\right\}C_{l,\alpha}\cos^2\varphi\,d\varphi",
+            kernel=_reduced_induction_integral)
+def reduced_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64, **deprecated):
     r"""1/(1−a) in the form (3.168), by quadrature.
 
     .. math:: \frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac1\pi\int_0^{2\pi}
@@ -121,16 +193,16 @@ def reduced_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):
 
     Parameters and return as in :func:`small_angle_induction_integral`.
     """
-    y, sigma, cla, phi = _inputs(y, solidity, cl_alpha_per_rad, n_azimuth)
-    integrand = (y + 2 * np.sin(phi) + 1 / y) * cla * np.cos(phi) ** 2
-    return _ret(1.0 + sigma / 16.0 * 2.0 * np.mean(integrand, axis=-1))
+    y, sigma, cla, phi = _inputs(deprecated, "reduced_induction_integral", y, solidity,
+                                 cl_alpha_per_rad, n_azimuth)
+    return _ret(_reduced_induction_integral(y, sigma, cla, phi))
 
 
 @implements("3.169", "Single stream tube induction after the integration (and for y >> 1)",
             r"\frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\left(y + \frac{1}{y}\right)"
-            r"\approx 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\,y")
-@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
-def induction_closed_form(y, solidity, cl_alpha_per_rad, high_tsr=False):
+            r"\approx 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\,y",
+            kernel=_induction_closed_form)
+def induction_closed_form(y, solidity, cl_alpha_per_rad=None, high_tsr=False, **deprecated):
     r"""1/(1−a) after integrating (3.168), Eq. (3.169).
 
     .. math:: \frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\left(y + \frac1y\right)
@@ -154,8 +226,8 @@ def induction_closed_form(y, solidity, cl_alpha_per_rad, high_tsr=False):
     """
     y = check_positive("y", y)
     sigma = check_positive("solidity", solidity)
-    cla = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
-    return _ret(1.0 + sigma * cla / 16.0 * (y if high_tsr else y + 1.0 / y))
+    cla = _lift_slope(deprecated, "induction_closed_form", cl_alpha_per_rad)
+    return _ret(_induction_closed_form(y, sigma, cla, bool(high_tsr)))
 
 
 def _warn_if_heavily_loaded(a, where):
@@ -166,9 +238,9 @@ def _warn_if_heavily_loaded(a, where):
 
 
 @implements("3.170", "High tip speed ratio induction factor of the single stream tube",
-            r"a \approx \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\lambda")
-@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
-def high_tsr_induction(tsr, solidity, cl_alpha_per_rad):
+            r"a \approx \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\lambda",
+            kernel=_high_tsr_induction)
+def high_tsr_induction(tsr, solidity, cl_alpha_per_rad=None, **deprecated):
     r"""Closed-form induction factor at high λ, Eq. (3.170).
 
     .. math:: a \approx \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\,\lambda
@@ -197,8 +269,8 @@ def high_tsr_induction(tsr, solidity, cl_alpha_per_rad):
     """
     lam = check_positive("tsr", tsr)
     sigma = check_positive("solidity", solidity)
-    cla = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
-    a = sigma * cla * lam / 16.0
+    cla = _lift_slope(deprecated, "high_tsr_induction", cl_alpha_per_rad)
+    a = _high_tsr_induction(lam, sigma, cla)
     _warn_if_heavily_loaded(a, "high_tsr_induction")
     return _ret(a)
 
@@ -206,9 +278,10 @@ def high_tsr_induction(tsr, solidity, cl_alpha_per_rad):
 @implements("3.172", "Single stream tube power coefficient with linear lift, constant drag and "
             "small angles (corrected: 1/4, not 1/(4π))",
             r"C_P = \frac{1}{4}\frac{Bc}{R}\frac{C_{l,\alpha}}{\lambda}(1-a)^4(y^2+1)"
-            r" - \frac{1}{2}\frac{Bc}{R}C_{d,0}\,\lambda(1-a)^2(y^2+1)")
-@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
-def small_angle_power_coefficient(tsr, a, solidity, cl_alpha_per_rad, cd0):
+            r" - \frac{1}{2}\frac{Bc}{R}C_{d,0}\,\lambda(1-a)^2(y^2+1)",
+            kernel=_small_angle_power_coefficient)
+def small_angle_power_coefficient(tsr, a, solidity, cl_alpha_per_rad=None, cd0=None,
+                                  **deprecated):
     r"""Power coefficient from (3.164) with (3.165), (3.171) and small angles, Eq. (3.172) corrected.
 
     .. math:: C_P = \frac14\frac{Bc}{R}\frac{C_{l,\alpha}}{\lambda}(1-a)^4(y^2+1)
@@ -239,16 +312,17 @@ def small_angle_power_coefficient(tsr, a, solidity, cl_alpha_per_rad, cd0):
     lam = check_positive("tsr", tsr)
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     sigma = check_positive("solidity", solidity)
-    cla = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
+    cla = _lift_slope(deprecated, "small_angle_power_coefficient", cl_alpha_per_rad)
+    if cd0 is None:
+        raise TypeError("small_angle_power_coefficient() missing required argument 'cd0'")
     cd0 = check_nonnegative("cd0", cd0)
-    y = lam / (1.0 - a)
-    return _ret(0.25 * sigma * cla / lam * (1 - a) ** 4 * (y**2 + 1)
-                - 0.5 * sigma * cd0 * lam * (1 - a) ** 2 * (y**2 + 1))
+    return _ret(_small_angle_power_coefficient(lam, a, sigma, cla, cd0))
 
 
 @implements("3.173", "High tip speed ratio power coefficient of the single stream tube",
-            r"C_P \approx 4a(1-a)^2 - \frac{1}{2}\frac{Bc}{R}C_{d,0}\lambda^3")
-def high_tsr_power_coefficient(a, tsr, solidity, cd0):
+            r"C_P \approx 4a(1-a)^2 - \frac{1}{2}\frac{Bc}{R}C_{d,0}\lambda^3",
+            kernel=_high_tsr_power_coefficient)
+def high_tsr_power_coefficient(tsr, a, solidity, cd0):
     r"""Closed-form power coefficient at high λ, Eq. (3.173).
 
     .. math:: C_P \approx 4a(1-a)^2 - \frac12\frac{Bc}{R}C_{d,0}\lambda^3
@@ -256,12 +330,17 @@ def high_tsr_power_coefficient(a, tsr, solidity, cd0):
     with a from (3.170) for the rotor in question.  The first term is the actuator disc's
     power coefficient; the second the profile-drag loss, growing with λ³.
 
+    The arguments are in the order (tsr, a) of every VAWT function; before 0.2 this one took
+    (a, tsr).  For one release a call in the old order is recognised where it cannot be the new
+    one (every ``a`` ≥ 1, every ``tsr`` < 1), swapped, and warned about with
+    ``DeprecationWarning``; pass ``tsr=`` and ``a=`` by name to be safe in both.
+
     Parameters
     ----------
-    a : array_like
-        Induction factor [-], (3.170).
     tsr : array_like
         λ [-], > 0.
+    a : array_like
+        Induction factor [-], (3.170).
     solidity : array_like
         σ = Bc/R [-], > 0.
     cd0 : array_like
@@ -272,12 +351,18 @@ def high_tsr_power_coefficient(a, tsr, solidity, cd0):
     numpy.ndarray or float
         C_P [-].
     """
-    a = check_range("a", a, -np.inf, 1.0)
     lam = check_positive("tsr", tsr)
+    a = np.asarray(a, dtype=float)
+    if a.size and lam.size and np.all(a >= 1.0) and np.all(lam < 1.0):
+        warnings.warn("high_tsr_power_coefficient(a, tsr, ...) is deprecated: the order is "
+                      "(tsr, a, solidity, cd0); read as the old order (a >= 1, tsr < 1)",
+                      DeprecationWarning, stacklevel=2)
+        lam, a = check_positive("tsr", a), lam
+    a = check_range("a", a, -np.inf, 1.0)
     sigma = check_positive("solidity", solidity)
     cd0 = check_nonnegative("cd0", cd0)
     _warn_if_heavily_loaded(a, "high_tsr_power_coefficient")
-    return _ret(4.0 * a * (1.0 - a) ** 2 - 0.5 * sigma * cd0 * lam**3)
+    return _ret(_high_tsr_power_coefficient(lam, a, sigma, cd0))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -290,9 +375,9 @@ class ClosedFormOptimum:
 
 
 @implements("3.174", "Maximum power coefficient of the closed form (Betz limit without drag)",
-            r"C_{P,\max} = \frac{16}{27} = 0.5926 \quad (C_{d,0} = 0,\ a = 1/3)")
-@renamed_keyword("cl_alpha", "cl_alpha_per_rad")
-def closed_form_optimum(solidity, cl_alpha_per_rad, cd0=0.0):
+            r"C_{P,\max} = \frac{16}{27} = 0.5926 \quad (C_{d,0} = 0,\ a = 1/3)",
+            kernel=_closed_form_optimum)
+def closed_form_optimum(solidity, cl_alpha_per_rad=None, cd0=0.0, **deprecated):
     r"""Optimum of (3.173) with a from (3.170); without drag, Eq. (3.174).
 
     With k = σC_l,α/16, a = kλ and :math:`C_P(\lambda) = 4k\lambda(1-k\lambda)^2 -
@@ -318,14 +403,9 @@ def closed_form_optimum(solidity, cl_alpha_per_rad, cd0=0.0):
     ClosedFormOptimum
     """
     sigma = float(check_positive("solidity", solidity))
-    cla = float(check_positive("cl_alpha_per_rad", cl_alpha_per_rad))
+    cla = float(_lift_slope(deprecated, "closed_form_optimum", cl_alpha_per_rad))
     cd0 = float(check_nonnegative("cd0", cd0))
-    k = sigma * cla / 16.0
-    c_over_k = 1.5 * sigma * cd0 / k**3
-    # Root in (0, 1/3] of (12 - c/k) a^2 - 16 a + 4 = 0, written without cancellation:
-    a = 8.0 / (16.0 + np.sqrt(64.0 + 16.0 * c_over_k))
-    lam = a / k
-    cp = 4.0 * a * (1.0 - a) ** 2 - 0.5 * sigma * cd0 * lam**3
+    lam, a, cp = _closed_form_optimum(sigma, cla, cd0)
     return ClosedFormOptimum(float(lam), float(a), float(cp))
 
 
@@ -389,10 +469,8 @@ def closed_form_performance(tsr, solidity, airfoil):
         raise ValueError("solidity must be a scalar (one rotor per call)")
     sigma = float(sigma)
     cla, cd0 = linearize_airfoil(airfoil)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", UserWarning)
-        a = high_tsr_induction(lam, sigma, cla)
-        cp = high_tsr_power_coefficient(a, lam, sigma, cd0)
+    a = _high_tsr_induction(lam, sigma, cla)
+    cp = _high_tsr_power_coefficient(lam, a, sigma, cd0)
     _warn_if_heavily_loaded(a, "closed_form_performance")
     _warn_if_lift_not_linear(airfoil, cla, lam, np.asarray(a))
     return ClosedFormPerformance(lam, np.asarray(a), np.asarray(cp), cla, cd0)
@@ -409,8 +487,7 @@ def _warn_if_lift_not_linear(airfoil, cla, lam, a):
     ok = a < 0.5   # beyond, the heavy-loading warning has been given
     if not ok.any():
         return
-    # largest |α| over the revolution, from (3.149): sin α_max = (1 − a)/λ (90° if λ ≤ 1 − a)
-    alpha_max = np.arcsin(np.minimum((1.0 - a[ok]) / lam[ok], 1.0))
+    alpha_max = _common.largest_angle_of_attack(lam[ok], a[ok])
     frac = np.linspace(-1.0, 1.0, 33)
     alpha = alpha_max[:, None] * frac
     cl = np.asarray(airfoil.cl(np.degrees(alpha).ravel()), float).reshape(alpha.shape)

@@ -18,8 +18,9 @@ from ..constants import BETZ_LIMIT
 from .airfoils import SymmetricLinearAirfoil
 from .closed_forms import high_tsr_induction, high_tsr_power_coefficient
 from .multiple_tube import multiple_streamtube
-from .sandia import compare_with_sandia
+from .sandia import NACA0015_STAND_IN, compare_with_sandia
 from .single_tube import single_streamtube
+from ._common import deprecated_keyword
 
 __all__ = ["figure_3_36", "figure_3_37", "figure_3_38", "figure_3_14_cp_tsr",
            "figure_3_14_induction_azimuth", "figure_3_14_closed_form_error",
@@ -212,7 +213,7 @@ def _closed_form_cp(lam, sigma, cd0, cl_alpha_per_rad=2 * np.pi):
         a = high_tsr_induction(lam, sigma, cl_alpha_per_rad)
     ok = a < 0.5
     cp = np.full(np.shape(lam), np.nan)
-    cp[ok] = high_tsr_power_coefficient(a[ok], lam[ok], sigma, cd0)
+    cp[ok] = high_tsr_power_coefficient(lam[ok], a[ok], sigma, cd0)
     return cp
 
 
@@ -278,25 +279,29 @@ def figure_3_14_cp_tsr(solidities=(0.1, 0.2, 0.3), cd0=0.01):
                  "multiple stream tube model for several tip speed ratios (solid), with the "
                  "uniform value of the single stream tube (dashed); σ = 0.15, C_l,α = 2π, "
                  "C_d,0 = 0.01, without stall and with stall at 12°")
-def figure_3_14_induction_azimuth(solidity=0.15, tsrs=(2.0, 3.0, 4.0, 5.0), stall_deg=12.0):
+def figure_3_14_induction_azimuth(solidity=0.15, tsrs=(2.0, 3.0, 4.0, 5.0), alpha_stall_deg=12.0,
+                                  **deprecated):
     """a(φ) of the multiple stream tube model across the rotor, and the single stream tube a.
 
     Parameters
     ----------
     solidity : float, default 0.15
     tsrs : sequence of float, default (2, 3, 4, 5)
-    stall_deg : float, default 12
-        Stall angle of the lower panel's airfoil [deg].
+    alpha_stall_deg : float, default 12
+        Stall angle of the lower panel's airfoil [deg] (``stall_deg=`` is its deprecated
+        spelling).
 
     Returns
     -------
     matplotlib.figure.Figure
     """
+    alpha_stall_deg = deprecated_keyword(deprecated, "figure_3_14_induction_azimuth", "stall_deg",
+                                         "alpha_stall_deg", alpha_stall_deg, 12.0)
     lam = np.asarray(tsrs, float)
     # Stacked, so that each panel is readable at the width of a book column.
     fig, axes = plt.subplots(2, 1, figsize=(7.0, 7.8), gridspec_kw={"hspace": 0.35})
-    for ax, stall in zip(axes, (None, stall_deg)):
-        airfoil = SymmetricLinearAirfoil(2 * np.pi, 0.01, stall_deg=stall)
+    for ax, stall in zip(axes, (None, alpha_stall_deg)):
+        airfoil = SymmetricLinearAirfoil(2 * np.pi, 0.01, alpha_stall_deg=stall)
         m = multiple_streamtube(lam, solidity, airfoil, n_tubes=72, errors="flag")
         s = single_streamtube(lam, solidity, airfoil, errors="flag")
         for j, color in enumerate(("C0", "C1", "C2", "C3", "C4", "C5")[:lam.size]):
@@ -321,13 +326,14 @@ def figure_3_14_induction_azimuth(solidity=0.15, tsrs=(2.0, 3.0, 4.0, 5.0), stal
                  "(3.170) minus the single stream tube C_P over tip speed ratio and solidity, "
                  "for a linear airfoil without stall and with stall at 12° (C_l,α = 2π, "
                  "C_d,0 = 0.01); white where a model has no solution with a < 1/2")
-def figure_3_14_closed_form_error(stall_deg=12.0, n_tsr=89, n_solidity=27):
+def figure_3_14_closed_form_error(alpha_stall_deg=12.0, n_tsr=89, n_solidity=27, **deprecated):
     """Maps of C_P(3.173) − C_P(single stream tube) over λ and σ, without and with stall.
 
     Parameters
     ----------
-    stall_deg : float, default 12
-        Stall angle of the lower panel's airfoil [deg].
+    alpha_stall_deg : float, default 12
+        Stall angle of the lower panel's airfoil [deg] (``stall_deg=`` is its deprecated
+        spelling).
     n_tsr, n_solidity : int, default 89 and 27
         Grid points in λ (1 to 12) and σ (0.02 to 0.4).
 
@@ -335,13 +341,15 @@ def figure_3_14_closed_form_error(stall_deg=12.0, n_tsr=89, n_solidity=27):
     -------
     matplotlib.figure.Figure
     """
+    alpha_stall_deg = deprecated_keyword(deprecated, "figure_3_14_closed_form_error", "stall_deg",
+                                         "alpha_stall_deg", alpha_stall_deg, 12.0)
     lam = np.linspace(1.0, 12.0, n_tsr)
     sig = np.linspace(0.02, 0.4, n_solidity)
     levels = np.array([-0.2, -0.1, -0.05, -0.02, -0.01, 0.01, 0.02, 0.05, 0.1, 0.2])
     # Stacked, so that each panel is readable at the width of a book column.
     fig, axes = plt.subplots(2, 1, figsize=(7.0, 8.4), gridspec_kw={"hspace": 0.3})
-    for ax, stall in zip(axes, (None, stall_deg)):
-        airfoil = SymmetricLinearAirfoil(2 * np.pi, 0.01, stall_deg=stall)
+    for ax, stall in zip(axes, (None, alpha_stall_deg)):
+        airfoil = SymmetricLinearAirfoil(2 * np.pi, 0.01, alpha_stall_deg=stall)
         err = np.full((sig.size, lam.size), np.nan)
         for i, sigma in enumerate(sig):
             s = single_streamtube(lam, sigma, airfoil, errors="flag")
@@ -374,7 +382,7 @@ def figure_3_14_sandia():
     """
     s = compare_with_sandia("single")
     m = compare_with_sandia("multiple")
-    airfoil = SymmetricLinearAirfoil(2 * np.pi, 0.02, stall_deg=12.0)
+    airfoil = SymmetricLinearAirfoil(**NACA0015_STAND_IN)
     lam = np.linspace(1.0, 9.0, 321)
     sf = single_streamtube(lam, s_sigma := 3 * 0.1524 / 2.5, airfoil, errors="flag")
     mf = multiple_streamtube(lam, s_sigma, airfoil, errors="flag")

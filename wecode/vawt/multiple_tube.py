@@ -22,13 +22,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._deprecation import deprecated_alias, renamed_keyword
 from .._registry import implements
 from .._validation import as_float_array, check_positive, check_range
-from . import _common
+from . import _common, _kernels as _k
 from .airfoils import check_airfoil
 from ..constants import AIR_DENSITY
-from ._common import StreamtubeResult
+from ._common import StreamtubeResult, deprecated_keyword
 
 __all__ = ["streamtube_momentum_force", "streamtube_blade_force", "blade_pass_force_estimate",
            "streamtube_induction_term", "multiple_streamtube", "tube_azimuths",
@@ -49,10 +48,10 @@ def tube_azimuths(n_tubes=DEFAULT_N_TUBES):
 
 
 @implements("3.175", "Momentum force per unit height on one stream tube",
-            r"\Delta\tilde F_D = R\cos(\varphi)\,\Delta\varphi\,\rho\,2a(1-a)U^2")
-@renamed_keyword("density", "air_density")
+            r"\Delta\tilde F_D = R\cos(\varphi)\,\Delta\varphi\,\rho\,2a(1-a)U^2",
+            kernel=_k.streamtube_momentum_force)
 def streamtube_momentum_force(azimuth, delta_azimuth, radius, wind_speed, a,
-                              air_density=AIR_DENSITY):
+                              air_density=AIR_DENSITY, **deprecated):
     r"""Momentum-theory force per unit height on the stream tube at azimuth φ, Eq. (3.175).
 
     .. math:: \Delta\tilde F_D = R\,|\cos\varphi|\,\Delta\varphi\;\rho\,2a(1-a)U^2
@@ -84,23 +83,23 @@ def streamtube_momentum_force(azimuth, delta_azimuth, radius, wind_speed, a,
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = check_positive("air_density", air_density)
-    return _ret(r * np.abs(np.cos(phi)) * dphi * rho * 2.0 * a * (1.0 - a) * u**2)
+    rho = _air_density(deprecated, "streamtube_momentum_force", air_density)
+    return _ret(_k.streamtube_momentum_force(phi, dphi, r, u, a, rho))
 
 
-def _pass_force(phi, u, lam, a, chord, airfoil, rho):
-    """½ρU_rel²cC_l cos(φ+α) [N/m per unit azimuth] for one blade at φ."""
-    al = _common.alpha(phi, lam, a)
-    cl, _ = _common.coefficients(airfoil, al)
-    return 0.5 * rho * u**2 * _common.w2(phi, lam, a) * chord * cl * np.cos(phi + al)
+def _air_density(deprecated, func, air_density):
+    """ρ, checked; ``density=`` is its deprecated spelling (CHANGELOG.md)."""
+    rho = deprecated_keyword(deprecated, func, "density", "air_density", air_density,
+                             AIR_DENSITY)
+    return check_positive("air_density", rho)
 
 
 @implements("3.176", "Blade-element force on one stream tube, two blade passes per revolution",
             r"\Delta\tilde F_D = 2\,\frac{B}{2\pi}\int_{\varphi}^{\varphi+\Delta\varphi}"
-            r"\frac{1}{2}\rho U_{rel}^2 c\,C_l\cos(\varphi+\alpha)\,d\varphi")
-@renamed_keyword("density", "air_density")
+            r"\frac{1}{2}\rho U_{rel}^2 c\,C_l\cos(\varphi+\alpha)\,d\varphi",
+            kernel=_k.streamtube_blade_force)
 def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, chord, airfoil,
-                           air_density=AIR_DENSITY, n_gauss=8):
+                           air_density=AIR_DENSITY, n_gauss=8, **deprecated):
     r"""Mean blade force per unit height on one stream tube, Eq. (3.176).
 
     .. math:: \Delta\tilde F_D = 2\,\frac{B}{2\pi}\int_{\varphi}^{\varphi+\Delta\varphi}
@@ -142,22 +141,19 @@ def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, c
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     b = float(check_positive("blades", blades))
     c = float(check_positive("chord", chord))
-    rho = float(check_positive("air_density", air_density))
+    rho = float(_air_density(deprecated, "streamtube_blade_force", air_density))
     check_airfoil(airfoil)
-    x, w = np.polynomial.legendre.leggauss(_common.check_count("n_gauss", n_gauss, 1))
-    phi, u, lam, a = (v[..., None] for v in np.broadcast_arrays(phi, u, lam, a))
-    nodes = phi + 0.5 * dphi * (x + 1.0)
-    integral = 0.5 * dphi * np.sum(w * _pass_force(nodes, u, lam, a, c, airfoil, rho), axis=-1)
-    return _ret(2.0 * b / (2.0 * np.pi) * integral)
+    n = _common.check_count("n_gauss", n_gauss, 1)
+    return _ret(_k.streamtube_blade_force(phi, dphi, u, lam, a, b, c, airfoil, rho, n))
 
 
 @implements("3.177", "One-point estimate of the blade-element integral over a stream tube",
             r"\int_{\varphi}^{\varphi+\Delta\varphi}\frac{1}{2}\rho U_{rel}^2 c\,C_l"
             r"\cos(\varphi+\alpha)\,d\varphi \approx \frac{1}{2}\rho U_{rel}^2 c\,C_l"
-            r"\cos(\varphi+\alpha)\,\Delta\varphi")
-@renamed_keyword("density", "air_density")
+            r"\cos(\varphi+\alpha)\,\Delta\varphi",
+            kernel=_k.blade_pass_force_estimate)
 def blade_pass_force_estimate(azimuth, delta_azimuth, wind_speed, tsr, a, chord, airfoil,
-                              air_density=AIR_DENSITY):
+                              air_density=AIR_DENSITY, **deprecated):
     r"""The integrand of (3.176) at φ times Δφ, Eq. (3.177).
 
     .. math:: \int_\varphi^{\varphi+\Delta\varphi}\frac12\rho U_{rel}^2 c\,C_l
@@ -175,44 +171,15 @@ def blade_pass_force_estimate(azimuth, delta_azimuth, wind_speed, tsr, a, chord,
     lam = check_positive("tsr", tsr)
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     c = check_positive("chord", chord)
-    rho = check_positive("air_density", air_density)
+    rho = _air_density(deprecated, "blade_pass_force_estimate", air_density)
     check_airfoil(airfoil)
-    return _ret(_pass_force(phi, u, lam, a, c, airfoil, rho) * dphi)
-
-
-def _induction_term(phi, lam, a, sigma, airfoil):
-    """Right side of (3.178).
-
-    With s = λ + (1−a) sin φ, n = (1−a) cos φ and r = U_rel/U, cos(φ + α) = λ cos φ / r, so
-    (U_rel/U)² C_l cos(φ + α)/|cos φ| = r C_l λ sign(cos φ).
-    """
-    s = lam + (1.0 - a) * np.sin(phi)
-    n = (1.0 - a) * np.cos(phi)
-    cl = _common.lift(airfoil, np.arctan2(n, s))
-    return sigma / (4.0 * np.pi) * np.sqrt(s * s + n * n) * cl * lam * np.sign(np.cos(phi))
-
-
-def _tube_residual_factory(phi, lam, sigma, airfoil):
-    """Residual a(1−a) − mean of (3.178) at the two crossings φ and π − φ (cos φ > 0)."""
-    sin_phi, cos_phi = np.sin(phi), np.cos(phi)
-    k = sigma / (4.0 * np.pi) * lam
-
-    def residual(a):
-        s = lam + (1.0 - a) * sin_phi
-        n = (1.0 - a) * cos_phi
-        r = np.sqrt(s * s + n * n)
-        # downwind crossing φ: α = atan2(n, s); upwind crossing π − φ: atan2(−n, s), and there
-        # sign(cos) = −1
-        cl_down = _common.lift(airfoil, np.arctan2(n, s))
-        cl_up = _common.lift(airfoil, np.arctan2(-n, s))
-        return a * (1.0 - a) - 0.5 * k * r * (cl_down - cl_up)
-
-    return residual
+    return _ret(_k.blade_pass_force_estimate(phi, dphi, u, lam, a, c, airfoil, rho))
 
 
 @implements("3.178", "Momentum balance of one stream tube (multiple stream tube theory)",
             r"a(1-a) = \frac{1}{4\pi}\frac{Bc}{R}\left(\frac{U_{rel}}{U}\right)^2 C_l"
-            r"\frac{\cos(\varphi+\alpha)}{\cos\varphi}")
+            r"\frac{\cos(\varphi+\alpha)}{\cos\varphi}",
+            kernel=_k.streamtube_induction_term)
 def streamtube_induction_term(azimuth, tsr, a, solidity, airfoil):
     r"""Right side of the stream tube balance (3.178); equals a(1−a) at a solution.
 
@@ -249,10 +216,10 @@ def streamtube_induction_term(azimuth, tsr, a, solidity, airfoil):
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     sigma = float(check_positive("solidity", solidity))
     check_airfoil(airfoil)
-    return _ret(_induction_term(phi, lam, a, sigma, airfoil))
+    return _ret(_k.streamtube_induction_term(phi, lam, a, sigma, airfoil))
 
 
-def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, errors="raise"):
+def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, errors="flag"):
     r"""Solve the multiple stream tube model (3.178) for every tube and tip speed ratio.
 
     The tubes are centred at φ_i in (−π/2, π/2) with equal azimuth width Δφ = π/n_tubes.  In each
@@ -262,13 +229,16 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
 
     where T is the right side of (3.178) at each of the two crossings (equal for a symmetric
     airfoil), found by a scan and bisection on all tubes and λ at once (where stall gives more
-    than one root, the smallest a).  The power coefficient
-    on 2RH is (3.164) with each crossing at its tube's induction factor, summed with the same
-    one-point rule:
+    than one root, the smallest a).  The crossings φ_i and π − φ_i are 2·n_tubes equally spaced
+    azimuths, so the power coefficient on 2RH is (3.164) on those nodes, each crossing at its
+    tube's induction factor:
 
     .. math:: C_P = \frac{\lambda}{4\pi}\frac{Bc}{R}\sum_i \Delta\varphi
               \left[g(\varphi_i, a_i) + g(\pi - \varphi_i, a_i)\right],\qquad
               g = \left(\frac{U_{rel}}{U}\right)^2 (C_l\sin\alpha - C_d\cos\alpha).
+
+    The thrust coefficient on 2RH is the momentum force (3.175) summed over the tubes, over
+    ½ρ(2RH)U².
 
     Parameters
     ----------
@@ -279,15 +249,16 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
     airfoil : object with ``cl(alpha_deg)``, ``cd(alpha_deg)``
     n_tubes : int, default 36
         Number of stream tubes across the rotor (≥ 2).
-    errors : {"raise", "flag"}
-        At a λ where some tube has no solution 0 ≤ a < 1/2: raise
-        :class:`~wecode.vawt.NoMomentumSolutionError` (default) or flag it in ``converged``.
+    errors : {"flag", "raise"}
+        At a λ where some tube has no solution 0 ≤ a < 1/2: flag it in ``converged`` with NaN
+        (default, as every sweep of the package) or raise
+        :class:`~wecode.vawt.NoMomentumSolutionError`.
 
     Returns
     -------
     StreamtubeResult
-        ``a`` of shape ``(n_tubes,) + tsr.shape``, ``cp`` of the shape of ``tsr``, ``azimuth``
-        the tube centres.
+        ``a`` of shape ``(n_tubes,) + tsr.shape``; ``cp``, ``ct`` and ``converged`` of the shape
+        of ``tsr``; ``azimuth`` the tube centres.
 
     Warns
     -----
@@ -297,10 +268,19 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
     """
     lam, sigma = _common.streamtube_inputs(tsr, solidity, airfoil, errors)
     phi, dphi = tube_azimuths(n_tubes)
-    phi_b = phi.reshape(phi.shape + (1,) * lam.ndim)
+    n = phi.size
+    # both crossings of every tube, downwind φ_i then upwind π − φ_i, on the first axis
+    crossings = np.concatenate([phi, np.pi - phi]).reshape((2 * n,) + (1,) * lam.ndim)
 
-    residual = _tube_residual_factory(phi_b, lam, sigma, airfoil)
-    shape = phi_b.shape[:1] + lam.shape
+    tube_axis = -1 - lam.ndim   # the root search may put a scan axis in front
+
+    def residual(a):
+        t = _k.streamtube_induction_term(crossings, lam, np.concatenate([a, a], axis=tube_axis),
+                                         sigma, airfoil)
+        down, up = np.split(t, 2, axis=tube_axis)
+        return a * (1.0 - a) - 0.5 * (down + up)
+
+    shape = (n,) + lam.shape
     a, found = _common.first_root(residual, np.zeros(shape), np.full(shape, 0.5))
     found = found & (a < 0.5)
     ok = np.all(found, axis=0)
@@ -309,14 +289,17 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
     if ok.any():
         a_ok = a[:, ok]
         lam_ok = lam[ok]
-        g = (_common.tangential_integrand(phi[:, None], lam_ok, a_ok, airfoil)
-             + _common.tangential_integrand(np.pi - phi[:, None], lam_ok, a_ok, airfoil))
-        cp[ok] = lam_ok * sigma / (4.0 * np.pi) * dphi * np.sum(g, axis=0)
+        # (3.164) on the 2n crossings (last axis), each at its tube's a
+        cp[ok] = _k.single_streamtube_power_coefficient(
+            lam_ok[:, None], np.concatenate([a_ok, a_ok]).T, sigma, airfoil,
+            np.concatenate([phi, np.pi - phi]))
         if getattr(airfoil, "alpha_deg", None) is not None:
             # largest |α| over the tubes' crossings, at each tube's own a
-            s = lam_ok + (1.0 - a_ok) * np.sin(phi)[:, None]
-            n = (1.0 - a_ok) * np.cos(phi)[:, None]
-            _common.warn_if_table_too_narrow(airfoil, np.max(np.abs(np.arctan2(n, s)), axis=0),
-                                             lam_ok, "multiple_streamtube")
-    result = StreamtubeResult("multiple", lam, sigma, a, cp, ok, azimuth=phi)
+            alpha = _k.angle_of_attack(phi[:, None], lam_ok, a_ok)
+            _common.warn_if_table_too_narrow(airfoil, np.max(np.abs(alpha), axis=0), lam_ok,
+                                             "multiple_streamtube")
+    # (3.175) summed over the tubes, on ½ρ(2R)U² with ρ = R = U = 1 (so that ½ρ(2R)U² = 1)
+    phi_b = phi.reshape((n,) + (1,) * lam.ndim)
+    ct = np.sum(_k.streamtube_momentum_force(phi_b, dphi, 1.0, 1.0, a, 1.0), axis=0)
+    result = StreamtubeResult("multiple", lam, sigma, a, cp, ct, ok, azimuth=phi)
     return _common.report_unconverged(result, errors, "exists in every stream tube")

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import pathlib
+import warnings
 
 import numpy as np
 
@@ -34,8 +35,15 @@ class SandiaDarrieus:
     height: float            #: rotor height H [m]
     chord: float             #: blade chord c [m]
     blades: int              #: number of blades B
-    rpm: float               #: rotor speed [rpm]
+    rotor_speed_rpm: float   #: rotor speed [rpm]
     source: str              #: where the data come from
+
+    @property
+    def rpm(self) -> float:
+        """Deprecated: the rotor speed [rpm], now :attr:`rotor_speed_rpm`."""
+        warnings.warn("SandiaDarrieus.rpm is deprecated; use rotor_speed_rpm",
+                      DeprecationWarning, stacklevel=2)
+        return self.rotor_speed_rpm
 
     @property
     def solidity(self) -> float:
@@ -46,7 +54,7 @@ class SandiaDarrieus:
 #: Assumed stand-in for the NACA 0015 section at Re ≈ 3×10⁵ (not measured data): thin-airfoil
 #: lift slope 2π per radian, C_d,0 = 0.02 and an abrupt stall at 12°.  Parameters for
 #: :class:`wecode.vawt.SymmetricLinearAirfoil`.
-NACA0015_STAND_IN = {"cl_alpha_per_rad": 2 * np.pi, "cd0": 0.02, "stall_deg": 12.0}
+NACA0015_STAND_IN = {"cl_alpha_per_rad": 2 * np.pi, "cd0": 0.02, "alpha_stall_deg": 12.0}
 
 
 def sandia_5m_darrieus(exclude_last: bool = False) -> SandiaDarrieus:
@@ -66,7 +74,7 @@ def sandia_5m_darrieus(exclude_last: bool = False) -> SandiaDarrieus:
         table = table[:-1]
     return SandiaDarrieus(
         tsr=table[:, 0], cp=table[:, 1], radius=2.5, height=5.1, chord=0.1524, blades=3,
-        rpm=150.0,
+        rotor_speed_rpm=150.0,
         source="sandialabs/OWENSAero.jl examples/SNL5m/data/steady/SNL5m_CP_150RPM_0015.txt "
                "@ 55c15857f6523ff009601d9984bd159309b4236c")
 

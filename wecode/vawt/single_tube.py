@@ -22,12 +22,12 @@ import dataclasses
 
 import numpy as np
 
-from .._deprecation import deprecated_alias, renamed_keyword
+from .._deprecation import deprecated_alias
 from .._registry import implements
 from ..constants import AIR_DENSITY
 from .._validation import as_float_array, check_nonnegative, check_positive, check_range
-from . import _common
-from ._common import NoMomentumSolutionError, StreamtubeResult
+from . import _common, _kernels as _k
+from ._common import NoMomentumSolutionError, StreamtubeResult, deprecated_keyword
 from .airfoils import check_airfoil
 
 __all__ = ["relative_velocity", "relative_velocity_ratio", "relative_velocity_ratio_high_tsr",
@@ -55,7 +55,8 @@ def _kinematic_inputs(azimuth, tsr, a):
 
 # --------------------------------------------------------------------------- kinematics
 @implements("3.146", "Velocity relative to the blade of a straight-blade VAWT",
-            r"U_{rel}^2 = \{\Omega R + (1-a)U\sin\varphi\}^2 + \{(1-a)U\cos\varphi\}^2")
+            r"U_{rel}^2 = \{\Omega R + (1-a)U\sin\varphi\}^2 + \{(1-a)U\cos\varphi\}^2",
+            kernel=_k.relative_velocity)
 def relative_velocity(azimuth, blade_speed, wind_speed, a):
     r"""Speed of the air relative to the blade, Eq. (3.146).
 
@@ -81,13 +82,12 @@ def relative_velocity(azimuth, blade_speed, wind_speed, a):
     omega_r = check_positive("blade_speed", blade_speed)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
-    tangential = omega_r + (1.0 - a) * u * np.sin(phi)
-    normal = (1.0 - a) * u * np.cos(phi)
-    return _ret(np.sqrt(tangential**2 + normal**2))
+    return _ret(_k.relative_velocity(phi, omega_r, u, a))
 
 
 @implements("3.147", "Relative velocity ratio U_rel/U around the circle",
-            r"\frac{U_{rel}}{U} = \sqrt{\{\lambda + (1-a)\sin\varphi\}^2 + \{(1-a)\cos\varphi\}^2}")
+            r"\frac{U_{rel}}{U} = \sqrt{\{\lambda + (1-a)\sin\varphi\}^2 + \{(1-a)\cos\varphi\}^2}",
+            kernel=_k.relative_velocity_ratio)
 def relative_velocity_ratio(azimuth, tsr, a):
     r"""Relative velocity over wind speed, Eq. (3.147).
 
@@ -108,11 +108,12 @@ def relative_velocity_ratio(azimuth, tsr, a):
         U_rel/U [-].
     """
     phi, lam, a = _kinematic_inputs(azimuth, tsr, a)
-    return _ret(np.sqrt(_common.w2(phi, lam, a)))
+    return _ret(_k.relative_velocity_ratio(phi, lam, a))
 
 
 @implements("3.148", "Relative velocity ratio at high tip speed ratio",
-            r"\frac{U_{rel}}{U} \approx \lambda + (1-a)\sin\varphi")
+            r"\frac{U_{rel}}{U} \approx \lambda + (1-a)\sin\varphi",
+            kernel=_k.relative_velocity_ratio_high_tsr)
 def relative_velocity_ratio_high_tsr(azimuth, tsr, a):
     r"""High-λ approximation of U_rel/U, Eq. (3.148): :math:`U_{rel}/U \approx \lambda + (1-a)\sin\varphi`.
 
@@ -121,11 +122,12 @@ def relative_velocity_ratio_high_tsr(azimuth, tsr, a):
     parameters as :func:`relative_velocity_ratio`.
     """
     phi, lam, a = _kinematic_inputs(azimuth, tsr, a)
-    return _ret(lam + (1.0 - a) * np.sin(phi))
+    return _ret(_k.relative_velocity_ratio_high_tsr(phi, lam, a))
 
 
 @implements("3.149", "Angle of attack of the straight blade (chord tangent to the circle)",
-            r"\alpha = \tan^{-1}\left[\frac{(1-a)\cos\varphi}{\lambda + (1-a)\sin\varphi}\right]")
+            r"\alpha = \tan^{-1}\left[\frac{(1-a)\cos\varphi}{\lambda + (1-a)\sin\varphi}\right]",
+            kernel=_k.angle_of_attack)
 def angle_of_attack(azimuth, tsr, a):
     r"""Angle of attack around the circle, Eq. (3.149).
 
@@ -146,11 +148,12 @@ def angle_of_attack(azimuth, tsr, a):
         α [rad], in (−π, π].
     """
     phi, lam, a = _kinematic_inputs(azimuth, tsr, a)
-    return _ret(_common.alpha(phi, lam, a))
+    return _ret(_k.angle_of_attack(phi, lam, a))
 
 
 @implements("3.150", "Angle of attack at high tip speed ratio",
-            r"\alpha \approx \frac{(1-a)\cos\varphi}{\lambda}")
+            r"\alpha \approx \frac{(1-a)\cos\varphi}{\lambda}",
+            kernel=_k.angle_of_attack_high_tsr)
 def angle_of_attack_high_tsr(azimuth, tsr, a):
     r"""High-λ, small-angle approximation of the angle of attack, Eq. (3.150).
 
@@ -159,12 +162,13 @@ def angle_of_attack_high_tsr(azimuth, tsr, a):
     Same parameters as :func:`angle_of_attack`; returns α [rad].
     """
     phi, lam, a = _kinematic_inputs(azimuth, tsr, a)
-    return _ret((1.0 - a) * np.cos(phi) / lam)
+    return _ret(_k.angle_of_attack_high_tsr(phi, lam, a))
 
 
 # --------------------------------------------------------------------------- momentum
 @implements("3.151", "Velocity change from far upstream to the far wake",
-            r"\Delta U = U - U(1-2a) = 2aU")
+            r"\Delta U = U - U(1-2a) = 2aU",
+            kernel=_k.velocity_change)
 def velocity_change(wind_speed, a):
     r"""Velocity change across the stream tube, Eq. (3.151): :math:`\Delta U = U - U(1-2a)`.
 
@@ -182,11 +186,12 @@ def velocity_change(wind_speed, a):
     """
     u = check_positive("wind_speed", wind_speed)
     a = as_float_array("a", a)
-    return _ret(u - u * (1.0 - 2.0 * a))
+    return _ret(_k.velocity_change(u, a))
 
 
 @implements("3.152", "Streamwise force per unit height from the momentum change",
-            r"\tilde F_D = \dot{\tilde m}\,\Delta U")
+            r"\tilde F_D = \dot{\tilde m}\,\Delta U",
+            kernel=_k.streamwise_force_from_momentum)
 def streamwise_force_from_momentum(mass_flow, velocity_change):
     r"""Force per unit height in the wind direction, Eq. (3.152): :math:`\tilde F_D = \dot{\tilde m}\Delta U`.
 
@@ -204,13 +209,13 @@ def streamwise_force_from_momentum(mass_flow, velocity_change):
     """
     mdot = check_nonnegative("mass_flow", mass_flow)
     du = as_float_array("velocity_change", velocity_change)
-    return _ret(mdot * du)
+    return _ret(_k.streamwise_force_from_momentum(mdot, du))
 
 
 @implements("3.153", "Mass flow rate per unit height through the rotor",
-            r"\dot{\tilde m} = \rho\,2R\,U(1-a)")
-@renamed_keyword("density", "air_density")
-def mass_flow_per_height(radius, wind_speed, a, air_density=AIR_DENSITY):
+            r"\dot{\tilde m} = \rho\,2R\,U(1-a)",
+            kernel=_k.mass_flow_per_height)
+def mass_flow_per_height(radius, wind_speed, a, air_density=AIR_DENSITY, **deprecated):
     r"""Mass flow per unit height through the rotor's width 2R, Eq. (3.153).
 
     .. math:: \dot{\tilde m} = \rho\,2R\,U(1-a)
@@ -234,14 +239,14 @@ def mass_flow_per_height(radius, wind_speed, a, air_density=AIR_DENSITY):
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = check_positive("air_density", air_density)
-    return _ret(rho * 2.0 * r * u * (1.0 - a))
+    rho = _air_density(deprecated, "mass_flow_per_height", air_density)
+    return _ret(_k.mass_flow_per_height(r, u, a, rho))
 
 
 @implements("3.154", "Streamwise force per unit height from momentum theory",
-            r"\tilde F_D = 4R\rho\,a(1-a)U^2")
-@renamed_keyword("density", "air_density")
-def momentum_streamwise_force(radius, wind_speed, a, air_density=AIR_DENSITY):
+            r"\tilde F_D = 4R\rho\,a(1-a)U^2",
+            kernel=_k.momentum_streamwise_force)
+def momentum_streamwise_force(radius, wind_speed, a, air_density=AIR_DENSITY, **deprecated):
     r"""Momentum-theory force per unit height on the rotor, Eq. (3.154).
 
     .. math:: \tilde F_D = 4R\rho\,a(1-a)U^2
@@ -251,20 +256,15 @@ def momentum_streamwise_force(radius, wind_speed, a, air_density=AIR_DENSITY):
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = check_positive("air_density", air_density)
-    return _ret(4.0 * r * rho * a * (1.0 - a) * u**2)
+    rho = _air_density(deprecated, "momentum_streamwise_force", air_density)
+    return _ret(_k.momentum_streamwise_force(r, u, a, rho))
 
 
-def _mean_over_revolution(values):
-    """Mean over the last (azimuth) axis: the periodic trapezoidal rule for (1/2π)∫₀^{2π} dφ."""
-    return np.mean(values, axis=-1)
-
-
-def _thrust_integrand(phi, lam, a, airfoil):
-    """(U_rel/U)² C_l cos(α + φ): the lift's share in the wind direction."""
-    al = _common.alpha(phi, lam, a)
-    cl = _common.lift(airfoil, al)
-    return _common.w2(phi, lam, a) * cl * np.cos(al + phi)
+def _air_density(deprecated, func, air_density):
+    """ρ, checked; ``density=`` is its deprecated spelling (CHANGELOG.md)."""
+    rho = deprecated_keyword(deprecated, func, "density", "air_density", air_density,
+                             AIR_DENSITY)
+    return check_positive("air_density", rho)
 
 
 def _prepare(tsr, a, airfoil, n_azimuth):
@@ -279,10 +279,11 @@ def _prepare(tsr, a, airfoil, n_azimuth):
 @implements("3.155", "Streamwise force per unit height from blade element theory, averaged "
             "over a revolution",
             r"\tilde F_D = \frac{B}{2\pi}\int_0^{2\pi}\frac{1}{2}\rho U_{rel}^2 c\,C_l"
-            r"\cos(\alpha+\varphi)\,d\varphi")
-@renamed_keyword("density", "air_density")
+            r"\cos(\alpha+\varphi)\,d\varphi",
+            kernel=_k.blade_element_streamwise_force)
 def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
-                                   air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH):
+                                   air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH,
+                                   **deprecated):
     r"""Blade-element force per unit height in the wind direction, Eq. (3.155).
 
     .. math:: \tilde F_D = \frac{B}{2\pi}\int_0^{2\pi}\frac12\rho U_{rel}^2 c\,C_l
@@ -316,15 +317,15 @@ def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
     u = check_positive("wind_speed", wind_speed)
     b = check_positive("blades", blades)
     c = check_positive("chord", chord)
-    rho = check_positive("air_density", air_density)
+    rho = _air_density(deprecated, "blade_element_streamwise_force", air_density)
     lam, a, phi = _prepare(tsr, a, airfoil, n_azimuth)
-    mean = _mean_over_revolution(_thrust_integrand(phi, lam, a, airfoil))
-    return _ret(b * 0.5 * rho * u**2 * c * mean)
+    return _ret(_k.blade_element_streamwise_force(u, lam, a, b, c, airfoil, rho, phi))
 
 
 @implements("3.156", "Momentum balance of the single stream tube",
             r"a(1-a) = \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}"
-            r"\left(\frac{U_{rel}}{U}\right)^2 C_l\cos(\alpha+\varphi)\,d\varphi")
+            r"\left(\frac{U_{rel}}{U}\right)^2 C_l\cos(\alpha+\varphi)\,d\varphi",
+            kernel=_k.blade_element_induction_term)
 def blade_element_induction_term(tsr, a, solidity, airfoil, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Right side of the single stream tube balance (3.156); equals a(1−a) at a solution.
 
@@ -349,31 +350,14 @@ def blade_element_induction_term(tsr, a, solidity, airfoil, n_azimuth=DEFAULT_N_
     """
     sigma = check_positive("solidity", solidity)
     lam, a, phi = _prepare(tsr, a, airfoil, n_azimuth)
-    return _ret(sigma / 8.0 * _mean_over_revolution(_thrust_integrand(phi, lam, a, airfoil)))
-
-
-def _induction_from_y(y, sigma, airfoil, phi, sin_phi=None, cos_phi=None, cos2_phi=None):
-    """(3.157) without validation; y has a trailing axis of length 1.
-
-    With sin α = cos φ/r and cos α = (y + sin φ)/r, r² = (y + sin φ)² + cos² φ, the integrand
-    r² C_l cos(φ + α) is r C_l {cos φ (y + sin φ) − sin φ cos φ} = r C_l y cos φ.
-    """
-    sin_phi = np.sin(phi) if sin_phi is None else sin_phi
-    cos_phi = np.cos(phi) if cos_phi is None else cos_phi
-    cos2_phi = cos_phi * cos_phi if cos2_phi is None else cos2_phi
-    s = y + sin_phi
-    r = s * s
-    r += cos2_phi
-    np.sqrt(r, out=r)
-    r *= _common.lift_inplace(airfoil, np.arctan2(cos_phi, s))
-    integral = (r @ cos_phi) * (y[..., 0] / phi.size)   # mean over the revolution
-    return 1.0 - 1.0 / (1.0 + sigma / 8.0 * integral)
+    return _ret(_k.blade_element_induction_term(lam, a, sigma, airfoil, phi))
 
 
 @implements("3.157", "Induction factor from y = λ/(1-a) (the book's iteration variable)",
             r"\frac{1}{1-a} = 1 + \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}"
             r"\left\{(y+\sin\varphi)^2+\cos^2\varphi\right\}C_l\cos\left\{\varphi+"
-            r"\tan^{-1}\left[\frac{\cos\varphi}{y+\sin\varphi}\right]\right\}d\varphi")
+            r"\tan^{-1}\left[\frac{\cos\varphi}{y+\sin\varphi}\right]\right\}d\varphi",
+            kernel=_k.induction_from_y)
 def induction_from_y(y, solidity, airfoil, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Induction factor a for a given y = λ/(1−a), Eq. (3.157).
 
@@ -403,10 +387,11 @@ def induction_from_y(y, solidity, airfoil, n_azimuth=DEFAULT_N_AZIMUTH):
     sigma = float(check_positive("solidity", solidity))
     check_airfoil(airfoil)
     phi = _common.periodic_azimuth(_common.check_count("n_azimuth", n_azimuth, 8))
-    return _ret(_induction_from_y(y[..., None], sigma, airfoil, phi))
+    return _ret(_k.induction_from_y(y, sigma, airfoil, phi))
 
 
-@implements("3.158", "Tip speed ratio from y and a", r"\lambda = y(1-a)")
+@implements("3.158", "Tip speed ratio from y and a", r"\lambda = y(1-a)",
+            kernel=_k.tsr_from_y)
 def tsr_from_y(y, a):
     r"""Tip speed ratio that belongs to y and a, Eq. (3.158): :math:`\lambda = y(1-a)`.
 
@@ -424,12 +409,13 @@ def tsr_from_y(y, a):
     """
     y = check_positive("y", y)
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
-    return _ret(y * (1.0 - a))
+    return _ret(_k.tsr_from_y(y, a))
 
 
 # --------------------------------------------------------------------------- power
 @implements("3.159", "Power as rotor speed times the torque averaged over a revolution",
-            r"P = \Omega\frac{1}{2\pi}\int_0^{2\pi} Q\,d\varphi")
+            r"P = \Omega\frac{1}{2\pi}\int_0^{2\pi} Q\,d\varphi",
+            kernel=_k.mean_power)
 def mean_power(rotor_speed, torque):
     r"""Mean power over a revolution, Eq. (3.159): :math:`P = \Omega\frac{1}{2\pi}\int_0^{2\pi}Q\,\mathrm{d}\varphi`.
 
@@ -450,13 +436,14 @@ def mean_power(rotor_speed, torque):
     q = as_float_array("torque", torque)
     if q.ndim == 0 or q.shape[-1] < 2:
         raise ValueError("torque must hold at least 2 samples over the revolution (last axis)")
-    return _ret(omega * np.mean(q, axis=-1))
+    return _ret(_k.mean_power(omega, q))
 
 
 @implements("3.160", "Tangential (chordwise) force per unit length of blade",
-            r"\tilde F_T = \frac{1}{2}\rho U_{rel}^2 c\,(C_l\sin\alpha - C_d\cos\alpha)")
-@renamed_keyword("density", "air_density")
-def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_density=AIR_DENSITY):
+            r"\tilde F_T = \frac{1}{2}\rho U_{rel}^2 c\,(C_l\sin\alpha - C_d\cos\alpha)",
+            kernel=_k.tangential_force_per_length)
+def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_density=AIR_DENSITY,
+                                **deprecated):
     r"""Driving force per unit blade length, Eq. (3.160).
 
     .. math:: \tilde F_T = \frac12\rho U_{rel}^2 c\,(C_l\sin\alpha - C_d\cos\alpha)
@@ -484,13 +471,14 @@ def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_densit
     al = as_float_array("alpha", alpha)
     cl = as_float_array("cl", cl)
     cd = as_float_array("cd", cd)
-    rho = check_positive("air_density", air_density)
-    return _ret(0.5 * rho * w**2 * c * (cl * np.sin(al) - cd * np.cos(al)))
+    rho = _air_density(deprecated, "tangential_force_per_length", air_density)
+    return _ret(_k.tangential_force_per_length(w, c, al, cl, cd, rho))
 
 
 @implements("3.161", "Rotor torque from the tangential force of B blades of height H "
             "(corrected: the radius is missing in the print)",
-            r"Q = B\,R\,H\,\tilde F_T")
+            r"Q = B\,R\,H\,\tilde F_T",
+            kernel=_k.torque_from_tangential_force)
 def torque_from_tangential_force(tangential_force, radius, height, blades):
     r"""Torque of B straight blades of height H at radius R, Eq. (3.161) corrected.
 
@@ -520,15 +508,15 @@ def torque_from_tangential_force(tangential_force, radius, height, blades):
     r = check_positive("radius", radius)
     h = check_positive("height", height)
     b = check_positive("blades", blades)
-    return _ret(b * r * h * ft)
+    return _ret(_k.torque_from_tangential_force(ft, r, h, b))
 
 
 @implements("3.162", "Rotor power averaged over one revolution",
             r"P = \Omega R H\frac{Bc}{2\pi}\int_0^{2\pi}\frac{1}{2}\rho U_{rel}^2"
-            r"(C_l\sin\alpha - C_d\cos\alpha)\,d\varphi")
-@renamed_keyword("density", "air_density")
+            r"(C_l\sin\alpha - C_d\cos\alpha)\,d\varphi",
+            kernel=_k.straight_blade_power)
 def straight_blade_power(rotor_speed, radius, height, blades, chord, wind_speed, a, airfoil,
-                air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH):
+                         air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH, **deprecated):
     r"""Power of a straight-blade rotor with a uniform induction factor, Eq. (3.162).
 
     .. math:: P = \Omega R H\frac{Bc}{2\pi}\int_0^{2\pi}\frac12\rho U_{rel}^2
@@ -563,16 +551,16 @@ def straight_blade_power(rotor_speed, radius, height, blades, chord, wind_speed,
     b = check_positive("blades", blades)
     c = check_positive("chord", chord)
     u = check_positive("wind_speed", wind_speed)
-    rho = check_positive("air_density", air_density)
-    lam, a, phi = _prepare(omega * r / u, a, airfoil, n_azimuth)
-    mean = _mean_over_revolution(_common.tangential_integrand(phi, lam, a, airfoil))
-    return _ret(omega * r * h * b * c * 0.5 * rho * u**2 * mean)
+    rho = _air_density(deprecated, "straight_blade_power", air_density)
+    _, a, phi = _prepare(omega * r / u, a, airfoil, n_azimuth)
+    return _ret(_k.straight_blade_power(omega, r, h, b, c, u, a[..., 0], airfoil, rho, phi))
 
 
 @implements("3.163", "Power coefficient on the projected area 2RH",
-            r"C_P = \frac{P}{\frac{1}{2}\rho\,2RH\,U^3}")
-@renamed_keyword("density", "air_density")
-def power_coefficient_from_power(power, radius, height, wind_speed, air_density=AIR_DENSITY):
+            r"C_P = \frac{P}{\frac{1}{2}\rho\,2RH\,U^3}",
+            kernel=_k.power_coefficient_from_power)
+def power_coefficient_from_power(power, radius, height, wind_speed, air_density=AIR_DENSITY,
+                                 **deprecated):
     r"""Power coefficient on the projected (frontal) area 2RH, Eq. (3.163).
 
     .. math:: C_P = \frac{P}{\frac12\rho\,2RH\,U^3}
@@ -596,13 +584,14 @@ def power_coefficient_from_power(power, radius, height, wind_speed, air_density=
     r = check_positive("radius", radius)
     h = check_positive("height", height)
     u = check_positive("wind_speed", wind_speed)
-    rho = check_positive("air_density", air_density)
-    return _ret(p / (0.5 * rho * 2.0 * r * h * u**3))
+    rho = _air_density(deprecated, "power_coefficient_from_power", air_density)
+    return _ret(_k.power_coefficient_from_power(p, r, h, u, rho))
 
 
 @implements("3.164", "Power coefficient of the single stream tube",
             r"C_P = \frac{\lambda}{4\pi}\frac{Bc}{R}\int_0^{2\pi}\left(\frac{U_{rel}}{U}\right)^2"
-            r"C_l\sin\alpha\left(1 - \frac{C_d}{C_l\tan\alpha}\right)d\varphi")
+            r"C_l\sin\alpha\left(1 - \frac{C_d}{C_l\tan\alpha}\right)d\varphi",
+            kernel=_k.single_streamtube_power_coefficient)
 def single_streamtube_power_coefficient(tsr, a, solidity, airfoil, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Power coefficient for a uniform induction factor, Eq. (3.164).
 
@@ -631,12 +620,11 @@ def single_streamtube_power_coefficient(tsr, a, solidity, airfoil, n_azimuth=DEF
     """
     sigma = check_positive("solidity", solidity)
     lam, a, phi = _prepare(tsr, a, airfoil, n_azimuth)
-    mean = _mean_over_revolution(_common.tangential_integrand(phi, lam, a, airfoil))
-    return _ret(lam[..., 0] * sigma / 2.0 * mean)
+    return _ret(_k.single_streamtube_power_coefficient(lam, a, sigma, airfoil, phi))
 
 
 # --------------------------------------------------------------------------- solver
-def single_streamtube(tsr, solidity, airfoil, *, n_azimuth=DEFAULT_N_AZIMUTH, errors="raise"):
+def single_streamtube(tsr, solidity, airfoil, *, n_azimuth=DEFAULT_N_AZIMUTH, errors="flag"):
     r"""Solve the single stream tube model (3.157)-(3.158) and (3.164) at every tip speed ratio.
 
     For each requested λ the book's variable y = λ/(1−a) is found in [λ, 2λ] (that is,
@@ -644,9 +632,10 @@ def single_streamtube(tsr, solidity, airfoil, *, n_azimuth=DEFAULT_N_AZIMUTH, er
 
     .. math:: r(y) = y\,\{1 - a(y)\} - \lambda ,
 
-    with a(y) from (3.157); the root is bracketed by a scan of the interval and refined by
-    bisection, for all λ at once.  C_P then follows from (3.164).  Near stall the balance can
-    have more than one root in the interval; the first one (the smallest a) is returned.
+    λ from (3.158) with a(y) from (3.157); the root is bracketed by a scan of the interval and
+    refined by bisection, for all λ at once.  C_P then follows from (3.164), and the thrust
+    coefficient from (3.154).  Near stall the balance can have more than one root in the
+    interval; the first one (the smallest a) is returned.
 
     Parameters
     ----------
@@ -659,14 +648,15 @@ def single_streamtube(tsr, solidity, airfoil, *, n_azimuth=DEFAULT_N_AZIMUTH, er
         the rotor sees (up to ±90° and beyond at low λ).
     n_azimuth : int, default 144
         Nodes of the periodic trapezoidal rule over the revolution.
-    errors : {"raise", "flag"}
-        What to do at a λ with no solution 0 ≤ a < 1/2: raise :class:`NoMomentumSolutionError`
-        (default), or return with ``converged`` False and NaN there.
+    errors : {"flag", "raise"}
+        What to do at a λ with no solution 0 ≤ a < 1/2: return with ``converged`` False and NaN
+        there (default, as every sweep of the package), or raise
+        :class:`NoMomentumSolutionError`.
 
     Returns
     -------
     StreamtubeResult
-        ``a`` and ``cp`` with the shape of ``tsr``.
+        ``a``, ``cp``, ``ct`` and ``converged`` with the shape of ``tsr``.
 
     Raises
     ------
@@ -682,25 +672,24 @@ def single_streamtube(tsr, solidity, airfoil, *, n_azimuth=DEFAULT_N_AZIMUTH, er
     lam, sigma = _common.streamtube_inputs(tsr, solidity, airfoil, errors)
     phi = _common.periodic_azimuth(_common.check_count("n_azimuth", n_azimuth, 8))
 
-    sin_phi, cos_phi = np.sin(phi), np.cos(phi)
-    cos2_phi = cos_phi * cos_phi
-
     def residual(y):
-        return y * (1.0 - _induction_from_y(y[..., None], sigma, airfoil, phi, sin_phi,
-                                             cos_phi, cos2_phi)) - lam
+        return _k.tsr_from_y(y, _k.induction_from_y(y, sigma, airfoil, phi)) - lam
 
     y, found = _common.first_root(residual, lam, 2.0 * lam)
-    a = np.where(found, 1.0 - lam / np.where(found, y, 1.0), np.nan)
-    found = found & (a < 0.5)
-    a = np.where(found, a, np.nan)
+    a = np.full(lam.shape, np.nan)
+    a[found] = _k.induction_from_y(y[found], sigma, airfoil, phi)
+    found &= a < 0.5
+    a[~found] = np.nan
     cp = np.full(lam.shape, np.nan)
     if found.any():
-        cp[found] = lam[found] * sigma / 2.0 * _mean_over_revolution(
-            _common.tangential_integrand(phi, lam[found][:, None], a[found][:, None], airfoil))
+        cp[found] = _k.single_streamtube_power_coefficient(
+            lam[found][:, None], a[found][:, None], sigma, airfoil, phi)
         _common.warn_if_table_too_narrow(
             airfoil, _common.largest_angle_of_attack(lam[found], a[found]), lam[found],
             "single_streamtube")
-    result = StreamtubeResult("single", lam, sigma, a, cp, found)
+    # (3.154) on ½ρ(2R)U², with ρ = R = U = 1 (so that ½ρ(2R)U² = 1): C_T = 4a(1−a)
+    ct = _k.momentum_streamwise_force(1.0, 1.0, a, 1.0)
+    result = StreamtubeResult("single", lam, sigma, a, cp, ct, found)
     return _common.report_unconverged(result, errors, "exists")
 
 
