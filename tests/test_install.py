@@ -118,8 +118,7 @@ def test_equation_renders_as_latex_in_a_notebook():
 
 # Registered functions still behind a deprecated-keyword wrapper of the previous release; the
 # list only shrinks (issue 20: no registered function is a wrapper).
-_STILL_WRAPPED = {"3.137", "3.153", "3.154", "3.155", "3.160", "3.162", "3.163", "3.165", "3.166",
-                  "3.167", "3.168", "3.169", "3.170", "3.172", "3.174", "3.175", "3.176", "3.177"}
+_STILL_WRAPPED = {"3.137"}
 
 
 def test_registered_functions_are_not_wrapped():

@@ -74,9 +74,9 @@ def test_multiple_streamtube_with_the_s809_table():
 
 def test_s809_heavily_loaded_tip_speed_ratios_are_reported():
     with pytest.raises(vawt.NoMomentumSolutionError):
-        vawt.single_streamtube(np.array([4.0, 8.0]), 0.2, S809)
+        vawt.single_streamtube(np.array([4.0, 8.0]), 0.2, S809, errors="raise")
     with pytest.raises(vawt.NoMomentumSolutionError):
-        vawt.multiple_streamtube(np.array([4.0, 8.0]), 0.2, S809)
+        vawt.multiple_streamtube(np.array([4.0, 8.0]), 0.2, S809, errors="raise")
 
 
 def test_closed_forms_refuse_the_asymmetric_table():
@@ -117,7 +117,7 @@ def test_closed_forms_take_a_symmetric_linear_airfoil_and_refuse_a_cambered_one(
     # the same numbers as the closed-form functions with the slope per radian
     np.testing.assert_allclose(perf.a, vawt.high_tsr_induction(LAM, SIGMA, 0.1 * 180 / np.pi))
     np.testing.assert_allclose(perf.cp, vawt.high_tsr_power_coefficient(
-        perf.a, LAM, SIGMA, 0.012))
+        LAM, perf.a, SIGMA, 0.012))
     # ... and as the same airfoil seen through its cl/cd methods only (sampled fit)
     class Sampled:
         cl = staticmethod(lin.cl)
@@ -137,7 +137,7 @@ def test_closed_forms_take_a_symmetric_linear_airfoil_and_refuse_a_cambered_one(
 
 
 def test_symmetric_linear_airfoil_is_a_linear_airfoil():
-    af = vawt.SymmetricLinearAirfoil(5.5, 0.02, stall_deg=12.0)
+    af = vawt.SymmetricLinearAirfoil(5.5, 0.02, alpha_stall_deg=12.0)
     assert isinstance(af, wecode.LinearAirfoil)
     assert af.cl0 == 0.0 and af.cl_alpha_per_rad == 5.5
     assert af.cl_alpha_per_deg == pytest.approx(5.5 * np.pi / 180, rel=1e-15)

@@ -53,7 +53,7 @@ def test_closed_forms_reject_bad_values_and_warn_when_heavily_loaded():
     with pytest.raises(ValueError, match="solidity"):
         vawt.high_tsr_induction(5.0, 0.0, 6.0)
     with pytest.raises(ValueError, match="cd0"):
-        vawt.high_tsr_power_coefficient(0.2, 5.0, 0.1, -0.01)
+        vawt.high_tsr_power_coefficient(5.0, 0.2, 0.1, -0.01)
     with pytest.raises(ValueError, match="tsr"):
         vawt.high_tsr_induction(np.nan, 0.1, 6.0)
     with pytest.warns(UserWarning, match="a >= 1/2"):
@@ -64,7 +64,7 @@ def test_airfoil_parameters_are_checked():
     with pytest.raises(ValueError, match="cl_alpha_per_rad"):
         vawt.SymmetricLinearAirfoil(0.0, 0.01)
     with pytest.raises(ValueError, match="stall_deg"):
-        vawt.SymmetricLinearAirfoil(6.0, 0.01, stall_deg=95.0)
+        vawt.SymmetricLinearAirfoil(6.0, 0.01, alpha_stall_deg=95.0)
     with pytest.raises(ValueError, match="symmetric"):
         vawt.linearize_airfoil(type("Cambered", (), {
             "cl": lambda self, a: 0.2 + 0.1 * np.asarray(a),
@@ -72,7 +72,7 @@ def test_airfoil_parameters_are_checked():
 
 
 def test_closed_form_performance_warns_where_the_lift_is_not_linear():
-    stall = vawt.SymmetricLinearAirfoil(2 * np.pi, 0.01, stall_deg=12.0)
+    stall = vawt.SymmetricLinearAirfoil(2 * np.pi, 0.01, alpha_stall_deg=12.0)
     # at λ = 2 the blade sees up to sin⁻¹((1 − a)/λ) ≈ 27°, far beyond the 12° stall: only the
     # approximation is at stake, so a warning (naming λ) and the numbers
     with pytest.warns(UserWarning, match=r"not linear .* tsr = 2\b"):

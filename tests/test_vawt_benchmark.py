@@ -1,15 +1,26 @@
-"""Section 3.14: the vectorised stream tube solvers against a scalar loop of the same algorithm.
+"""Section 3.14: the vectorised stream tube solvers give the answers of a scalar loop of the same
+algorithm, the baseline of ``benchmarks/bench_vawt.py``.
 
-The full benchmark (``python benchmarks/bench_vawt.py``, 100 points) requires 20x.  Here a
-60-point curve is timed and 10x asserted, to leave room for a loaded test machine; the two codes
-must also give the same C_P (same algorithm), which is what makes the ratio meaningful.
+The timing ratio (20x required on a 100-point curve) is measured by ``make benchmarks`` only, not
+in the default test run, where a loaded machine could fail it with no fault in the code.  What
+stays here is what makes that ratio meaningful: both codes compute the same C_P.
 """
+import numpy as np
+
 from helpers import load_benchmark
+from wecode import vawt
 
 
-def test_vectorised_solvers_beat_the_scalar_loop():
+def test_vectorised_solvers_agree_with_the_scalar_loop():
     mod = load_benchmark("bench_vawt")
-    result = mod.run(n_points=60, repeat=3)
-    assert result["max_cp_difference"] < 1e-12
-    assert result["required_ratio"] == 20.0
-    assert result["ratio"] > 10.0, result
+    tsr = np.linspace(1.0, 8.0, 15)
+    sigma = 0.1
+    airfoil = vawt.SymmetricLinearAirfoil(mod.CLA, mod.CD0)
+    single = vawt.single_streamtube(tsr, sigma, airfoil)
+    multiple = vawt.multiple_streamtube(tsr, sigma, airfoil)
+    assert single.converged.all() and multiple.converged.all()
+    np.testing.assert_allclose(single.cp, mod.single_streamtube_scalar(tsr, sigma),
+                               rtol=0, atol=1e-12)
+    np.testing.assert_allclose(multiple.cp, mod.multiple_streamtube_scalar(tsr, sigma),
+                               rtol=0, atol=1e-12)
+

@@ -37,7 +37,7 @@ def test_linear_airfoil_and_its_linearisation():
     np.testing.assert_allclose(vawt.constant_drag_coefficient(test_alpha, 0.012),
                                wecode.quadratic_drag_coefficient(deg, 0.012, 0.0, 0.0))
     # the wecode class is that airfoil below stall
-    af = vawt.SymmetricLinearAirfoil(5.7, 0.012, stall_deg=11.0)
+    af = vawt.SymmetricLinearAirfoil(5.7, 0.012, alpha_stall_deg=11.0)
     np.testing.assert_allclose(af.cl(np.degrees(test_alpha)),
                                vawt.symmetric_lift_coefficient(test_alpha, 5.7), rtol=1e-12)
 
@@ -100,7 +100,7 @@ def test_closed_form_induction_holds_at_high_tsr_and_small_solidity():
         rel_inv = np.abs(f(lam) - res.a) / res.a
         assert np.all(rel_inv > rel)
     # where the approximations fail: a stalling airfoil at low λ (angles far beyond stall)
-    stall = vawt.SymmetricLinearAirfoil(CLA, 0.0, stall_deg=10.0)
+    stall = vawt.SymmetricLinearAirfoil(CLA, 0.0, alpha_stall_deg=10.0)
     res = vawt.single_streamtube(np.array([2.0]), 0.2, stall)
     assert abs(vawt.high_tsr_induction(2.0, 0.2, CLA) - res.a[0]) / res.a[0] > 0.5
 
@@ -146,7 +146,7 @@ def test_closed_form_power_against_the_numerical_model():
     lam = np.array([4.0, 6.0, 8.0, 10.0])
     res = vawt.single_streamtube(lam, sigma, vawt.SymmetricLinearAirfoil(CLA, 0.01))
     a = vawt.high_tsr_induction(lam, sigma, CLA)
-    cp173 = vawt.high_tsr_power_coefficient(a, lam, sigma, 0.01)
+    cp173 = vawt.high_tsr_power_coefficient(lam, a, sigma, 0.01)
     cp172 = vawt.small_angle_power_coefficient(lam, res.a, sigma, CLA, 0.01)
     # at high λ and small solidity the closed forms are within 0.02 of the numerical C_P, and
     # closer the higher λ
@@ -159,7 +159,7 @@ def test_closed_form_power_against_the_numerical_model():
     assert np.all(np.abs(cp173 - res.cp) < 0.002)
     # and with no drag (3.173) is the actuator disc, which the numerical model is exactly
     res0 = vawt.single_streamtube(lam, sigma, LINEAR)
-    cp0 = vawt.high_tsr_power_coefficient(a, lam, sigma, 0.0)
+    cp0 = vawt.high_tsr_power_coefficient(lam, a, sigma, 0.0)
     np.testing.assert_allclose(cp0, 4 * a * (1 - a) ** 2, rtol=1e-14)
     assert np.all(np.abs(cp0 - res0.cp) < 0.004)
 
@@ -176,8 +176,9 @@ def test_optimum_without_drag_is_betz_and_with_drag_maximises_3_173():
         def neg(lam):
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", UserWarning)
-                return -vawt.high_tsr_power_coefficient(vawt.high_tsr_induction(lam, sigma, CLA),
-                                                        lam, sigma, cd0)
+                return -vawt.high_tsr_power_coefficient(lam, vawt.high_tsr_induction(lam, sigma,
+                                                                                     CLA),
+                                                        sigma, cd0)
 
         best = optimize.minimize_scalar(neg, bounds=(0.5, 8 / (sigma * CLA)), method="bounded",
                                         options={"xatol": 1e-10})
@@ -188,7 +189,7 @@ def test_optimum_without_drag_is_betz_and_with_drag_maximises_3_173():
 
 def test_closed_form_performance_requires_a_symmetric_airfoil():
     perf = vawt.closed_form_performance(np.array([6.0, 8.0]), 0.1,
-                                        vawt.SymmetricLinearAirfoil(5.5, 0.01, stall_deg=12))
+                                        vawt.SymmetricLinearAirfoil(5.5, 0.01, alpha_stall_deg=12))
     assert perf.cl_alpha_per_rad == pytest.approx(5.5) and perf.cd0 == pytest.approx(0.01)
     cambered = wecode.Airfoil([-10, 0, 10], [-0.8, 0.3, 1.4], [0.01, 0.01, 0.02])
     with pytest.raises(ValueError, match="symmetric"):

@@ -21,7 +21,7 @@ def _s809_osu():
 
 
 LINEAR = vawt.SymmetricLinearAirfoil(2 * np.pi, 0.0)
-STALL = vawt.SymmetricLinearAirfoil(2 * np.pi, 0.01, stall_deg=12.0)
+STALL = vawt.SymmetricLinearAirfoil(2 * np.pi, 0.01, alpha_stall_deg=12.0)
 
 
 @pytest.mark.equation("3.175", "3.154")
@@ -145,7 +145,7 @@ def test_induction_peaks_in_the_middle_tubes_at_high_tsr():
 
 def test_heavily_loaded_tubes_are_reported():
     with pytest.raises(vawt.NoMomentumSolutionError, match="every stream tube"):
-        vawt.multiple_streamtube(np.array([3.0, 9.0]), 0.2, LINEAR)
+        vawt.multiple_streamtube(np.array([3.0, 9.0]), 0.2, LINEAR, errors="raise")
     res = vawt.multiple_streamtube(np.array([3.0, 9.0]), 0.2, LINEAR, errors="flag")
     assert res.converged.tolist() == [True, False]
     assert np.all(np.isnan(res.a[:, 1])) and np.isnan(res.cp[1])

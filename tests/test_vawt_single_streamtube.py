@@ -9,7 +9,7 @@ from wecode.derivations import betz_limit, vawt_energy_identity
 
 LINEAR = vawt.SymmetricLinearAirfoil(2 * np.pi, 0.0)
 DRAG = vawt.SymmetricLinearAirfoil(2 * np.pi, 0.015)
-STALL = vawt.SymmetricLinearAirfoil(2 * np.pi, 0.01, stall_deg=12.0)
+STALL = vawt.SymmetricLinearAirfoil(2 * np.pi, 0.01, alpha_stall_deg=12.0)
 
 
 def _lift_drag_vectors(phi, lam, a, u, airfoil, rho, chord):
@@ -171,7 +171,7 @@ def test_power_coefficient_against_scipy_quadrature_of_the_printed_integrand():
 class _ZeroDragStall:
     """Stalling lift (linear to 10°, flat plate beyond) and no drag at all."""
 
-    _lift = vawt.SymmetricLinearAirfoil(5.5, 0.0, stall_deg=10.0)
+    _lift = vawt.SymmetricLinearAirfoil(5.5, 0.0, alpha_stall_deg=10.0)
 
     def cl(self, alpha_deg):
         return self._lift.cl(alpha_deg)
@@ -209,10 +209,11 @@ def test_solver_keeps_a_below_half_and_cp_below_betz():
 def test_unsolvable_tip_speed_ratios_are_reported():
     lam = np.array([3.0, 6.0, 12.0, 20.0])
     with pytest.raises(vawt.NoMomentumSolutionError, match="12, 20") as info:
-        vawt.single_streamtube(lam, 0.15, LINEAR)
+        vawt.single_streamtube(lam, 0.15, LINEAR, errors="raise")
     assert list(info.value.tsr) == [12.0, 20.0]
-    res = vawt.single_streamtube(lam, 0.15, LINEAR, errors="flag")
+    res = vawt.single_streamtube(lam, 0.15, LINEAR)   # errors="flag", the default
     assert list(res.converged) == [True, True, False, False]
+    assert np.isnan(res.a[2:]).all() and np.isnan(res.cp[2:]).all() and np.isnan(res.ct[2:]).all()
     assert info.value.result.converged.tolist() == res.converged.tolist()
     # independently: at λ = 12 the largest thrust the blades can give with a < 1/2 is below
     # what momentum theory needs at a = 1/2 ... i.e. the residual has no root in [0, 1/2)

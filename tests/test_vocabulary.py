@@ -273,12 +273,12 @@ def test_deprecated_keywords_warn_and_agree():
 def test_solver_failures_are_no_solution_errors():
     assert issubclass(wecode.NoSolutionError, RuntimeError)
     assert issubclass(wecode.vawt.NoMomentumSolutionError, wecode.NoSolutionError)
-    assert issubclass(wecode.vawt.NoMomentumSolutionError, ValueError)   # as before
+    assert wecode.vawt.NoMomentumSolutionError.__bases__ == (wecode.NoSolutionError,)
     assert issubclass(wecode.MyklestadConvergenceError, wecode.NoSolutionError)
     foil = wecode.vawt.SymmetricLinearAirfoil(2 * np.pi, 0.01)
     with pytest.raises(wecode.NoSolutionError, match="errors='flag'"):
-        wecode.vawt.single_streamtube(np.array([3.0, 60.0]), 1.5, foil)
-    flagged = wecode.vawt.single_streamtube(np.array([3.0, 60.0]), 1.5, foil, errors="flag")
+        wecode.vawt.single_streamtube(np.array([3.0, 60.0]), 1.5, foil, errors="raise")
+    flagged = wecode.vawt.single_streamtube(np.array([3.0, 60.0]), 1.5, foil)   # the default
     assert not flagged.converged.all() and np.isnan(flagged.cp[~flagged.converged]).all()
 
 

@@ -134,8 +134,9 @@ def limits_of_validity() -> list[Limit]:
               f"only up to λ = {s_single:.1f} (single tube) and {s_multi:.1f} (multiple), while "
               f"the measured rotor runs to λ = {s_max:.1f}; straight blades only (a curved "
               "Darrieus blade is modelled by a stand-in at its equator radius)",
-              f"raises {_exc(vawt.NoMomentumSolutionError)} naming the λ values; with "
-              "`errors=\"flag\"` returns NaN there and `converged = False`", "raises"),
+              "returns NaN there with `converged = False` (`errors=\"flag\"`, the default); "
+              f"with `errors=\"raise\"` raises {_exc(vawt.NoMomentumSolutionError)} naming the "
+              "λ values", "flags"),
         Limit("VAWT closed forms (3.165)-(3.174)", "3.14",
               "High λ, light loading and linear lift: they assume small angles and "
               "C_l = C_l,α α",

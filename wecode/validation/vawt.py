@@ -52,7 +52,8 @@ def closed_form_against_single_streamtube() -> ValidationCase:
     lam = np.array([4.0, 6.0, 8.0, 10.0])
     res = vawt.single_streamtube(lam, sigma, vawt.SymmetricLinearAirfoil(cla, cd0))
     a = vawt.high_tsr_induction(lam, sigma, cla)
-    err = float(np.max(np.abs(vawt.high_tsr_power_coefficient(a, lam, sigma, cd0) - res.cp)))
+    cp = vawt.high_tsr_power_coefficient(tsr=lam, a=a, solidity=sigma, cd0=cd0)
+    err = float(np.max(np.abs(cp - res.cp)))
     tol = 0.002
     return ValidationCase(
         "vawt-closed-form", "VAWT closed forms at high λ", ("3.170", "3.173"),

@@ -19,6 +19,17 @@ import numpy as np
 from ._common import coefficients, lift, lift_inplace
 
 
+# --------------------------------------------------------------------------- airfoil
+def symmetric_lift(alpha, cl_alpha_per_rad):
+    """(3.165): C_l = C_l,α α (α in the unit of the slope's inverse)."""
+    return cl_alpha_per_rad * alpha
+
+
+def constant_drag(alpha, cd0):
+    """(3.171): C_d = C_d,0 with the shape of ``alpha``."""
+    return np.full(np.shape(alpha), cd0)
+
+
 # --------------------------------------------------------------------------- kinematics
 def relative_velocity(phi, blade_speed, wind_speed, a):
     """(3.146): U_rel [m/s] = U times (3.147) at λ = ΩR/U."""

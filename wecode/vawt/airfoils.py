@@ -26,19 +26,10 @@ from .._validation import (as_float_array, check_nonnegative, check_positive, ch
 from .._deprecation import deprecated_alias
 from ..airfoils import LinearAirfoil, check_airfoil
 from ._common import deprecated_keyword
+from ._kernels import constant_drag as _constant_drag, symmetric_lift as _symmetric_lift
 
 __all__ = ["SymmetricLinearAirfoil", "symmetric_lift_coefficient",
            "constant_drag_coefficient", "linearize_airfoil", "check_airfoil"]
-
-
-def _symmetric_lift(alpha, cl_alpha_per_rad):
-    """(3.165): C_l = C_l,α α, α in radians."""
-    return cl_alpha_per_rad * alpha
-
-
-def _constant_drag(alpha, cd0):
-    """(3.171): C_d = C_d,0 with the shape of ``alpha``."""
-    return np.full(np.shape(alpha), cd0)
 
 
 @implements("3.165", "Lift coefficient of a symmetric airfoil below stall (linear lift curve)",

@@ -30,7 +30,7 @@ from .._registry import implements
 from .._validation import check_nonnegative, check_positive, check_range
 from . import _common, _kernels
 from ._common import deprecated_keyword
-from .airfoils import linearize_airfoil, _symmetric_lift
+from .airfoils import linearize_airfoil
 
 __all__ = ["small_angle_induction_integral", "expanded_induction_integral",
            "reduced_induction_integral", "induction_closed_form", "high_tsr_induction",
@@ -67,7 +67,7 @@ def _small_angle_induction_integral(y, sigma, cla, phi):
     y, cla = np.asarray(y, float)[..., None], np.asarray(cla, float)[..., None]
     alpha = _kernels.angle_of_attack_high_tsr(phi, y, 0.0)
     bracket = (y + np.sin(phi)) ** 2 + np.cos(phi) ** 2
-    integrand = bracket * _symmetric_lift(alpha, cla) * np.cos(phi)
+    integrand = bracket * _kernels.symmetric_lift(alpha, cla) * np.cos(phi)
     return 1.0 + sigma / 8.0 * np.mean(integrand, axis=-1)
 
 
