@@ -54,7 +54,19 @@ class SandiaDarrieus:
 #: Assumed stand-in for the NACA 0015 section at Re ≈ 3×10⁵ (not measured data): thin-airfoil
 #: lift slope 2π per radian, C_d,0 = 0.02 and an abrupt stall at 12°.  Parameters for
 #: :class:`wecode.vawt.SymmetricLinearAirfoil`.
-NACA0015_STAND_IN = {"cl_alpha_per_rad": 2 * np.pi, "cd0": 0.02, "alpha_stall_deg": 12.0}
+class _Parameters(dict):
+    """A dict whose deprecated key ``"stall_deg"`` still reads ``"alpha_stall_deg"``, with a
+    warning (one release; it is not among its keys, so ``**`` passes the new name only)."""
+
+    def __missing__(self, key):
+        if key == "stall_deg":
+            warnings.warn('NACA0015_STAND_IN["stall_deg"] is deprecated; use "alpha_stall_deg"',
+                          DeprecationWarning, stacklevel=2)
+            return self["alpha_stall_deg"]
+        raise KeyError(key)
+
+
+NACA0015_STAND_IN = _Parameters(cl_alpha_per_rad=2 * np.pi, cd0=0.02, alpha_stall_deg=12.0)
 
 
 def sandia_5m_darrieus(exclude_last: bool = False) -> SandiaDarrieus:
