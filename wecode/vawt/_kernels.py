@@ -105,19 +105,26 @@ def blade_element_induction_term(lam, a, sigma, airfoil, phi):
     return sigma / 8.0 * np.mean(lift_streamwise_coefficient(phi, lam, a, airfoil), axis=-1)
 
 
-def induction_from_y(y, sigma, airfoil, phi):
+def azimuth_trig(phi):
+    """(sin φ, cos φ, cos²φ) of the azimuth nodes, for :func:`induction_from_y`."""
+    sin_phi, cos_phi = np.sin(phi), np.cos(phi)
+    return sin_phi, cos_phi, cos_phi * cos_phi
+
+
+def induction_from_y(y, sigma, airfoil, phi, trig=None):
     """(3.157): a from 1/(1−a) = 1 + (σ/8)(1/2π) ∫ {(y+sin φ)² + cos²φ} C_l cos(φ+α) dφ.
 
     With α = tan⁻¹[cos φ/(y + sin φ)], r² = (y + sin φ)² + cos²φ, sin α = cos φ/r and
     cos α = (y + sin φ)/r, the integrand r² C_l cos(φ + α) is r C_l y cos φ; that form is
     evaluated (in place: this is the single stream tube solver's residual).  ``y`` any shape,
-    ``phi`` the 1-D azimuth nodes.
+    ``phi`` the 1-D azimuth nodes; ``trig``, optional, is :func:`azimuth_trig` of ``phi``
+    (a solver computes it once).
     """
     y = np.asarray(y, dtype=float)[..., None]
-    sin_phi, cos_phi = np.sin(phi), np.cos(phi)
+    sin_phi, cos_phi, cos2_phi = azimuth_trig(phi) if trig is None else trig
     s = y + sin_phi
     r = s * s
-    r += cos_phi * cos_phi
+    r += cos2_phi
     np.sqrt(r, out=r)
     r *= lift_inplace(airfoil, np.arctan2(cos_phi, s))
     integral = (r @ cos_phi) * (y[..., 0] / phi.size)   # mean over the revolution
@@ -215,7 +222,11 @@ def streamtube_blade_force(phi, delta_phi, wind_speed, lam, a, blades, chord, ai
     return 2.0 * blades / (2.0 * np.pi) * integral
 
 
-def streamtube_induction_term(phi, lam, a, sigma, airfoil):
-    """(3.178): (1/4π)(Bc/R)(U_rel/U)² C_l cos(φ+α)/|cos φ|, the right side of a(1−a) = …"""
-    return (sigma / (4.0 * np.pi) * lift_streamwise_coefficient(phi, lam, a, airfoil)
-            / np.abs(np.cos(phi)))
+def streamtube_induction_term(phi, lam, velocity_ratio, cl, sigma):
+    """(3.178): (1/4π)(Bc/R)(U_rel/U)² C_l cos(φ+α)/|cos φ|, the right side of a(1−a) = …
+
+    Given U_rel/U (3.147) and C_l at the crossing φ.  Evaluated as (σ/4π) λ (U_rel/U) C_l
+    sign(cos φ), which is the same: (U_rel/U) cos(φ + α) = λ cos φ, from the velocity
+    components of (3.147) and α of (3.149).
+    """
+    return sigma / (4.0 * np.pi) * lam * velocity_ratio * cl * np.sign(np.cos(phi))

@@ -216,7 +216,9 @@ def streamtube_induction_term(azimuth, tsr, a, solidity, airfoil):
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     sigma = float(check_positive("solidity", solidity))
     check_airfoil(airfoil)
-    return _ret(_k.streamtube_induction_term(phi, lam, a, sigma, airfoil))
+    cl = _common.lift(airfoil, _k.angle_of_attack(phi, lam, a))
+    return _ret(_k.streamtube_induction_term(phi, lam, _k.relative_velocity_ratio(phi, lam, a),
+                                             cl, sigma))
 
 
 def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, errors="flag"):
@@ -269,16 +271,17 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
     lam, sigma = _common.streamtube_inputs(tsr, solidity, airfoil, errors)
     phi, dphi = tube_azimuths(n_tubes)
     n = phi.size
-    # both crossings of every tube, downwind φ_i then upwind π − φ_i, on the first axis
-    crossings = np.concatenate([phi, np.pi - phi]).reshape((2 * n,) + (1,) * lam.ndim)
-
-    tube_axis = -1 - lam.ndim   # the root search may put a scan axis in front
+    # the two crossings of every tube, downwind φ_i and upwind π − φ_i, on the first axis
+    down = phi.reshape((n,) + (1,) * lam.ndim)
+    up = np.pi - down
 
     def residual(a):
-        t = _k.streamtube_induction_term(crossings, lam, np.concatenate([a, a], axis=tube_axis),
-                                         sigma, airfoil)
-        down, up = np.split(t, 2, axis=tube_axis)
-        return a * (1.0 - a) - 0.5 * (down + up)
+        r = _k.relative_velocity_ratio(down, lam, a)   # the same at both crossings
+        t = 0.0
+        for crossing in (down, up):
+            cl = _common.lift(airfoil, _k.angle_of_attack(crossing, lam, a))
+            t = t + _k.streamtube_induction_term(crossing, lam, r, cl, sigma)
+        return a * (1.0 - a) - 0.5 * t
 
     shape = (n,) + lam.shape
     a, found = _common.first_root(residual, np.zeros(shape), np.full(shape, 0.5))
@@ -299,7 +302,6 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
             _common.warn_if_table_too_narrow(airfoil, np.max(np.abs(alpha), axis=0), lam_ok,
                                              "multiple_streamtube")
     # (3.175) summed over the tubes, on ½ρ(2R)U² with ρ = R = U = 1 (so that ½ρ(2R)U² = 1)
-    phi_b = phi.reshape((n,) + (1,) * lam.ndim)
-    ct = np.sum(_k.streamtube_momentum_force(phi_b, dphi, 1.0, 1.0, a, 1.0), axis=0)
+    ct = np.sum(_k.streamtube_momentum_force(down, dphi, 1.0, 1.0, a, 1.0), axis=0)
     result = StreamtubeResult("multiple", lam, sigma, a, cp, ct, ok, azimuth=phi)
     return _common.report_unconverged(result, errors, "exists in every stream tube")

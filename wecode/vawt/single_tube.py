@@ -671,13 +671,14 @@ def single_streamtube(tsr, solidity, airfoil, *, n_azimuth=DEFAULT_N_AZIMUTH, er
     """
     lam, sigma = _common.streamtube_inputs(tsr, solidity, airfoil, errors)
     phi = _common.periodic_azimuth(_common.check_count("n_azimuth", n_azimuth, 8))
+    trig = _k.azimuth_trig(phi)
 
     def residual(y):
-        return _k.tsr_from_y(y, _k.induction_from_y(y, sigma, airfoil, phi)) - lam
+        return _k.tsr_from_y(y, _k.induction_from_y(y, sigma, airfoil, phi, trig)) - lam
 
     y, found = _common.first_root(residual, lam, 2.0 * lam)
     a = np.full(lam.shape, np.nan)
-    a[found] = _k.induction_from_y(y[found], sigma, airfoil, phi)
+    a[found] = _k.induction_from_y(y[found], sigma, airfoil, phi, trig)
     found &= a < 0.5
     a[~found] = np.nan
     cp = np.full(lam.shape, np.nan)
