@@ -491,7 +491,7 @@ def _warn_if_lift_not_linear(airfoil, cla, lam, a):
     frac = np.linspace(-1.0, 1.0, 33)
     alpha = alpha_max[:, None] * frac
     cl = np.asarray(airfoil.cl(np.degrees(alpha).ravel()), float).reshape(alpha.shape)
-    dev = np.max(np.abs(cl - cla * alpha), axis=1) / (cla * alpha_max)
+    dev = np.max(np.abs(cl - _kernels.symmetric_lift(alpha, cla)), axis=1) / (cla * alpha_max)
     bad = lam[ok][~(dev <= LINEAR_LIFT_TOLERANCE)]
     if bad.size:
         listed = ", ".join(f"{x:.3g}" for x in bad[:8]) + (", ..." if bad.size > 8 else "")

@@ -20,6 +20,7 @@ from .closed_forms import high_tsr_induction, high_tsr_power_coefficient
 from .multiple_tube import multiple_streamtube
 from .sandia import NACA0015_STAND_IN, compare_with_sandia
 from .single_tube import single_streamtube
+from . import _kernels
 from ._common import deprecated_keyword
 
 __all__ = ["figure_3_36", "figure_3_37", "figure_3_38", "figure_3_14_cp_tsr",
@@ -149,7 +150,7 @@ def figure_3_37(phi_deg=35.0, tsr=2.2, a=0.25):
     _arrow(ax, o, p3, color=_RED, lw=2.2)
     ax.text(*(0.5 * (o + p3) + [-0.05, 0.1]), "$U_{rel}$", fontsize=13, color=_RED,
             ha="right")
-    ang = np.degrees(np.arctan2(across, along))
+    ang = np.degrees(_kernels.angle_of_attack(phi, tsr, a))   # (3.149)
     ax.add_patch(Arc(o, 0.9, 0.9, theta1=0, theta2=ang, color="k"))
     ax.text(0.5, 0.05, "$\\alpha$", fontsize=13)
     ax.text(2.0, -0.18, "blade, chord along\nthe direction of motion", fontsize=9, ha="center")
