@@ -38,8 +38,9 @@ def relative_velocity(phi, blade_speed, wind_speed, a):
 
 def relative_velocity_ratio(phi, lam, a):
     """(3.147): U_rel/U = √({λ + (1−a) sin φ}² + {(1−a) cos φ}²)."""
-    s = lam + (1.0 - a) * np.sin(phi)
-    n = (1.0 - a) * np.cos(phi)
+    b = 1.0 - a
+    s = lam + b * np.sin(phi)
+    n = b * np.cos(phi)
     return np.sqrt(s * s + n * n)
 
 
@@ -50,7 +51,8 @@ def relative_velocity_ratio_high_tsr(phi, lam, a):
 
 def angle_of_attack(phi, lam, a):
     """(3.149): α [rad] = tan⁻¹[(1−a) cos φ / (λ + (1−a) sin φ)], as ``arctan2``."""
-    return np.arctan2((1.0 - a) * np.cos(phi), lam + (1.0 - a) * np.sin(phi))
+    b = 1.0 - a
+    return np.arctan2(b * np.cos(phi), lam + b * np.sin(phi))
 
 
 def angle_of_attack_high_tsr(phi, lam, a):
