@@ -18,6 +18,7 @@ from .._errors import NoSolutionError
 from .._roots import first_root  # noqa: F401  (the solvers' root search)
 from .._validation import check_positive, scalar_or_array  # noqa: F401  (the return rule)
 from ..airfoils import check_airfoil
+from ..constants import AIR_DENSITY
 
 
 def _checked(values, deg, name):
@@ -205,3 +206,10 @@ def deprecated_keyword(deprecated, func, old, new, value, default, *, required=F
     if required and value is None:
         raise TypeError(f"{func}() missing required argument {new!r}")
     return value
+
+
+def air_density(deprecated, func, air_density):
+    """ρ [kg/m³] of ``func``, checked (> 0); ``density=`` is its deprecated spelling."""
+    rho = deprecated_keyword(deprecated, func, "density", "air_density", air_density,
+                             AIR_DENSITY)
+    return check_positive("air_density", rho)

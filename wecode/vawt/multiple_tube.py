@@ -27,7 +27,7 @@ from .._validation import as_float_array, check_positive, check_range
 from . import _common, _kernels as _k
 from .airfoils import check_airfoil
 from ..constants import AIR_DENSITY
-from ._common import StreamtubeResult, deprecated_keyword
+from ._common import StreamtubeResult
 
 __all__ = ["streamtube_momentum_force", "streamtube_blade_force", "blade_pass_force_estimate",
            "streamtube_induction_term", "multiple_streamtube", "tube_azimuths",
@@ -83,15 +83,8 @@ def streamtube_momentum_force(azimuth, delta_azimuth, radius, wind_speed, a,
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = _air_density(deprecated, "streamtube_momentum_force", air_density)
+    rho = _common.air_density(deprecated, "streamtube_momentum_force", air_density)
     return _ret(_k.streamtube_momentum_force(phi, dphi, r, u, a, rho))
-
-
-def _air_density(deprecated, func, air_density):
-    """ρ, checked; ``density=`` is its deprecated spelling (CHANGELOG.md)."""
-    rho = deprecated_keyword(deprecated, func, "density", "air_density", air_density,
-                             AIR_DENSITY)
-    return check_positive("air_density", rho)
 
 
 @implements("3.176", "Blade-element force on one stream tube, two blade passes per revolution",
@@ -141,7 +134,7 @@ def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, c
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     b = float(check_positive("blades", blades))
     c = float(check_positive("chord", chord))
-    rho = float(_air_density(deprecated, "streamtube_blade_force", air_density))
+    rho = float(_common.air_density(deprecated, "streamtube_blade_force", air_density))
     check_airfoil(airfoil)
     n = _common.check_count("n_gauss", n_gauss, 1)
     return _ret(_k.streamtube_blade_force(phi, dphi, u, lam, a, b, c, airfoil, rho, n))
@@ -171,7 +164,7 @@ def blade_pass_force_estimate(azimuth, delta_azimuth, wind_speed, tsr, a, chord,
     lam = check_positive("tsr", tsr)
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     c = check_positive("chord", chord)
-    rho = _air_density(deprecated, "blade_pass_force_estimate", air_density)
+    rho = _common.air_density(deprecated, "blade_pass_force_estimate", air_density)
     check_airfoil(airfoil)
     return _ret(_k.blade_pass_force_estimate(phi, dphi, u, lam, a, c, airfoil, rho))
 

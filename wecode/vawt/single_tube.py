@@ -18,7 +18,6 @@ de Vries, O. (1979) *Fluid Dynamic Aspects of Wind Energy Conversion*. AGARDogra
 """
 from __future__ import annotations
 
-import dataclasses
 
 import numpy as np
 
@@ -27,7 +26,7 @@ from .._registry import implements
 from ..constants import AIR_DENSITY
 from .._validation import as_float_array, check_nonnegative, check_positive, check_range
 from . import _common, _kernels as _k
-from ._common import NoMomentumSolutionError, StreamtubeResult, deprecated_keyword
+from ._common import NoMomentumSolutionError, StreamtubeResult
 from .airfoils import check_airfoil
 
 __all__ = ["relative_velocity", "relative_velocity_ratio", "relative_velocity_ratio_high_tsr",
@@ -239,7 +238,7 @@ def mass_flow_per_height(radius, wind_speed, a, air_density=AIR_DENSITY, **depre
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = _air_density(deprecated, "mass_flow_per_height", air_density)
+    rho = _common.air_density(deprecated, "mass_flow_per_height", air_density)
     return _ret(_k.mass_flow_per_height(r, u, a, rho))
 
 
@@ -256,15 +255,8 @@ def momentum_streamwise_force(radius, wind_speed, a, air_density=AIR_DENSITY, **
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = _air_density(deprecated, "momentum_streamwise_force", air_density)
+    rho = _common.air_density(deprecated, "momentum_streamwise_force", air_density)
     return _ret(_k.momentum_streamwise_force(r, u, a, rho))
-
-
-def _air_density(deprecated, func, air_density):
-    """ρ, checked; ``density=`` is its deprecated spelling (CHANGELOG.md)."""
-    rho = deprecated_keyword(deprecated, func, "density", "air_density", air_density,
-                             AIR_DENSITY)
-    return check_positive("air_density", rho)
 
 
 def _prepare(tsr, a, airfoil, n_azimuth):
@@ -317,7 +309,7 @@ def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
     u = check_positive("wind_speed", wind_speed)
     b = check_positive("blades", blades)
     c = check_positive("chord", chord)
-    rho = _air_density(deprecated, "blade_element_streamwise_force", air_density)
+    rho = _common.air_density(deprecated, "blade_element_streamwise_force", air_density)
     lam, a, phi = _prepare(tsr, a, airfoil, n_azimuth)
     return _ret(_k.blade_element_streamwise_force(u, lam, a, b, c, airfoil, rho, phi))
 
@@ -471,7 +463,7 @@ def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_densit
     al = as_float_array("alpha", alpha)
     cl = as_float_array("cl", cl)
     cd = as_float_array("cd", cd)
-    rho = _air_density(deprecated, "tangential_force_per_length", air_density)
+    rho = _common.air_density(deprecated, "tangential_force_per_length", air_density)
     return _ret(_k.tangential_force_per_length(w, c, al, cl, cd, rho))
 
 
@@ -551,7 +543,7 @@ def straight_blade_power(rotor_speed, radius, height, blades, chord, wind_speed,
     b = check_positive("blades", blades)
     c = check_positive("chord", chord)
     u = check_positive("wind_speed", wind_speed)
-    rho = _air_density(deprecated, "straight_blade_power", air_density)
+    rho = _common.air_density(deprecated, "straight_blade_power", air_density)
     _, a, phi = _prepare(omega * r / u, a, airfoil, n_azimuth)
     return _ret(_k.straight_blade_power(omega, r, h, b, c, u, a[..., 0], airfoil, rho, phi))
 
@@ -584,7 +576,7 @@ def power_coefficient_from_power(power, radius, height, wind_speed, air_density=
     r = check_positive("radius", radius)
     h = check_positive("height", height)
     u = check_positive("wind_speed", wind_speed)
-    rho = _air_density(deprecated, "power_coefficient_from_power", air_density)
+    rho = _common.air_density(deprecated, "power_coefficient_from_power", air_density)
     return _ret(_k.power_coefficient_from_power(p, r, h, u, rho))
 
 
