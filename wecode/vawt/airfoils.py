@@ -134,7 +134,7 @@ class SymmetricLinearAirfoil(LinearAirfoil):
 
     @property
     def stall_deg(self):
-        """Deprecated: the stall angle [deg], now :attr:`alpha_stall_deg`."""
+        """Deprecated: the stall angle [deg], now ``alpha_stall_deg``."""
         warnings.warn("SymmetricLinearAirfoil.stall_deg is deprecated; use alpha_stall_deg",
                       DeprecationWarning, stacklevel=2)
         return self.alpha_stall_deg

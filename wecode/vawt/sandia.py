@@ -40,7 +40,7 @@ class SandiaDarrieus:
 
     @property
     def rpm(self) -> float:
-        """Deprecated: the rotor speed [rpm], now :attr:`rotor_speed_rpm`."""
+        """Deprecated: the rotor speed [rpm], now ``rotor_speed_rpm``."""
         warnings.warn("SandiaDarrieus.rpm is deprecated; use rotor_speed_rpm",
                       DeprecationWarning, stacklevel=2)
         return self.rotor_speed_rpm
