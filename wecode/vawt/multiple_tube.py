@@ -264,16 +264,16 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
     lam, sigma = _common.streamtube_inputs(tsr, solidity, airfoil, errors)
     phi, dphi = tube_azimuths(n_tubes)
     n = phi.size
-    # the two crossings of every tube, downwind φ_i and upwind π − φ_i, on the first axis
+    # the tubes' downwind crossings φ_i on the first axis; the upwind ones are at π − φ_i, where
+    # sin is the same and cos changes sign: U_rel/U is the same, α changes sign
     down = phi.reshape((n,) + (1,) * lam.ndim)
-    up = np.pi - down
 
     def residual(a):
-        r = _k.relative_velocity_ratio(down, lam, a)   # the same at both crossings
-        t = 0.0
-        for crossing in (down, up):
-            cl = _common.lift(airfoil, _k.angle_of_attack(crossing, lam, a))
-            t = t + _k.streamtube_induction_term(crossing, lam, r, cl, sigma)
+        r = _k.relative_velocity_ratio(down, lam, a)
+        alpha = _k.angle_of_attack(down, lam, a)
+        cl_down, cl_up = _common.lift(airfoil, alpha), _common.lift(airfoil, -alpha)
+        # sum of (3.178) at the two crossings: it is linear in C_l, and sign(cos) flips
+        t = _k.streamtube_induction_term(down, lam, r, cl_down - cl_up, sigma)
         return a * (1.0 - a) - 0.5 * t
 
     shape = (n,) + lam.shape
