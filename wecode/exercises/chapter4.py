@@ -10,8 +10,7 @@ import functools
 
 import numpy as np
 
-from ._core import Exercise, Part, Slip
-from ._core import _choice
+from ._core import Exercise, Part, Slip, _choice
 from .chapter3 import RISE_FALL, V
 
 RPM = 2 * np.pi / 60
@@ -88,7 +87,7 @@ def _solve_4_3_2_1_3(p):
 
 
 def _vary_4_3_2_1_3(rng):
-    r = _r(rng, 0.8, 0.95)
+    r = _r(rng, 0.85, 0.95)
     return dict(r=r, target=float(rng.integers(2, int(1 / (1 - r * r)))))
 
 
