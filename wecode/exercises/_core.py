@@ -335,4 +335,4 @@ def _design(tsr, blades, span=None):
 
 def _design_cp(tsr, blades, tip_loss=True):
     d = _design(tsr, blades)
-    return float(d.rotor.solve(tsr, d.pitch_deg, tip_loss=tip_loss).cp)
+    return float(d.rotor.solve(tsr, d.pitch_deg, tip_loss=tip_loss).cp_3_134)

@@ -28,7 +28,7 @@ def _blade_cp(chord, twist_deg, pitch_deg):
     from .. import hawt
     from ._core import _s809
     rotor = hawt.Rotor(R, 3, element_radii(), chord, twist_deg, _s809(), hub_radius=HUB)
-    cp = np.asarray(rotor.cp(TSR_GRID, pitch_deg))
+    cp = np.asarray(rotor.cp(TSR_GRID, pitch_deg, formula="3.134"))
     return float(np.nanmax(cp)), float(TSR_GRID[np.nanargmax(cp)])
 
 
