@@ -136,7 +136,7 @@ OPERATING_FIELDS = {"tsr": "tsr", "torque": "torque", "power": "power", "thrust"
 
 
 #: The optimum blade's column of the section pitch θ_p,i.
-BLADE_SECTION_PITCH = "pitch_deg"
+BLADE_SECTION_PITCH = "section_pitch_deg"
 
 
 def _solution(prefix, sol, out):
@@ -155,8 +155,7 @@ def _blade_columns(blade):
     out = {c: frame[c].to_numpy(dtype=float) for c in ("r", "local_tsr", "phi_deg", "chord",
                                                          "twist_deg", "solidity")}
     out["section_pitch_deg"] = frame[BLADE_SECTION_PITCH].to_numpy(dtype=float)
-    out["tip_pitch_deg"] = np.asarray(getattr(blade, "tip_pitch_deg", None)
-                                      or blade.attrs["tip_pitch_deg"], dtype=float)
+    out["tip_pitch_deg"] = np.asarray(blade.tip_pitch_deg, dtype=float)
     return out
 
 

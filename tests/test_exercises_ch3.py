@@ -107,7 +107,7 @@ def test_ex_3_10_1_design_tip_speed_ratio(s809):
 
 def test_ex_3_10_2_two_blades(s809):
     d3, d2 = _design(s809, 7.0, 3), _design(s809, 7.0, 2)
-    ratio = (d2.blade["chord"] / d3.blade["chord"]).to_numpy()
+    ratio = d2.blade.chord / d3.blade.chord
     np.testing.assert_allclose(ratio, 1.5, rtol=1e-12)      # (3.112): c proportional to 1/B
     cp = [d.rotor.solve(7.0, d.pitch_deg).cp for d in (d3, d2)]
     cp0 = [d.rotor.solve(7.0, d.pitch_deg, tip_loss=False).cp for d in (d3, d2)]

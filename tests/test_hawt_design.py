@@ -1,4 +1,5 @@
 """Section 3.10.1: blade design, Eqs. (3.110)-(3.116), Table 3.4."""
+import dataclasses
 import numpy as np
 import pytest
 import sympy as sp
@@ -58,7 +59,7 @@ def test_designed_blade_runs_at_the_design_angle_of_attack():
     dp = foil.design_point()
     r = wecode.hawt.element_midpoints(5.0, 12, 0.5)
     blade = wecode.hawt.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
-    tip_pitch = blade.attrs["tip_pitch_deg"]
+    tip_pitch = blade.tip_pitch_deg
     # (3.113) with (3.114): twist = phi - alpha_design - tip pitch, zero at the tip
     tw = wecode.hawt.twist_from_section_pitch_deg(wecode.hawt.section_pitch_deg(blade.phi_deg, dp.alpha_deg),
                                          tip_pitch)
@@ -86,10 +87,10 @@ def test_optimum_rotor_has_glauert_induction_and_cp_below_references():
     r = wecode.hawt.element_midpoints(R, 20)
     blade = wecode.hawt.optimum_blade(lam, B, R, r, dp.cl, dp.alpha_deg)
     rotor = wecode.hawt.Rotor(R, B, r, blade.chord, blade.twist_deg, foil)
-    sol = rotor.solve(lam, blade.attrs["tip_pitch_deg"], tip_loss=False)
+    sol = rotor.solve(lam, blade.tip_pitch_deg, tip_loss=False)
     np.testing.assert_allclose(sol.a, wecode.hawt.ideal_rotor_induction(blade.local_tsr), atol=1e-9)
     assert abs(sol.a[-1] - 1 / 3) < 1e-3
-    with_tip = rotor.cp(lam, blade.attrs["tip_pitch_deg"])
+    with_tip = rotor.cp(lam, blade.tip_pitch_deg)
     assert sol.cp < wecode.hawt.ideal_max_power_coefficient(lam)
     assert with_tip < wecode.hawt.wilson_max_power_coefficient(lam, B, dp.lift_to_drag)
     assert 0.4 < with_tip < 0.5
@@ -101,13 +102,11 @@ def test_linearised_blade_recovers_a_linear_blade_and_fits_the_optimum():
     r = wecode.hawt.element_midpoints(R, 10, 1.0)
     blade = wecode.hawt.optimum_blade(6.0, 3, R, r, 1.0, 6.0)
     # replace the optimum with an exactly linear blade: the fit must recover it
-    lin = blade.copy()
-    lin["chord"] = 0.9 - 0.05 * r
-    lin["twist_deg"] = 1.7 * (R - r)
+    lin = dataclasses.replace(blade, chord=0.9 - 0.05 * r, twist_deg=1.7 * (R - r))
     fit = wecode.hawt.linearize_blade(lin, span=(0.0, R))
     assert (fit.a1, fit.b1, fit.a2) == pytest.approx((-0.05, 0.9, 1.7))
-    np.testing.assert_allclose(wecode.hawt.linear_chord(r, fit.a1, fit.b1), lin["chord"])
-    np.testing.assert_allclose(wecode.hawt.linear_twist_deg(r, R, fit.a2), lin["twist_deg"])
+    np.testing.assert_allclose(wecode.hawt.linear_chord(r, fit.a1, fit.b1), lin.chord)
+    np.testing.assert_allclose(wecode.hawt.linear_twist_deg(r, R, fit.a2), lin.twist_deg)
     # on the real optimum blade the fit is the least-squares line over the outer half
     fit = wecode.hawt.linearize_blade(blade)
     sel = blade.r >= 0.5 * R

@@ -61,7 +61,7 @@ def test_simplified_agrees_with_method1_on_unstalled_elements():
     dp = FOIL.design_point()
     blade = wecode.hawt.optimum_blade(7.0, 3, R, r, dp.cl, dp.alpha_deg)
     rotor = wecode.hawt.Rotor(R, 3, r, blade.chord, blade.twist_deg, FOIL, hub_radius=0.5)
-    tip = blade.attrs["tip_pitch_deg"]
+    tip = blade.tip_pitch_deg
     for lam, tol_alpha, tol_a in ((7.0, 0.06, 0.002), (4.0, 0.9, 0.006)):
         for tl in (False, True):
             m1 = rotor.solve(lam, tip, method=1, tip_loss=tl)

@@ -29,7 +29,7 @@ def _solve_3_10_1(p):
 
 def _solve_3_10_2(p):
     d3, dn = _design(p["tsr"], 3), _design(p["tsr"], p["blades"])
-    ratio = (dn.blade["chord"] / d3.blade["chord"]).to_numpy()
+    ratio = dn.blade.chord / d3.blade.chord
     return dict(chord_ratio=float(ratio.mean()), cp_new=_design_cp(p["tsr"], p["blades"]),
                 cp_three=_design_cp(p["tsr"], 3),
                 cp_no_tip_loss=_design_cp(p["tsr"], p["blades"], False))

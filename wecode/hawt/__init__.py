@@ -11,7 +11,7 @@ from .airfoil import (Airfoil, LinearAirfoil, DesignPoint, check_polar, linear_l
                       quadratic_drag_coefficient, naca4415_wf1_airfoil)
 from .design import (local_speed_ratio, optimum_relative_wind_angle, optimum_chord,
                      twist_from_section_pitch_deg, section_pitch_deg, linear_chord,
-                     linear_twist_deg, optimum_blade, LinearBlade, linearize_blade,
+                     linear_twist_deg, optimum_blade, OptimumBlade, LinearBlade, linearize_blade,
                      suggested_blade_number, element_midpoints, RotorDesign, design_rotor)
 from .bem import (local_solidity, required_lift_coefficient, relative_wind_angle_deg,
                   tip_loss_factor, axial_induction_final, initial_axial_induction,
@@ -19,7 +19,8 @@ from .bem import (local_solidity, required_lift_coefficient, relative_wind_angle
                   angle_of_attack_deg, local_thrust_coefficient, axial_induction,
                   axial_induction_high_thrust, angular_induction, power_coefficient,
                   equal_element_local_speed_ratio_step, power_coefficient_equal_elements, Rotor,
-                  BEMSolution, OperatingPoint, HIGH_THRUST_SWITCH, method1_graphical_solution)
+                  BEMSolution, OperatingPoint, HIGH_THRUST_SWITCH, method1_graphical_solution,
+                  BEMConvergenceError, MAX_TSR)
 from .simplified import (small_angle_d1, small_angle_d2, simplified_q1, simplified_q2,
                          simplified_q3, simplified_angle_of_attack,
                          simplified_required_lift_coefficient, simplified_element)
@@ -45,7 +46,7 @@ __all__ = ["wilson_max_power_coefficient", "ideal_max_power_coefficient", "ideal
            "check_polar", "linear_lift_coefficient", "quadratic_drag_coefficient",
            "naca4415_wf1_airfoil", "local_speed_ratio", "optimum_relative_wind_angle",
            "optimum_chord", "twist_from_section_pitch_deg", "section_pitch_deg", "linear_chord",
-           "linear_twist_deg", "optimum_blade", "LinearBlade", "linearize_blade", "TABLE_3_4",
+           "linear_twist_deg", "optimum_blade", "OptimumBlade", "LinearBlade", "linearize_blade", "TABLE_3_4",
            "suggested_blade_number", "element_midpoints", "RotorDesign", "design_rotor",
            "local_solidity", "required_lift_coefficient", "relative_wind_angle_deg",
            "tip_loss_factor", "axial_induction_final", "initial_axial_induction",
@@ -54,6 +55,7 @@ __all__ = ["wilson_max_power_coefficient", "ideal_max_power_coefficient", "ideal
            "axial_induction_high_thrust", "angular_induction", "power_coefficient",
            "equal_element_local_speed_ratio_step", "power_coefficient_equal_elements", "Rotor",
            "BEMSolution", "OperatingPoint", "HIGH_THRUST_SWITCH", "method1_graphical_solution",
+           "BEMConvergenceError", "MAX_TSR",
            "small_angle_d1", "small_angle_d2", "simplified_q1", "simplified_q2", "simplified_q3",
            "simplified_angle_of_attack", "simplified_required_lift_coefficient",
            "simplified_element", "viterna_cd_max", "viterna_coefficients", "viterna_lift_drag",

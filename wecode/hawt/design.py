@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import warnings
 
 import numpy as np
 from .._lazy import pandas as pd
@@ -25,7 +26,7 @@ from .elements import optimum_relative_wind_angle_kernel as optimum_phi
 __all__ = ["local_speed_ratio", "optimum_relative_wind_angle", "optimum_chord",
            "twist_from_section_pitch_deg", "section_pitch_deg", "linear_chord",
            "linear_twist_deg",
-           "optimum_blade", "LinearBlade", "linearize_blade", "TABLE_3_4",
+           "optimum_blade", "OptimumBlade", "LinearBlade", "linearize_blade", "TABLE_3_4",
            "suggested_blade_number", "element_midpoints", "RotorDesign", "design_rotor"]
 
 
@@ -214,17 +215,19 @@ def optimum_blade(tsr, blades, radius, r, cl_design, alpha_design_deg):
 
     Returns
     -------
-    pandas.DataFrame
-        Columns ``r`` [m], ``r_over_R``, ``local_tsr``, ``phi_deg``, ``chord`` [m],
-        ``twist_deg`` (θ_T, relative to the tip: zero at r = R by (3.113) with θ_p,0 the pitch
-        of the last element extrapolated to the tip, see Notes), ``pitch_deg`` (θ_p),
-        ``solidity`` (σ' = Bc/2πr), ``cl_design``, ``alpha_design_deg``.
+    OptimumBlade
+        A frozen dataclass: per element ``r`` [m], ``r_over_R``, ``local_tsr``, ``phi_deg``,
+        ``chord`` [m], ``twist_deg`` (θ_T, relative to the tip: zero at r = R by (3.113) with
+        θ_p,0 the pitch of the last element extrapolated to the tip, see Notes),
+        ``section_pitch_deg`` (θ_p,i), ``solidity`` (σ' = Bc/2πr), ``cl_design``,
+        ``alpha_design_deg``; and ``tsr``, ``blades``, ``radius``, ``tip_pitch_deg`` (θ_p,0).
+        ``to_frame()`` gives the element table as a :class:`pandas.DataFrame`.
 
     Notes
     -----
     θ_p,0 is the section pitch the optimum blade would have at r = R (from (3.111) and (3.114)
     at λ_r = λ), so ``twist_deg`` is the twist θ_T of (3.113) and a rotor built from this table
-    with blade pitch θ_p,0 reproduces the design.  The tip pitch is in ``df.attrs["tip_pitch_deg"]``.
+    with blade pitch θ_p,0 reproduces the design; it is ``tip_pitch_deg``.
     """
     lam = float(check_positive("tsr", tsr))
     b = float(check_range("blades", blades, 1.0))
@@ -241,12 +244,54 @@ def optimum_blade(tsr, blades, radius, r, cl_design, alpha_design_deg):
     pitch = section_pitch_deg(np.degrees(phi), ad)
     tip_pitch = float(np.degrees(optimum_relative_wind_angle(lam)) - ad[-1])
     twist = twist_from_section_pitch_deg(pitch, tip_pitch)
-    df = pd.DataFrame({"r": rr, "r_over_R": rr / R, "local_tsr": lr,
-                       "phi_deg": np.degrees(phi), "chord": chord, "twist_deg": twist,
-                       "pitch_deg": pitch, "solidity": b * chord / (2.0 * np.pi * rr),
-                       "cl_design": cl, "alpha_design_deg": ad})
-    df.attrs.update(tsr=lam, blades=b, radius=R, tip_pitch_deg=tip_pitch)
-    return df
+    return OptimumBlade(r=rr, r_over_R=rr / R, local_tsr=lr, phi_deg=np.degrees(phi),
+                        chord=chord, twist_deg=twist, section_pitch_deg=pitch,
+                        solidity=b * chord / (2.0 * np.pi * rr), cl_design=cl,
+                        alpha_design_deg=ad, tsr=lam, blades=b, radius=R,
+                        tip_pitch_deg=tip_pitch)
+
+
+_BLADE_COLUMNS = ("r", "r_over_R", "local_tsr", "phi_deg", "chord", "twist_deg",
+                  "section_pitch_deg", "solidity", "cl_design", "alpha_design_deg")
+
+
+@dataclasses.dataclass(frozen=True)
+class OptimumBlade:
+    """The optimum blade of steps 5-6 of Section 3.10.1 (:func:`optimum_blade`)."""
+
+    r: np.ndarray                  #: element radii [m]
+    r_over_R: np.ndarray           #: r/R [-]
+    local_tsr: np.ndarray          #: λ_r (3.110) [-]
+    phi_deg: np.ndarray            #: φ of the optimum rotor (3.111) [deg]
+    chord: np.ndarray              #: chord (3.112) [m]
+    twist_deg: np.ndarray          #: twist θ_T (3.113), zero at the tip [deg]
+    section_pitch_deg: np.ndarray  #: section pitch θ_p,i (3.114) [deg]
+    solidity: np.ndarray           #: σ' = Bc/(2πr) (3.118) [-]
+    cl_design: np.ndarray          #: design lift coefficient [-]
+    alpha_design_deg: np.ndarray   #: design angle of attack [deg]
+    tsr: float                     #: design tip speed ratio λ [-]
+    blades: float                  #: number of blades B
+    radius: float                  #: rotor radius R [m]
+    tip_pitch_deg: float           #: blade (tip) pitch θ_p,0 that goes with the twist [deg]
+
+    def to_frame(self):
+        """The element table as a :class:`pandas.DataFrame` (one row per element)."""
+        return pd.DataFrame({c: getattr(self, c) for c in _BLADE_COLUMNS})
+
+    # Deprecated for one release: the previous release returned a DataFrame
+    def __getitem__(self, key):
+        warnings.warn("optimum_blade(...)[column] is deprecated: optimum_blade returns a "
+                      "dataclass; use its attributes or .to_frame()", DeprecationWarning,
+                      stacklevel=2)
+        return self.to_frame().rename(columns={"section_pitch_deg": "pitch_deg"})[key]
+
+    @property
+    def attrs(self):
+        """Deprecated: ``tsr``, ``blades``, ``radius`` and ``tip_pitch_deg`` are attributes."""
+        warnings.warn("optimum_blade(...).attrs is deprecated: use .tip_pitch_deg, .radius, "
+                      ".tsr and .blades", DeprecationWarning, stacklevel=2)
+        return dict(tsr=self.tsr, blades=self.blades, radius=self.radius,
+                    tip_pitch_deg=self.tip_pitch_deg)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -277,7 +322,7 @@ def linearize_blade(blade, span=None) -> LinearBlade:
 
     Parameters
     ----------
-    blade : pandas.DataFrame
+    blade : OptimumBlade
         From :func:`optimum_blade`.
     span : tuple of float, optional
         (r_min, r_max) [m] of the elements used for the fit; default from 0.5 R to R (the
@@ -287,7 +332,7 @@ def linearize_blade(blade, span=None) -> LinearBlade:
     -------
     LinearBlade
     """
-    R = float(blade.attrs["radius"])
+    R = float(blade.radius)
     if span is None:
         lo, hi = 0.5 * R, R
     else:
@@ -295,14 +340,14 @@ def linearize_blade(blade, span=None) -> LinearBlade:
         if ends.size != 2 or not ends[0] < ends[1]:
             raise ValueError(f"span must be (r_min, r_max) with r_min < r_max, got {span!r}")
         lo, hi = float(ends[0]), float(ends[1])
-    sel = (blade["r"] >= lo) & (blade["r"] <= hi)
+    sel = (blade.r >= lo) & (blade.r <= hi)
     if sel.sum() < 2:
         raise ValueError("span must contain at least two elements of the blade")
-    r = blade["r"][sel].to_numpy()
-    a1, b1 = np.polyfit(r, blade["chord"][sel].to_numpy(), 1)
+    r = blade.r[sel]
+    a1, b1 = np.polyfit(r, blade.chord[sel], 1)
     x = R - r
-    a2 = float(np.sum(x * blade["twist_deg"][sel].to_numpy()) / np.sum(x * x))
-    return LinearBlade(float(a1), float(b1), a2, R, float(blade.attrs["tip_pitch_deg"]),
+    a2 = float(np.sum(x * blade.twist_deg[sel]) / np.sum(x * x))
+    return LinearBlade(float(a1), float(b1), a2, R, float(blade.tip_pitch_deg),
                        (float(lo), float(hi)))
 
 
@@ -312,7 +357,7 @@ class RotorDesign:
 
     rotor: object            #: the :class:`~wecode.hawt.bem.Rotor` as built
     pitch_deg: float         #: blade (tip) pitch θ_p,0 to run it at [deg]
-    blade: pd.DataFrame      #: the optimum blade (3.110)-(3.114)
+    blade: OptimumBlade      #: the optimum blade (3.110)-(3.114)
     linear: "LinearBlade | None"  #: the linear chord and twist, if linearised
     tsr: float               #: design tip speed ratio
 
@@ -337,14 +382,14 @@ def design_rotor(tsr, blades, radius, airfoil, n_elements=20, hub_radius=0.0,
     r = element_midpoints(radius, n_elements, hub_radius)
     blade = optimum_blade(tsr, blades, radius, r, dp.cl, dp.alpha_deg)
     lin = None
-    chord, twist = blade["chord"].to_numpy(), blade["twist_deg"].to_numpy()
+    chord, twist = blade.chord, blade.twist_deg
     if linearize:
         lin = linearize_blade(blade, span)
         chord, twist = lin.chord(r), lin.twist_deg(r)
         if np.any(chord <= 0):
             raise ValueError("the linear chord is not positive over the blade; choose span")
     rotor = Rotor(radius, blades, r, chord, twist, airfoil, hub_radius=hub_radius)
-    return RotorDesign(rotor, float(blade.attrs["tip_pitch_deg"]), blade, lin, float(tsr))
+    return RotorDesign(rotor, float(blade.tip_pitch_deg), blade, lin, float(tsr))
 
 
 __deprecated__ = ["twist_from_section_pitch", "section_pitch", "linear_twist"]

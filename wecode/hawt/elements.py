@@ -32,8 +32,7 @@ __all__ = ["local_solidity", "required_lift_coefficient", "relative_wind_angle_d
            "initial_angular_induction", "relative_wind_angle_from_induction",
            "angle_of_attack_deg", "local_thrust_coefficient", "axial_induction",
            "axial_induction_high_thrust", "angular_induction", "power_coefficient",
-           "equal_element_local_speed_ratio_step", "power_coefficient_equal_elements",
-           "optimum_relative_wind_angle_kernel"]
+           "equal_element_local_speed_ratio_step", "power_coefficient_equal_elements"]
 
 
 def _tip_loss_keyword(func, value, deprecated):

@@ -88,7 +88,7 @@ def _s809_design_rotor(n=20):
     r = w.hawt.element_midpoints(5.0, n, 0.5)
     blade = w.hawt.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
     return (w.hawt.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5),
-            blade.attrs["tip_pitch_deg"])
+            blade.tip_pitch_deg)
 
 
 @validation_case("bem-fixed-point")
@@ -122,7 +122,7 @@ def bem_converges_to_the_ideal_rotor() -> ValidationCase:
     r = w.hawt.element_midpoints(1.0, n)
     blade = w.hawt.optimum_blade(lam, 3, 1.0, r, 1.0, 10.0)
     rotor = w.hawt.Rotor(1.0, 3, r, blade.chord, blade.twist_deg, foil)
-    sol = rotor.solve(lam, blade.attrs["tip_pitch_deg"], tip_loss=False)
+    sol = rotor.solve(lam, blade.tip_pitch_deg, tip_loss=False)
     cp = w.hawt.power_coefficient_equal_elements(lam, sol.local_tsr, np.radians(sol.phi_deg),
                                                  sol.cl, sol.cd, sol.F)
     err = float(abs(cp - w.hawt.ideal_max_power_coefficient(lam)))
@@ -154,7 +154,7 @@ def simplified_against_method1() -> ValidationCase:
     dp = foil.design_point()
     blade = w.hawt.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
     rotor = w.hawt.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5)
-    tip = blade.attrs["tip_pitch_deg"]
+    tip = blade.tip_pitch_deg
     worst = 0.0
     for tl in (False, True):
         m1 = rotor.solve(7.0, tip, method=1, tip_loss=tl)

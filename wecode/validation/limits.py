@@ -62,7 +62,7 @@ def _simplified_low_tsr_error():
     dp = foil.design_point()
     blade = wecode.hawt.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
     rotor = wecode.hawt.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5)
-    tip = blade.attrs["tip_pitch_deg"]
+    tip = blade.tip_pitch_deg
     m1 = rotor.solve(4.0, tip, method=1)
     sm = rotor.solve(4.0, tip, method="simplified")
     ok = m1.element_method == 1
