@@ -1,8 +1,8 @@
 """Errata: printed equations of the textbook that fail an independent check.
 
 Each topic keeps its entries in ``wecode/<topic>/errata.py`` as a list ``ERRATA`` of
-:class:`Erratum` (:mod:`wecode._errata`); :func:`all_errata` collects them in equation order
-for the book's errata page.
+:class:`Erratum` (defined in ``wecode._errata``); :func:`all_errata` collects them in equation
+order for the book's errata page.
 """
 from __future__ import annotations
 
@@ -18,7 +18,7 @@ from .vibrations import errata as _vibrations
 
 __all__ = ["Erratum", "all_errata"]
 
-#: Every topic's errata module, in the book's order (:data:`wecode._topics.TOPICS`).
+#: Every topic's errata module, in the book's order (``wecode._topics.TOPICS``).
 _TOPIC_ERRATA = (_hawt, _vawt, _mechanics, _vibrations, _beams, _loads, _hinge_spring)
 
 

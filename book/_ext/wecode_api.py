@@ -127,9 +127,16 @@ def collect() -> Catalogue:
     # documented under the topic module, wecode.<topic>.X (the topic modules are the API), except
     # an object that is already documented as wecode.X (e.g. wecode.hawt.Airfoil is
     # wecode.Airfoil).
+    # A topic's own error (wecode.vawt.NoMomentumSolutionError, also wecode.NoMomentumSolutionError)
+    # is documented on its topic's page, under the topic's name.
+    topic_modules = tuple(f"{package}." for _, _, package, _ in TOPICS
+                          if package not in ("wecode", "wecode.figures", "wecode.derivations"))
     raw: list[tuple[str, str, Any]] = []                     # (page, full name, object)
     for n in wecode.__all__:
-        raw.append(("package", f"wecode.{n}", getattr(wecode, n)))
+        obj = getattr(wecode, n)
+        if not inspect.ismodule(obj) and getattr(obj, "__module__", "").startswith(topic_modules):
+            continue
+        raw.append(("package", f"wecode.{n}", obj))
     top = {id(obj) for _, _, obj in raw if not isinstance(obj, (int, float))}
     for page, _, package, _ in TOPICS:
         if package in ("wecode", "wecode.figures", "wecode.derivations"):

@@ -2,7 +2,7 @@
 
 ``wecode.figures.figure("3.33")`` (also ``wecode.figure("3.33")``) draws Figure 3.33;
 ``available_figures()`` lists what is implemented.  Each topic's figures live in
-``wecode/<topic>/figures.py``, registered with :func:`wecode._figures.register_figure`; this
+``wecode/<topic>/figures.py``, registered with ``register_figure`` (``wecode._figures``); this
 package imports them all (plainly: it sits above the topics in the import graph) and re-exports
 their figure functions.  Importing it imports matplotlib, so ``import wecode`` does not:
 ``wecode.figures`` is loaded on first access.
