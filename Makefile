@@ -30,7 +30,7 @@ export PYTHONPATH := $(CURDIR)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .PHONY: all book test install unit notebooks chromium benchmarks pages clean refresh-notebooks \
-	test-min test-wheel wheel student-notebooks lab pdf npm
+	test-min test-wheel wheel student-notebooks lab pdf student-book npm
 
 all: test
 
@@ -67,11 +67,22 @@ book: install $(NPM_STAMP)
 	rm -rf _build/html _build/jupyter_execute
 	$(VENV)/bin/jupyter-book build . --warningiserror --nitpick --keep-going --quiet
 
-# The whole book as one PDF, _build/pdf/wecode.pdf: the HTML book printed page by page by headless
-# Chromium, joined by pypdf with a contents page and an outline.  Builds the book if there is none;
-# after a change run `make book` first (the PDF prints the current HTML build).
+# The student edition of the HTML book, _build/student-html/: every page and exercise, no
+# solution (sphinx-exercise's hide_solutions), for a lecturer to publish.  Nothing is executed
+# again: the pages executed by `make book` (_build/jupyter_execute) are reused through a
+# jupyter-cache (book/student_book.py), so build the book first after a change.
+student-book: install
+	@test -f _build/html/index.html -a -d _build/jupyter_execute || $(MAKE) book
+	$(PY) book/student_book.py
+
+# The book as two PDFs in _build/pdf/: wecode-student.pdf (the student edition, no solutions)
+# and wecode-instructor.pdf (every solution worked): the chapters, Nomenclature, Validation and
+# Errata printed page by page by headless Chromium from the HTML builds, joined by pypdf with a
+# contents page and an outline; the notebooks they link are shipped beside them
+# (_build/pdf/notebooks/).  Builds what is missing; after a change run `make book` first.
 pdf: install chromium
 	@test -f _build/html/index.html || $(MAKE) book
+	@test _build/student-html/index.html -nt _build/html/index.html || $(MAKE) student-book
 	$(PY) book/make_pdf.py
 
 # Chromium (or Chrome) and ChromeDriver for the browser test: found wherever they are
@@ -142,7 +153,7 @@ $(MIN_STAMP): pyproject.toml requirements/minimum.txt
 
 test-min: $(MIN_STAMP)
 	$(MIN_VENV)/bin/python -m pip list --disable-pip-version-check 2>/dev/null | grep -iE '^(numpy|scipy|matplotlib|sympy|pandas) '
-	$(MIN_VENV)/bin/python -m pytest -q $(XDIST) -p no:cacheprovider -m "not browser" tests \
+	$(MIN_VENV)/bin/python -m pytest -q $(XDIST) -p no:cacheprovider -m "not browser and not benchmark" tests \
 	  --ignore=tests/test_book_browser.py --ignore=tests/test_wheel.py
 
 # CCBlade (WISDEM 4.2.9, without its dependencies) for benchmarks/bench_ccblade.py.
@@ -150,20 +161,21 @@ benchmarks: install
 	$(PY) -c "import importlib.util, sys; sys.exit(importlib.util.find_spec('wisdem') is None)" \
 	  || $(PY) -m pip install --quiet --no-deps wisdem==4.2.9
 	$(PY) benchmarks/run.py
+	$(PY) -m pytest -q -p no:cacheprovider -m benchmark tests
 
 # After an intended change: re-execute the classroom notebooks and store their new outputs.
 refresh-notebooks: install
 	$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace notebooks/*.ipynb
 
-# Student copies of the classroom notebooks: the cells tagged `solution` removed (outputs of
-# the demonstrations kept). STUDENT_DIR may be overridden (tests/test_student_notebooks.py does).
+# Student copies of the classroom notebooks and of the build-it-yourself track (build/): the
+# cells tagged `solution` removed (outputs of the demonstrations kept), by book/editions.py, which
+# the book's build also uses to publish the student and instructor's editions.  STUDENT_DIR may
+# be overridden (tests/test_student_notebooks.py does).
 STUDENT_DIR ?= _build/student-notebooks
 student-notebooks: $(if $(filter no,$(INSTALL)),,$(STAMP))
 	rm -rf $(STUDENT_DIR) && mkdir -p $(STUDENT_DIR)
-	$(VENV)/bin/jupyter nbconvert --log-level=WARN --to notebook \
-	  --TagRemovePreprocessor.enabled=True \
-	  --TagRemovePreprocessor.remove_cell_tags='["solution"]' \
-	  --output-dir $(STUDENT_DIR) notebooks/*.ipynb
+	$(PY) book/editions.py student $(STUDENT_DIR) notebooks/*.ipynb
+	$(PY) book/editions.py student $(STUDENT_DIR)/build notebooks/build/*.ipynb
 
 # JupyterLab (the `notebooks` extra) on the classroom notebooks.
 lab: $(if $(filter no,$(INSTALL)),,$(STAMP))

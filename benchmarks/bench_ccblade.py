@@ -1,4 +1,4 @@
-"""Benchmark: ``wecode.Rotor`` against CCBlade (WISDEM 4.2.9), side by side in one process.
+"""Benchmark: ``wecode.hawt.Rotor`` against CCBlade (WISDEM 4.2.9), side by side in one process.
 
 CCBlade is what a user would otherwise pick for a blade element momentum analysis.  Both
 solve the same problem: the same element radii, chords, twists and blade count, the same
@@ -32,6 +32,7 @@ import sys
 import time
 import tracemalloc
 import types
+import warnings
 
 import numpy as np
 
@@ -131,9 +132,15 @@ def _case(ccb, rotor, tsr, pitch, repeats, cc_stride):
 
 
 def memory_and_scaling(points=100_000, small=1_000):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)     # the flagged points, counted
+        return _memory_and_scaling(points, small)
+
+
+def _memory_and_scaling(points, small):
     """Extra memory of a ``points``-point Phase VI λ × pitch map (tracemalloc peak, MB) and
     the time per element-point at ``points`` over that at ``small`` points."""
-    rotor = wecode.nrel_phase_vi()
+    rotor = wecode.hawt.nrel_phase_vi()
 
     def grid(n):
         n_p = max(1, int(round(np.sqrt(n / 10))))
@@ -149,13 +156,15 @@ def memory_and_scaling(points=100_000, small=1_000):
     cp = rotor.cp(tb, pb)
     t_big = time.process_time() - t0
     rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    assert np.isfinite(cp).all()
+    # points with a flagged element (propeller brake state, no root) are NaN, never silent
+    flagged = int(np.count_nonzero(np.isnan(cp)))
+    assert flagged < 1e-3 * cp.size
     # tracemalloc on a tenth of the map: numpy's own allocations, peak over the call
     tracemalloc.start()
     rotor.cp(tb[::10], pb[::10])
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
-    return {"map_points": int(tb.size), "map_seconds": t_big,
+    return {"map_points": int(tb.size), "map_flagged_points": flagged, "map_seconds": t_big,
             "map_peak_rss_growth_MB": (rss1 - rss0) / 1e3,
             "map_tenth_tracemalloc_peak_MB": peak / 1e6,
             "us_per_element_point_1000": t_small / (ts.size * rotor.n_elements) * 1e6,
@@ -173,7 +182,7 @@ def run(n_tsr=141, repeats=5, cc_stride=1, memory=True):
     d = example_design()
     a = _case(ccb, d.rotor, np.round(np.linspace(1.0, 15.0, n_tsr), 10), d.pitch_deg,
               repeats, cc_stride)
-    b = _case(ccb, wecode.nrel_phase_vi(), np.round(np.linspace(1.5, 15.0, n_tsr), 10), 0.0,
+    b = _case(ccb, wecode.hawt.nrel_phase_vi(), np.round(np.linspace(1.5, 15.0, n_tsr), 10), 0.0,
               repeats, cc_stride)
     out = {"name": "bem_vs_ccblade", "required_ratio": REQUIRED_RATIO,
            "baseline": "CCBlade (WISDEM 4.2.9; the smaller of cases a and b)",

@@ -97,8 +97,8 @@ def test_no_yaml_dependency_and_rotor_facts_from_toml():
     assert not [r for r in every if r.lower().startswith("pyyaml")]
     assert not list((ROOT / "wecode").rglob("*.yaml"))
     text = (ROOT / "wecode" / "data" / "nrel_phase_vi" / "rotor.toml").read_text("utf-8")
-    assert wecode.nrel_phase_vi_facts() == tomllib.loads(text)
-    facts = wecode.nrel_phase_vi_facts()
+    assert wecode.hawt.nrel_phase_vi_facts() == tomllib.loads(text)
+    facts = wecode.hawt.nrel_phase_vi_facts()
     assert isinstance(facts["blades"], int) and isinstance(facts["tip_radius_m"], float)
     # The derived tip pitch is the sum of the two file values it is derived from.
     assert facts["tip_pitch_deg"] == pytest.approx(facts["blade_pitch_deg"]
@@ -118,8 +118,7 @@ def test_equation_renders_as_latex_in_a_notebook():
 
 # Registered functions still behind a deprecated-keyword wrapper of the previous release; the
 # list only shrinks (issue 20: no registered function is a wrapper).
-_STILL_WRAPPED = {"3.137", "3.153", "3.154", "3.155", "3.160", "3.162", "3.163", "3.165", "3.166",
-                  "3.167", "3.168", "3.169", "3.170", "3.172", "3.174", "3.175", "3.176", "3.177"}
+_STILL_WRAPPED = {"3.137"}
 
 
 def test_registered_functions_are_not_wrapped():
@@ -292,7 +291,9 @@ def test_book_without_local_katex_stops_and_says_how_to_install_it(tmp_path):
 def test_the_generated_pages_come_from_the_builder_hook(monkeypatch):
     ext = _book_extension()
     events = {}
-    app = types.SimpleNamespace(connect=lambda event, f, **kw: events.setdefault(event, f))
+    app = types.SimpleNamespace(connect=lambda event, f, **kw: events.setdefault(event, f),
+                                add_node=lambda *a, **kw: None,
+                                add_directive=lambda *a, **kw: None)
     ext.setup(app)
     assert events["builder-inited"] is ext._generate_pages
     assert events["config-inited"] is ext._static_path
