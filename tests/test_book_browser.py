@@ -331,6 +331,9 @@ for (const c of document.querySelectorAll('.katex-display')) {
   if (!html) continue;
   let left = Infinity, right = -Infinity, eq = null;
   for (const el of html.querySelectorAll('.base, .base *, .tag')) {
+    // KaTeX draws stretchy lines (a root's bar, arrows) as wide SVGs cut to size by a
+    // .hide-tail box: that box counts, not what it cuts on purpose.
+    if (el.parentElement.closest('.hide-tail') || el.closest('svg')) continue;
     const r = el.getBoundingClientRect();
     if (r.width === 0) continue;
     left = Math.min(left, r.left); right = Math.max(right, r.right);
