@@ -52,11 +52,20 @@ def test_figure_to_png_svg_pdf(tmp_path, capsys):
 
 
 def test_every_registered_figure_draws(tmp_path):
+    """Every figure draws, sized for the book's column: no text under 9 pt, and the image as
+    saved (cropped to what is drawn) about 5 in wide at most (the browser test checks the
+    text's size on a phone from the images of the built book)."""
     import matplotlib.pyplot as plt
+    import matplotlib.text
 
     for number in wecode.figures.available_figures():
         fig = wecode.figures.figure(number)
         assert fig.axes, number
+        texts = [t for t in fig.findobj(matplotlib.text.Text)
+                 if t.get_visible() and t.get_text().strip()]
+        assert min(t.get_fontsize() for t in texts) >= 9.0, number
+        renderer = fig.canvas.get_renderer()
+        assert fig.get_tightbbox(renderer).width <= 5.25, number
         plt.close(fig)
 
 

@@ -32,6 +32,35 @@ FIGURE_WIDTH_IN = 5.0
 MIN_FONT_PT = 9.0
 
 
+def _wrap(text: str, width: int) -> str:
+    """``text`` broken into lines of at most ``width`` characters at spaces outside mathtext
+    (``$...$``)."""
+    words, lines, line = [], [], ""
+    for i, part in enumerate(text.split("$")):
+        pieces = part.split(" ") if i % 2 == 0 else [part]
+        if i % 2:
+            words[-1:] = [words[-1] + "$" + part + "$"] if words else ["$" + part + "$"]
+            continue
+        if words and pieces:
+            words[-1] += pieces.pop(0)
+        words += pieces
+    for word in words:
+        if line and len(line) + 1 + len(word) > width:
+            lines.append(line)
+            line = word
+        else:
+            line = f"{line} {word}" if line else word
+    return "\n".join(lines + [line])
+
+
+def _tight_layout(fig):
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        fig.tight_layout()
+
+
 def fit_for_column(fig):
     """Size ``fig`` for the book's column (style only): at most :data:`FIGURE_WIDTH_IN` wide
     (the height scaled by the square root of the width's factor, as the text keeps its size)
@@ -53,11 +82,26 @@ def fit_for_column(fig):
             text.set_fontsize(MIN_FONT_PT)
     manual = fig.subplotpars.left == 0 or any(ax.name == "3d" for ax in fig.axes)
     if width > FIGURE_WIDTH_IN and fig.get_layout_engine() is None and not manual:
-        import warnings
-
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            fig.tight_layout()
+        _tight_layout(fig)
+    # Text outside the axes (a long title) widens the saved image, which is cropped to what is
+    # drawn: such a title is broken into lines; then what is still too wide (labels beside
+    # the axes) narrows the figure by the excess.
+    renderer = getattr(fig.canvas, "get_renderer", lambda: None)()
+    if renderer is not None:
+        limit = FIGURE_WIDTH_IN * fig.dpi
+        titles = [t for ax in fig.axes for t in (ax.title, ax._left_title, ax._right_title)]
+        titles += [fig._suptitle] if getattr(fig, "_suptitle", None) is not None else []
+        for title in titles:
+            text = title.get_text()
+            wide = title.get_window_extent(renderer).width if text else 0.0
+            if wide > 0.95 * limit:
+                title.set_text(_wrap(text, int(len(text) * 0.9 * limit / wide)))
+        drawn = fig.get_tightbbox(renderer).width
+        if drawn > FIGURE_WIDTH_IN + 0.05:
+            width, height = fig.get_size_inches()
+            fig.set_size_inches(max(0.6 * width, width - (drawn - FIGURE_WIDTH_IN)), height)
+        if fig.get_layout_engine() is None and not manual:
+            _tight_layout(fig)
     return fig
 
 

@@ -81,7 +81,7 @@ def figure_4_3_fan_plot(max_rpm: float = 60.0, n_speeds: int = 61, n_masses: int
                  f"{n_masses} stations)", fontsize=10)
     ax.grid(True, alpha=0.3)
     # Below the axes: inside, it would cover the curve of the third mode.
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), fontsize=9, ncol=4,
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), fontsize=9, ncol=3,
               frameon=False)
     fig.tight_layout()
     return fig
