@@ -132,3 +132,19 @@ def test_the_equation_is_grouped_apart_from_its_number(math_ext):
     untagged = html.replace('<span class="tag">(1)</span>', "")
     assert math_ext.group_equation(untagged).endswith(
         '<span class="base">b</span></span></span></span></span>')
+
+
+def test_the_sidebar_toggles_get_names():
+    """The theme's sidebar ``<summary>`` toggles (an icon only) are named after their section
+    (book/_ext/wecode_book.py; axe's summary-name), whether the theme returns soup or text."""
+    bs4 = pytest.importorskip("bs4")
+    ext = load_script("book/_ext/wecode_book.py")
+    html = ('<ul><li class="toctree-l1 has-children"><a class="reference internal" href="x.html">'
+            '3.10 Rotor <em>design</em></a><details><summary><span class="toctree-toggle" '
+            'role="presentation"><i class="fa-solid fa-chevron-down"></i></span></summary>'
+            '<ul><li><a href="y.html">y</a></li></ul></details></li></ul>')
+    for theme_returns in (lambda **kw: bs4.BeautifulSoup(html, "html.parser"), lambda **kw: html):
+        context = {"generate_toctree_html": theme_returns}
+        ext._name_sidebar_toggles(None, "page", "page.html", context, None)
+        out = str(context["generate_toctree_html"](kind="sidebar", startdepth=0))
+        assert '<summary aria-label="Sections of 3.10 Rotor design">' in out, out

@@ -108,7 +108,8 @@ _TOGGLE = re.compile(r'(<a\b[^>]*>(.*?)</a>\s*<details\b[^>]*>\s*)<summary>', re
 
 
 def _named_toggles(html: str) -> str:
-    """``html`` of the theme's sidebar with a name on every ``<summary>`` toggle."""
+    """``html`` of the theme's sidebar with a name on every ``<summary>`` toggle (the theme
+    returns its sidebar as BeautifulSoup, named in ``_name_sidebar_toggles``, or as text)."""
     def name(m):
         title = " ".join(re.sub(r"<[^>]+>", "", m.group(2)).split())
         label = _html.escape(f"Sections of {_html.unescape(title)}", quote=True)
@@ -121,9 +122,16 @@ def _name_sidebar_toggles(app, pagename, templatename, context, doctree):
     if original is None or getattr(original, "wecode_named", False):
         return
 
-    def generate_toctree_html(kind, *args, **kwargs):
-        out = original(kind, *args, **kwargs)
-        return _named_toggles(out) if isinstance(out, str) else out
+    def generate_toctree_html(*args, **kwargs):
+        out = original(*args, **kwargs)
+        if isinstance(out, str):
+            return _named_toggles(out)
+        for summary in out.select("details > summary") if hasattr(out, "select") else ():
+            item = summary.parent.parent          # <li><a>title</a><details><summary>
+            link = item.find("a") if item is not None else None
+            title = " ".join(link.get_text().split()) if link is not None else ""
+            summary["aria-label"] = f"Sections of {title}" if title else "Sections"
+        return out
 
     generate_toctree_html.wecode_named = True
     context["generate_toctree_html"] = generate_toctree_html
