@@ -382,7 +382,8 @@ _TOO_WIDE = """
 const view = document.documentElement.clientWidth;
 const width = Math.max(document.documentElement.scrollWidth, document.body.scrollWidth);
 const out = [];
-const article = document.querySelector('article.bd-article') || document.body;
+const article = document.querySelector('article.bd-article') || document.querySelector('main')
+  || document.body;                                        // not the sidebar, a drawer off-screen
 for (const el of article.querySelectorAll('*')) {
   if (el.closest('.katex-mathml, .katex-html')) continue;  // inside an equation: _CLIPPED_MATH
   const r = el.getBoundingClientRect();

@@ -11,7 +11,8 @@
   front instead (``ex-3-12-1-content``), so that no id is repeated on a page.
 * **Named sidebar toggles.** The theme's sidebar opens and closes each part with a
   ``<summary>`` that holds only an icon; each gets a name, "Sections of <title>" (WCAG 4.1.2,
-  axe's summary-name).  The theme's search button is overridden in ``book/_templates``.
+  axe's summary-name).  The theme's search and colour-mode buttons are overridden in
+  ``book/_templates``; myst-nb's hidden cells are named by the text they show.
 * **Static files.** An ``html_static_path`` entry that does not exist is dropped instead of
   failing the build under ``-W``.
 * **Thebe.** Jupyter Book 1 always loads sphinx-thebe, which with Sphinx 7 adds its inline
@@ -135,6 +136,17 @@ def _name_sidebar_toggles(app, pagename, templatename, context, doctree):
 
     generate_toctree_html.wecode_named = True
     context["generate_toctree_html"] = generate_toctree_html
+
+
+def _summary_names_from_text(app, pagename, templatename, context, doctree):
+    """myst-nb names the ``<summary>`` of a hidden cell "Toggle hidden content" whatever it
+    shows ("Show code cell source", "How the solver works"): the name must contain the visible
+    text (WCAG 2.5.3, axe's label-content-name-mismatch), so the summary is left to be named
+    by its text."""
+    body = context.get("body")
+    if body and 'aria-label="Toggle hidden content"' in body:
+        context["body"] = body.replace('<summary aria-label="Toggle hidden content">',
+                                       "<summary>")
 
 
 def _generate_pages(app):
@@ -285,6 +297,7 @@ def setup(app):
     app.connect("doctree-resolved", _link_figure_images)
     app.connect("doctree-resolved", _unique_exercise_ids)
     app.connect("html-page-context", _name_sidebar_toggles, priority=900)
+    app.connect("html-page-context", _summary_names_from_text)
     app.add_node(notebook_link, html=(_visit_notebook_link, _depart_notebook_link),
                  latex=(_visit_as_text, _visit_as_text), text=(_visit_as_text, _visit_as_text))
     app.add_directive("course-notebook", CourseNotebook)
