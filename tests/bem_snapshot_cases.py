@@ -16,7 +16,7 @@ import numpy as np
 import wecode
 
 SNAPSHOT = pathlib.Path(__file__).resolve().parent / "data" / "bem_snapshot.npz"
-FIELDS = ("a", "a_prime", "phi_deg", "cp", "converged")
+FIELDS = ("a", "a_prime", "phi_deg", "cp_3_134", "converged")
 
 
 def _design_rotor(foil, lam=7.0, n=20, hub=0.5, R=5.0, B=3):
@@ -66,14 +66,14 @@ def options(linear):
     """label -> keyword arguments of ``Rotor.solve`` (the method numbers of the original API)."""
     out = {
         "m2_buhl": dict(method=2),
-        "m2_book": dict(method=2, high_induction="book"),
+        "m2_book": dict(method=2, high_induction_model="book"),
         "m2_buhl_drag": dict(method=2, induction_drag=True),
-        "m2_book_drag_notip": dict(method=2, high_induction="book", induction_drag=True,
+        "m2_book_drag_notip": dict(method=2, high_induction_model="book", induction_drag=True,
                                    tip_loss=False),
         "m1": dict(method=1),
         "m1_notip": dict(method=1, tip_loss=False),
         "fixed_point": dict(method="fixed_point", max_iter=300),
-        "fixed_point_book_relax": dict(method="fixed_point", high_induction="book",
+        "fixed_point_book_relax": dict(method="fixed_point", high_induction_model="book",
                                        max_iter=300, relaxation=0.5),
     }
     if linear:
@@ -102,7 +102,9 @@ def solve(rotor, tsr, pitch, kw):
         nan = np.full(shape, np.nan)
         return dict(a=nan, a_prime=nan, phi_deg=nan, cp=np.full(tsr.size, np.nan),
                     converged=np.zeros(shape, bool))
-    return {f: np.asarray(getattr(sol, f)) for f in FIELDS}
+    out = {f: np.asarray(getattr(sol, f)) for f in FIELDS}
+    out["cp"] = out.pop("cp_3_134")       # the snapshot's "cp" is the (3.134) sum
+    return out
 
 
 def write():

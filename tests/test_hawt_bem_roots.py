@@ -60,10 +60,10 @@ def test_rotor_solve_executes_the_registered_element_equations(s809_design):
 
 def test_registered_kernels_are_the_solver_code():
     # the kernel recorded for each element equation is the function the solver modules import
-    from wecode.hawt import _bem_kernel, elements
+    from wecode.hawt import _bem_kernel, _element_kernels
     for number in ("3.127", "3.130", "3.131", "3.133", "3.134"):
         k = wecode.equation_info(number).kernel
-        assert k.__module__ == elements.__name__
+        assert k.__module__ == _element_kernels.__name__
         assert getattr(_bem_solve, k.__name__, None) is k or getattr(_bem_kernel, k.__name__,
                                                                         None) is k
 

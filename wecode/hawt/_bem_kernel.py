@@ -32,7 +32,7 @@ import enum
 
 import numpy as np
 
-from .elements import (_angle_of_attack_deg, _angular_induction, _axial_induction,
+from ._element_kernels import (_angle_of_attack_deg, _angular_induction, _axial_induction,
                        _local_thrust_coefficient, _tip_loss_factor,
                        optimum_relative_wind_angle_kernel)
 

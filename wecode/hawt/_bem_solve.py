@@ -16,7 +16,7 @@ from .._roots import illinois, scan_refine, sign_changes
 from ._bem_kernel import (HIGH_THRUST_SWITCH, _values, Branch, Method, Options, Points,
                           buhl_a_from_ct, consistent_triangle, element_residual, element_state,
                           element_terms, phi_grid)
-from .elements import (_angle_of_attack_deg, _angular_induction, _axial_induction,
+from ._element_kernels import (_angle_of_attack_deg, _angular_induction, _axial_induction,
                        _axial_induction_high_thrust, _initial_angular_induction,
                        _initial_axial_induction, _local_thrust_coefficient, _power_coefficient,
                        _relative_wind_angle_deg, _relative_wind_angle_from_induction,

@@ -21,7 +21,7 @@ from .._lazy import pandas as pd
 from .._deprecation import deprecated_alias
 from .._registry import implements
 from .._validation import as_float_array, check_positive, check_range
-from .elements import optimum_relative_wind_angle_kernel as optimum_phi
+from ._element_kernels import optimum_relative_wind_angle_kernel as optimum_phi
 
 __all__ = ["local_speed_ratio", "optimum_relative_wind_angle", "optimum_chord",
            "twist_from_section_pitch_deg", "section_pitch_deg", "linear_chord",

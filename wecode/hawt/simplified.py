@@ -20,7 +20,8 @@ import numpy as np
 from .._registry import implements
 from .._validation import as_float_array, check_positive
 from .airfoil import LinearAirfoil
-from .elements import _axial_induction, tip_loss_factor
+from ._element_kernels import _axial_induction
+from .elements import tip_loss_factor
 
 __all__ = ["small_angle_d1", "small_angle_d2", "simplified_q1", "simplified_q2",
            "simplified_q3", "simplified_angle_of_attack", "simplified_required_lift_coefficient",
