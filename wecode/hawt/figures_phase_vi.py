@@ -30,7 +30,7 @@ def figure_3_35(wind_speed=None):
     ρ = 1.246 kg/m³): FAST's element-wise tables with stall delay (the standard choice),
     FAST's outboard table everywhere, the measured OSU table with Viterna extrapolation, the
     standard choice without tip loss, and the standard choice solved by the book's fixed-point
-    Method 2 (points where an element did not converge are drawn as open circles).  The
+    Method 2 (points where an element did not converge have no value: crosses on the zero line).  The
     thick line with symbols is the measured mean torque: the open square is the Sequence S
     record at 7 m/s, the circles are Sequence H.
 
@@ -53,9 +53,10 @@ def figure_3_35(wind_speed=None):
                 **style)
         bad = ~g["converged"].to_numpy()
         if bad.any():
-            ax.plot(g["wind_speed_ms"][bad], g["torque_Nm"][bad], "o", mfc="none", ms=6,
+            # a flagged prediction has no value (NaN): its wind speeds are marked on the zero line
+            ax.plot(g["wind_speed_ms"][bad], np.zeros(bad.sum()), "x", ms=6, mew=1.5,
                     color=style.get("color", "k"),
-                    label=f"  (not converged at {bad.sum()} wind speed"
+                    label=f"  (not converged, no value, at {bad.sum()} wind speed"
                           f"{'s' if bad.sum() > 1 else ''})")
     h = meas[meas["sequence"] == "H"]
     s = meas[meas["sequence"] == "S"]
@@ -64,8 +65,8 @@ def figure_3_35(wind_speed=None):
     ax.plot(s["wind_speed_ms"], s["torque_Nm"], "s", color="k", mfc="white", mew=2.0, ms=9,
             label="Measured, Sequence S (7 m/s)", zorder=6)
     ax.set_xlim(5, 25)
-    low = min(0.0, float(pred["torque_Nm"].min()) * 1.1)
-    ax.set_ylim(low, max(1800.0, float(pred["torque_Nm"].max()) * 1.1))
+    low = min(0.0, float(np.nanmin(pred["torque_Nm"])) * 1.1)
+    ax.set_ylim(low, max(1800.0, float(np.nanmax(pred["torque_Nm"])) * 1.1))
     ax.axhline(0.0, color="0.5", lw=0.8)
     ax.set_xlabel("Wind speed (m/s)")
     ax.set_ylabel("Low-speed shaft torque (N·m)")
