@@ -371,7 +371,7 @@ def test_method1_agrees_with_method2_unstalled_and_switches_above_0_4():
             assert m1.converged.all()
             np.testing.assert_allclose(m1.alpha_deg, m2.alpha_deg, atol=1e-8)
             np.testing.assert_allclose(m1.a, m2.a, atol=1e-9)
-            assert np.all((m1.method == 2) == (m2.a > 0.4))
+            assert np.all((m1.element_method == 2) == (m2.a > 0.4))
     g = wecode.hawt.method1_graphical_solution(rotor, 6, 7.0, tip)
     i = np.argmin(np.abs(g["alpha_deg"] - g["alpha_i"]))
     assert g["cl_airfoil"][i] == pytest.approx(g["cl_required"][i], abs=0.02)
@@ -387,7 +387,7 @@ def test_method1_final_axial_induction_needs_tip_loss():
     ap = wecode.hawt.angular_induction(phi, sol.solidity, sol.cl, sol.F)
     with_f = wecode.hawt.axial_induction(phi, sol.solidity, sol.cl, sol.F)
     printed = wecode.hawt.axial_induction(phi, sol.solidity, sol.cl, 1.0)
-    m1 = sol.method == 1
+    m1 = sol.element_method == 1
     tip_el = (sol.F < 0.95) & m1
     assert tip_el.any()
     np.testing.assert_allclose(
