@@ -92,10 +92,23 @@ def _beta_l_roots(n):
     return tuple(bisect_brackets(_scaled_frequency_equation, (k - 1.0) * np.pi, k * np.pi, 80))
 
 
+def _cantilever_mode_shape(b, xi):
+    """Kernel of (4.29), unchecked (see :func:`cantilever_mode_shape`): the shape of the mode
+    with root ``b`` = (βL)_i at x/L = ``xi``, normalised to 1 at the free end."""
+    def shape(z, bl):
+        sigma = (np.sinh(bl) - np.sin(bl)) / (np.cosh(bl) + np.cos(bl))
+        one_minus = (np.exp(-bl) + np.cos(bl) + np.sin(bl)) / (np.cosh(bl) + np.cos(bl))
+        hyper = 0.5 * one_minus * np.exp(z) + 0.5 * (1.0 + sigma) * np.exp(-z)
+        return hyper - np.cos(z) + sigma * np.sin(z)
+
+    return shape(b * xi, b) / shape(b, b)
+
+
 @implements("4.29", "Mode shape of the uniform cantilever, normalised to 1 at the free end",
             r"y_i = A\left[\cosh\frac{(\beta L)_i x}{L} - \cos\frac{(\beta L)_i x}{L} - "
             r"\frac{\sinh(\beta L)_i - \sin(\beta L)_i}{\cosh(\beta L)_i + \cos(\beta L)_i}"
-            r"\left(\sinh\frac{(\beta L)_i x}{L} - \sin\frac{(\beta L)_i x}{L}\right)\right]")
+            r"\left(\sinh\frac{(\beta L)_i x}{L} - \sin\frac{(\beta L)_i x}{L}\right)\right]",
+            kernel=_cantilever_mode_shape)
 def cantilever_mode_shape(mode, x_over_L):
     r"""Mode shape i of the uniform cantilever, Eq. (4.29), with y_i = 1 at the free end.
 
@@ -131,15 +144,7 @@ def cantilever_mode_shape(mode, x_over_L):
     xi = check_range("x_over_L", x_over_L, 0.0, 1.0)
     b = cantilever_beta_l(int(m.max()))[m - 1]
     b, xi = np.broadcast_arrays(b, xi)
-
-    def shape(z, bl):
-        sigma = (np.sinh(bl) - np.sin(bl)) / (np.cosh(bl) + np.cos(bl))
-        one_minus = (np.exp(-bl) + np.cos(bl) + np.sin(bl)) / (np.cosh(bl) + np.cos(bl))
-        hyper = 0.5 * one_minus * np.exp(z) + 0.5 * (1.0 + sigma) * np.exp(-z)
-        return hyper - np.cos(z) + sigma * np.sin(z)
-
-    y = shape(b * xi, b) / shape(b, b)
-    return scalar_or_array(y)
+    return scalar_or_array(_cantilever_mode_shape(b, xi))
 
 
 def _beam_frequency_parameter(w, ei, rho, L):

@@ -185,10 +185,17 @@ def station_radii(lengths, hub_radius=0.0):
     return r0 + np.concatenate([np.cumsum(ln[::-1])[::-1], [0.0]])
 
 
+def _centrifugal_tension(m, x, omega_r):
+    """Kernel of (4.33a), (4.33b), unchecked (see :func:`centrifugal_tension`): the tension at
+    every station from the masses ``m`` at radii ``x`` (the free end first)."""
+    partial = np.concatenate([[0.0], np.cumsum(m * x)])  # sum_{j<i} m_j x_j, i = 1..n
+    return omega_r[..., None] ** 2 * partial
+
+
 @implements("4.33a", "Centrifugal tension at station i of a rotating lumped beam",
-            r"F_i = \Omega^2 \sum_{j=1}^{i-1} m_j x_j")
+            r"F_i = \Omega^2 \sum_{j=1}^{i-1} m_j x_j", kernel=_centrifugal_tension)
 @implements("4.33b", "Recurrence for the centrifugal tension",
-            r"F_{i+1} = F_i + \Omega^2 m_i x_i")
+            r"F_{i+1} = F_i + \Omega^2 m_i x_i", kernel=_centrifugal_tension)
 def centrifugal_tension(masses, lengths, rotor_speed, hub_radius=0.0):
     r"""Centrifugal tension F_i at every station, Eqs. (4.33a)-(4.33b).
 
@@ -217,8 +224,7 @@ def centrifugal_tension(masses, lengths, rotor_speed, hub_radius=0.0):
     check_same_length(masses=m, lengths=ln)
     omega_r = check_nonnegative("rotor_speed", rotor_speed)
     x = station_radii(ln, hub_radius)[:-1]
-    partial = np.concatenate([[0.0], np.cumsum(m * x)])  # sum_{j<i} m_j x_j, i = 1..n
-    return omega_r[..., None] ** 2 * partial
+    return _centrifugal_tension(m, x, omega_r)
 
 
 # ----------------------------------------------------------------------------- sequence
@@ -245,7 +251,7 @@ def _coefficients(m, ei, ln, rotor_speed, hub_radius):
     S_{i+1}) once the shear step (4.34) has been taken: they are (4.35)-(4.37) written as a
     matrix, so that a whole station costs one batched matrix product for every trial frequency.
     """
-    tension = centrifugal_tension(m, ln, rotor_speed, hub_radius)   # (R, n)
+    tension = _centrifugal_tension(m, station_radii(ln, hub_radius)[:-1], rotor_speed)  # (R, n)
     f_next = tension[..., 1:]                                        # F_{i+1}, (R, N)
     denom = 1.0 - f_next * ln**2 / (2.0 * ei)
     if np.any(denom <= 0.0):

@@ -23,7 +23,7 @@ from .bem import (local_solidity, required_lift_coefficient, relative_wind_angle
 from .simplified import (small_angle_d1, small_angle_d2, simplified_q1, simplified_q2,
                          simplified_q3, simplified_angle_of_attack,
                          simplified_required_lift_coefficient, simplified_element)
-from .viterna import (viterna_cd_max, viterna_coefficients, viterna_lift_drag, extend_polar_viterna)
+from .viterna import viterna_cd_max, viterna_coefficients, viterna_lift_drag, extend_polar_viterna
 from .phase_vi import (POLAR_TREATMENTS, phase_vi_data_path, read_polar_csv, nrel_phase_vi_facts,
                        nrel_phase_vi_blade, nrel_phase_vi_polar, nrel_phase_vi_airfoil,
                        s809_airfoil, nrel_phase_vi_airfoils, nrel_phase_vi, nrel_phase_vi_measured,

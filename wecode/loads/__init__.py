@@ -5,7 +5,8 @@ from .ideal_rotor import (IDEAL_THRUST_COEFFICIENT, IDEAL_POWER_COEFFICIENT, AIR
                           rotor_thrust, root_flap_moment, root_flap_moment_integral,
                           root_flap_stress, root_flap_shear, ideal_rotor_torque,
                           torque_coefficient, torque_from_coefficient, root_edgewise_moment,
-                          ideal_tangential_force_per_length, root_edgewise_shear, ideal_rotor_loads)
+                          ideal_tangential_force_per_length, root_edgewise_shear,
+                          ideal_rotor_loads)
 
 #: The book's sections this topic implements: (first, last equation, section, title).
 SECTIONS = (
