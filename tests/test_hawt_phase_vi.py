@@ -69,8 +69,8 @@ def test_torque_times_rotor_speed_is_the_solver_power(standard):
     np.testing.assert_allclose(frame["cp_3_134"], frame["cp"], rtol=1e-2)
     # with either high-induction relation, the torque is the solver's C_P dimensionalised
     for mode in ("book", "buhl"):
-        q_mode = standard.torque(u, RPM, air_density=RHO, high_induction=mode)
-        cp_mode = standard.cp(tsr, formula="torque", high_induction=mode)
+        q_mode = standard.torque(u, RPM, air_density=RHO, high_induction_model=mode)
+        cp_mode = standard.cp(tsr, formula="torque", high_induction_model=mode)
         np.testing.assert_allclose(q_mode * omega, cp_mode * 0.5 * RHO * np.pi
                                    * standard.radius ** 2 * u ** 3, rtol=1e-10)
 
@@ -101,7 +101,8 @@ def test_predictions_are_continuous_in_wind_speed(standard):
 
 def test_every_element_converges_or_is_flagged():
     pred = wecode.hawt.phase_vi_predictions(np.arange(5.0, 25.01, 1.0))
-    assert np.all(np.isfinite(pred["torque_Nm"]))
+    # NaN exactly where an element was flagged, never silently
+    assert np.array_equal(np.isfinite(pred["torque_Nm"]), pred["converged"])
     robust = pred[[wecode.hawt.PHASE_VI_MODELS[m][3] == "robust" for m in pred["model"]]]
     assert robust["converged"].all()
     flagged = pred[~pred["converged"]]

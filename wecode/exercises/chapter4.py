@@ -10,8 +10,7 @@ import functools
 
 import numpy as np
 
-from ._core import Exercise, Part, Slip
-from ._core import _choice
+from ._core import Exercise, Part, Slip, _choice
 from .chapter3 import RISE_FALL, V
 
 RPM = 2 * np.pi / 60
@@ -88,7 +87,7 @@ def _solve_4_3_2_1_3(p):
 
 
 def _vary_4_3_2_1_3(rng):
-    r = _r(rng, 0.8, 0.95)
+    r = _r(rng, 0.85, 0.95)
     return dict(r=r, target=float(rng.integers(2, int(1 / (1 - r * r)))))
 
 
@@ -229,9 +228,10 @@ def _solve_4_4_2_3(p):
     from scipy.optimize import brentq
     c = _big(p)
     # the yaw rate at which the amplitude of (4.76) (at psi = 0) reaches the moment
-    q = brentq(lambda q: abs(hinge_spring.yaw_gyroscopic_moment(q, p["rotor_speed"], 0.0,
-                                                                c.flap_inertia)) - p["moment"],
-               0.0, 10.0)
+    def excess(q):
+        return abs(hinge_spring.yaw_gyroscopic_moment(q, p["rotor_speed"], azimuth=0.0,
+                                                      flap_inertia=c.flap_inertia)) - p["moment"]
+    q = brentq(excess, 0.0, 10.0)
     return dict(yaw_rate_deg=float(np.rad2deg(q)))
 
 
