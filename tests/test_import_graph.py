@@ -23,13 +23,12 @@ PACKAGE = ROOT / "wecode"
 #: Cycles known and owned by another branch, to be removed there: a frozenset of the modules of
 #: each strongly connected component, with the branch that owns it.  Empty when none is left.
 KNOWN_CYCLES: dict[frozenset, str] = {
-    # hawt's bem.py is both the leaf (the element equations) and the top (Rotor): the bem branch
-    # makes hawt a chain (equations -> kernel -> solve -> rotor and results)
-    frozenset({"wecode.hawt._bem_solve", "wecode.hawt.bem", "wecode.hawt.simplified"}): "bem",
     # validation._case imports the case modules (to register them), which import _case
     frozenset({"wecode.validation._case", "wecode.validation.beams",
                "wecode.validation.derivations", "wecode.validation.dynamics",
                "wecode.validation.hawt", "wecode.validation.vawt"}): "valid",
+    # exercises.problem_sets imports answer, exercise, ... from the package that imports it
+    frozenset({"wecode.exercises", "wecode.exercises.problem_sets"}): "exer",
 }
 
 
