@@ -7,6 +7,7 @@ They are not seeded (problem sets use the book's exercises and the design proble
 from __future__ import annotations
 
 import functools
+import warnings
 
 import numpy as np
 
@@ -27,8 +28,10 @@ def _x(label, section, level, title, parts, solve, **kw):
 def _solve_3_10_a(p):
     rotor = _design(7.0, 3, (2.5, 4.5)).rotor
     tsr = np.linspace(2.0, 14.0, 241)
-    best = max((float(rotor.cp(tsr, pitch, formula="3.134").max()), float(pitch))
-               for pitch in np.arange(-4.0, 4.5, 0.5))
+    with warnings.catch_warnings():     # at -4 deg a few points have no solution (NaN)
+        warnings.simplefilter("ignore", RuntimeWarning)
+        best = max((float(np.nanmax(rotor.cp(tsr, pitch, formula="3.134"))), float(pitch))
+                   for pitch in np.arange(-4.0, 4.5, 0.5))
     return dict(pitch_deg=best[1], cp_max=best[0])
 
 
