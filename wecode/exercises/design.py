@@ -7,6 +7,7 @@ feasible design, found by wecode (it is one of many).
 from __future__ import annotations
 
 import functools
+import warnings
 
 import numpy as np
 
@@ -25,11 +26,17 @@ def element_radii():
 
 
 def _blade_cp(chord, twist_deg, pitch_deg):
+    """C_P,max over the grid, its lambda, and how many grid points have no converged solution
+    (NaN, left out)."""
     from .. import hawt
     from ._core import _s809
     rotor = hawt.Rotor(R, 3, element_radii(), chord, twist_deg, _s809(), hub_radius=HUB)
-    cp = np.asarray(rotor.cp(TSR_GRID, pitch_deg, formula="3.134"))
-    return float(np.nanmax(cp)), float(TSR_GRID[np.nanargmax(cp)])
+    with warnings.catch_warnings():    # the NaN points are counted and reported instead
+        warnings.simplefilter("ignore", RuntimeWarning)
+        cp = np.asarray(rotor.cp(TSR_GRID, pitch_deg, formula="3.134"))
+    if np.all(np.isnan(cp)):
+        raise ValueError("no tip speed ratio of 2 to 14 has a converged solution")
+    return float(np.nanmax(cp)), float(TSR_GRID[np.nanargmax(cp)]), int(np.isnan(cp).sum())
 
 
 @functools.lru_cache(maxsize=32)
@@ -54,11 +61,14 @@ def _check_blade(p, got):
                       f"{element_radii()[i]:.2f} m, above the {p['chord_limit']} m limit")
     if chord.min() < MIN_CHORD - 1e-9:
         failed.append(f"smallest chord: {chord.min():.3f} m is below {MIN_CHORD} m")
-    cp, at = _blade_cp(chord, twist, pitch)
+    cp, at, n_nan = _blade_cp(chord, twist, pitch)
+    unsolved = (f" ({n_nan} of {TSR_GRID.size} tip speed ratios without a converged solution "
+                "left out)") if n_nan else ""
     if cp < p["cp_target"]:
         failed.append(f"power: your blade's C_P,max is {cp:.3f} (at lambda = {at:.1f}), below "
-                      f"the target {p['cp_target']}")
-    return failed, f"C_P,max = {cp:.3f} at lambda = {at:.1f}, largest chord {chord.max():.3f} m"
+                      f"the target {p['cp_target']}{unsolved}")
+    return failed, (f"C_P,max = {cp:.3f} at lambda = {at:.1f}, largest chord {chord.max():.3f} m"
+                    + unsolved)
 
 
 def _blade_answer(p):
