@@ -7,6 +7,7 @@ They are not seeded (problem sets use the book's exercises and the design proble
 from __future__ import annotations
 
 import functools
+import warnings
 
 import numpy as np
 
@@ -27,8 +28,10 @@ def _x(label, section, level, title, parts, solve, **kw):
 def _solve_3_10_a(p):
     rotor = _design(7.0, 3, (2.5, 4.5)).rotor
     tsr = np.linspace(2.0, 14.0, 241)
-    best = max((float(rotor.cp(tsr, pitch, formula="3.134").max()), float(pitch))
-               for pitch in np.arange(-4.0, 4.5, 0.5))
+    with warnings.catch_warnings():     # at -4 deg a few points have no solution (NaN)
+        warnings.simplefilter("ignore", RuntimeWarning)
+        best = max((float(np.nanmax(rotor.cp(tsr, pitch, formula="3.134"))), float(pitch))
+                   for pitch in np.arange(-4.0, 4.5, 0.5))
     return dict(pitch_deg=best[1], cp_max=best[0])
 
 
@@ -142,7 +145,8 @@ def _crossing(p_harmonic, blade):
 
     from .. import beams
     st = beams.tapered_beam_stations(**blade, n_masses=100)
-    gap = lambda rpm: beams.myklestad_frequencies(*st, rpm * RPM, 1)[0] - p_harmonic * rpm * RPM  # noqa: E731,E501
+    def gap(rpm):
+        return beams.myklestad_frequencies(*st, rpm * RPM, 1)[0] - p_harmonic * rpm * RPM
     return brentq(gap, 1.0, 200.0, xtol=1e-6)
 
 
@@ -208,7 +212,8 @@ def _solve_4_4_2_b(p):
     from .. import hinge_spring, loads
     target = 0.1 * loads.ideal_rotor_loads(12.0, 35.0, 7.0, 3)["flap_moment"]
     ib = _section_2_blade().flap_inertia
-    q = brentq(lambda q: abs(hinge_spring.yaw_gyroscopic_moment(q, 2.4, 0.0, ib)) - target,
+    q = brentq(lambda q: abs(hinge_spring.yaw_gyroscopic_moment(q, 2.4, azimuth=0.0,
+                                                                flap_inertia=ib)) - target,
                0.0, 10.0)
     return dict(yaw_rate_deg=float(np.degrees(q)))
 
