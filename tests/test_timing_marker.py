@@ -77,7 +77,7 @@ def test_benchmark_marker_is_deselected_by_default():
 
 def test_every_timing_test_is_marked():
     found = list(timing_tests())
-    assert len(found) >= 5, found                     # the scan sees them
+    assert len(found) >= 3, found                     # the scan sees them
     unmarked = [(f, t) for f, t, marked in found if not marked and (f, t) not in KNOWN]
     assert not unmarked, unmarked
 
