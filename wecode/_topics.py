@@ -10,7 +10,7 @@ and imports its modules' public names plainly (``wecode.<topic>.<name>`` is the 
 Optionally it has ``figures.py`` (its figures, registered with ``register_figure``) and
 ``errata.py`` (its ``ERRATA``).  Adding a topic is adding its package, its name here, and one
 plain import in each of :mod:`wecode._catalogue`, :mod:`wecode.figures`, :mod:`wecode.errata`
-and :mod:`wecode.derivations` (``tests/test_vocabulary.py`` checks that they agree with
+and :mod:`wecode.derivations` (``tests/test_top_level.py`` checks that they agree with
 :data:`TOPICS`); imports run one way, from those modules down to the topics
 (``tests/test_import_graph.py``).
 """
