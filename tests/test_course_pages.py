@@ -34,10 +34,10 @@ TOC = (ROOT / "_toc.yml").read_text(encoding="utf-8")
 CHAPTER_PAGES = sorted(p for p in ROOT.glob("book/*/[34]_*.md")
                        if f"file: {p.relative_to(ROOT).with_suffix('').as_posix()}\n" in TOC)
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
-#: Visible code lines of the chapter pages that only print or format (measured on 2026-12-21:
-#: 232 before the course blocks; see the module's main).  A budget, not a target: lower it
-#: when pages lose formatting code.
-FORMATTING_BUDGET = 232
+#: Visible code lines of the chapter pages that only print or format (``python
+#: tests/test_course_pages.py`` counts them): 232 of 576 on 2026-12-21 before the pages showed
+#: their results as tables, 3 after (the wrapped message of a refused airfoil in 3.14).
+FORMATTING_BUDGET = 3
 
 
 def _ids(paths):
