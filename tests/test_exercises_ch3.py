@@ -274,4 +274,5 @@ def test_page_has_three_exercises_with_executed_solutions(page):
         assert ":class: dropdown" in m.group(1), f"{label}: solution not hidden"
         assert "```{code-cell}" in m.group(1), f"{label}: solution without executed code"
     assert "## References" in text and "{footbibliography}" in text
-    assert "{download}`classroom notebook <../../notebooks/" in text
+    # the links to its notebook, student edition first (tests/test_course_pages.py)
+    assert re.search(r"^```\{course-notebook\} \w+$", text, re.M)
