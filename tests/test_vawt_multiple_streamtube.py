@@ -11,17 +11,17 @@ from wecode.derivations import vawt_streamtube_derivation
 def _s809_osu():
     """S809 measured at OSU, clean, Re = 0.75e6 (NREL/TP-500-29955 Table A-6), packaged.
 
-    ``wecode.nrel_phase_vi_polar("osu")``: C_d is the wake-rake drag where the report has it and
+    ``wecode.hawt.nrel_phase_vi_polar("osu")``: C_d is the wake-rake drag where the report has it and
     the pressure drag elsewhere; as a ``wecode.Airfoil`` it is held constant beyond the measured
     range, -20.1 to 26.2 deg.
     """
-    t = wecode.nrel_phase_vi_polar("osu")
+    t = wecode.hawt.nrel_phase_vi_polar("osu")
     return wecode.Airfoil(t["alpha_deg"].to_numpy(), t["cl"].to_numpy(), t["cd"].to_numpy(),
                           name="S809 OSU measured")
 
 
 LINEAR = vawt.SymmetricLinearAirfoil(2 * np.pi, 0.0)
-STALL = vawt.SymmetricLinearAirfoil(2 * np.pi, 0.01, stall_deg=12.0)
+STALL = vawt.SymmetricLinearAirfoil(2 * np.pi, 0.01, alpha_stall_deg=12.0)
 
 
 @pytest.mark.equation("3.175", "3.154")
@@ -145,7 +145,7 @@ def test_induction_peaks_in_the_middle_tubes_at_high_tsr():
 
 def test_heavily_loaded_tubes_are_reported():
     with pytest.raises(vawt.NoMomentumSolutionError, match="every stream tube"):
-        vawt.multiple_streamtube(np.array([3.0, 9.0]), 0.2, LINEAR)
+        vawt.multiple_streamtube(np.array([3.0, 9.0]), 0.2, LINEAR, errors="raise")
     res = vawt.multiple_streamtube(np.array([3.0, 9.0]), 0.2, LINEAR, errors="flag")
     assert res.converged.tolist() == [True, False]
     assert np.all(np.isnan(res.a[:, 1])) and np.isnan(res.cp[1])

@@ -137,7 +137,7 @@ def _number(value, part: Part):
     return arr.reshape(()) if part.kind == "number" else arr
 
 
-def _choice(value, part: Part):
+def _read_choice(value, part: Part):
     word = str(value).strip().lower()
     word = part.synonyms.get(word, word)
     return word if word in part.choices else None
@@ -207,8 +207,16 @@ def _grade_number(ex: Exercise, part: Part, got, ref, params, right) -> tuple[bo
     return False, _direction(part, got, ref)
 
 
+def _blank(answer) -> bool:
+    """None, or the template with nothing filled in."""
+    return answer is None or (isinstance(answer, dict) and bool(answer)
+                              and all(v is None for v in answer.values()))
+
+
 def compare(ex: Exercise, answer, params: dict, right: dict) -> Result:
     """Grade ``answer`` against the parts ``right`` computed for ``params``."""
+    if _blank(answer):
+        answer = None
     if ex.design is not None:
         return _grade_design(ex, answer, params)
     if answer is None:
@@ -223,7 +231,7 @@ def compare(ex: Exercise, answer, params: dict, right: dict) -> Result:
             lines.append(f"{part.name}: missing ({part.text})")
             continue
         if part.kind == "choice":
-            word = _choice(got[part.name], part)
+            word = _read_choice(got[part.name], part)
             if word is None:
                 ok, msg = False, f"answer one of: {', '.join(part.choices)}"
             else:
@@ -250,14 +258,14 @@ def compare(ex: Exercise, answer, params: dict, right: dict) -> Result:
                      or n_ok < len(ex.parts))
     tail = "".join(f"\n  Note: {n}" for n in dict.fromkeys(notes))
     if ex.rubric and n_ok == len(ex.parts):
-        tail += "\n  Now explain it in words: see wecode.exercises.rubric(label)."
+        tail += f"\n  Now explain it in words: see wecode.exercises.rubric(\"{ex.label}\")."
     return Result(ex.label, n_ok == len(ex.parts),
                   head + ("\n" + body if body else "") + tail, flags)
 
 
 def _grade_design(ex: Exercise, answer, params) -> Result:
-    if answer is None:
-        return Result(ex.label, False, f"{ex.label}: no design yet. Set {_template(ex)}")
+    if _blank(answer):
+        return Result(ex.label, False, f"{ex.label}: no answer yet (a design). Set {_template(ex)}")
     got, problems = _as_parts(ex, answer)
     if not problems:
         missing = [p.name for p in ex.parts if got.get(p.name) is None]
@@ -273,7 +281,7 @@ def _grade_design(ex: Exercise, answer, params) -> Result:
         return Result(ex.label, False, f"{ex.label}: the design misses "
                       f"{len(failed)} constraint{'s' if len(failed) > 1 else ''}:\n"
                       + "\n".join("  - " + f for f in failed), {"design": False})
-    return Result(ex.label, True, f"{ex.label}: the design meets every constraint "
+    return Result(ex.label, True, f"{ex.label}: right: the design meets every constraint "
                   f"({report}).", {"design": True})
 
 
@@ -327,4 +335,4 @@ def _design(tsr, blades, span=None):
 
 def _design_cp(tsr, blades, tip_loss=True):
     d = _design(tsr, blades)
-    return float(d.rotor.solve(tsr, d.pitch_deg, tip_loss=tip_loss).cp)
+    return float(d.rotor.solve(tsr, d.pitch_deg, tip_loss=tip_loss).cp_3_134)

@@ -11,10 +11,8 @@ import functools
 import numpy as np
 
 from ..constants import AIR_DENSITY
-
 from ._core import Exercise, Part, Slip, _choice, _design, _design_cp, _s809
 
-N = "number"
 V = "vector"
 
 
@@ -31,7 +29,7 @@ def _solve_3_10_1(p):
 
 def _solve_3_10_2(p):
     d3, dn = _design(p["tsr"], 3), _design(p["tsr"], p["blades"])
-    ratio = (dn.blade["chord"] / d3.blade["chord"]).to_numpy()
+    ratio = dn.blade.chord / d3.blade.chord
     return dict(chord_ratio=float(ratio.mean()), cp_new=_design_cp(p["tsr"], p["blades"]),
                 cp_three=_design_cp(p["tsr"], 3),
                 cp_no_tip_loss=_design_cp(p["tsr"], p["blades"], False))
@@ -40,7 +38,7 @@ def _solve_3_10_2(p):
 def _solve_3_10_3(p):
     tsr = np.linspace(2.0, 14.0, 241)
     b = _design(7.0, 3, (p["r_start"], 4.5))
-    cp = b.rotor.cp(tsr, b.pitch_deg)
+    cp = b.rotor.cp(tsr, b.pitch_deg, formula="3.134")
     return dict(cp_max=float(cp.max()), tsr_at_max=float(tsr[cp.argmax()]),
                 chord_slope=float(b.linear.a1))
 
@@ -95,7 +93,7 @@ def _solve_3_11_3(p):
     for tsr in p["tsr"]:
         m1 = design.rotor.solve(tsr, design.pitch_deg, method="method1")
         sm = design.rotor.solve(tsr, design.pitch_deg, method="simplified")
-        ok = m1.method == 1
+        ok = m1.element_method == 1
         diffs.append(np.abs(sm.alpha_deg - m1.alpha_deg)[ok].max())
         largest.append(m1.alpha_deg[ok].max())
     return dict(largest_difference_deg=np.array(diffs), largest_alpha_deg=np.array(largest))

@@ -28,7 +28,7 @@ def _blade_cp(chord, twist_deg, pitch_deg):
     from .. import hawt
     from ._core import _s809
     rotor = hawt.Rotor(R, 3, element_radii(), chord, twist_deg, _s809(), hub_radius=HUB)
-    cp = np.asarray(rotor.cp(TSR_GRID, pitch_deg))
+    cp = np.asarray(rotor.cp(TSR_GRID, pitch_deg, formula="3.134"))
     return float(np.nanmax(cp)), float(TSR_GRID[np.nanargmax(cp)])
 
 
@@ -112,12 +112,17 @@ def _check_tower(p, got):
 
 
 def _tower_answer(p):
+    """A tube with f_n at the geometric mean of the window: the first diameter from 3.5 m
+    (down, then up to the limit) whose wall, between d/300 and d/10, can put it there."""
     from scipy.optimize import brentq
     low, high = _window(p)
     target = np.sqrt(low * high)
-    d = min(3.5, p["max_diameter"])
-    wall = brentq(lambda t: _tower_fn_rpm(p, d, t) - target, d / 300, d / 4)
-    return dict(diameter=d, wall=float(wall))
+    for d in np.concatenate((np.arange(3.5, 0.99, -0.25), np.arange(3.75, p["max_diameter"]
+                                                                     + 1e-9, 0.25))):
+        gap = lambda t: _tower_fn_rpm(p, d, t) - target  # noqa: E731
+        if gap(d / 300) < 0 < gap(d / 10):
+            return dict(diameter=float(d), wall=float(brentq(gap, d / 300, d / 10)))
+    raise ValueError("no steel tube of 1 m to the largest diameter fits the window")
 
 
 def _vary_tower(rng):

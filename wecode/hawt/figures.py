@@ -150,7 +150,7 @@ def figure_3_34(tsr=None, lift_to_drag=(np.inf, 100.0, 50.0, 25.0), blades=3):
 def example_design(linearize=False, *, tsr=7.0, blades=3, radius=5.0, hub_radius=0.5,
                    n_elements=20):
     """The worked example of Section 3.10: λ = 7, B = 3, R = 5 m, hub 0.5 m, 20 elements,
-    S809 (FAST table), designed by :func:`wecode.design_rotor`.
+    S809 (FAST table), designed by :func:`wecode.hawt.design_rotor`.
 
     The keywords change the design inputs; the linear blade (``linearize``) is fitted over
     50 % to 90 % of the radius (2.5 m to 4.5 m for the example).
@@ -251,7 +251,7 @@ def figure_3_31(tsr=None, design_tsr=7.0, blades=3, radius=5.0, hub_radius=0.5,
     for lin, color, label in ((False, "C0", "Optimum blade (3.110)-(3.114)"),
                               (True, "C1", "Linearised blade (3.115)-(3.116)")):
         d = example_design(linearize=lin, **design)
-        cp = d.rotor.cp(tsr, d.pitch_deg)
+        cp = d.rotor.cp(tsr, d.pitch_deg, formula="3.134")
         ax.plot(np.concatenate([[0.0], tsr]), np.concatenate([[0.0], cp]), color=color, lw=2,
                 label=f"{label}: max {cp.max():.3f} at λ = {tsr[cp.argmax()]:.1f}")
     ax.axhline(BETZ_LIMIT, color="0.3", lw=1.0, ls=":", label="Betz limit, 16/27")
