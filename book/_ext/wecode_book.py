@@ -27,7 +27,8 @@
   solution cells) and then the instructor's notebook (with the solutions, labelled so); the
   instructor's link is left out of a build with ``hide_solutions`` (the student edition of the
   book).  When the build ends, ``book/editions.py`` writes both editions of every classroom
-  notebook into ``notebooks/student/`` and ``notebooks/instructor/`` of the HTML output.
+  notebook (and of the build-it-yourself notebooks, ``notebooks/build/``) into
+  ``notebooks/student/`` and ``notebooks/instructor/`` of the HTML output.
 """
 from __future__ import annotations
 
@@ -155,13 +156,15 @@ def _publish_notebooks(app, exception):
     if exception is not None or app.builder.format != "html":
         return
     editions = _load_book_script(app, "editions")
-    sources = sorted((pathlib.Path(app.srcdir) / "notebooks").glob("*.ipynb"))
+    root = pathlib.Path(app.srcdir) / "notebooks"
+    # the classroom notebooks and the build-it-yourself track (notebooks/build/)
+    sources = sorted(root.glob("*.ipynb")) + sorted(root.glob("build/*.ipynb"))
     for edition, folder in NOTEBOOK_EDITIONS.items():
         if edition == "instructor" and getattr(app.config, "hide_solutions", False):
             continue
         for source in sources:
-            editions.write_edition(source, pathlib.Path(app.outdir) / folder / source.name,
-                                   edition)
+            target = pathlib.Path(app.outdir) / folder / source.relative_to(root)
+            editions.write_edition(source, target, edition)
     logger.info("wecode: published the editions of %d notebooks in %s", len(sources),
                 ", ".join(NOTEBOOK_EDITIONS.values()))
 
