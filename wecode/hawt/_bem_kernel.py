@@ -304,9 +304,23 @@ def _any_branch(br, c, s, a_m, cl, cd, cn, Fs, sig, high_induction):
 
 
 def element_residual(phi, pts, branch, opts, foils, blades):
-    """R(φ) of :func:`element_state` alone (the root search's inner loop)."""
-    t = element_terms(phi, pts, branch, opts, foils, blades)
-    return np.where(t.defined, t.first - t.num / pts.lr, np.nan)
+    """R(φ) of :func:`element_state` alone (the root search's inner loop).
+
+    For the momentum branch only the terms of R are formed, from the same kernels: (3.129),
+    the airfoil, (3.128), (3.131), (3.133); other branches go through :func:`element_terms`.
+    """
+    if not (np.ndim(branch) == 0 and branch == _MOMENTUM):
+        t = element_terms(phi, pts, branch, opts, foils, blades)
+        return np.where(t.defined, t.first - t.num / pts.lr, np.nan)
+    cl, cd = foils(_angle_of_attack_deg(np.degrees(phi), pts.theta), pts.el)     # (3.129)
+    s, c = np.sin(phi), np.cos(phi)
+    F = _tip_loss_factor(blades, pts.x, s) if opts.tip_loss else 1.0              # (3.128)
+    Fs = np.where(F > 0, F, 1.0)
+    cd_i = cd if opts.induction_drag else 0.0
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        a = _axial_induction(s, c, pts.sig, cl, Fs, cd_i)                          # (3.131)
+        a_prime = _angular_induction(s, c, pts.sig, cl, Fs, cd_i)                  # (3.133)
+        return s / (1.0 - a) - c / (1.0 + a_prime) / pts.lr
 
 
 def consistent_triangle(phi, a, a_prime):

@@ -82,24 +82,28 @@ def _dips(first, second, positive, alw):
     """Flat row and grid index of the grid points where R = first − second is positive,
     below 2 ``_PAIR_DEPTH`` first (``first`` is about half the residual's size near a root)
     and below its neighbours, in cells where a root may be accepted: where a hidden pair of
-    roots may be.  Shapes (..., G) (``alw`` (..., G − 1)), broadcast; ``positive`` is R > 0.
+    roots may be.  ``second`` and ``positive`` (R > 0) have shape (..., G), ``first`` and
+    ``alw`` (..., G − 1) broadcast against them.
 
     Only the few grid points near zero are gathered (no float array of the grid's size)."""
+    shape = second.shape
+    G = shape[-1]
     near = positive & (second > (1.0 - 2.0 * _PAIR_DEPTH) * first)
-    near[..., 0] = near[..., -1] = False
-    idx = np.nonzero(near)
-    j, lead = idx[-1], idx[:-1]
-    shape = near.shape
-    first, second = np.broadcast_to(first, shape), np.broadcast_to(second, shape)
-    alw = np.broadcast_to(alw, shape[:-1] + (shape[-1] - 1,))
+    k = np.flatnonzero(near)
+    j = k % G
+    k, j = k[(j > 0) & (j < G - 1)], j[(j > 0) & (j < G - 1)]
+    sec = second.reshape(-1)
+    fb = np.broadcast_to(first, shape)
+    idx = np.unravel_index(k, shape)
+    lead = idx[:-1]
 
-    def r_at(k):
-        return first[lead + (k,)] - second[lead + (k,)]
+    def r_at(off):
+        return fb[lead + (j + off,)] - sec[k + off]
 
-    Rj = r_at(j)
-    ok = (Rj < r_at(j - 1)) & (Rj <= r_at(j + 1)) & alw[lead + (j - 1,)] & alw[lead + (j,)]
-    row = np.ravel_multi_index(lead, shape[:-1]) if lead else np.zeros(j.size, int)
-    return row[ok], j[ok]
+    Rj = r_at(0)
+    ab = np.broadcast_to(alw, shape[:-1] + (G - 1,))
+    ok = (Rj < r_at(-1)) & (Rj <= r_at(1)) & ab[lead + (j - 1,)] & ab[lead + (j,)]
+    return (k // G)[ok], j[ok]
 
 
 def _branch_roots(rotor, P, rows, tab, branch, opts, pairs=False):
@@ -127,10 +131,8 @@ def _branch_roots(rotor, P, rows, tab, branch, opts, pairs=False):
         first, second, alw_all = t.first[tr], t.num[tr] * y[:, None], allowed[tr]
     if pairs:
         with np.errstate(invalid="ignore", over="ignore"):
-            positive = second < first                     # R > 0 on the grid
-            dip = _dips(first, second, positive, alw_all)
-        le = ~positive
-        del positive
+            le = second < first          # R > 0 on the grid (its changes are R's changes)
+            dip = _dips(first, second, le, alw_all)
     else:
         le = first <= second                              # R ≤ 0 on the grid
     cells = ((le[..., :-1] != le[..., 1:]) & alw_all).reshape(-1, G - 1)
