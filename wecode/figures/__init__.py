@@ -27,11 +27,12 @@ from ..beams.figures import *  # noqa: F401,F403
 from ..loads.figures import *  # noqa: F401,F403
 from ..hinge_spring.figures import *  # noqa: F401,F403
 
-__all__ = (["FigureInfo", "available_figures", "figure", "figure_info", "register_figure",
-            "save_figure"]
-           + _hawt_figures.__all__ + _hawt_figures_phase_vi.__all__ + _vawt_figures.__all__
-           + _mechanics_figures.__all__ + _vibrations_figures.__all__ + _beams_figures.__all__
-           + _loads_figures.__all__ + _hinge_spring_figures.__all__)
+# (wecode.hawt.figures re-exports its Phase VI figures: each name once)
+__all__ = list(dict.fromkeys(
+    ["FigureInfo", "available_figures", "figure", "figure_info", "register_figure", "save_figure"]
+    + _hawt_figures.__all__ + _hawt_figures_phase_vi.__all__ + _vawt_figures.__all__
+    + _mechanics_figures.__all__ + _vibrations_figures.__all__ + _beams_figures.__all__
+    + _loads_figures.__all__ + _hinge_spring_figures.__all__))
 
 
 def figure_info(number: str) -> FigureInfo:
