@@ -233,7 +233,7 @@ def errata_page() -> str:
     if not entries:
         lines.append("No printed equation has failed a check so far.")
     for e in entries:
-        lines += [f"## Eq. ({e.number})", "", "Printed:", "", "$$", e.printed, "$$", "",
+        lines += [f"## {e.heading}", "", "Printed:", "", "$$", e.printed, "$$", "",
                   "Correct:", "", "$$", e.correct, "$$", "", f"Shown by: {e.shown_by}", ""]
         if e.note:
             lines += [e.note, ""]

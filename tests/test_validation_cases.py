@@ -18,7 +18,7 @@ from wecode.validation._format import pct, sci
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 CASES = validation.case_functions()
-KINDS = {"published", "measured", "peer code", "independent method", "limit", "symbolic"}
+KINDS = set(validation.KINDS)
 
 
 def _section_labels() -> set[str]:
@@ -39,16 +39,135 @@ def test_case_agrees_within_its_tolerance(key):
 def test_at_least_the_cases_the_issue_asks_for():
     keys = set(CASES)
     assert len(keys) >= 15
-    # BEM against Ingram/CCBlade.jl, Phase VI, Myklestad against Euler, Wright/Bir and FEM,
-    # hinge-spring against Myklestad, VAWT against Sandia, Betz/Glauert, Table 3.2, sympy,
-    # time integration
-    for needed in ("bem-ingram-a", "bem-ingram-a-prime", "phase-vi-7ms", "myklestad-euler",
-                   "myklestad-wright", "myklestad-fem", "hinge-spring-myklestad",
-                   "vawt-single-sandia", "vawt-multiple-sandia", "wilson-betz", "glauert-limit",
+    for needed in ("bem-ingram-a", "bem-ingram-a-prime", "phase-vi-7ms", "phase-vi-stall-onset",
+                   "phase-vi-stall", "phase-vi-deep-stall", "phase-vi-7ms-cn", "phase-vi-7ms-ct",
+                   "wilson-optimum-bem", "myklestad-euler", "myklestad-wright", "myklestad-fem",
+                   "hinge-spring-myklestad", "vawt-single-sandia", "vawt-multiple-sandia",
                    "ideal-rotor-table-3-2", "ideal-rotor-integral", "forced-vibration-ivp"):
         assert needed in keys
-    kinds = {validation.run_case(k).kind for k in keys}
-    assert {"symbolic", "measured", "published", "peer code", "independent method"} <= kinds
+    # the spread between Phase VI modelling choices proved nothing and is gone
+    assert "phase-vi-7ms-choices" not in keys
+
+
+def test_at_least_16_independent_references_each_with_a_source():
+    cases = validation.run_all()
+    independent = [c for c in cases if c.kind == "independent reference"]
+    assert len(independent) >= 16
+    assert {c.source_type for c in independent} == set(validation.SOURCE_TYPES)
+    for c in independent:
+        # a source a reader can look up: an author and year, a DOI, or a named data set
+        assert re.search(r"\(\d{4}\)|DOI|Table|CCBlade|Sandia", c.reference), c.key
+
+
+# The rows that cannot fail, named in issue 22, are numerical checks (or gone).
+CANNOT_FAIL = ("glauert-junction", "wilson-betz", "glauert-limit", "root-moment-quad",
+               "sympy-betz", "sympy-free-vibration", "sympy-root-moment")
+
+
+@pytest.mark.parametrize("key", CANNOT_FAIL)
+def test_rows_that_cannot_fail_are_numerical_checks(key):
+    assert validation.run_case(key).kind == "numerical check"
+
+
+def test_kind_counts_add_up_and_the_page_shows_them():
+    counts = validation.kind_counts()
+    assert sum(counts.values()) == len(CASES)
+    assert list(counts) == list(validation.KINDS)
+    page = (ROOT / "book" / "reference" / "validation.md").read_text("utf-8")
+    assert "five kinds" not in page
+    md = validation.validation_markdown()
+    assert md.splitlines()[0].startswith("| Model | Kind |")
+    for c in validation.run_all():
+        assert c.tolerance_reason in md.replace("\\|", "|")
+
+
+def test_case_without_a_reason_or_with_an_unknown_kind_is_refused():
+    case = validation.run_case("phase-vi-7ms")
+    import dataclasses
+    with pytest.raises(ValueError, match="tolerance_reason"):
+        dataclasses.replace(case, tolerance_reason=" ")
+    with pytest.raises(ValueError, match="kind"):
+        dataclasses.replace(case, kind="measured")
+    with pytest.raises(ValueError, match="source_type"):
+        dataclasses.replace(case, source_type="a hunch")
+
+
+def test_sandia_is_scored_against_the_flat_line_and_reports_dropped_points():
+    from wecode.validation.vawt import sandia_skill
+    for key, model in (("vawt-single-sandia", "single"), ("vawt-multiple-sandia", "multiple")):
+        c = wecode.vawt.compare_with_sandia(model)
+        ok = c.converged
+        # independent of sandia_skill: the flat line is the mean of the solved points
+        flat = np.sqrt(np.mean((c.measured[ok] - np.mean(c.measured[ok])) ** 2))
+        rms = np.sqrt(np.mean((c.predicted[ok] - c.measured[ok]) ** 2))
+        skill, _, flat2, dropped = sandia_skill(model)
+        assert skill == pytest.approx(1 - rms / flat, rel=1e-12)
+        assert flat2 == pytest.approx(flat, rel=1e-12)
+        assert 0 < skill < 1
+        case = validation.run_case(key)
+        assert case.value == pytest.approx(rms / flat)
+        assert f"{ok.sum()} of {ok.size} points" in case.agreement
+        assert dropped.size == (~ok).sum() > 0
+        for x in dropped:
+            assert f"{x:.2f}" in case.agreement
+    # the skill test can fail: the flat line itself scores 0, i.e. value 1, not below
+    assert not dataclasses_replace_value("vawt-single-sandia", 1.0).passed
+
+
+def dataclasses_replace_value(key, value):
+    import dataclasses
+    return dataclasses.replace(validation.run_case(key), value=value)
+
+
+def test_table_3_2_tolerance_is_its_rounding_and_the_misprint_is_in_the_errata():
+    from wecode.validation import TABLE_3_2, TABLE_3_2_MISPRINTS
+    from wecode.validation.hawt import ideal_cp_by_integral_over_a
+    case = validation.run_case("ideal-rotor-table-3-2")
+    assert case.tolerance <= 5.1e-4
+    for lam, value in TABLE_3_2_MISPRINTS.items():
+        computed = ideal_cp_by_integral_over_a(lam)        # quadrature, not the closed form
+        assert computed == pytest.approx(value, abs=5e-6)
+        assert abs(round(computed, 3) - TABLE_3_2[lam]) >= 1e-3 - 1e-12   # a misprint
+    assert any(e.number == "Table 3.2" and "0.533" in e.printed
+               for e in wecode.errata.all_errata())
+    # every other entry is the integral rounded (to the book's arithmetic, 10⁻⁵)
+    for lam, value in TABLE_3_2.items():
+        if lam not in TABLE_3_2_MISPRINTS:
+            assert abs(ideal_cp_by_integral_over_a(lam) - value) <= 5e-4 + 1e-5
+
+
+def test_phase_vi_rows_cover_every_measured_wind_speed_once():
+    from wecode.validation.hawt import PHASE_VI_REGIMES
+    measured = set(wecode.hawt.nrel_phase_vi_measured()["wind_speed_ms"])
+    covered = [u for speeds, *_ in PHASE_VI_REGIMES.values() for u in speeds]
+    assert sorted(covered) == sorted(measured)
+    tols = {key: tol for key, (_, tol, _, _) in PHASE_VI_REGIMES.items()}
+    assert tols["phase-vi-7ms"] < tols["phase-vi-stall"]     # tighter in attached flow
+    for key in PHASE_VI_REGIMES:
+        assert validation.run_case(key).tolerance == tols[key]
+
+
+def test_phase_vi_spanwise_coefficients_against_the_measured_file():
+    import pandas as pd
+    from wecode.validation.hawt import phase_vi_measured_spanwise, phase_vi_spanwise_at_7ms
+    data = phase_vi_measured_spanwise()
+    assert len(data) == 35 and set(data["r_over_R"]) == {0.3, 0.47, 0.63, 0.8, 0.95}
+    t = phase_vi_spanwise_at_7ms()
+    assert len(t) == 10
+    # records S and H at 7 m/s agree to the repeatability stated in PROVENANCE.md
+    s, h = (data[(data.wind_speed_ms == 7) & (data.sequence == q)] for q in "SH")
+    assert np.max(np.abs(s["cn"].to_numpy() - h["cn"].to_numpy())) <= 0.0111 + 1e-12
+    assert np.max(np.abs(s["ct"].to_numpy() - h["ct"].to_numpy())) <= 0.0012 + 1e-12
+    # C_N from the solution's own lift and drag, recomputed here at one station
+    rotor = wecode.hawt.nrel_phase_vi("osu-viterna")
+    rpm = wecode.hawt.nrel_phase_vi_measured().set_index("record").loc["s0700000", "rpm"]
+    sol = rotor.solve(rpm * np.pi / 30 * rotor.radius / 7.0, 0.0)
+    i = int(np.argmin(np.abs(sol.r / rotor.radius - 0.63)))
+    al = np.radians(sol.alpha_deg[i])
+    cn_i = sol.cl[i] * np.cos(al) + sol.cd[i] * np.sin(al)
+    row = t[(t.sequence == "S") & (t.r_over_R == 0.63)].iloc[0]
+    assert row["cn_bem"] == pytest.approx(cn_i, abs=0.03)     # interpolation between elements
+    assert isinstance(t, pd.DataFrame)
 
 
 @pytest.mark.parametrize("key", list(CASES))

@@ -16,7 +16,7 @@ class Erratum:
     Attributes
     ----------
     number : str
-        Equation number, e.g. ``"3.139"``.
+        Equation number, e.g. ``"3.139"``, or a table, e.g. ``"Table 3.2"``.
     printed : str
         What the book prints (LaTeX, without ``$``), as far as the extraction shows it.
     correct : str
@@ -33,11 +33,24 @@ class Erratum:
     shown_by: str
     note: str = ""
 
+    @property
+    def heading(self) -> str:
+        """``Eq. (3.139)`` for an equation, ``Table 3.2`` for a table."""
+        return self.number if self.number.startswith("Table ") else f"Eq. ({self.number})"
+
+
+def _sort_key(number: str):
+    """Equations in order; a table ``Table 3.2`` before the equations of its chapter."""
+    from ._registry import equation_sort_key
+    if number.startswith("Table "):
+        chapter, _, rest = number[len("Table "):].partition(".")
+        return int(chapter), -1, rest
+    return equation_sort_key(number)
+
 
 def all_errata() -> list[Erratum]:
     """Every erratum of every topic, in equation order."""
-    from ._registry import equation_sort_key
     from ._topics import topic_submodules
 
     entries: list[Erratum] = [e for mod in topic_submodules("errata") for e in mod.ERRATA]
-    return sorted(entries, key=lambda e: equation_sort_key(e.number))
+    return sorted(entries, key=lambda e: _sort_key(e.number))

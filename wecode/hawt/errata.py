@@ -3,6 +3,19 @@ from ..errata import Erratum
 
 ERRATA = [
     Erratum(
+        number="Table 3.2",
+        printed=r"C_{P,\max}(\lambda = 2.5) = 0.533",
+        correct=r"C_{P,\max}(\lambda = 2.5) = 0.532 \quad (0.53187)",
+        shown_by="Glauert's integral over a of Section 3.3 by adaptive quadrature "
+                 "(wecode.validation.hawt.ideal_cp_by_integral_over_a) and the closed form "
+                 "wecode.hawt.ideal_max_power_coefficient agree to 10⁻¹³ and give 0.53187; "
+                 "tests/test_validation_cases.py::"
+                 "test_table_3_2_tolerance_is_its_rounding_and_the_misprint_is_in_the_errata",
+        note="The printed value misses the integral by 0.0011, twice its rounding (0.0005). "
+             "Every other entry of the table is the integral rounded to three decimals (to "
+             "10⁻⁵: λ = 1 gives 0.415496, printed 0.416).",
+    ),
+    Erratum(
         number="3.123",
         printed=r"a_i = 1\big/\left[1 + 4\sin^2\varphi_i/(\sigma'_i C_{l,i}\cos\varphi_i)\right]"
                 r"\quad\text{(unnumbered, after (3.123): final } a_i \text{ of Method 1)}",
@@ -28,8 +41,8 @@ ERRATA = [
              "At the design point of the rotor of Section 3.10 the tip element then has no "
              "windmill-state solution of the printed equations (tests/test_hawt_bem.py::"
              "test_book_switch_has_no_windmill_solution_at_the_design_tip). "
-             "wecode keeps the printed relation as the default, accepts each branch within "
-             "0.01 of the switch, and offers Buhl's F-consistent form "
-             "(high_induction='buhl'), which equals it at F = 1.",
+             "wecode therefore defaults to Buhl's F-consistent form (high_induction='buhl'), "
+             "which equals the printed relation at F = 1; high_induction='book' is (3.132) "
+             "as printed, accepting each branch within 0.01 of the switch.",
     ),
 ]

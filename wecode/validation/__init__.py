@@ -13,12 +13,15 @@ True
 """
 from __future__ import annotations
 
-from ._case import ValidationCase, case_functions, run_all, run_case, validation_case
+from ._case import (KINDS, SOURCE_TYPES, ValidationCase, case_functions, run_all, run_case,
+                    validation_case)
 from .limits import LIMITS, Limit, limits_of_validity
-from .references import BLEVINS_BETA_L, HODGES_RUTKOWSKI_MODE1, INGRAM_2011, TABLE_3_2
-from .table import book_equation_labels, limits_markdown, validation_frame, validation_markdown
+from .references import (BLEVINS_BETA_L, HODGES_RUTKOWSKI_MODE1, INGRAM_2011, TABLE_3_2,
+                         TABLE_3_2_MISPRINTS)
+from .table import (book_equation_labels, kind_counts, limits_markdown, validation_frame,
+                    validation_markdown)
 
-__all__ = ["ValidationCase", "case_functions", "run_case", "run_all", "validation_case",
+__all__ = ["KINDS", "SOURCE_TYPES", "kind_counts", "TABLE_3_2_MISPRINTS", "ValidationCase", "case_functions", "run_case", "run_all", "validation_case",
            "validation_frame", "validation_markdown", "limits_markdown", "book_equation_labels", "Limit", "LIMITS",
            "limits_of_validity", "INGRAM_2011", "TABLE_3_2", "HODGES_RUTKOWSKI_MODE1",
            "BLEVINS_BETA_L"]

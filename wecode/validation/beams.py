@@ -28,9 +28,11 @@ def euler_against_blevins() -> ValidationCase:
     tol = 5e-9
     return ValidationCase(
         "euler-blevins", "Euler cantilever, frequency equation", ("4.32",),
-        "Blevins (1979), Table 8-1: (βL)_i of the clamped-free beam", "published",
+        "Blevins (1979), Table 8-1: (βL)_i of the clamped-free beam", "independent reference",
         "(βL)_i, first 5 modes", err, tol, f"max |Δ(βL)| = {sci(err)}",
-        f"≤ {sci(tol, None)} (published digits)", "uniform beam, modes 1-5", "4.3.2.2")
+        f"≤ {sci(tol, None)}", "uniform beam, modes 1-5", "4.3.2.2",
+        source_type="published table",
+        tolerance_reason="half a unit of the 8th decimal printed by Blevins")
 
 
 @validation_case("myklestad-euler")
@@ -42,10 +44,14 @@ def myklestad_against_euler() -> ValidationCase:
     tol = 3e-4
     return ValidationCase(
         "myklestad-euler", "Myklestad's method", _MYK_EQS,
-        "the Euler solution (4.29)-(4.32) of the uniform cantilever", "independent method",
+        "the Euler solution (4.29)-(4.32) of the uniform cantilever, with (βL)_i of Blevins "
+        "(1979), Table 8-1", "independent reference",
         "natural frequencies, modes 1-3", float(err.max()), tol,
         f"max |Δω|/ω = {sci(err.max())}", f"≤ {sci(tol, None)}",
-        f"non-rotating uniform beam, {n} lumped masses", "4.3.2.2")
+        f"non-rotating uniform beam, {n} lumped masses", "4.3.2.2",
+        source_type="analytic result",
+        tolerance_reason="the lumped-mass error falls as 1/n² at rest: 1.3 × 10⁻⁴ at 100 "
+                         "masses; 3 × 10⁻⁴ allows a factor 2")
 
 
 @validation_case("myklestad-wright")
@@ -60,10 +66,12 @@ def myklestad_against_wright() -> ValidationCase:
     return ValidationCase(
         "myklestad-wright", "Myklestad's method", _MYK_EQS,
         "Wright et al. (1982), exact rotating-beam frequencies, tabulated by Bir (2009)",
-        "published", "natural frequencies, modes 1-3", err, tol,
+        "independent reference", "natural frequencies, modes 1-3", err, tol,
         f"max |Δω|/ω = {pct(err)}", f"≤ {pct(tol)}",
         f"rotating uniform beam, Ω√(ρ̃L⁴/EI) = {s.min():g}-{s.max():g}, {n} lumped masses "
-        "(error first order in the spacing)", "4.3.2.2")
+        "(error first order in the spacing)", "4.3.2.2", source_type="published table",
+        tolerance_reason="the rotating lumped-mass error is first order in the spacing: "
+                         "about 0.16 % at 200 masses (limits table); 0.25 % bounds it")
 
 
 @validation_case("fem-wright")
@@ -75,9 +83,12 @@ def fem_against_wright() -> ValidationCase:
     tol = 6e-4
     return ValidationCase(
         "fem-wright", "finite elements with centrifugal stiffening (the reference method)", (),
-        "Wright et al. (1982), tabulated by Bir (2009)", "published",
+        "Wright et al. (1982), tabulated by Bir (2009)", "independent reference",
         "non-dimensional frequencies, modes 1-3", err, tol, f"max |Δω̄| = {sci(err)}",
-        f"≤ {sci(tol, None)}", "rotating uniform beam, 30 Hermite elements", "4.3.2.2")
+        f"≤ {sci(tol, None)}", "rotating uniform beam, 30 Hermite elements", "4.3.2.2",
+        source_type="published table",
+        tolerance_reason="the table's printed rounding (5 × 10⁻⁴) and 10⁻⁴ for the "
+                         "discretisation of 30 elements")
 
 
 @validation_case("myklestad-fem")
@@ -99,7 +110,10 @@ def myklestad_against_fem() -> ValidationCase:
     return ValidationCase(
         "myklestad-fem", "Myklestad's method", _MYK_EQS,
         "finite elements with centrifugal stiffening (wecode.fem_beam_frequencies)",
-        "independent method", "natural frequencies, modes 1-3", err, tol,
+        "self-consistency", "natural frequencies, modes 1-3", err, tol,
         f"max |Δω|/ω = {pct(err)}", f"≤ {pct(tol)}",
         "tapered 20 m blade (mass 120→30 kg/m, EI 2×10⁷→10⁶ N m²), Ω = 0, 2, 5 rad/s; "
-        "200 masses, 100 elements", "4.3.2.2")
+        "200 masses, 100 elements", "4.3.2.2",
+        source_type="another method inside wecode",
+        tolerance_reason="the rotating lumped-mass error at 200 masses (0.16 % on a uniform "
+                         "beam), with the elements' midpoint properties")

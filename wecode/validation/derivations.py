@@ -15,13 +15,18 @@ def _is_zero(expr) -> bool:
     return sp.expand(expr) == 0 or sp.cancel(expr) == 0 or sp.simplify(expr) == 0
 
 
-def _symbolic_case(key, model, equations, reference, quantity, residuals, conditions, section):
+def _symbolic_case(key, model, equations, reference, quantity, residuals, conditions, section,
+                   kind="self-consistency"):
+    """A symbolic row: a sympy derivation against the printed form.  ``kind`` is
+    "self-consistency" when the derivation starts from physics the printed form does not
+    restate, "numerical check" when it re-derives the printed closed form from itself."""
     bad = sum(1 for r in residuals if not _is_zero(r))
     n = len(residuals)
     return ValidationCase(
-        key, model, tuple(equations), reference, "symbolic", quantity, float(bad), 0.0,
+        key, model, tuple(equations), reference, kind, quantity, float(bad), 0.0,
         f"{n - bad} of {n} differences simplify to 0" + ("" if bad else " (exact)"),
-        "all exactly 0", conditions, section)
+        "all exactly 0", conditions, section, source_type="sympy derivation",
+        tolerance_reason="an identity: any nonzero difference is a wrong form")
 
 
 @validation_case("sympy-betz")
@@ -33,7 +38,7 @@ def betz_derivation() -> ValidationCase:
         "momentum theory of the actuator disc, maximised by sympy", "C_P(a), a_opt, C_P,max",
         [d.power_coefficient - 4 * d.a * (1 - d.a) ** 2, d.a_optimum - sp.Rational(1, 3),
          d.cp_max - sp.Rational(16, 27)],
-        "C_P = 4a(1−a)², a = 1/3, C_P,max = 16/27", "3.12")
+        "C_P = 4a(1−a)², a = 1/3, C_P,max = 16/27", "3.12", kind="numerical check")
 
 
 @validation_case("sympy-euler-beam")
@@ -68,7 +73,8 @@ def free_vibration_derivation() -> ValidationCase:
         "sympy-free-vibration", "undamped free vibration", ("4.16", "4.17", "4.18"),
         "substitution into m ẍ + k x = 0 (sympy)", "residuals of the closed forms",
         [d.residual_4_16, d.residual_4_17, d.residual_4_18],
-        "each printed form substituted into the equation of motion", "4.3.2.1")
+        "each printed form substituted into the equation of motion", "4.3.2.1",
+        kind="numerical check")
 
 
 @validation_case("sympy-root-moment")
@@ -79,4 +85,4 @@ def root_moment_derivation() -> ValidationCase:
         "sympy-root-moment", "ideal rotor root flap moment", ("4.40", "4.41"),
         "the integral (1/B)∫ r dT of the Betz rotor (sympy)", "closed form − integral",
         [d.moment_integral - d.closed_form, d.lever_arm - sp.Rational(2, 3) * d.symbols["R"]],
-        "uniform C_T = 8/9 over the disc; lever arm 2R/3", "4.4.1")
+        "uniform C_T = 8/9 over the disc; lever arm 2R/3", "4.4.1", kind="numerical check")

@@ -52,10 +52,14 @@ def hinge_spring_against_myklestad() -> ValidationCase:
     return ValidationCase(
         "hinge-spring-myklestad", "hinge–spring flap model, e and K_β from two frequencies",
         ("4.56", "4.58", "4.59", "4.60", "4.74"),
-        "Myklestad's method (100 masses) on the elastic blade", "independent method",
+        "Myklestad's method (100 masses) on the elastic blade", "self-consistency",
         "first flap frequency ω_R(Ω)", err, tol,
         f"max |Δω|/ω = {pct(err)} (without offset, (4.56): {pct(no_offset)})", f"≤ {pct(tol)}",
-        _BLADE_COND + f"; matched at 0 and {_MATCH_SPEED:g} rad/s", "4.4.2")
+        _BLADE_COND + f"; matched at 0 and {_MATCH_SPEED:g} rad/s", "4.4.2",
+        source_type="the one-mode model against the beam it stands for",
+        tolerance_reason="1 % is the accuracy a one-mode hinge model is used for; without "
+                         "the offset the error is several times larger, so the row shows "
+                         "what e adds")
 
 
 @validation_case("myklestad-ritz")
@@ -66,9 +70,11 @@ def myklestad_against_rayleigh_ritz() -> ValidationCase:
     return ValidationCase(
         "myklestad-ritz", "Myklestad's method", ("4.33a", "4.33b", "4.34", "4.35", "4.36",
                                                  "4.37", "4.38"),
-        "Rayleigh–Ritz solution of the rotating cantilever", "independent method",
+        "Rayleigh–Ritz solution of the rotating cantilever", "self-consistency",
         "first flap frequency ω(Ω)", err, tol, f"max |Δω|/ω = {pct(err)}", f"≤ {pct(tol)}",
-        _BLADE_COND + ", 100 masses", "4.4.2")
+        _BLADE_COND + ", 100 masses", "4.4.2", source_type="another method inside wecode",
+        tolerance_reason="the rotating lumped-mass error at 100 masses (about 0.3 %, first "
+                         "order in the spacing)")
 
 
 @validation_case("ritz-hodges-rutkowski")
@@ -80,10 +86,13 @@ def rayleigh_ritz_against_hodges_rutkowski() -> ValidationCase:
     tol = 6e-5
     return ValidationCase(
         "ritz-hodges-rutkowski", "Rayleigh–Ritz rotating cantilever (the reference curve)", (),
-        "Hodges & Rutkowski (1981), Table 1", "published",
+        "Hodges & Rutkowski (1981), Table 1", "independent reference",
         "non-dimensional first flap frequency", err, tol, f"max |Δω̄| = {sci(err)}",
-        f"≤ {sci(tol, None)} (published digits)",
-        f"uniform beam, Ω̄ = {speeds.min():g}-{speeds.max():g}", "4.4.2")
+        f"≤ {sci(tol, None)}",
+        f"uniform beam, Ω̄ = {speeds.min():g}-{speeds.max():g}", "4.4.2",
+        source_type="published table",
+        tolerance_reason="half a unit of the 4th printed decimal (5 × 10⁻⁵) and 10⁻⁵ for "
+                         "the Ritz truncation")
 
 
 def _spring_mass_ivp(mass, stiffness, damping, x0, v0, t, force=None):
@@ -113,10 +122,12 @@ def free_vibration_against_time_integration() -> ValidationCase:
     return ValidationCase(
         "free-vibration-ivp", "free vibration, closed forms", ("4.21", "4.23"),
         "numerical integration of m ẍ + c ẋ + k x = 0 (scipy DOP853, rtol 10⁻¹¹)",
-        "independent method", "displacement x(t) [m]", worst, tol, f"max |Δx| = {sci(worst)} m",
+        "self-consistency", "displacement x(t) [m]", worst, tol, f"max |Δx| = {sci(worst)} m",
         f"≤ {sci(tol, None)} m", "m = 2.5 kg, k = 400 N/m, ξ = "
         + ", ".join(f"{x:g}" for x in damping) + "; x₀ = 0.05 m, v₀ = −0.8 m/s; 3 s",
-        "4.3.2.1")
+        "4.3.2.1", source_type="time integration of the same equation of motion",
+        tolerance_reason="the integrator's tolerances (rtol 10⁻¹¹, atol 10⁻¹³) on a 0.05 m "
+                         "response allow about 10⁻¹⁰ m")
 
 
 @validation_case("forced-vibration-ivp")
@@ -138,9 +149,12 @@ def forced_vibration_against_time_integration() -> ValidationCase:
     return ValidationCase(
         "forced-vibration-ivp", "forced vibration, steady response", ("4.25", "4.26", "4.27"),
         "numerical integration of (4.24) from rest until the transient has died out",
-        "independent method", "steady response x(t), relative to its amplitude", worst, tol,
+        "self-consistency", "steady response x(t), relative to its amplitude", worst, tol,
         f"max |Δx|/X = {sci(worst)}", f"≤ {sci(tol, None)}",
-        "ω/ω_n = " + ", ".join(f"{r:g}" for r in ratios) + f", ξ = {xi:g}", "4.3.2.1")
+        "ω/ω_n = " + ", ".join(f"{r:g}" for r in ratios) + f", ξ = {xi:g}", "4.3.2.1",
+        source_type="time integration of the same equation of motion",
+        tolerance_reason="the transient has decayed by e⁻²³ ≈ 10⁻¹⁰; with the integrator's "
+                         "tolerances 10⁻⁷ of the amplitude bounds what is left")
 
 
 def _frequency_from_zero_crossings(t, x):
@@ -160,14 +174,16 @@ def flap_frequency_against_time_integration() -> ValidationCase:
         res = w.simulate_flapping(0.01, omega, wnr**2, eps, revolutions=20)
         f = _frequency_from_zero_crossings(res.t, res.beta)
         worst = max(worst, abs(f / w.rotating_flap_frequency(wnr, omega, eps) - 1))
-    tol = 1e-5
+    tol = 1e-6
     return ValidationCase(
         "flapping-ivp", "hinge–spring model, rotating flap frequency", ("4.61", "4.75"),
         "zero crossings of the integrated flapping equation (4.75) (scipy DOP853)",
-        "independent method", "flap frequency ω_R", float(worst), tol,
+        "self-consistency", "flap frequency ω_R", float(worst), tol,
         f"|Δω|/ω = {sci(worst)}", f"≤ {sci(tol, None)}",
         f"Ω = {omega:g} rad/s, ω_NR = {wnr:g} rad/s, e = 0.15, no gravity, 20 revolutions",
-        "4.4.2")
+        "4.4.2", source_type="time integration of the same equation of motion",
+        tolerance_reason="zero crossings interpolated linearly between output samples, "
+                         "averaged over 20 revolutions: of order 10⁻⁷ of the period")
 
 
 @validation_case("root-moment-quad")
@@ -181,6 +197,9 @@ def root_flap_moment_against_quadrature() -> ValidationCase:
     tol = 1e-12
     return ValidationCase(
         "root-moment-quad", "ideal rotor root flap moment", ("4.40", "4.41"),
-        "adaptive quadrature of r dT over the Betz rotor", "independent method",
+        "adaptive quadrature of r dT over the Betz rotor", "numerical check",
         "root flap moment", err, tol, f"|ΔM|/M = {sci(err)}", f"≤ {sci(tol, None)}",
-        f"U = {u:g} m/s, R = {radius:g} m, B = {blades}, ρ = {rho:g} kg/m³", "4.4.1")
+        f"U = {u:g} m/s, R = {radius:g} m, B = {blades}, ρ = {rho:g} kg/m³", "4.4.1",
+        source_type="quadrature of the closed form's own integrand",
+        tolerance_reason="the quadrature of a polynomial is exact to rounding (10⁻¹⁵); the "
+                         "row checks the factor 2R/3 and the 1/B, not the load model")

@@ -11,7 +11,7 @@ from scipy import integrate, optimize
 from ..constants import BETZ_LIMIT
 from ._case import ValidationCase, validation_case
 from ._format import pct, sci
-from .references import INGRAM_2011, TABLE_3_2
+from .references import INGRAM_2011, TABLE_3_2, TABLE_3_2_MISPRINTS
 
 __all__ = ["ingram_2011_rotor", "ingram_2011_solution", "ideal_cp_by_integral_over_a",
            "phase_vi_at_7ms"]
@@ -48,6 +48,8 @@ def _ingram_errors():
 
 
 _INGRAM_REF = ("Ingram (2011) BEM example, as converged by Ning for the CCBlade.jl test suite")
+_INGRAM_TOL = ("CCBlade.jl's own tolerance for this case; the expected values are printed to "
+               "4 decimals (a, a′) and 4 decimals in degrees (β)")
 _INGRAM_COND = ("R = 5 m, B = 3, λ = 8, C_l = 0.084 α (deg), C_d = 0, no tip loss; "
                 "5 elements r = 1-5 m")
 
@@ -57,8 +59,9 @@ def bem_ingram_axial_induction() -> ValidationCase:
     err = _ingram_errors()[0]
     tol = INGRAM_2011["tolerance_a"]
     return ValidationCase("bem-ingram-a", "BEM, Method 2 (bracketed root in φ)", _BEM_EQS,
-                          _INGRAM_REF, "peer code", "axial induction a per element", err, tol,
-                          f"max |Δa| = {sci(err)}", f"|Δa| ≤ {sci(tol, None)}", _INGRAM_COND, "3.10")
+                          _INGRAM_REF, "independent reference", "axial induction a per element", err,
+                          tol, f"max |Δa| = {sci(err)}", f"|Δa| ≤ {sci(tol, None)}", _INGRAM_COND,
+                          "3.10", source_type="another code", tolerance_reason=_INGRAM_TOL)
 
 
 @validation_case("bem-ingram-a-prime")
@@ -66,9 +69,10 @@ def bem_ingram_angular_induction() -> ValidationCase:
     err = _ingram_errors()[1]
     tol = INGRAM_2011["tolerance_a"]
     return ValidationCase("bem-ingram-a-prime", "BEM, Method 2 (bracketed root in φ)", _BEM_EQS,
-                          _INGRAM_REF, "peer code", "angular induction a′ per element", err,
-                          tol, f"max |Δa′| = {sci(err)}", f"|Δa′| ≤ {sci(tol, None)}", _INGRAM_COND,
-                          "3.10")
+                          _INGRAM_REF, "independent reference", "angular induction a′ per element",
+                          err, tol, f"max |Δa′| = {sci(err)}", f"|Δa′| ≤ {sci(tol, None)}",
+                          _INGRAM_COND, "3.10", source_type="another code",
+                          tolerance_reason=_INGRAM_TOL)
 
 
 @validation_case("bem-ingram-phi")
@@ -76,9 +80,10 @@ def bem_ingram_inflow_angle() -> ValidationCase:
     err = _ingram_errors()[2]
     tol = INGRAM_2011["tolerance_beta_deg"]
     return ValidationCase("bem-ingram-phi", "BEM, Method 2 (bracketed root in φ)", _BEM_EQS,
-                          _INGRAM_REF, "peer code", "inflow angle β = 90° − φ per element",
-                          err, tol, f"max |Δβ| = {sci(err)}°", f"|Δβ| ≤ {sci(tol, None)}°",
-                          _INGRAM_COND, "3.10")
+                          _INGRAM_REF, "independent reference",
+                          "inflow angle β = 90° − φ per element", err, tol,
+                          f"max |Δβ| = {sci(err)}°", f"|Δβ| ≤ {sci(tol, None)}°", _INGRAM_COND,
+                          "3.10", source_type="another code", tolerance_reason=_INGRAM_TOL)
 
 
 def _s809_design_rotor(n=20):
@@ -108,10 +113,13 @@ def bem_against_the_books_iteration() -> ValidationCase:
     return ValidationCase(
         "bem-fixed-point", "BEM, Method 2 (bracketed root in φ)", _BEM_EQS,
         "the book's fixed-point iteration (3.124)-(3.133), where it converges",
-        "independent method", "a and a′ per element", worst, tol,
+        "self-consistency", "a and a′ per element", worst, tol,
         f"max |Δa|, |Δa′| = {sci(worst)} on {n} elements", f"≤ {sci(tol, None)}",
         "S809 rotor designed by Sec. 3.10.1 (λ = 7, 20 elements); λ = 3-12, with and without "
-        "tip loss; unstalled elements (|α| < 10°, C_T,r < 0.9)", "3.10")
+        "tip loss; unstalled elements (|α| < 10°, C_T,r < 0.9)", "3.10",
+        source_type="the same element equations solved by another iteration",
+        tolerance_reason="two solvers of one equation must agree to their convergence "
+                         "tolerance; 10⁻⁸ in a is far above the 10⁻¹² they reach")
 
 
 @validation_case("bem-ideal-rotor")
@@ -126,12 +134,15 @@ def bem_converges_to_the_ideal_rotor() -> ValidationCase:
     cp = w.power_coefficient_equal_elements(lam, sol.local_tsr, np.radians(sol.phi_deg),
                                             sol.cl, sol.cd, sol.F)
     err = float(abs(cp - w.ideal_max_power_coefficient(lam)))
-    tol = 1e-4
+    tol = 1e-5
     return ValidationCase(
         "bem-ideal-rotor", "BEM with the power sum (3.136)", ("3.134", "3.135", "3.136"),
-        "the ideal rotor with wake rotation (Sec. 3.5), C_P,max(λ)", "limit",
+        "the ideal rotor with wake rotation (Sec. 3.3), C_P,max(λ)", "self-consistency",
         "power coefficient C_P", err, tol, f"|ΔC_P| = {sci(err)}", f"≤ {sci(tol, None)}",
-        f"optimum blade, no drag, no tip loss, λ = {lam:g}, {n} equal elements", "3.10")
+        f"optimum blade, no drag, no tip loss, λ = {lam:g}, {n} equal elements", "3.10",
+        source_type="the closed form of the same momentum theory",
+        tolerance_reason="the midpoint sum over 160 elements differs from the integral by "
+                         "O(1/n²), about 2 × 10⁻⁶ here; 10⁻⁵ bounds it")
 
 
 @validation_case("glauert-junction")
@@ -141,9 +152,12 @@ def glauert_high_thrust_meets_momentum() -> ValidationCase:
     tol = 3e-4
     return ValidationCase(
         "glauert-junction", "Glauert's empirical high-thrust relation", ("3.132",),
-        "momentum theory C_T = 4a(1 − a), which reaches 0.96 at a = 0.4", "limit",
+        "momentum theory C_T = 4a(1 − a), which reaches 0.96 at a = 0.4", "numerical check",
         "a where the branches meet", err, tol, f"|Δa| = {sci(err)}", f"≤ {sci(tol, None)}",
-        "F = 1, C_T,r = 0.96", "3.10")
+        "F = 1, C_T,r = 0.96", "3.10", source_type="continuity of the printed branches",
+        tolerance_reason="the printed constants (3-4 significant digits) meet momentum theory "
+                         "to 2.3 × 10⁻⁴; the row catches a mistyped constant of (3.132), nothing "
+                         "about the model")
 
 
 @validation_case("simplified-vs-method1")
@@ -165,10 +179,13 @@ def simplified_against_method1() -> ValidationCase:
     return ValidationCase(
         "simplified-vs-method1", "simplified method (small angles)",
         ("3.139", "3.140", "3.141", "3.142"), "BEM Method 1 on the same elements",
-        "independent method", "angle of attack α per element", worst, tol,
+        "self-consistency", "angle of attack α per element", worst, tol,
         f"max |Δα| = {sci(worst)}°", f"≤ {sci(tol, None)}°",
         "NACA 4415 rotor designed for λ = 7 (10 elements), at λ = 7, with and without tip loss, "
-        "elements where Method 1 applies (a < 0.4)", "3.11")
+        "elements where Method 1 applies (a < 0.4)", "3.11",
+        source_type="the full element equations against their small-angle form",
+        tolerance_reason="the small-angle error of the simplified method at λ = 7 "
+                         "(sin φ ≈ φ at φ up to 10°); it grows at low λ (limits table)")
 
 
 @validation_case("wilson-betz")
@@ -182,9 +199,12 @@ def wilson_tends_to_betz() -> ValidationCase:
     tol = 1e-6
     return ValidationCase(
         "wilson-betz", "Wilson et al. fit of C_P,max", ("3.145",),
-        "the Betz limit 16/27 (the fit's limit B → ∞, C_l/C_d → ∞, shown by sympy)", "limit",
+        "the Betz limit 16/27 (the fit's limit B → ∞, C_l/C_d → ∞, shown by sympy)",
+        "numerical check",
         "C_P,max", err, tol, f"max |ΔC_P|/C_P = {sci(err)}", f"≤ {sci(tol, None)}",
-        "B = 10¹², no drag, λ = 4-20", "3.12")
+        "B = 10¹², no drag, λ = 4-20", "3.12", source_type="a limit of the formula",
+        tolerance_reason="at B = 10¹² the blade-number term is 10⁻⁸ of the result; the row "
+                         "checks the constant 16/27 of the fit, not the fit")
 
 
 def ideal_cp_by_integral_over_a(tsr: float) -> float:
@@ -205,13 +225,22 @@ def ideal_cp_by_integral_over_a(tsr: float) -> float:
 def ideal_rotor_against_table_3_2() -> ValidationCase:
     w = _hawt()
     tsr = np.array(list(TABLE_3_2))
-    err = float(np.max(np.abs(w.ideal_max_power_coefficient(tsr) - list(TABLE_3_2.values()))))
-    tol = 1.5e-3
+    diff = np.abs(w.ideal_max_power_coefficient(tsr) - list(TABLE_3_2.values()))
+    misprint = np.isin(tsr, list(TABLE_3_2_MISPRINTS))
+    err = float(np.max(diff[~misprint]))
+    tol = 5.1e-4
+    bad = ", ".join(f"λ = {x:g}: {TABLE_3_2[x]:.3f} printed, {TABLE_3_2_MISPRINTS[x]:.5f} "
+                    f"computed" for x in tsr[misprint])
     return ValidationCase(
         "ideal-rotor-table-3-2", "ideal rotor with wake rotation, C_P,max(λ)", (),
-        "the textbook's Table 3.2 (printed to 3 decimals)", "published", "C_P,max", err, tol,
-        f"max |ΔC_P| = {sci(err)}", f"≤ {sci(tol, None)} (printed rounding)",
-        f"λ = {tsr.min():g}-{tsr.max():g} ({tsr.size} values)", "3.12")
+        "the textbook's Table 3.2 (Sec. 3.3, printed to 3 decimals)", "independent reference",
+        "C_P,max", err, tol,
+        f"max |ΔC_P| = {sci(err)} on {int((~misprint).sum())} values; misprint (errata): {bad}",
+        f"≤ {sci(tol, None)}",
+        f"λ = {tsr.min():g}-{tsr.max():g} ({tsr.size} values)", "3.12",
+        source_type="published table",
+        tolerance_reason="half a unit of the printed third decimal (5 × 10⁻⁴), and 10⁻⁵ for the "
+                         "book's own arithmetic (λ = 1: 0.415496 is printed 0.416)")
 
 
 @validation_case("ideal-rotor-integral")
@@ -220,12 +249,15 @@ def ideal_rotor_against_the_integral_over_a() -> ValidationCase:
     tsr = np.array([0.3, 1.0, 2.0, 4.0, 7.0, 12.0, 20.0])
     ref = np.array([ideal_cp_by_integral_over_a(x) for x in tsr])
     err = float(np.max(np.abs(w.ideal_max_power_coefficient(tsr) / ref - 1)))
-    tol = 2e-6
+    tol = 1e-10
     return ValidationCase(
         "ideal-rotor-integral", "ideal rotor with wake rotation, C_P,max(λ)", (),
-        "the book's integral over a (Sec. 3.5) by adaptive quadrature", "independent method",
+        "the book's integral over a (Sec. 3.3) by adaptive quadrature", "self-consistency",
         "C_P,max", err, tol, f"max |ΔC_P|/C_P = {sci(err)}", f"≤ {sci(tol, None)}",
-        f"λ = {tsr.min():g}-{tsr.max():g} ({tsr.size} values)", "3.12")
+        f"λ = {tsr.min():g}-{tsr.max():g} ({tsr.size} values)", "3.12",
+        source_type="the same theory by quadrature instead of the closed form",
+        tolerance_reason="the quadrature is converged to 10⁻¹³ and the root a₂ to 10⁻¹⁵; "
+                         "10⁻¹⁰ leaves three digits for rounding")
 
 
 @validation_case("glauert-limit")
@@ -235,52 +267,213 @@ def ideal_rotor_tends_to_betz() -> ValidationCase:
     tol = 1e-4
     return ValidationCase(
         "glauert-limit", "ideal rotor with wake rotation, C_P,max(λ)", (),
-        "the Betz limit 16/27 as λ → ∞ (Glauert)", "limit", "C_P,max", err, tol,
-        f"|C_P − 16/27| = {sci(err)}", f"≤ {sci(tol, None)}", "λ = 500", "3.12")
+        "the Betz limit 16/27 as λ → ∞ (Glauert)", "numerical check", "C_P,max", err, tol,
+        f"|C_P − 16/27| = {sci(err)}", f"≤ {sci(tol, None)}", "λ = 500", "3.12",
+        source_type="a limit of the formula",
+        tolerance_reason="the approach to 16/27 is O(1/λ²) ≈ 10⁻⁵ at λ = 500; the row "
+                         "checks the limit, which every form of the theory shares")
 
 
 @functools.lru_cache(maxsize=None)
-def phase_vi_at_7ms():
-    """Predicted torque of every Phase VI modelling choice at the two 7 m/s records, as a
-    percentage of the measured torque: a DataFrame (rows: sequence; columns: model key)."""
+def phase_vi_torque_percent():
+    """Predicted torque of every Phase VI modelling choice at every measured record, as a
+    percentage of the measured torque: a DataFrame (rows: wind speed and sequence; columns:
+    model key).  One call of :func:`wecode.hawt.phase_vi_predictions` for all records."""
     import pandas as pd
     w = _hawt()
     m = w.nrel_phase_vi_measured()
-    m = m[m["wind_speed_ms"] == 7.0].reset_index(drop=True)
     pred = w.phase_vi_predictions(m["wind_speed_ms"].to_numpy(), m["rpm"].to_numpy(),
                                   m["rho_kg_m3"].to_numpy())
     out = {key: 100.0 * g["torque_Nm"].to_numpy() / m["torque_Nm"].to_numpy()
            for key, g in pred.groupby("model", sort=False)}
-    return pd.DataFrame(out, index=m["sequence"].to_list())
+    index = pd.MultiIndex.from_arrays([m["wind_speed_ms"], m["sequence"]],
+                                      names=["wind_speed_ms", "sequence"])
+    return pd.DataFrame(out, index=index)
 
 
-_PHASE_VI_REF = "NASA Ames measurements, mean low-speed shaft torque (Sequences S and H)"
+def phase_vi_at_7ms():
+    """:func:`phase_vi_torque_percent` at the two 7 m/s records (rows: sequence)."""
+    t = phase_vi_torque_percent()
+    return t.xs(7.0, level="wind_speed_ms")
+
+
+_PHASE_VI_REF = ("NASA Ames measurements (NREL WDH, DOI 10.21947/WDH-DAP/1910052), record-mean "
+                 "low-speed shaft torque")
+
+#: The flow regimes of the Phase VI records, the torque tolerance of each and why.
+PHASE_VI_REGIMES = {
+    "phase-vi-7ms": ((7.0,), 10.0, "attached flow",
+                     "a design-review bar for BEM in attached flow with tables of the rotor's "
+                     "own airfoil; at this point switching tip loss off moves the torque by "
+                     "14 % and the choice of table by 6 %, so the bar is tighter than either "
+                     "modelling choice (records S and H agree to 1.5 %)"),
+    "phase-vi-stall-onset": ((10.0,), 15.0, "stall onset (inboard stall)",
+                             "stall begins inboard; steady 2-D tables with FAST's stall delay "
+                             "inboard are expected to hold the torque to about 15 %, and the "
+                             "three table choices span 85-108 % here"),
+    "phase-vi-stall": ((13.0, 15.0), 20.0, "stall",
+                       "most of the blade stalled: steady BEM cannot represent 3-D stall "
+                       "(Sec. 3.13); 20 % is the bar of a model used only with stall-delay "
+                       "tables (the untuned tables give 3-78 %, see the limits table)"),
+    "phase-vi-deep-stall": ((20.0, 25.0), 20.0, "deep stall",
+                            "fully separated flow, where the torque depends on the post-stall "
+                            "(Viterna) extension of the tables; the same 20 % as in stall"),
+}
+
+
+def _phase_vi_torque_case(key):
+    speeds, tol, regime, reason = PHASE_VI_REGIMES[key]
+    t = phase_vi_torque_percent()
+    rows = t[t.index.get_level_values("wind_speed_ms").isin(speeds)]
+    pct_fast = rows["fast"]
+    err = float(np.max(np.abs(pct_fast - 100.0)))
+    shown = ", ".join(f"{v:.0f} % ({u:g} m/s {q})" for (u, q), v in pct_fast.items())
+    return ValidationCase(
+        key, "BEM, NREL Phase VI rotor (FAST's airfoil tables)", _BEM_EQS,
+        _PHASE_VI_REF, "independent reference", "shaft torque", err, tol,
+        f"{shown} of measured (max deviation {err:.1f} %)", f"within {tol:g} %",
+        f"{regime}: U = {'/'.join(f'{u:g}' for u in speeds)} m/s, measured rpm and density, "
+        "tip pitch 3°, Prandtl tip loss", "3.13", source_type="measured data",
+        tolerance_reason=reason)
 
 
 @validation_case("phase-vi-7ms")
 def phase_vi_standard_at_7ms() -> ValidationCase:
-    pct7 = phase_vi_at_7ms()["fast"]
-    err = float(np.max(np.abs(pct7 - 100.0)))
-    tol = 10.0
-    shown = " and ".join(f"{v:.0f} %" for v in pct7)
-    return ValidationCase(
-        "phase-vi-7ms", "BEM, NREL Phase VI rotor (FAST's airfoil tables)", _BEM_EQS,
-        _PHASE_VI_REF, "measured", "shaft torque", err, tol,
-        f"{shown} of measured (max deviation {err:.1f} %)", f"within {tol:g} %",
-        "U = 7 m/s (attached flow), 71.9 rpm, tip pitch 3°, Prandtl tip loss", "3.13")
+    return _phase_vi_torque_case("phase-vi-7ms")
 
 
-@validation_case("phase-vi-7ms-choices")
-def phase_vi_choices_at_7ms() -> ValidationCase:
-    t = phase_vi_at_7ms()
-    foils = t[["fast", "fast-outboard", "osu-viterna"]]
-    spread = float((foils.max(axis=1) - foils.min(axis=1)).max())
-    tol = 10.0
+@validation_case("phase-vi-stall-onset")
+def phase_vi_standard_at_stall_onset() -> ValidationCase:
+    return _phase_vi_torque_case("phase-vi-stall-onset")
+
+
+@validation_case("phase-vi-stall")
+def phase_vi_standard_in_stall() -> ValidationCase:
+    return _phase_vi_torque_case("phase-vi-stall")
+
+
+@validation_case("phase-vi-deep-stall")
+def phase_vi_standard_in_deep_stall() -> ValidationCase:
+    return _phase_vi_torque_case("phase-vi-deep-stall")
+
+
+def phase_vi_measured_spanwise():
+    """Measured sectional force coefficients C_N, C_T of the Phase VI blade at 30, 47, 63, 80
+    and 95 % span (record means, every record of ``nrel_phase_vi_measured``), from the package
+    copy ``wecode/data/nrel_phase_vi/measured_spanwise.csv`` (source in its PROVENANCE.md)."""
+    from ..hawt.phase_vi import _read_csv, phase_vi_data_path
+    return _read_csv(phase_vi_data_path("measured_spanwise.csv"))
+
+
+@functools.lru_cache(maxsize=None)
+def phase_vi_spanwise_at_7ms(polars="osu-viterna"):
+    """Predicted and measured C_N, C_T at the pressure-tap stations for the two 7 m/s records.
+
+    The BEM solution of ``nrel_phase_vi(polars)`` at each record's rpm, interpolated linearly
+    in r/R between elements: C_N = C_l cos α + C_d sin α, C_T = C_l sin α − C_d cos α (normal
+    and parallel to the chord, as the pressure taps measure them).  A DataFrame with columns
+    ``sequence``, ``r_over_R``, ``cn``, ``ct`` (measured) and ``cn_bem``, ``ct_bem``.
+    """
+    w = _hawt()
+    meas = phase_vi_measured_spanwise()
+    meas = meas[meas["wind_speed_ms"] == 7.0].reset_index(drop=True)
+    torque = w.nrel_phase_vi_measured().set_index("record")
+    rotor = w.nrel_phase_vi(polars)
+    cn_bem, ct_bem = [], []
+    for record, g in meas.groupby("record", sort=False):
+        rpm = torque.loc[record, "rpm"]
+        tsr = rpm * 2 * np.pi / 60 * rotor.radius / 7.0
+        sol = rotor.solve(tsr, 0.0)
+        if not np.all(sol.converged):
+            raise AssertionError(f"Phase VI at 7 m/s ({record}): unconverged elements")
+        al = np.radians(sol.alpha_deg)
+        x = sol.r / rotor.radius
+        cn_bem.append(np.interp(g["r_over_R"], x, sol.cl * np.cos(al) + sol.cd * np.sin(al)))
+        ct_bem.append(np.interp(g["r_over_R"], x, sol.cl * np.sin(al) - sol.cd * np.cos(al)))
+    out = meas[["sequence", "r_over_R", "cn", "ct"]].copy()
+    out["cn_bem"] = np.concatenate(cn_bem)
+    out["ct_bem"] = np.concatenate(ct_bem)
+    return out
+
+
+_SPAN_REF = ("NASA Ames measurements (NREL WDH, DOI 10.21947/WDH-DAP/1910052), record-mean "
+             "sectional force coefficients from the pressure taps")
+_SPAN_COND = ("U = 7 m/s (attached flow), records S and H at their measured rpm; the measured "
+              "OSU S809 table with Viterna (no stall-delay tuning); stations r/R = 0.30, "
+              "0.47, 0.63, 0.80, 0.95")
+
+
+def _spanwise_case(key, coef, tol, reason):
+    t = phase_vi_spanwise_at_7ms()
+    d = (t[f"{coef}_bem"] - t[coef]).to_numpy()
+    err = float(np.max(np.abs(d)))
+    worst = t.iloc[int(np.argmax(np.abs(d)))]
+    name = {"cn": "C_N", "ct": "C_T"}[coef]
     return ValidationCase(
-        "phase-vi-7ms-choices", "BEM, NREL Phase VI rotor (every modelling choice)", _BEM_EQS,
-        _PHASE_VI_REF, "measured", "shaft torque",
-        spread, tol,
-        f"{t.min().min():.0f}-{t.max().max():.0f} % of measured over {t.shape[1]} choices; "
-        f"the 3 airfoil treatments within {spread:.1f} points",
-        f"treatments within {tol:g} points", "U = 7 m/s, both records; airfoil tables, tip "
-        "loss on/off, bracketed or fixed-point solver", "3.13")
+        key, "BEM, NREL Phase VI rotor, blade element loads", _BEM_EQS, _SPAN_REF,
+        "independent reference", f"sectional {name} at 5 stations", err, tol,
+        f"max |Δ{name}| = {err:.3f} (at r/R = {worst['r_over_R']:g}: {worst[f'{coef}_bem']:.3f} "
+        f"vs measured {worst[coef]:.3f}); mean |Δ{name}| = {np.mean(np.abs(d)):.3f}",
+        f"|Δ{name}| ≤ {sci(tol, None)}", _SPAN_COND, "3.13", source_type="measured data",
+        tolerance_reason=reason)
+
+
+@validation_case("phase-vi-7ms-cn")
+def phase_vi_normal_force_at_7ms() -> ValidationCase:
+    return _spanwise_case(
+        "phase-vi-7ms-cn", "cn", 0.12,
+        "12 % of the largest measured C_N (0.92); Prandtl's tip loss is known to over-predict "
+        "the load at the last station (95 %), which sets the largest difference")
+
+
+@validation_case("phase-vi-7ms-ct")
+def phase_vi_tangential_force_at_7ms() -> ValidationCase:
+    return _spanwise_case(
+        "phase-vi-7ms-ct", "ct", 0.025,
+        "about 20 % of the largest measured C_T (0.118): C_T is a small difference of lift and "
+        "drag components, to which the table's drag contributes as much as the lift")
+
+
+@functools.lru_cache(maxsize=None)
+def wilson_fit_against_optimum_bem(n=100):
+    """C_P of the optimum rotor by BEM and of the Wilson et al. fit (3.145), B = 3, no drag.
+
+    Each rotor is the optimum blade of Sec. 3.10.1 ((3.112) chord, (3.111) inflow angle, with
+    wake rotation) for its λ, solved by the bracketed BEM with a′ and Prandtl's tip loss,
+    C_d = 0, at its design λ and pitch.  Returns (λ, C_P BEM, C_P fit).
+    """
+    w = _hawt()
+    foil = w.LinearAirfoil(0.0, 0.1, 0.0)
+    r = w.element_midpoints(1.0, n)
+    tsr = np.array([4.0, 7.0, 10.0, 15.0, 20.0])
+    cp = []
+    for lam in tsr:
+        blade = w.optimum_blade(lam, 3, 1.0, r, 1.0, 10.0)
+        rotor = w.Rotor(1.0, 3, r, blade.chord, blade.twist_deg, foil)
+        sol = rotor.solve(lam, blade.attrs["tip_pitch_deg"], tip_loss=True)
+        if not np.all(sol.converged):
+            raise AssertionError(f"optimum rotor at λ = {lam:g}: unconverged elements")
+        cp.append(float(sol.cp))
+    return tsr, np.array(cp), w.wilson_max_power_coefficient(tsr, 3, np.inf)
+
+
+@validation_case("wilson-optimum-bem")
+def wilson_fit_against_bem() -> ValidationCase:
+    tsr, bem_cp, fit = wilson_fit_against_optimum_bem()
+    rel = fit / bem_cp - 1
+    err = float(np.max(np.abs(rel)))
+    tol = 0.05
+    shown = ", ".join(f"{x:+.1%}".replace("%", " %") + f" (λ = {lam:g})"
+                      for lam, x in zip(tsr, rel))
+    return ValidationCase(
+        "wilson-optimum-bem", "Wilson et al. fit of C_P,max", ("3.145",),
+        "the optimum rotors of Wilson, Lissaman and Walker (1976), which the fit reproduces to "
+        "0.5 %, recomputed here by BEM with a′ and Prandtl's tip loss (3.122)",
+        "independent reference", "C_P,max, B = 3, no drag", err, tol,
+        f"fit/BEM − 1 = {shown}", f"|fit/BEM − 1| ≤ {pct(tol)}",
+        f"optimum blades (3.112) of 100 elements for λ = {tsr.min():g}-{tsr.max():g}, B = 3, "
+        "C_d = 0, solved at the design point", "3.12", source_type="published table",
+        tolerance_reason="the fit's 0.5 % is against Wilson et al.'s own optimisation, whose "
+                         "tip-loss model is not Prandtl's form (3.122) of this BEM; the two "
+                         "tip-loss models differ by up to 4.2 % at λ = 4 (B = 3) and agree to "
+                         "0.1-0.8 % for λ ≥ 10. Not reproduced to 0.5 % here (see the limits table)")

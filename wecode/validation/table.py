@@ -6,7 +6,7 @@ import re
 
 from ._case import run_all
 
-__all__ = ["validation_frame", "validation_markdown", "limits_markdown", "book_equation_labels"]
+__all__ = ["validation_frame", "validation_markdown", "kind_counts", "limits_markdown", "book_equation_labels"]
 
 _CHAPTER_OF = {"3": "Chapter 3: Aerodynamics of wind turbines",
                "4": "Chapter 4: Mechanics and dynamics"}
@@ -61,6 +61,13 @@ def _equations_md(numbers, labels) -> str:
     return ", ".join(parts)
 
 
+def kind_counts(cases=None) -> dict:
+    """The number of cases of each kind (:data:`KINDS`), in that order."""
+    from ._case import KINDS
+    cases = run_all() if cases is None else cases
+    return {k: sum(c.kind == k for c in cases) for k in KINDS}
+
+
 def validation_markdown(cases=None, equation_labels=None, chapter=None) -> str:
     """The validation table as MyST Markdown, one row per case.
 
@@ -82,16 +89,18 @@ def validation_markdown(cases=None, equation_labels=None, chapter=None) -> str:
     cases = run_all() if cases is None else cases
     if chapter is not None:
         cases = [c for c in cases if c.section.split(".")[0] == str(chapter)]
-    lines = ["| Model | Compared with | Quantity, conditions | Agreement | Asserted | Section |",
-             "|---|---|---|---|---|---|"]
+    lines = ["| Model | Kind | Compared with | Quantity, conditions | Agreement | Asserted, and why "
+             "| Section |",
+             "|---|---|---|---|---|---|---|"]
     for c in cases:
         model = _cell(c.model)
         if c.equations:
             model += ", " + _equations_md(c.equations, equation_labels)
         status = "" if c.passed else " **(fails)**"
         lines.append(
-            f"| {model} | *{_cell(c.kind)}*: {_cell(c.reference)} | **{_cell(c.quantity)}**; "
-            f"{_cell(c.conditions)} | {_cell(c.agreement)}{status} | {_cell(c.tolerance_text)} "
+            f"| {model} | **{_cell(c.kind)}** ({_cell(c.source_type)}) | {_cell(c.reference)} "
+            f"| **{_cell(c.quantity)}**; {_cell(c.conditions)} | {_cell(c.agreement)}{status} "
+            f"| {_cell(c.tolerance_text)}: {_cell(c.tolerance_reason)} "
             f"| {{ref}}`{c.section} <{c.label}>` |")
     return "\n".join(lines) + "\n"
 
