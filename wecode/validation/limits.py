@@ -11,7 +11,7 @@ import warnings
 
 import numpy as np
 
-from ._format import sci
+from ._format import pct, sci
 
 __all__ = ["Limit", "LIMITS", "limits_of_validity"]
 
@@ -49,6 +49,12 @@ def _phase_vi_stall():
             for k, g in pred.groupby("model", sort=False)}
 
 
+def sandia_comparison_converged(model):
+    """The ``converged`` mask of the Sandia comparison of ``model``."""
+    from .vawt import sandia_comparison
+    return sandia_comparison(model).converged
+
+
 def _sandia_converged_max(model):
     from .vawt import sandia_comparison
     c = sandia_comparison(model)
@@ -69,13 +75,106 @@ def _simplified_low_tsr_error():
     return float(np.abs(sm.alpha_deg - m1.alpha_deg)[ok].max()), float(m1.alpha_deg[ok].max())
 
 
-def _flapping_large_angle():
-    import wecode
-    beta0, omega, k = 0.8, 2.5, 9.0
-    lin = wecode.simulate_flapping(beta0, omega, k, gravity_term=0.6, revolutions=5)
-    non = wecode.simulate_flapping(beta0, omega, k, gravity_term=0.6, revolutions=5,
-                                   nonlinear=True)
-    return beta0, float(np.max(np.abs(lin.beta - non.beta)))
+def flap_frequency_shift(amplitudes=(0.1, 0.2, 0.3, 0.8), rotor_speed=2.5, spring_term=9.0,
+                         revolutions=20):
+    """Relative change of the free flap frequency, nonlinear (4.72) against linear (4.75).
+
+    Both equations integrated by :func:`wecode.hinge_spring.simulate_flapping` from rest at
+    β₀ (no gravity, no offset), the frequency from the mean spacing of the upward zero
+    crossings.  Returns {β₀: ω_nonlinear/ω_linear − 1}.
+    """
+    import wecode.hinge_spring as hs
+    from .dynamics import _frequency_from_zero_crossings as freq
+    out = {}
+    for b0 in amplitudes:
+        kw = dict(revolutions=revolutions, points_per_revolution=720)
+        lin = hs.simulate_flapping(b0, rotor_speed, spring_term, **kw)
+        non = hs.simulate_flapping(b0, rotor_speed, spring_term, nonlinear=True, **kw)
+        out[b0] = float(freq(non.t, non.beta) / freq(lin.t, lin.beta) - 1)
+    return out
+
+
+def myklestad_station_error(stations=(20, 200)):
+    """Largest relative error of Myklestad's method on the uniform cantilever, by station count.
+
+    Returns {n: (rotating mode 1, rotating modes 1-3, at rest modes 1-3)}: rotating against
+    Wright et al. (1982) for Ω√(ρ̃L⁴/EI) = 0-12, at rest against the Euler frequencies.
+    """
+    import wecode.beams as b
+    ref = b.rotating_uniform_beam_reference()
+    out = {}
+    for n in stations:
+        st = b.uniform_beam_stations(1.0, 1.0, 1.0, n)
+        rot = np.abs(b.myklestad_frequencies(*st, ref["rotor_speed"], 3)
+                     / ref["frequencies"] - 1)
+        rest = np.abs(b.myklestad_frequencies(*st, 0.0, 3)
+                      / b.cantilever_frequencies(1.0, 1.0, 1.0, 3) - 1)
+        out[n] = (float(rot[:, 0].max()), float(rot.max()), float(rest.max()))
+    return out
+
+
+def hinge_offset_conditioning(omega_nonrotating=50.0, rotor_speed=1.0, offset=0.112,
+                              change=1e-4):
+    """How far e moves when ω_R changes by ``change`` (relative), at Z giving ``offset``.
+
+    Z = (ω_R² − ω_NR²)/Ω² is a small difference of two large squares when ω_NR ≫ Ω.  Returns
+    (ω_R, e at ω_R, e at ω_R(1 + change), e at ω_R(1 − change) or NaN if Z < 1 there).
+    """
+    import wecode.hinge_spring as hs
+    z = 1.0 + 3.0 * offset / (2.0 * (1.0 - offset))      # (4.58) solved for Z
+    w_r = float(np.sqrt(omega_nonrotating**2 + z * rotor_speed**2))
+    e0 = float(hs.hinge_offset(w_r, omega_nonrotating, rotor_speed))
+    up = float(hs.hinge_offset(w_r * (1 + change), omega_nonrotating, rotor_speed))
+    lo_z = ((w_r * (1 - change)) ** 2 - omega_nonrotating**2) / rotor_speed**2
+    down = (float(hs.hinge_offset(w_r * (1 - change), omega_nonrotating, rotor_speed))
+            if lo_z >= 1 else float("nan"))
+    return w_r, e0, up, down
+
+
+def vawt_tube_roots(tsr=2.5, n_tubes=36, n_grid=4001):
+    """Roots in [0, 1/2) of the stream tube balance (3.178) of the Sandia stand-in, by a fine
+    scan: {tube azimuth φ: sorted roots} for the tubes with more than one root at ``tsr``."""
+    import wecode.vawt as v
+    from ..vawt.sandia import NACA0015_STAND_IN
+    foil = v.SymmetricLinearAirfoil(**NACA0015_STAND_IN)
+    from ..vawt.sandia import sandia_5m_darrieus
+    sigma = sandia_5m_darrieus().solidity
+    a = np.linspace(0.0, 0.5, n_grid)[:-1]
+    out = {}
+    for phi in v.tube_azimuths(n_tubes)[0]:
+        res = a * (1 - a) - v.streamtube_induction_term(phi, tsr, a, sigma, foil)
+        idx = np.nonzero(np.sign(res[1:]) != np.sign(res[:-1]))[0]
+        if idx.size > 1:
+            out[float(phi)] = [float(a[i] - res[i] * (a[i + 1] - a[i]) / (res[i + 1] - res[i]))
+                               for i in idx]
+    return out
+
+
+def vawt_dynamic_stall_tsr(stall_deg=None):
+    """The λ below which a VAWT blade passes its stall angle every revolution (a = 0):
+    the largest angle of attack of (3.149) over φ is arcsin(1/λ), so λ < 1/sin α_s."""
+    from ..vawt.sandia import NACA0015_STAND_IN
+    alpha_s = NACA0015_STAND_IN["stall_deg"] if stall_deg is None else stall_deg
+    return float(1.0 / np.sin(np.radians(alpha_s))), float(alpha_s)
+
+
+def ideal_rotor_against_optimum_bem(tsr=7.0, n=100):
+    """The ideal rotor's thrust coefficient and flap lever arm against an optimum 3-blade rotor.
+
+    The optimum blade (3.112) for ``tsr``, no drag, solved by BEM with Prandtl's tip loss:
+    C_T and the lever arm Σ r dT / Σ dT / R at the design λ, and C_T at 1.5 λ (overspeed).
+    Returns (C_T design, lever arm / R, C_T at 1.5 λ).
+    """
+    import wecode.hawt as h
+    r = h.element_midpoints(1.0, n)
+    blade = h.optimum_blade(tsr, 3, 1.0, r, 1.0, 10.0)
+    rotor = h.Rotor(1.0, 3, r, blade.chord, blade.twist_deg, h.LinearAirfoil(0.0, 0.1, 0.0))
+    pitch = blade.attrs["tip_pitch_deg"]
+    sol = rotor.solve(tsr, pitch)
+    d_t = sol.ct_local * r * rotor.dr
+    over = rotor.solve(1.5 * tsr, pitch)
+    over_ct = float(2.0 * np.sum(over.ct_local * r * rotor.dr))
+    return float(2.0 * d_t.sum()), float(np.sum(r * d_t) / d_t.sum()), over_ct
 
 
 def limits_of_validity() -> list[Limit]:
@@ -84,13 +183,24 @@ def limits_of_validity() -> list[Limit]:
     from ..hawt import bem
     from ..hawt.drag_and_blade_number import WILSON_VALIDITY
     from ..vawt.closed_forms import LINEAR_LIFT_TOLERANCE
+    from ..beams.myklestad import MyklestadConvergenceError
 
     sw = bem.HIGH_THRUST_SWITCH
     stall = _phase_vi_stall()
     s_single, s_max = _sandia_converged_max("single")
     s_multi, _ = _sandia_converged_max("multiple")
     simp_err, simp_alpha = _simplified_low_tsr_error()
-    beta0, flap_dev = _flapping_large_angle()
+    shift = flap_frequency_shift()
+    myk = myklestad_station_error()
+    w_r, e0, e_up, _ = hinge_offset_conditioning()
+    roots = vawt_tube_roots()
+    stall_tsr, alpha_s = vawt_dynamic_stall_tsr()
+    ct_opt, arm_opt, ct_over = ideal_rotor_against_optimum_bem()
+    from .hawt import wilson_fit_against_optimum_bem
+    w_tsr, w_bem, w_fit = wilson_fit_against_optimum_bem()
+    w_dev = np.abs(w_fit / w_bem - 1)
+    n_single = int((~sandia_comparison_converged("single")).sum())
+    n_multi = int((~sandia_comparison_converged("multiple")).sum())
     lo, hi = WILSON_VALIDITY["tsr"]
     bmin, bmax = WILSON_VALIDITY["blades"]
     bem_model = "BEM (wecode.Rotor.solve)"
@@ -126,7 +236,10 @@ def limits_of_validity() -> list[Limit]:
               "raises `ValueError` for an airfoil that is not a `LinearAirfoil`", "flags"),
         Limit("Wilson et al. fit (3.145)", "3.12",
               f"Fitted for {lo:g} ≤ λ ≤ {hi:g}, C_l/C_d ≥ {WILSON_VALIDITY['lift_to_drag'][0]:g}, "
-              f"B = {bmin:g}-{bmax:g}; it leaves out the wake-rotation loss of the ideal rotor",
+              f"B = {bmin:g}-{bmax:g}. It is a fit to optimum rotors with wake rotation (a′) and "
+              "tip loss; against wecode's optimum-rotor BEM with Prandtl's tip loss it differs "
+              f"by {pct(w_dev.max())} at λ = {w_tsr[np.argmax(w_dev)]:g} and by "
+              f"{pct(w_dev[w_tsr >= 10].max())} or less for λ ≥ 10 (a different tip-loss model)",
               "warns (`UserWarning`) outside the fitted range and still returns the value",
               "warns"),
         Limit("VAWT stream tube models", "3.14",
@@ -147,18 +260,67 @@ def limits_of_validity() -> list[Limit]:
               "linearly when rotating (see the Wright et al. row); the top modes of a lumped "
               "model are ill-conditioned",
               "raises `ValueError` when n_modes exceeds the masses, or the rotor speed is too "
-              "high for the spacing (1 − F l²/2EI ≤ 0 in (4.35)); raises `RuntimeError` when "
-              "it cannot bracket the requested frequencies", "raises"),
+              "high for the spacing (1 − F l²/2EI ≤ 0 in (4.35)); raises "
+              f"{_exc(MyklestadConvergenceError)} when it cannot bracket the requested "
+              "frequencies", "raises"),
         Limit("hinge–spring flap model", "4.4.2",
-              "Small flap angles (sin β ≈ β, cos β ≈ 1): from β₀ = "
-              f"{beta0:g} rad the linear and nonlinear equations part by {flap_dev:.2f} rad "
-              "within 5 revolutions; one mode, rigid blade",
+              "Small flap angles (sin β ≈ β, cos β ≈ 1): the nonlinear equation (4.72) flaps "
+              "at a lower frequency than the linear one, by "
+              + ", ".join(f"{pct(-v)} at {b:g} rad" for b, v in shift.items())
+              + " (Ω = 2.5 rad/s, K_β/I_b = 9 s⁻², no gravity); one mode, rigid blade",
               "`simulate_flapping(..., nonlinear=True)` integrates (4.72) instead; "
               "`hinge_spring_constants` raises `ValueError` when the two frequencies imply "
               "Z < 1 (no real hinge offset)", "raises"),
+        Limit(bem_model, "3.13",
+              "Not modelled: hub loss (only Prandtl's tip loss (3.122) acts, so the root "
+              "elements carry full load), yaw and the skewed wake of a yawed rotor, tilt, "
+              "cone, shear, tower shadow, dynamic inflow",
+              "returns the axial-flow, uniform-inflow answer; `Rotor.solve` has no yaw or "
+              "hub-loss input", "returns"),
+        Limit("VAWT stream tube models", "3.14",
+              "Several roots: near stall the tube balance (3.178) of the Sandia stand-in has "
+              f"up to {max(len(v) for v in roots.values()) if roots else 1} roots in "
+              f"[0, 1/2) (λ = 2.5: {len(roots)} of 36 tubes)",
+              "returns the smallest root a in each tube (the least induced state)", "returns"),
+        Limit("VAWT stream tube models", "3.14",
+              "Dynamic stall at low λ: the angle of attack (3.149) reaches arcsin((1 − a)/λ), "
+              f"so below λ = {stall_tsr:.1f} (1/sin α_s, α_s = {alpha_s:g}°) the blade passes "
+              "the stall angle twice every revolution; flow curvature (virtual camber and "
+              "incidence, set by c/R) is not modelled: only σ = Bc/R enters",
+              "returns the quasi-steady answer of the airfoil it is given", "returns"),
+        Limit("VAWT stream tube models", "3.14",
+              "No high-induction correction: there is no empirical branch (like Glauert's or "
+              "Buhl's for the HAWT) for a ≥ 1/2, so heavily loaded points have no answer "
+              f"(Sandia stand-in: {n_single} of 28 points dropped by the single tube, "
+              f"{n_multi} by the multiple tube)",
+              f"raises {_exc(vawt.NoMomentumSolutionError)}; with `errors=\"flag\"` NaN and "
+              "`converged = False`", "raises"),
+        Limit("Myklestad's method", "4.3.2.2",
+              "Station count against error (uniform cantilever, Ω√(ρ̃L⁴/EI) = 0-12 against "
+              "Wright et al.): rotating, "
+              + "; ".join(f"{n} stations {pct(v[0])} on mode 1, {pct(v[1])} on modes 1-3"
+                          for n, v in myk.items())
+              + "; at rest " + " and ".join(pct(v[2]) for v in myk.values()),
+              "returns the lumped model's frequencies; the user chooses the station count "
+              "(`n_masses`)", "returns"),
+        Limit("hinge–spring flap model", "4.4.2",
+              "Z = (ω_R² − ω_NR²)/Ω² is ill-conditioned when ω_NR ≫ Ω: at ω_NR = 50 rad/s and "
+              f"Ω = 1 rad/s a change of 0.01 % in ω_R ({w_r:.4f} rad/s) moves e from "
+              f"{e0:.3f} to {e_up:.3f}",
+              "returns e from the two frequencies as given: match at a rotor speed where "
+              "ω_R² − ω_NR² is well above the frequencies' uncertainty", "returns"),
+        Limit("ideal-rotor loads (4.39)-(4.47)", "4.4.1",
+              "The Betz rotor: a = 1/3, uniform C_T = 8/9, no wake rotation, drag or tip loss, "
+              "steady uniform wind, no gravity or inertial loads. An optimum 3-blade rotor "
+              f"(BEM with tip loss, λ = 7) has C_T = {ct_opt:.3f} and a flap lever arm of "
+              f"{arm_opt:.3f} R (ideal: 0.889 and 0.667 R), but {ct_over:.2f} at 1.5 times "
+              "its design λ; the edgewise moment Q/B leaves out the blade weight",
+              "returns the ideal rotor's steady loads; a design load needs the rotor's own "
+              "thrust (BEM) and the load cases of Chapter 7", "returns"),
     ]
 
 
 #: Names of the models that have a limit entry (the entries themselves are computed).
 LIMITS = ("BEM", "simplified method", "Wilson et al. fit", "VAWT stream tube models",
-          "VAWT closed forms", "Myklestad's method", "hinge–spring flap model")
+          "VAWT closed forms", "Myklestad's method", "hinge–spring flap model",
+          "ideal-rotor loads")
