@@ -131,22 +131,28 @@ def hinge_offset_conditioning(omega_nonrotating=50.0, rotor_speed=1.0, offset=0.
     return w_r, e0, up, down
 
 
-def vawt_tube_roots(tsr=2.5, n_tubes=36, n_grid=4001):
+def vawt_tube_roots(tsr=3.5, n_tubes=36, n_grid=4001):
     """Roots in [0, 1/2) of the stream tube balance (3.178) of the Sandia stand-in, by a fine
-    scan: {tube azimuth φ: sorted roots} for the tubes with more than one root at ``tsr``."""
+    scan refined by ``brentq``: {tube azimuth φ: sorted roots} for the tubes with more than
+    one root at ``tsr`` (sign changes across the stall jump of the airfoil are not roots)."""
     import wecode.vawt as v
     from ..vawt.sandia import NACA0015_STAND_IN
     foil = v.SymmetricLinearAirfoil(**NACA0015_STAND_IN)
     from ..vawt.sandia import sandia_5m_darrieus
     sigma = sandia_5m_darrieus().solidity
+    from scipy.optimize import brentq
     a = np.linspace(0.0, 0.5, n_grid)[:-1]
     out = {}
     for phi in v.tube_azimuths(n_tubes)[0]:
-        res = a * (1 - a) - v.streamtube_induction_term(phi, tsr, a, sigma, foil)
+        def balance(x):
+            return x * (1 - x) - v.streamtube_induction_term(phi, tsr, x, sigma, foil)
+        res = balance(a)
         idx = np.nonzero(np.sign(res[1:]) != np.sign(res[:-1]))[0]
-        if idx.size > 1:
-            out[float(phi)] = [float(a[i] - res[i] * (a[i + 1] - a[i]) / (res[i + 1] - res[i]))
-                               for i in idx]
+        # a sign change is a root only where the balance is continuous (not a stall jump)
+        rts = [x for x in (brentq(balance, a[i], a[i + 1], xtol=1e-14) for i in idx)
+               if abs(balance(x)) < 1e-9]
+        if len(rts) > 1:
+            out[float(phi)] = [float(x) for x in rts]
     return out
 
 
@@ -193,7 +199,7 @@ def limits_of_validity() -> list[Limit]:
     shift = flap_frequency_shift()
     myk = myklestad_station_error()
     w_r, e0, e_up, _ = hinge_offset_conditioning()
-    roots = vawt_tube_roots()
+    roots = vawt_tube_roots(3.5)
     stall_tsr, alpha_s = vawt_dynamic_stall_tsr()
     ct_opt, arm_opt, ct_over = ideal_rotor_against_optimum_bem()
     from .hawt import wilson_fit_against_optimum_bem
@@ -280,7 +286,7 @@ def limits_of_validity() -> list[Limit]:
         Limit("VAWT stream tube models", "3.14",
               "Several roots: near stall the tube balance (3.178) of the Sandia stand-in has "
               f"up to {max(len(v) for v in roots.values()) if roots else 1} roots in "
-              f"[0, 1/2) (λ = 2.5: {len(roots)} of 36 tubes)",
+              f"[0, 1/2) (λ = 3.5: {len(roots)} of 36 tubes)",
               "returns the smallest root a in each tube (the least induced state)", "returns"),
         Limit("VAWT stream tube models", "3.14",
               "Dynamic stall at low λ: the angle of attack (3.149) reaches arcsin((1 − a)/λ), "

@@ -1,0 +1,175 @@
+"""Each row of the limits table (wecode.validation.limits) tested against what it claims.
+
+The numbers on the limits page are computed by the helpers of ``wecode.validation.limits``;
+these tests check each claim by a route of their own (a perturbation series, a closed form,
+the public functions called directly), and that the page quotes the computed numbers.
+"""
+from __future__ import annotations
+
+import inspect
+
+import numpy as np
+import pytest
+
+import wecode.beams
+import wecode.hawt
+import wecode.hinge_spring
+import wecode.loads
+import wecode.vawt
+from wecode.validation import limits as L
+from wecode.validation._format import pct
+
+
+@pytest.fixture(scope="module")
+def limits_text():
+    return {(lim.model, lim.limit): lim for lim in L.limits_of_validity()}
+
+
+def _row(limits_text, model_start, words):
+    rows = [lim for (model, text), lim in limits_text.items()
+            if model.startswith(model_start) and words in text]
+    assert len(rows) == 1, (model_start, words, [r.limit for r in rows])
+    return rows[0]
+
+
+# ------------------------------------------------------------------ BEM: what is not modelled
+def test_bem_has_no_hub_loss_and_no_yaw_input(limits_text):
+    row = _row(limits_text, "BEM", "hub loss")
+    assert row.action == "returns"
+    params = set(inspect.signature(wecode.hawt.Rotor.solve).parameters)
+    assert not {p for p in params if "yaw" in p or "hub" in p or "skew" in p}
+    # the root element's loss factor is Prandtl's tip factor alone (no hub factor multiplied)
+    r = wecode.hawt.element_midpoints(5.0, 10, 1.0)
+    rotor = wecode.hawt.Rotor(5.0, 3, r, 0.3, 8 * (1 - r / 5), wecode.hawt.LinearAirfoil(0.0, 0.1, 0.01),
+                              hub_radius=1.0)
+    sol = rotor.solve(6.0, 2.0)
+    phi = np.radians(sol.phi_deg)
+    f_tip = 2 / np.pi * np.arccos(np.exp(-3 * (5.0 - r) / (2 * r * np.sin(phi))))
+    np.testing.assert_allclose(sol.F, f_tip, rtol=1e-9)
+    f_hub = 2 / np.pi * np.arccos(np.exp(-3 * (r - 1.0) / (2 * 1.0 * np.sin(phi))))
+    assert f_hub[0] < 0.9          # a hub factor would have lowered the root element
+
+
+# ------------------------------------------------------------------ VAWT
+def test_vawt_tube_balance_has_several_roots_and_the_smallest_is_returned(limits_text):
+    row = _row(limits_text, "VAWT", "Several roots")
+    roots = L.vawt_tube_roots(3.5)
+    assert roots and max(len(v) for v in roots.values()) >= 2
+    assert f"up to {max(len(v) for v in roots.values())} roots" in row.limit
+    data = wecode.vawt.sandia_5m_darrieus()
+    from wecode.vawt.sandia import NACA0015_STAND_IN
+    foil = wecode.vawt.SymmetricLinearAirfoil(**NACA0015_STAND_IN)
+    res = wecode.vawt.multiple_streamtube(np.array([3.5]), data.solidity, foil, errors="flag")
+    phis = wecode.vawt.tube_azimuths(36)[0]
+    for phi, rts in roots.items():
+        i = int(np.argmin(np.abs(phis - phi)))
+        # each scanned root solves the balance (the scan is not fooled by a jump)
+        for a in rts:
+            resid = a * (1 - a) - wecode.vawt.streamtube_induction_term(phi, 3.5, a,
+                                                                         data.solidity, foil)
+            assert abs(resid) < 1e-3
+        assert res.a[i, 0] == pytest.approx(min(rts), abs=1e-3)
+
+
+def test_vawt_blade_passes_stall_below_one_over_sin_alpha_s(limits_text):
+    row = _row(limits_text, "VAWT", "Dynamic stall")
+    lam_s, alpha_s = L.vawt_dynamic_stall_tsr()
+    assert lam_s == pytest.approx(1 / np.sin(np.radians(12.0)))
+    assert f"λ = {lam_s:.1f}" in row.limit
+    phi = np.linspace(-np.pi, np.pi, 20001)
+    for lam in (1.5, 3.0, lam_s, 8.0):
+        alpha = np.degrees(np.max(np.abs(wecode.vawt.angle_of_attack(phi, lam, 0.0))))
+        assert alpha == pytest.approx(np.degrees(np.arcsin(1 / lam)), abs=1e-3)
+        assert (alpha > alpha_s + 1e-6) == (lam < lam_s - 1e-6)
+    # flow curvature: chord and radius enter only through the solidity
+    for f in (wecode.vawt.single_streamtube, wecode.vawt.multiple_streamtube):
+        params = set(inspect.signature(f).parameters)
+        assert "solidity" in params and not params & {"chord", "radius"}
+
+
+def test_vawt_has_no_high_induction_branch(limits_text):
+    row = _row(limits_text, "VAWT", "No high-induction")
+    data = wecode.vawt.sandia_5m_darrieus()
+    from wecode.vawt.sandia import NACA0015_STAND_IN
+    foil = wecode.vawt.SymmetricLinearAirfoil(**NACA0015_STAND_IN)
+    for model, f in (("single", wecode.vawt.single_streamtube),
+                     ("multiple", wecode.vawt.multiple_streamtube)):
+        c = wecode.vawt.compare_with_sandia(model)
+        dropped = c.tsr[~c.converged]
+        assert f"{dropped.size} " in row.limit
+        with pytest.raises(wecode.vawt.NoMomentumSolutionError):
+            f(dropped[:1], data.solidity, foil)
+
+
+# ------------------------------------------------------------------ Myklestad
+def test_myklestad_error_against_station_count(limits_text):
+    row = _row(limits_text, "Myklestad", "Station count")
+    err = L.myklestad_station_error((20, 200))
+    # first order in the spacing when rotating, second order at rest
+    assert err[20][1] / err[200][1] == pytest.approx(10, rel=0.1)
+    assert err[20][2] / err[200][2] == pytest.approx(100, rel=0.1)
+    assert 0.005 < err[20][0] < 0.02 and 0.001 < err[200][1] < 0.002
+    for n, (m1, m13, _) in err.items():
+        assert f"{n} stations {pct(m1)} on mode 1, {pct(m13)} on modes 1-3" in row.limit
+    assert row.action == "returns"
+
+
+# ------------------------------------------------------------------ hinge-spring
+def test_hinge_offset_is_ill_conditioned_when_omega_nr_is_far_above_omega(limits_text):
+    row = _row(limits_text, "hinge", "ill-conditioned")
+    w_r, e0, up, down = L.hinge_offset_conditioning()
+    # by hand: Z = (w_R^2 - w_NR^2)/Omega^2, e = 2(Z-1)/(3 + 2(Z-1))  (4.58)
+
+    def e_of(w):
+        z = (w**2 - 50.0**2) / 1.0**2
+        return 2 * (z - 1) / (3 + 2 * (z - 1))
+    assert e0 == pytest.approx(0.112, abs=1e-9) == e_of(w_r)
+    assert up == pytest.approx(e_of(w_r * 1.0001), rel=1e-9)
+    assert up == pytest.approx(0.315, abs=1e-3)
+    assert np.isnan(down)          # 0.01 % lower: Z < 1, no hinge offset at all
+    with pytest.raises(ValueError, match="omega_rotating"):
+        wecode.hinge_spring.hinge_offset(w_r * 0.9999, 50.0, 1.0)
+    assert f"from {e0:.3f} to {up:.3f}" in row.limit
+
+
+def test_flap_frequency_shift_matches_the_lindstedt_estimate(limits_text):
+    row = _row(limits_text, "hinge", "Small flap angles")
+    shift = L.flap_frequency_shift()
+    # beta'' + (Omega^2 + K) beta - (2/3) Omega^2 beta^3 = 0 to third order, so
+    # omega/omega_0 - 1 = -(3/8)(2/3) Omega^2 A^2 / omega_0^2 = -Omega^2 A^2 / (4 omega_0^2)
+    w0sq = 2.5**2 + 9.0
+    for amp in (0.1, 0.2, 0.3):
+        assert shift[amp] == pytest.approx(-2.5**2 * amp**2 / (4 * w0sq), rel=0.02)
+    assert shift[0.8] == pytest.approx(-0.061, abs=0.001)
+    for amp, v in shift.items():
+        assert f"{pct(-v)} at {amp:g} rad" in row.limit
+    assert "parts by" not in row.limit
+
+
+# ------------------------------------------------------------------ ideal-rotor loads
+def test_ideal_rotor_loads_row_against_an_optimum_rotor(limits_text):
+    row = _row(limits_text, "ideal-rotor loads", "Betz rotor")
+    ct, arm, ct_over = L.ideal_rotor_against_optimum_bem()
+    # the ideal rotor itself: C_T = 8/9 and the lever arm 2R/3 of the loads module
+    thrust = wecode.loads.rotor_thrust(10.0, 20.0, air_density=1.2)
+    assert thrust == pytest.approx(8 / 9 * 0.5 * 1.2 * np.pi * 20.0**2 * 10.0**2)
+    assert wecode.loads.root_flap_moment(thrust, 20.0, 3) == pytest.approx(thrust / 3 * 2 * 20.0 / 3)
+    assert 0.8 < ct < 8 / 9 and 0.6 < arm < 2 / 3       # tip loss unloads the tip
+    assert ct_over > 8 / 9                               # overspeed: above the ideal thrust
+    assert f"C_T = {ct:.3f}" in row.limit and f"{ct_over:.2f}" in row.limit
+
+
+# ------------------------------------------------------------------ Wilson fit
+def test_wilson_row_says_the_fit_includes_wake_rotation(limits_text):
+    row = _row(limits_text, "Wilson", "Fitted for")
+    assert "leaves out" not in row.limit and "wake rotation" in row.limit
+    # with drag 0 and B = 3 the fit stays below Glauert's ideal rotor with wake rotation and
+    # approaches it as B grows: it carries the wake-rotation loss
+    import warnings
+    lam = np.array([4.0, 7.0, 10.0])
+    ideal = wecode.hawt.ideal_max_power_coefficient(lam)
+    assert np.all(wecode.hawt.wilson_max_power_coefficient(lam, 3, np.inf) < ideal)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)
+        many = wecode.hawt.wilson_max_power_coefficient(lam, 1e6, np.inf)
+    assert np.all(many > ideal)          # the fit's B -> infinity limit is Betz, not Glauert
