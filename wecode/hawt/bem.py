@@ -202,7 +202,7 @@ def initial_axial_induction(phi, solidity, cl_design):
 def initial_angular_induction(a):
     r"""Starting value of a' for Method 2, :math:`a' = (1-3a)/(4a-1)`, Eq. (3.126).
 
-    The optimum-rotor relation of Section 3.5 (1/4 < a < 1/3 gives a' > 0)."""
+    The optimum-rotor relation of Section 3.3 (1/4 < a < 1/3 gives a' > 0)."""
     a = as_float_array("a", a)
     return (1.0 - 3.0 * a) / (4.0 * a - 1.0)
 

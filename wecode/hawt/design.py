@@ -1,6 +1,6 @@
 """Section 3.10.1: blade design procedure, Eqs. (3.110)-(3.116) and Table 3.4.
 
-The optimum blade with wake rotation (Section 3.7 of the book, without tip loss or drag) gives
+The optimum blade with wake rotation (Section 3.9 of the book, without tip loss or drag) gives
 chord and twist along the span for a design tip speed ratio, blade number and design lift
 coefficient; a linear chord and twist (3.115)-(3.116) fitted to it is a blade that can be built.
 

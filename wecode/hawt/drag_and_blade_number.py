@@ -2,7 +2,7 @@
 
 The maximum power coefficient of an optimum rotor with a finite number of blades and airfoil
 drag (Wilson, Lissaman and Walker 1976), Eq. (3.145), and the reference it is measured against,
-the ideal rotor with wake rotation (infinite blades, no drag; Glauert, Section 3.5 of the book).
+the ideal rotor with wake rotation (infinite blades, no drag; Glauert, Section 3.3 of the book).
 
 References
 ----------
@@ -97,7 +97,7 @@ def wilson_max_power_coefficient(tsr, blades, lift_to_drag=np.inf):
 def ideal_rotor_induction(local_tsr):
     r"""Axial induction of the ideal rotor with wake rotation at local speed ratio λ_r.
 
-    The root in [1/4, 1/3) of :math:`\lambda_r^2 = (1-a)(4a-1)^2/(1-3a)` (Section 3.5 of the
+    The root in [1/4, 1/3) of :math:`\lambda_r^2 = (1-a)(4a-1)^2/(1-3a)` (Section 3.3 of the
     book) in closed form: with the relative wind angle of the optimum rotor,
     Eq. (3.111), :math:`\varphi = \tfrac23\tan^{-1}(1/\lambda_r)`,
 
@@ -124,7 +124,7 @@ def ideal_rotor_induction(local_tsr):
 def ideal_max_power_coefficient(tsr):
     r"""Maximum power coefficient of the ideal rotor with wake rotation (infinite blades).
 
-    With the optimum induction of Glauert's analysis (Manwell et al., Section 3.5),
+    With the optimum induction of Glauert's analysis (Manwell et al., Section 3.3),
     :math:`a' = (1-3a)/(4a-1)` and :math:`\lambda_r^2 = (1-a)(4a-1)^2/(1-3a)`, the power
     coefficient :math:`C_P = (8/\lambda^2)\int_0^\lambda a'(1-a)\lambda_r^3\,d\lambda_r`
     becomes

@@ -208,7 +208,7 @@ def wilson_tends_to_betz() -> ValidationCase:
 
 
 def ideal_cp_by_integral_over_a(tsr: float) -> float:
-    """C_P,max of the ideal rotor by adaptive quadrature of the book's form (Section 3.5).
+    """C_P,max of the ideal rotor by adaptive quadrature of the book's form (Section 3.3).
 
     C_P,max = (24/λ²) ∫_{1/4}^{a₂} [(1−a)(1−2a)(1−4a)/(1−3a)]² da, with a₂ the tip's axial
     induction from λ² = (1−a)(4a−1)²/(1−3a), found by ``brentq``: a method independent of
