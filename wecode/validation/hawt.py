@@ -337,24 +337,17 @@ def _phase_vi_torque_case(key):
         tolerance_reason=reason)
 
 
-@validation_case("phase-vi-7ms")
-def phase_vi_standard_at_7ms() -> ValidationCase:
-    return _phase_vi_torque_case("phase-vi-7ms")
+def _register_phase_vi_cases():
+    """One validation case per flow regime of :data:`PHASE_VI_REGIMES`, in that order."""
+    for key in PHASE_VI_REGIMES:
+        def case(key=key) -> ValidationCase:
+            return _phase_vi_torque_case(key)
+        name = "phase_vi_" + key.removeprefix("phase-vi-").replace("-", "_")
+        case.__name__ = case.__qualname__ = name
+        validation_case(key)(case)
 
 
-@validation_case("phase-vi-stall-onset")
-def phase_vi_standard_at_stall_onset() -> ValidationCase:
-    return _phase_vi_torque_case("phase-vi-stall-onset")
-
-
-@validation_case("phase-vi-stall")
-def phase_vi_standard_in_stall() -> ValidationCase:
-    return _phase_vi_torque_case("phase-vi-stall")
-
-
-@validation_case("phase-vi-deep-stall")
-def phase_vi_standard_in_deep_stall() -> ValidationCase:
-    return _phase_vi_torque_case("phase-vi-deep-stall")
+_register_phase_vi_cases()
 
 
 def phase_vi_measured_spanwise():
@@ -475,5 +468,5 @@ def wilson_fit_against_bem() -> ValidationCase:
         "C_d = 0, solved at the design point", "3.12", source_type="published table",
         tolerance_reason="the fit's 0.5 % is against Wilson et al.'s own optimisation, whose "
                          "tip-loss model is not Prandtl's form (3.122) of this BEM; the two "
-                         "tip-loss models differ by up to 4.2 % at λ = 4 (B = 3) and agree to "
+                         "tip-loss models differ by about 4 % at λ = 4 (B = 3) and agree to "
                          "0.1-0.8 % for λ ≥ 10. Not reproduced to 0.5 % here (see the limits table)")
