@@ -13,8 +13,8 @@ _MYK_EQS = ("4.33a", "4.33b", "4.34", "4.35", "4.36", "4.37", "4.38")
 
 
 def _w():
-    import wecode
-    return wecode
+    import wecode.beams
+    return wecode.beams
 
 
 def _unit_beam(n):
@@ -109,7 +109,7 @@ def myklestad_against_fem() -> ValidationCase:
     tol = 2e-3
     return ValidationCase(
         "myklestad-fem", "Myklestad's method", _MYK_EQS,
-        "finite elements with centrifugal stiffening (wecode.fem_beam_frequencies)",
+        "finite elements with centrifugal stiffening (wecode.beams.fem_beam_frequencies)",
         "self-consistency", "natural frequencies, modes 1-3", err, tol,
         f"max |Δω|/ω = {pct(err)}", f"≤ {pct(tol)}",
         "tapered 20 m blade (mass 120→30 kg/m, EI 2×10⁷→10⁶ N m²), Ω = 0, 2, 5 rad/s; "

@@ -19,8 +19,13 @@ _MATCH_SPEED = 3.0
 
 
 def _w():
-    import wecode
-    return wecode
+    """The topic modules this file uses, as one namespace of their public names."""
+    import types
+    import wecode.beams, wecode.hinge_spring, wecode.loads, wecode.vibrations
+    ns = {}
+    for mod in (wecode.vibrations, wecode.beams, wecode.hinge_spring, wecode.loads):
+        ns.update({name: getattr(mod, name) for name in mod.__all__})
+    return types.SimpleNamespace(**ns)
 
 
 @functools.lru_cache(maxsize=None)

@@ -20,12 +20,12 @@ _BEM_EQS = tuple(f"3.{n}" for n in range(124, 134))   # Method 2 and its iterati
 
 
 def _hawt():
-    import wecode
-    return wecode
+    import wecode.hawt
+    return wecode.hawt
 
 
 def ingram_2011_rotor():
-    """The rotor of Ingram's (2011) BEM example as a :class:`wecode.Rotor` (see INGRAM_2011)."""
+    """The rotor of Ingram's (2011) BEM example as a :class:`wecode.hawt.Rotor` (see INGRAM_2011)."""
     w = _hawt()
     d = INGRAM_2011
     foil = w.LinearAirfoil(0.0, d["cl_alpha_per_deg"], 0.0)
@@ -212,7 +212,7 @@ def ideal_cp_by_integral_over_a(tsr: float) -> float:
 
     C_P,max = (24/λ²) ∫_{1/4}^{a₂} [(1−a)(1−2a)(1−4a)/(1−3a)]² da, with a₂ the tip's axial
     induction from λ² = (1−a)(4a−1)²/(1−3a), found by ``brentq``: a method independent of
-    :func:`wecode.ideal_max_power_coefficient`.
+    :func:`wecode.hawt.ideal_max_power_coefficient`.
     """
     a2 = optimize.brentq(lambda a: (1 - a) * (4 * a - 1) ** 2 / (1 - 3 * a) - tsr**2,
                          0.25, 1 / 3 - 1e-15, xtol=1e-15)

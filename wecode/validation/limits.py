@@ -39,11 +39,11 @@ def _exc(cls) -> str:
 
 @functools.lru_cache(maxsize=None)
 def _phase_vi_stall():
-    import wecode
-    m = wecode.nrel_phase_vi_measured()
+    import wecode.hawt as wecode_hawt
+    m = wecode_hawt.nrel_phase_vi_measured()
     m = m[m["wind_speed_ms"] == 15.0].reset_index(drop=True)
     keys = ["fast-outboard", "osu-viterna"]
-    pred = wecode.phase_vi_predictions(m["wind_speed_ms"].to_numpy(), m["rpm"].to_numpy(),
+    pred = wecode_hawt.phase_vi_predictions(m["wind_speed_ms"].to_numpy(), m["rpm"].to_numpy(),
                                        m["rho_kg_m3"].to_numpy(), models=keys)
     return {k: float(100 * g["torque_Nm"].to_numpy()[0] / m["torque_Nm"].to_numpy()[0])
             for k, g in pred.groupby("model", sort=False)}
@@ -62,12 +62,12 @@ def _sandia_converged_max(model):
 
 
 def _simplified_low_tsr_error():
-    import wecode
-    foil = wecode.naca4415_wf1_airfoil()
-    r = wecode.element_midpoints(5.0, 10, 0.5)
+    import wecode.hawt as h
+    foil = h.naca4415_wf1_airfoil()
+    r = h.element_midpoints(5.0, 10, 0.5)
     dp = foil.design_point()
-    blade = wecode.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
-    rotor = wecode.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5)
+    blade = h.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
+    rotor = h.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5)
     tip = blade.attrs["tip_pitch_deg"]
     m1 = rotor.solve(4.0, tip, method=1)
     sm = rotor.solve(4.0, tip, method="simplified")
@@ -209,7 +209,7 @@ def limits_of_validity() -> list[Limit]:
     n_multi = int((~sandia_comparison_converged("multiple")).sum())
     lo, hi = WILSON_VALIDITY["tsr"]
     bmin, bmax = WILSON_VALIDITY["blades"]
-    bem_model = "BEM (wecode.Rotor.solve)"
+    bem_model = "BEM (wecode.hawt.Rotor.solve)"
     return [
         Limit(bem_model, "3.10",
               f"Heavily loaded elements: momentum theory fails beyond a ≈ 0.4; the book's "
