@@ -223,9 +223,10 @@ def errata_page() -> str:
     lines = [
         "# Errata", "",
         "Printed equations of the pages of *Wind Energy Explained* that wecode covers (Sections",
-        "3.10-3.14 and Chapter 4 to Eq. (4.76)) that fail an independent check: a derivation, a",
-        "substitution, a limit or a second numerical method. wecode implements the corrected",
-        "form; each entry says what is printed, what is right and how it was shown.", "",
+        "3.10-3.14 and Chapter 4 to Eq. (4.76)), and printed table entries that wecode checks,",
+        "that fail an independent check: a derivation, a substitution, a limit or a second",
+        "numerical method. wecode implements the corrected form; each entry says what is",
+        "printed, what is right and how it was shown.", "",
         "What is printed is read from a text extraction of the book's PDF, which garbles some",
         "typeset math; where an entry cannot tell a printing error from an extraction artefact,",
         "it says so.", "",

@@ -11,7 +11,7 @@ ERRATA = [
                  "wecode.hawt.ideal_max_power_coefficient agree to 10⁻¹³ and give 0.53187; "
                  "tests/test_validation_cases.py::"
                  "test_table_3_2_tolerance_is_its_rounding_and_the_misprint_is_in_the_errata",
-        note="The printed value misses the integral by 0.0011, twice its rounding (0.0005). "
+        note="The printed value misses the integral by 0.0011, more than twice its rounding (0.0005). "
              "Every other entry of the table is the integral rounded to three decimals (to "
              "10⁻⁵: λ = 1 gives 0.415496, printed 0.416).",
     ),
