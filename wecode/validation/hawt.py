@@ -415,7 +415,7 @@ def _spanwise_case(key, coef, tol, reason):
 def phase_vi_normal_force_at_7ms() -> ValidationCase:
     return _spanwise_case(
         "phase-vi-7ms-cn", "cn", 0.12,
-        "12 % of the largest measured C_N (0.92); Prandtl's tip loss is known to over-predict "
+        "13 % of the largest measured C_N (0.92); Prandtl's tip loss is known to over-predict "
         "the load at the last station (95 %), which sets the largest difference")
 
 
