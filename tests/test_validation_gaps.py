@@ -145,3 +145,29 @@ def test_wilson_fit_against_the_audit_and_in_arrays():
         grid = wecode.hawt.wilson_max_power_coefficient(10.0, b, np.array([100.0, 25.0]))
     want = [[WILSON_TABLE[(int(bb), 10.0, ld)] for ld in (100.0, 25.0)] for bb in (1, 2, 3)]
     np.testing.assert_allclose(grid, want, atol=6e-7)
+
+
+# ------------------------------------------------------------------ Rayleigh-Ritz basis
+@pytest.mark.parametrize("omega, r0", [(0.0, 0.0), (3.0, 0.0), (3.0, 0.5), (8.0, 1.5)])
+def test_two_term_ritz_by_hand(omega, r0):
+    # Found by a mutant that added one polynomial to the basis (exponents 2..n+2): with
+    # n_terms = 2 the basis is xi^2, xi^3, and the 2x2 problem is solved here by hand for a
+    # uniform beam (EI = mu = L = 1) rotating at omega with hub radius r0.
+    # K_ij = int phi_i'' phi_j'', M_ij = int phi_i phi_j, G_ij = int T phi_i' phi_j' with the
+    # tension per Omega^2  T = r0 (1 - xi) + (1 - xi^2)/2.
+    k = np.array([[4.0, 6.0], [6.0, 12.0]])
+    m = np.array([[1 / 5, 1 / 6], [1 / 6, 1 / 7]])
+    g = (np.array([[4 / 15, 1 / 4], [1 / 4, 9 / 35]])
+         + r0 * np.array([[1 / 3, 0.3], [0.3, 0.3]]))
+    a = k + omega**2 * g
+    # det(a - w^2 m) = 0: a quadratic in w^2
+    qa = np.linalg.det(m)
+    qb = -(a[0, 0] * m[1, 1] + a[1, 1] * m[0, 0] - 2 * a[0, 1] * m[0, 1])
+    qc = np.linalg.det(a)
+    w2 = np.sort(np.roots([qa, qb, qc]).real)
+    got = wecode.hinge_spring.rotating_cantilever_flap_frequencies(
+        1.0, 1.0, 1.0, omega, hub_radius=r0, n_modes=2, n_terms=2)
+    np.testing.assert_allclose(got, np.sqrt(w2), rtol=1e-10)
+    if omega == 0.0:
+        # the classic two-term polynomial Ritz values of the clamped-free beam
+        np.testing.assert_allclose(got, [3.5327, 34.8069], atol=5e-5)
