@@ -98,7 +98,10 @@ def test_vawt_has_no_high_induction_branch(limits_text):
         dropped = c.tsr[~c.converged]
         assert f"{dropped.size} " in row.limit
         with pytest.raises(wecode.vawt.NoMomentumSolutionError):
-            f(dropped[:1], data.solidity, foil)
+            f(dropped[:1], data.solidity, foil, errors="raise")
+        flagged = f(dropped, data.solidity, foil, errors="flag")
+        assert not flagged.converged.any() and np.isnan(flagged.cp).all()
+    assert row.action == "flags"
 
 
 # ------------------------------------------------------------------ Myklestad

@@ -93,7 +93,7 @@ def _s809_design_rotor(n=20):
     r = w.element_midpoints(5.0, n, 0.5)
     blade = w.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
     return (w.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5),
-            blade.attrs["tip_pitch_deg"])
+            blade.tip_pitch_deg)
 
 
 @validation_case("bem-fixed-point")
@@ -130,7 +130,7 @@ def bem_converges_to_the_ideal_rotor() -> ValidationCase:
     r = w.element_midpoints(1.0, n)
     blade = w.optimum_blade(lam, 3, 1.0, r, 1.0, 10.0)
     rotor = w.Rotor(1.0, 3, r, blade.chord, blade.twist_deg, foil)
-    sol = rotor.solve(lam, blade.attrs["tip_pitch_deg"], tip_loss=False)
+    sol = rotor.solve(lam, blade.tip_pitch_deg, tip_loss=False)
     cp = w.power_coefficient_equal_elements(lam, sol.local_tsr, np.radians(sol.phi_deg),
                                             sol.cl, sol.cd, sol.F)
     err = float(abs(cp - w.ideal_max_power_coefficient(lam)))
@@ -168,12 +168,12 @@ def simplified_against_method1() -> ValidationCase:
     dp = foil.design_point()
     blade = w.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
     rotor = w.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5)
-    tip = blade.attrs["tip_pitch_deg"]
+    tip = blade.tip_pitch_deg
     worst = 0.0
     for tl in (False, True):
         m1 = rotor.solve(7.0, tip, method=1, tip_loss=tl)
         sm = rotor.solve(7.0, tip, method="simplified", tip_loss=tl)
-        ok = m1.method == 1
+        ok = m1.element_method == 1
         worst = max(worst, float(np.abs(sm.alpha_deg - m1.alpha_deg)[ok].max()))
     tol = 0.06
     return ValidationCase(
@@ -443,7 +443,7 @@ def wilson_fit_against_optimum_bem(n=100):
     for lam in tsr:
         blade = w.optimum_blade(lam, 3, 1.0, r, 1.0, 10.0)
         rotor = w.Rotor(1.0, 3, r, blade.chord, blade.twist_deg, foil)
-        sol = rotor.solve(lam, blade.attrs["tip_pitch_deg"], tip_loss=True)
+        sol = rotor.solve(lam, blade.tip_pitch_deg, tip_loss=True)
         if not np.all(sol.converged):
             raise AssertionError(f"optimum rotor at λ = {lam:g}: unconverged elements")
         cp.append(float(sol.cp))

@@ -68,10 +68,10 @@ def _simplified_low_tsr_error():
     dp = foil.design_point()
     blade = h.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
     rotor = h.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5)
-    tip = blade.attrs["tip_pitch_deg"]
+    tip = blade.tip_pitch_deg
     m1 = rotor.solve(4.0, tip, method=1)
     sm = rotor.solve(4.0, tip, method="simplified")
-    ok = m1.method == 1
+    ok = m1.element_method == 1
     return float(np.abs(sm.alpha_deg - m1.alpha_deg)[ok].max()), float(m1.alpha_deg[ok].max())
 
 
@@ -156,11 +156,12 @@ def vawt_tube_roots(tsr=3.5, n_tubes=36, n_grid=4001):
     return out
 
 
-def vawt_dynamic_stall_tsr(stall_deg=None):
+def vawt_dynamic_stall_tsr(alpha_stall_deg=None):
     """The λ below which a VAWT blade passes its stall angle every revolution (a = 0):
     the largest angle of attack of (3.149) over φ is arcsin(1/λ), so λ < 1/sin α_s."""
     from ..vawt.sandia import NACA0015_STAND_IN
-    alpha_s = NACA0015_STAND_IN["stall_deg"] if stall_deg is None else stall_deg
+    alpha_s = (NACA0015_STAND_IN["alpha_stall_deg"] if alpha_stall_deg is None
+               else alpha_stall_deg)
     return float(1.0 / np.sin(np.radians(alpha_s))), float(alpha_s)
 
 
@@ -175,7 +176,7 @@ def ideal_rotor_against_optimum_bem(tsr=7.0, n=100):
     r = h.element_midpoints(1.0, n)
     blade = h.optimum_blade(tsr, 3, 1.0, r, 1.0, 10.0)
     rotor = h.Rotor(1.0, 3, r, blade.chord, blade.twist_deg, h.LinearAirfoil(0.0, 0.1, 0.0))
-    pitch = blade.attrs["tip_pitch_deg"]
+    pitch = blade.tip_pitch_deg
     sol = rotor.solve(tsr, pitch)
     d_t = sol.ct_local * r * rotor.dr
     over = rotor.solve(1.5 * tsr, pitch)
@@ -253,8 +254,9 @@ def limits_of_validity() -> list[Limit]:
               f"only up to λ = {s_single:.1f} (single tube) and {s_multi:.1f} (multiple), while "
               f"the measured rotor runs to λ = {s_max:.1f}; straight blades only (a curved "
               "Darrieus blade is modelled by a stand-in at its equator radius)",
-              f"raises {_exc(vawt.NoMomentumSolutionError)} naming the λ values; with "
-              "`errors=\"flag\"` returns NaN there and `converged = False`", "raises"),
+              "returns NaN there with `converged = False` (`errors=\"flag\"`, the default); "
+              f"with `errors=\"raise\"` raises {_exc(vawt.NoMomentumSolutionError)} naming the "
+              "λ values", "flags"),
         Limit("VAWT closed forms (3.165)-(3.174)", "3.14",
               "High λ, light loading and linear lift: they assume small angles and "
               "C_l = C_l,α α",
@@ -299,8 +301,8 @@ def limits_of_validity() -> list[Limit]:
               "Buhl's for the HAWT) for a ≥ 1/2, so heavily loaded points have no answer "
               f"(Sandia stand-in: {n_single} of 28 points dropped by the single tube, "
               f"{n_multi} by the multiple tube)",
-              f"raises {_exc(vawt.NoMomentumSolutionError)}; with `errors=\"flag\"` NaN and "
-              "`converged = False`", "raises"),
+              "returns NaN with `converged = False` (`errors=\"flag\"`, the default); with "
+              f"`errors=\"raise\"` raises {_exc(vawt.NoMomentumSolutionError)}", "flags"),
         Limit("Myklestad's method", "4.3.2.2",
               "Station count against error (uniform cantilever, Ω√(ρ̃L⁴/EI) = 0-12 against "
               "Wright et al.): rotating, "
