@@ -11,7 +11,7 @@ from ._case import ValidationCase, validation_case
 from ._format import pct, sci
 from .references import HODGES_RUTKOWSKI_MODE1
 
-__all__ = ["EXAMPLE_SPEEDS"]
+__all__ = ["EXAMPLE_SPEEDS", "frequency_from_zero_crossings"]
 
 #: Rotor speeds [rad/s] at which the hinge-spring model is compared with the beam.
 EXAMPLE_SPEEDS = np.linspace(0.5, 6.0, 12)
@@ -162,7 +162,9 @@ def forced_vibration_against_time_integration() -> ValidationCase:
                          "tolerances 10⁻⁷ of the amplitude bounds what is left")
 
 
-def _frequency_from_zero_crossings(t, x):
+def frequency_from_zero_crossings(t, x):
+    """Angular frequency [rad/s] of a sampled oscillation x(t) from the mean spacing of its
+    upward zero crossings, each located by linear interpolation between samples."""
     s = np.sign(x)
     idx = np.nonzero((s[:-1] < 0) & (s[1:] >= 0))[0]
     tc = t[idx] - x[idx] * (t[idx + 1] - t[idx]) / (x[idx + 1] - x[idx])
@@ -177,7 +179,7 @@ def flap_frequency_against_time_integration() -> ValidationCase:
     for e in (0.15,):
         eps = w.offset_term(e)
         res = w.simulate_flapping(0.01, omega, wnr**2, eps, revolutions=20)
-        f = _frequency_from_zero_crossings(res.t, res.beta)
+        f = frequency_from_zero_crossings(res.t, res.beta)
         worst = max(worst, abs(f / w.rotating_flap_frequency(wnr, omega, eps) - 1))
     tol = 1e-6
     return ValidationCase(

@@ -354,8 +354,9 @@ def phase_vi_measured_spanwise():
     """Measured sectional force coefficients C_N, C_T of the Phase VI blade at 30, 47, 63, 80
     and 95 % span (record means, every record of ``nrel_phase_vi_measured``), from the package
     copy ``wecode/data/nrel_phase_vi/measured_spanwise.csv`` (source in its PROVENANCE.md)."""
-    from ..hawt.phase_vi import _read_csv, phase_vi_data_path
-    return _read_csv(phase_vi_data_path("measured_spanwise.csv"))
+    import pandas as pd
+    from ..hawt.phase_vi import phase_vi_data_path
+    return pd.read_csv(phase_vi_data_path("measured_spanwise.csv"), comment="#")
 
 
 @functools.lru_cache(maxsize=None)

@@ -84,7 +84,7 @@ def flap_frequency_shift(amplitudes=(0.1, 0.2, 0.3, 0.8), rotor_speed=2.5, sprin
     crossings.  Returns {β₀: ω_nonlinear/ω_linear − 1}.
     """
     import wecode.hinge_spring as hs
-    from .dynamics import _frequency_from_zero_crossings as freq
+    from .dynamics import frequency_from_zero_crossings as freq
     out = {}
     for b0 in amplitudes:
         kw = dict(revolutions=revolutions, points_per_revolution=720)
