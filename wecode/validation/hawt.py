@@ -412,20 +412,28 @@ def _spanwise_case(key, coef, tol, reason):
         tolerance_reason=reason)
 
 
-@validation_case("phase-vi-7ms-cn")
-def phase_vi_normal_force_at_7ms() -> ValidationCase:
-    return _spanwise_case(
-        "phase-vi-7ms-cn", "cn", 0.12,
-        "13 % of the largest measured C_N (0.92); Prandtl's tip loss is known to over-predict "
-        "the load at the last station (95 %), which sets the largest difference")
+#: The sectional coefficients compared at 7 m/s: key, coefficient, tolerance and why.
+PHASE_VI_SPANWISE = {
+    "phase-vi-7ms-cn": ("cn", 0.12,
+                        "13 % of the largest measured C_N (0.92); Prandtl's tip loss is known "
+                        "to over-predict the load at the last station (95 %), which sets the "
+                        "largest difference"),
+    "phase-vi-7ms-ct": ("ct", 0.025,
+                        "about 20 % of the largest measured C_T (0.118): C_T is a small "
+                        "difference of lift and drag components, to which the table's drag "
+                        "contributes as much as the lift"),
+}
 
 
-@validation_case("phase-vi-7ms-ct")
-def phase_vi_tangential_force_at_7ms() -> ValidationCase:
-    return _spanwise_case(
-        "phase-vi-7ms-ct", "ct", 0.025,
-        "about 20 % of the largest measured C_T (0.118): C_T is a small difference of lift and "
-        "drag components, to which the table's drag contributes as much as the lift")
+def _register_spanwise_cases():
+    for key, (coef, tol, reason) in PHASE_VI_SPANWISE.items():
+        def case(key=key, coef=coef, tol=tol, reason=reason) -> ValidationCase:
+            return _spanwise_case(key, coef, tol, reason)
+        case.__name__ = case.__qualname__ = "phase_vi_spanwise_" + coef
+        validation_case(key)(case)
+
+
+_register_spanwise_cases()
 
 
 @functools.lru_cache(maxsize=None)
