@@ -16,7 +16,7 @@ class Erratum:
     Attributes
     ----------
     number : str
-        Equation number, e.g. ``"3.139"``.
+        Equation number, e.g. ``"3.139"``, or a table, e.g. ``"Table 3.2"``.
     printed : str
         What the book prints (LaTeX, without ``$``), as far as the extraction shows it.
     correct : str
@@ -32,3 +32,8 @@ class Erratum:
     correct: str
     shown_by: str
     note: str = ""
+
+    @property
+    def heading(self) -> str:
+        """``Eq. (3.139)`` for an equation, ``Table 3.2`` for a table."""
+        return self.number if self.number.startswith("Table ") else f"Eq. ({self.number})"

@@ -11,7 +11,7 @@ from ._case import ValidationCase, validation_case
 from ._format import pct, sci
 from .references import HODGES_RUTKOWSKI_MODE1
 
-__all__ = ["EXAMPLE_SPEEDS"]
+__all__ = ["EXAMPLE_SPEEDS", "frequency_from_zero_crossings"]
 
 #: Rotor speeds [rad/s] at which the hinge-spring model is compared with the beam.
 EXAMPLE_SPEEDS = np.linspace(0.5, 6.0, 12)
@@ -19,8 +19,13 @@ _MATCH_SPEED = 3.0
 
 
 def _w():
-    import wecode
-    return wecode
+    """The topic modules this file uses, as one namespace of their public names."""
+    import types
+    import wecode.beams, wecode.hinge_spring, wecode.loads, wecode.vibrations
+    ns = {}
+    for mod in (wecode.vibrations, wecode.beams, wecode.hinge_spring, wecode.loads):
+        ns.update({name: getattr(mod, name) for name in mod.__all__})
+    return types.SimpleNamespace(**ns)
 
 
 @functools.lru_cache(maxsize=None)
@@ -31,9 +36,9 @@ def _example_blade_frequencies():
     from ..hinge_spring.figures import EXAMPLE_BLADE as b
     ei, mu, length = b["bending_stiffness"], b["mass_per_length"], b["length"]
     speeds = np.concatenate([[0.0, _MATCH_SPEED], EXAMPLE_SPEEDS])
-    myk = w.beams.myklestad_frequencies(*w.beams.uniform_beam_stations(ei, mu, length, 100),
-                                        rotor_speed=speeds, n_modes=1)[:, 0]
-    ritz = w.hinge_spring.rotating_cantilever_flap_frequencies(ei, mu, length, speeds)[:, 0]
+    myk = w.myklestad_frequencies(*w.uniform_beam_stations(ei, mu, length, 100),
+                                  rotor_speed=speeds, n_modes=1)[:, 0]
+    ritz = w.rotating_cantilever_flap_frequencies(ei, mu, length, speeds)[:, 0]
     return b, speeds, myk, ritz
 
 
@@ -44,18 +49,22 @@ _BLADE_COND = "uniform 20 m blade (ρ̃ = 75 kg/m, EI = 1.5 × 10⁷ N m²), Ω 
 def hinge_spring_against_myklestad() -> ValidationCase:
     w = _w()
     b, speeds, myk, _ = _example_blade_frequencies()
-    c = w.hinge_spring.hinge_spring_constants(b["mass_per_length"] * b["length"], b["length"], myk[1],
-                                              myk[0], _MATCH_SPEED)
+    c = w.hinge_spring_constants(b["mass_per_length"] * b["length"], b["length"], myk[1],
+                                 myk[0], _MATCH_SPEED)
     err = float(np.max(np.abs(c.rotating_frequency(speeds[2:]) / myk[2:] - 1)))
-    no_offset = float(np.max(np.abs(w.hinge_spring.rotating_flap_frequency(myk[0], speeds[2:]) / myk[2:] - 1)))
+    no_offset = float(np.max(np.abs(w.rotating_flap_frequency(myk[0], speeds[2:]) / myk[2:] - 1)))
     tol = 0.01
     return ValidationCase(
         "hinge-spring-myklestad", "hinge–spring flap model, e and K_β from two frequencies",
         ("4.56", "4.58", "4.59", "4.60", "4.74"),
-        "Myklestad's method (100 masses) on the elastic blade", "independent method",
+        "Myklestad's method (100 masses) on the elastic blade", "self-consistency",
         "first flap frequency ω_R(Ω)", err, tol,
         f"max |Δω|/ω = {pct(err)} (without offset, (4.56): {pct(no_offset)})", f"≤ {pct(tol)}",
-        _BLADE_COND + f"; matched at 0 and {_MATCH_SPEED:g} rad/s", "4.4.2")
+        _BLADE_COND + f"; matched at 0 and {_MATCH_SPEED:g} rad/s", "4.4.2",
+        source_type="the one-mode model against the beam it stands for",
+        tolerance_reason="1 % is the accuracy a one-mode hinge model is used for; without "
+                         "the offset the error is several times larger, so the row shows "
+                         "what e adds")
 
 
 @validation_case("myklestad-ritz")
@@ -66,24 +75,29 @@ def myklestad_against_rayleigh_ritz() -> ValidationCase:
     return ValidationCase(
         "myklestad-ritz", "Myklestad's method", ("4.33a", "4.33b", "4.34", "4.35", "4.36",
                                                  "4.37", "4.38"),
-        "Rayleigh–Ritz solution of the rotating cantilever", "independent method",
+        "Rayleigh–Ritz solution of the rotating cantilever", "self-consistency",
         "first flap frequency ω(Ω)", err, tol, f"max |Δω|/ω = {pct(err)}", f"≤ {pct(tol)}",
-        _BLADE_COND + ", 100 masses", "4.4.2")
+        _BLADE_COND + ", 100 masses", "4.4.2", source_type="another method inside wecode",
+        tolerance_reason="the rotating lumped-mass error at 100 masses (about 0.3 %, first "
+                         "order in the spacing)")
 
 
 @validation_case("ritz-hodges-rutkowski")
 def rayleigh_ritz_against_hodges_rutkowski() -> ValidationCase:
     w = _w()
     speeds = np.array(list(HODGES_RUTKOWSKI_MODE1), float)
-    got = w.hinge_spring.rotating_cantilever_flap_frequencies(1.0, 1.0, 1.0, speeds)[:, 0]
+    got = w.rotating_cantilever_flap_frequencies(1.0, 1.0, 1.0, speeds)[:, 0]
     err = float(np.max(np.abs(got - list(HODGES_RUTKOWSKI_MODE1.values()))))
     tol = 6e-5
     return ValidationCase(
         "ritz-hodges-rutkowski", "Rayleigh–Ritz rotating cantilever (the reference curve)", (),
-        "Hodges & Rutkowski (1981), Table 1", "published",
+        "Hodges & Rutkowski (1981), Table 1", "independent reference",
         "non-dimensional first flap frequency", err, tol, f"max |Δω̄| = {sci(err)}",
-        f"≤ {sci(tol, None)} (published digits)",
-        f"uniform beam, Ω̄ = {speeds.min():g}-{speeds.max():g}", "4.4.2")
+        f"≤ {sci(tol, None)}",
+        f"uniform beam, Ω̄ = {speeds.min():g}-{speeds.max():g}", "4.4.2",
+        source_type="published table",
+        tolerance_reason="half a unit of the 4th printed decimal (5 × 10⁻⁵) and 10⁻⁵ for "
+                         "the Ritz truncation")
 
 
 def _spring_mass_ivp(mass, stiffness, damping, x0, v0, t, force=None):
@@ -106,25 +120,27 @@ def free_vibration_against_time_integration() -> ValidationCase:
     worst = 0.0
     damping = (0.0, 0.05, 1.0, 2.5)
     for xi in damping:
-        c = xi * w.vibrations.critical_damping(m, k)
+        c = xi * w.critical_damping(m, k)
         worst = max(worst, float(np.max(np.abs(
-            w.vibrations.damped_free_response(t, m, k, c, x0, v0) - _spring_mass_ivp(m, k, c, x0, v0, t)))))
+            w.damped_free_response(t, m, k, c, x0, v0) - _spring_mass_ivp(m, k, c, x0, v0, t)))))
     tol = 1e-9
     return ValidationCase(
         "free-vibration-ivp", "free vibration, closed forms", ("4.21", "4.23"),
         "numerical integration of m ẍ + c ẋ + k x = 0 (scipy DOP853, rtol 10⁻¹¹)",
-        "independent method", "displacement x(t) [m]", worst, tol, f"max |Δx| = {sci(worst)} m",
+        "self-consistency", "displacement x(t) [m]", worst, tol, f"max |Δx| = {sci(worst)} m",
         f"≤ {sci(tol, None)} m", "m = 2.5 kg, k = 400 N/m, ξ = "
         + ", ".join(f"{x:g}" for x in damping) + "; x₀ = 0.05 m, v₀ = −0.8 m/s; 3 s",
-        "4.3.2.1")
+        "4.3.2.1", source_type="time integration of the same equation of motion",
+        tolerance_reason="the integrator's tolerances (rtol 10⁻¹¹, atol 10⁻¹³) on a 0.05 m "
+                         "response allow about 10⁻¹⁰ m")
 
 
 @validation_case("forced-vibration-ivp")
 def forced_vibration_against_time_integration() -> ValidationCase:
     w = _w()
     m, k, f0, xi = 2.0, 800.0, 30.0, 0.5
-    wn = w.vibrations.undamped_natural_frequency(m, k)
-    c = xi * w.vibrations.critical_damping(m, k)
+    wn = w.undamped_natural_frequency(m, k)
+    c = xi * w.critical_damping(m, k)
     worst = 0.0
     ratios = (0.5, 1.0, 2.0)
     for ratio in ratios:
@@ -133,17 +149,22 @@ def forced_vibration_against_time_integration() -> ValidationCase:
         t = np.linspace(t_end - 4 * 2 * np.pi / om, t_end, 401)
         x = _spring_mass_ivp(m, k, c, 0.0, 0.0, t, lambda tt: f0 * np.sin(om * tt))
         amp = np.max(np.abs(x))
-        worst = max(worst, float(np.max(np.abs(w.vibrations.forced_response(t, m, k, c, f0, om) - x)) / amp))
+        worst = max(worst, float(np.max(np.abs(w.forced_response(t, m, k, c, f0, om) - x)) / amp))
     tol = 1e-7
     return ValidationCase(
         "forced-vibration-ivp", "forced vibration, steady response", ("4.25", "4.26", "4.27"),
         "numerical integration of (4.24) from rest until the transient has died out",
-        "independent method", "steady response x(t), relative to its amplitude", worst, tol,
+        "self-consistency", "steady response x(t), relative to its amplitude", worst, tol,
         f"max |Δx|/X = {sci(worst)}", f"≤ {sci(tol, None)}",
-        "ω/ω_n = " + ", ".join(f"{r:g}" for r in ratios) + f", ξ = {xi:g}", "4.3.2.1")
+        "ω/ω_n = " + ", ".join(f"{r:g}" for r in ratios) + f", ξ = {xi:g}", "4.3.2.1",
+        source_type="time integration of the same equation of motion",
+        tolerance_reason="the transient has decayed by e⁻²³ ≈ 10⁻¹⁰; with the integrator's "
+                         "tolerances 10⁻⁷ of the amplitude bounds what is left")
 
 
-def _frequency_from_zero_crossings(t, x):
+def frequency_from_zero_crossings(t, x):
+    """Angular frequency [rad/s] of a sampled oscillation x(t) from the mean spacing of its
+    upward zero crossings, each located by linear interpolation between samples."""
     s = np.sign(x)
     idx = np.nonzero((s[:-1] < 0) & (s[1:] >= 0))[0]
     tc = t[idx] - x[idx] * (t[idx + 1] - t[idx]) / (x[idx + 1] - x[idx])
@@ -156,18 +177,20 @@ def flap_frequency_against_time_integration() -> ValidationCase:
     omega, wnr = 2.0, 3.5
     worst = 0.0
     for e in (0.15,):
-        eps = w.hinge_spring.offset_term(e)
-        res = w.hinge_spring.simulate_flapping(0.01, omega, wnr**2, eps, revolutions=20)
-        f = _frequency_from_zero_crossings(res.t, res.beta)
-        worst = max(worst, abs(f / w.hinge_spring.rotating_flap_frequency(wnr, omega, eps) - 1))
-    tol = 1e-5
+        eps = w.offset_term(e)
+        res = w.simulate_flapping(0.01, omega, wnr**2, eps, revolutions=20)
+        f = frequency_from_zero_crossings(res.t, res.beta)
+        worst = max(worst, abs(f / w.rotating_flap_frequency(wnr, omega, eps) - 1))
+    tol = 1e-6
     return ValidationCase(
         "flapping-ivp", "hinge–spring model, rotating flap frequency", ("4.61", "4.75"),
         "zero crossings of the integrated flapping equation (4.75) (scipy DOP853)",
-        "independent method", "flap frequency ω_R", float(worst), tol,
+        "self-consistency", "flap frequency ω_R", float(worst), tol,
         f"|Δω|/ω = {sci(worst)}", f"≤ {sci(tol, None)}",
         f"Ω = {omega:g} rad/s, ω_NR = {wnr:g} rad/s, e = 0.15, no gravity, 20 revolutions",
-        "4.4.2")
+        "4.4.2", source_type="time integration of the same equation of motion",
+        tolerance_reason="zero crossings interpolated linearly between output samples, "
+                         "averaged over 20 revolutions: of order 10⁻⁷ of the period")
 
 
 @validation_case("root-moment-quad")
@@ -176,11 +199,14 @@ def root_flap_moment_against_quadrature() -> ValidationCase:
     from ..constants import AIR_DENSITY
     rho, u, radius, blades = AIR_DENSITY, 11.0, 30.0, 3
     quad, _ = integrate.quad(lambda x: x * (8 / 9) * 0.5 * rho * u**2 * 2 * np.pi * x, 0, radius)
-    err = float(abs(w.loads.root_flap_moment(w.loads.rotor_thrust(u, radius, air_density=rho), radius, blades)
+    err = float(abs(w.root_flap_moment(w.rotor_thrust(u, radius, air_density=rho), radius, blades)
                     / (quad / blades) - 1))
     tol = 1e-12
     return ValidationCase(
         "root-moment-quad", "ideal rotor root flap moment", ("4.40", "4.41"),
-        "adaptive quadrature of r dT over the Betz rotor", "independent method",
+        "adaptive quadrature of r dT over the Betz rotor", "numerical check",
         "root flap moment", err, tol, f"|ΔM|/M = {sci(err)}", f"≤ {sci(tol, None)}",
-        f"U = {u:g} m/s, R = {radius:g} m, B = {blades}, ρ = {rho:g} kg/m³", "4.4.1")
+        f"U = {u:g} m/s, R = {radius:g} m, B = {blades}, ρ = {rho:g} kg/m³", "4.4.1",
+        source_type="quadrature of the closed form's own integrand",
+        tolerance_reason="the quadrature of a polynomial is exact to rounding (10⁻¹⁵); the "
+                         "row checks the factor 2R/3 and the 1/B, not the load model")
