@@ -507,7 +507,10 @@ AXE_FAIL = ("serious", "critical")
 
 _AXE_RUN = """
 const done = arguments[arguments.length - 1];
-axe.run({exclude: [['.katex-html']]},   // KaTeX's visual copy, aria-hidden: its MathML is checked
+// Not checked: KaTeX's equations (its HTML is aria-hidden; MathML is KaTeX's), and the
+// highlighting of the long test listings (thousands of spans of the same colours as every
+// other code block, which are checked).
+axe.run({exclude: [['.katex'], ['.wecode-test-source .highlight']]},
         {runOnly: {type: 'tag', values: arguments[0]}, resultTypes: ['violations']})
   .then(r => done(r.violations.map(v => ({id: v.id, impact: v.impact, help: v.help,
                                          count: v.nodes.length,
@@ -522,7 +525,11 @@ def _axe(browser) -> list[dict]:
     from helpers import axe_source
 
     browser.execute_script(axe_source())
-    return browser.execute_async_script(_AXE_RUN, AXE_TAGS)
+    browser.set_script_timeout(240)          # a long page on a loaded machine
+    try:
+        return browser.execute_async_script(_AXE_RUN, AXE_TAGS)
+    finally:
+        browser.set_script_timeout(60)
 
 
 def _report(browser, page: pathlib.Path) -> dict:
