@@ -61,10 +61,12 @@ book: install $(MATHJAX)
 # The student edition of the HTML book, _build/student-html/: every page and exercise, no
 # solution (sphinx-exercise's hide_solutions), for a lecturer to publish.  Nothing is executed
 # again: the pages executed by `make book` (_build/jupyter_execute) are reused through a
-# jupyter-cache (book/student_book.py), so build the book first after a change.
+# jupyter-cache (book/student_book.py), so build the book first after a change.  If a page has
+# no executed notebook (an incremental `make book` did not read it), the book is built afresh.
 student-book: install
 	@test -f _build/html/index.html -a -d _build/jupyter_execute || $(MAKE) book
-	$(PY) book/student_book.py
+	@$(PY) book/student_book.py || { status=$$?; test $$status = 3 || exit $$status; \
+	  rm -rf _build/.doctrees && $(MAKE) book && $(PY) book/student_book.py; }
 
 # The book as two PDFs in _build/pdf/: wecode-student.pdf (the student edition, no solutions)
 # and wecode-instructor.pdf (every solution worked): the chapters, Nomenclature, Validation and

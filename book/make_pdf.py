@@ -57,12 +57,14 @@ class Edition:
     filename: str           # in the output folder
     subtitle: str           # on its title page
     max_pages: int          # what the edition may take, checked by tests/test_pdf.py
+    leave_out: tuple = ()   # pages of the book it does not print, besides HTML_ONLY
 
 
 #: The two printed editions: the student's (no solutions) and the instructor's.
 EDITIONS = {
     "student": Edition("student", ROOT / "_build" / "student-html", "wecode-student.pdf",
-                       "Student edition: the exercises without their solutions", 250),
+                       "Student edition: the exercises without their solutions", 250,
+                       ("book/reference/instructors_guide",)),
     "instructor": Edition("instructor", ROOT / "_build" / "html", "wecode-instructor.pdf",
                           "Instructor's edition: every exercise with its worked solution", 300),
 }
@@ -72,7 +74,8 @@ EDITIONS = {
 #: folder ending in "/".
 HTML_ONLY = ("book/api/", "book/equation_index", "book/reference/test_sources")
 
-#: A notebook cell with this tag is a worked solution (left out of the student's copies).
+#: A notebook cell with this tag is a worked solution (the student edition links no notebook
+#: that has one).
 SOLUTION_TAG = "solution"
 
 # A4 with 14 mm side margins: the printed column is 182 mm = 688 CSS px wide.
@@ -100,10 +103,11 @@ pre, pre code, .highlight pre, div.cell_output pre, .output pre {
 div.highlight, div.cell, div.cell_input, div.cell_output { overflow: visible !important; }
 img, svg, figure, .figure, div.cell_output img { max-width: 100% !important; height: auto;
   break-inside: avoid; page-break-inside: avoid; }
-figure, .figure, table, dl.py, .admonition, div.math-wrapper, mjx-container[display="true"]
-  { break-inside: avoid; page-break-inside: avoid; }
+figure, .figure, table, dl.py, .admonition, div.math-wrapper, mjx-container[display="true"],
+.katex-display { break-inside: avoid; page-break-inside: avoid; }
 h1, h2, h3, h4, dt { break-after: avoid; page-break-after: avoid; }
-mjx-container[display="true"] { overflow: visible !important; max-width: 100% !important; }
+mjx-container[display="true"], .katex-display { overflow: visible !important;
+  max-width: 100% !important; }
 .table-wrapper, .pst-scrollable-table-container { overflow: visible !important; }
 table { font-size: 8.5pt !important; max-width: 100% !important; }
 table td, table th { overflow-wrap: anywhere; }
@@ -129,13 +133,15 @@ main.querySelectorAll('.toggle-hidden').forEach(e => { e.classList.remove('toggl
 return n;
 """
 
-# After MathJax: shrink display equations (and wide tables) that are wider than the column.
+# After the math: shrink display equations (MathJax's, KaTeX's) and wide tables that are wider
+# than the column.
 # The zoom that book/_static/wecode.js applies when the page turns to print media is undone
 # first, so that the result is the same whether the page was loaded for print or turned to it.
 FIT_WIDE = """
 let n = 0;
-document.querySelectorAll('mjx-container[display="true"]').forEach(c => { c.style.zoom = ''; });
-for (const el of document.querySelectorAll('mjx-container[display="true"], table')) {
+const displays = 'mjx-container[display="true"], .katex-display';
+document.querySelectorAll(displays).forEach(c => { c.style.zoom = ''; });
+for (const el of document.querySelectorAll(displays + ', table')) {
   const avail = (el.parentElement || el).clientWidth;
   const need = el.scrollWidth;
   if (avail > 0 && need > avail + 1) {
@@ -212,9 +218,12 @@ def is_html_only(docname: str) -> bool:
     return any(docname.startswith(p) if p.endswith("/") else docname == p for p in HTML_ONLY)
 
 
-def edition_pages(root: pathlib.Path = ROOT) -> list[Page]:
-    """The pages that are printed, in the order of ``_toc.yml``: all but :data:`HTML_ONLY`."""
-    return [p for p in toc_pages(root) if not is_html_only(p.docname)]
+def edition_pages(root: pathlib.Path = ROOT, edition: str | None = None) -> list[Page]:
+    """The pages that are printed, in the order of ``_toc.yml``: all but :data:`HTML_ONLY`
+    (and, for the student edition, the Instructor's guide)."""
+    leave_out = EDITIONS[edition].leave_out if edition else ()
+    return [p for p in toc_pages(root)
+            if not is_html_only(p.docname) and p.docname not in leave_out]
 
 
 def toc_pages(root: pathlib.Path = ROOT) -> list[Page]:
@@ -470,26 +479,21 @@ def ship_notebook(source: pathlib.Path, rel: str, notebooks: pathlib.Path,
                   edition: str | None) -> str | None:
     """Copy a notebook the book links (``rel``: its path in the HTML build) beside the PDF.
 
-    Returns its path relative to the PDF's folder (``notebooks/...``), or ``None`` when the
-    student edition links an instructor's notebook (the link is then dropped).  The HTML
-    build's ``notebooks/<edition>/x.ipynb`` keeps its place; a ``_downloads/<hash>/x.ipynb``
-    goes to ``notebooks/<edition>/x.ipynb``.  The student edition's copies lose the cells
-    tagged ``solution``.
+    Returns its path relative to the PDF's folder, or ``None`` when the student edition links
+    a notebook with solution cells (cells tagged ``solution``: the link is then dropped).  The
+    HTML build's ``notebooks/student/x.ipynb`` and ``notebooks/instructor/x.ipynb`` keep their
+    place under ``notebooks``; any other notebook goes to ``notebooks/x.ipynb``.
     """
     parts = pathlib.PurePosixPath(rel).parts
-    if parts[0] == "notebooks":
-        target = pathlib.PurePosixPath(*parts)
-    else:
-        target = pathlib.PurePosixPath("notebooks", edition or "instructor", parts[-1])
-    if edition == "student" and "instructor" in target.parts[1:-1]:
-        return None
-    nb = json.loads(source.read_text("utf-8"))
+    target = pathlib.PurePosixPath("notebooks", *(parts[1:] if parts[0] == "notebooks"
+                                                  else parts[-1:]))
     if edition == "student":
-        nb["cells"] = [c for c in nb["cells"]
-                       if SOLUTION_TAG not in c.get("metadata", {}).get("tags", [])]
+        cells = json.loads(source.read_text("utf-8")).get("cells", [])
+        if any(SOLUTION_TAG in c.get("metadata", {}).get("tags", []) for c in cells):
+            return None
     out = notebooks.parent / target
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(nb, indent=1, ensure_ascii=False) + "\n", "utf-8")
+    shutil.copyfile(source, out)
     return target.as_posix()
 
 
@@ -560,7 +564,7 @@ def build(html_dir: pathlib.Path = ROOT / "_build" / "html",
     if not (html_dir / "index.html").exists():
         raise SystemExit(f"make_pdf: no built book in {html_dir} (run `make book` and "
                          f"`make student-book` first)")
-    pages = edition_pages() if pages is None else pages
+    pages = edition_pages(edition=edition) if pages is None else pages
     own = printer is None
     printer = Printer() if own else printer
     problems: list[str] = []

@@ -4,11 +4,14 @@ The same book as ``make book`` builds, with every exercise and no solution, for 
 to publish during a semester: sphinx-exercise's ``hide_solutions`` option, with
 ``book/_ext/wecode_editions.py`` for the gated solutions (see there).
 
-The pages are not executed again.  ``make book`` leaves the executed notebooks of the pages in
-``_build/jupyter_execute``; they are put into a fresh jupyter-cache, and the student edition
-is built with ``execute_notebooks: cache`` from it.  A page whose code cells changed since
-``make book`` has no match in the cache and is executed (and says so); the outputs are
-otherwise those of the last ``make book``, so build the book after a change of ``wecode``.
+The pages are not executed again.  ``make book`` leaves the executed notebooks of the pages it
+read in ``_build/jupyter_execute``; they are added to a jupyter-cache
+(``_build/.student/jupyter_cache``, kept between runs), and the student edition is built with
+``execute_notebooks: cache`` from it, so its outputs are those of the full book.  A page of the
+book that Sphinx did not read again (an incremental ``make book`` after only other pages
+changed) has no executed notebook there; if the cache has none either, the build stops before
+it starts (exit status 3) and says which: ``make student-book`` then builds the book afresh
+and tries once more.
 
 The configuration is ``_config.yml`` with these changes, written to
 ``_build/.student/_config.yml``; the build's own files (doctrees, executed notebooks) stay in
@@ -62,9 +65,6 @@ def fill_cache(cache: pathlib.Path, executed: pathlib.Path = EXECUTED) -> int:
     from jupyter_cache.base import CacheBundleIn
 
     notebooks = sorted(executed.rglob("*.ipynb"))
-    if not notebooks:
-        raise SystemExit(f"student_book: no executed notebooks in {executed} (run `make book`)")
-    shutil.rmtree(cache, ignore_errors=True)
     store = get_cache(str(cache))
     for path in notebooks:
         nb = nbformat.read(path, as_version=4)
@@ -80,6 +80,46 @@ def fill_cache(cache: pathlib.Path, executed: pathlib.Path = EXECUTED) -> int:
     return len(notebooks)
 
 
+def executable_pages(root: pathlib.Path = ROOT) -> list[pathlib.Path]:
+    """The book's pages (in ``_toc.yml``) that are notebooks: MyST Markdown with a kernel."""
+    import yaml
+
+    toc = yaml.safe_load((root / "_toc.yml").read_text("utf-8"))
+    names = [toc["root"]]
+
+    def walk(entries):
+        for e in entries or []:
+            if "file" in e:
+                names.append(e["file"])
+            walk(e.get("sections"))
+
+    for part in toc.get("parts", []):
+        walk(part.get("chapters"))
+    pages = []
+    for name in names:
+        path = root / f"{name}.md"
+        if path.exists() and path.read_text("utf-8").startswith("---") and \
+                "kernelspec:" in path.read_text("utf-8").split("\n---", 1)[0]:
+            pages.append(path)
+    return pages
+
+
+def not_in_cache(cache: pathlib.Path) -> list[str]:
+    """The executable pages whose code (as it is now) has no executed notebook in ``cache``."""
+    from jupyter_cache import get_cache
+    from myst_nb.core.read import read_myst_markdown_notebook
+
+    store = get_cache(str(cache))
+    missing = []
+    for path in executable_pages():
+        nb = read_myst_markdown_notebook(path.read_text("utf-8"))
+        try:
+            store.match_cache_notebook(nb)
+        except KeyError:
+            missing.append(path.relative_to(ROOT).as_posix())
+    return missing
+
+
 def build(output: pathlib.Path = BUILD / "student-html", quiet: bool = False) -> dict:
     """Build the student edition into ``output``; return what it took."""
     import yaml
@@ -88,6 +128,12 @@ def build(output: pathlib.Path = BUILD / "student-html", quiet: bool = False) ->
     WORK.mkdir(parents=True, exist_ok=True)
     cache = WORK / "jupyter_cache"
     cached = fill_cache(cache)
+    missing = not_in_cache(cache)
+    if missing:
+        print(f"student_book: no executed notebook of {', '.join(missing)} (the last `make "
+              f"book` did not read them again); build the book afresh: rm -rf "
+              f"_build/.doctrees && make book", file=sys.stderr)
+        raise SystemExit(3)
     config = WORK / "_config.yml"
     config.write_text(yaml.safe_dump(student_config(cache), sort_keys=False), "utf-8")
     shutil.rmtree(WORK / "_build", ignore_errors=True)

@@ -56,6 +56,9 @@ def test_the_editions_print_every_page_but_the_html_only_ones(make_pdf):
         "book/equation_index", "book/reference/test_sources"}
     assert {"book/intro", "book/reference/nomenclature", "book/reference/validation",
             "book/errata", "book/hawt/3_10_rotor_design"} <= set(printed)
+    # the student edition leaves out the Instructor's guide, if the book has one
+    student = {p.docname for p in make_pdf.edition_pages(ROOT, "student")}
+    assert set(printed) - student <= {"book/reference/instructors_guide"}
     assert pdf_checks.LISTINGS <= html_only
 
 
@@ -68,7 +71,7 @@ def edition(request, make_pdf):
     index = e.html / "index.html"
     if not (index.exists() and pdf.exists() and pdf.stat().st_mtime > index.stat().st_mtime):
         pytest.skip(f"no _build/pdf/{e.filename} newer than {e.html.name} (run `make pdf`)")
-    return e, pdf_checks.Printed(pdf, make_pdf.edition_pages(ROOT), None, e.html)
+    return e, pdf_checks.Printed(pdf, make_pdf.edition_pages(ROOT, e.name), None, e.html)
 
 
 def test_pages_and_size(edition):
