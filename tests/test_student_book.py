@@ -113,3 +113,13 @@ def test_the_figures_outside_the_solutions(student):
         full_images = [i.get("src") for i in _main(FULL / page).select("img")
                        if not i.find_parent("div", class_="solution")]
         assert [i.get("src") for i in _main(student / page).select("img")] == full_images, page
+
+
+def test_no_instructor_notebook(student):
+    """The student edition neither links nor ships the instructor's notebooks (with solutions)."""
+    linked = [page for page in sorted(_pages(student))
+              if re.search(r'href="[^"]*notebooks/instructor/', (student / page).read_text("utf-8"))]
+    assert not linked
+    assert not (student / "notebooks" / "instructor").exists()
+    if (FULL / "notebooks" / "instructor").exists():      # the full book publishes both
+        assert any((student / "notebooks" / "student").glob("*.ipynb"))
