@@ -101,6 +101,9 @@ pre, pre code, .highlight pre, div.cell_output pre, .output pre {
   word-break: break-word !important; overflow: visible !important; max-height: none !important;
   font-size: 8.5pt !important; }
 div.highlight, div.cell, div.cell_input, div.cell_output { overflow: visible !important; }
+/* A code cell or its output starts on a new page rather than leave an empty box behind
+   (one longer than a page still breaks). */
+div.cell_input, div.cell_output { break-inside: avoid; page-break-inside: avoid; }
 img, svg, figure, .figure, div.cell_output img { max-width: 100% !important; height: auto;
   break-inside: avoid; page-break-inside: avoid; }
 figure, .figure, table, dl.py, .admonition, div.math-wrapper, mjx-container[display="true"],
