@@ -62,10 +62,10 @@ def _simplified_low_tsr_error():
     dp = foil.design_point()
     blade = wecode.hawt.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
     rotor = wecode.hawt.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5)
-    tip = blade.attrs["tip_pitch_deg"]
+    tip = blade.tip_pitch_deg
     m1 = rotor.solve(4.0, tip, method=1)
     sm = rotor.solve(4.0, tip, method="simplified")
-    ok = m1.method == 1
+    ok = m1.element_method == 1
     return float(np.abs(sm.alpha_deg - m1.alpha_deg)[ok].max()), float(m1.alpha_deg[ok].max())
 
 
@@ -134,8 +134,9 @@ def limits_of_validity() -> list[Limit]:
               f"only up to λ = {s_single:.1f} (single tube) and {s_multi:.1f} (multiple), while "
               f"the measured rotor runs to λ = {s_max:.1f}; straight blades only (a curved "
               "Darrieus blade is modelled by a stand-in at its equator radius)",
-              f"raises {_exc(vawt.NoMomentumSolutionError)} naming the λ values; with "
-              "`errors=\"flag\"` returns NaN there and `converged = False`", "raises"),
+              "returns NaN there with `converged = False` (`errors=\"flag\"`, the default); "
+              f"with `errors=\"raise\"` raises {_exc(vawt.NoMomentumSolutionError)} naming the "
+              "λ values", "flags"),
         Limit("VAWT closed forms (3.165)-(3.174)", "3.14",
               "High λ, light loading and linear lift: they assume small angles and "
               "C_l = C_l,α α",
