@@ -85,6 +85,8 @@ COLUMN_PX = round((PAPER_MM[0] - MARGIN_MM["left"] - MARGIN_MM["right"]) / 25.4 
 
 PRINT_CSS = """
 @page { size: A4; }
+/* No animation: a fold opened for print must not be caught half faded in. */
+*, *::before, *::after { animation: none !important; transition: none !important; }
 html, body { background: white !important; }
 body { font-size: 10.5pt !important; }
 .bd-header, .bd-header-article, .header-article, .bd-sidebar-primary, .bd-sidebar-secondary,
