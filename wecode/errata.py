@@ -22,7 +22,15 @@ __all__ = ["Erratum", "all_errata"]
 _TOPIC_ERRATA = (_hawt, _vawt, _mechanics, _vibrations, _beams, _loads, _hinge_spring)
 
 
+def _sort_key(number: str):
+    """Equations in order; a table such as ``Table 3.2`` before the equations of its chapter."""
+    if number.startswith("Table "):
+        chapter, _, rest = number[len("Table "):].partition(".")
+        return int(chapter), -1, rest
+    return equation_sort_key(number)
+
+
 def all_errata() -> list[Erratum]:
-    """Every erratum of every topic, in equation order."""
+    """Every erratum of every topic, in equation order (tables first in their chapter)."""
     entries: list[Erratum] = [e for mod in _TOPIC_ERRATA for e in mod.ERRATA]
-    return sorted(entries, key=lambda e: equation_sort_key(e.number))
+    return sorted(entries, key=lambda e: _sort_key(e.number))

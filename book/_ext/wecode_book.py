@@ -34,7 +34,8 @@
   solution cells) and then the instructor's notebook (with the solutions, labelled so); the
   instructor's link is left out of a build with ``hide_solutions`` (the student edition of the
   book).  When the build ends, ``book/editions.py`` writes both editions of every classroom
-  notebook into ``notebooks/student/`` and ``notebooks/instructor/`` of the HTML output.
+  notebook (and of the build-it-yourself notebooks, ``notebooks/build/``) into
+  ``notebooks/student/`` and ``notebooks/instructor/`` of the HTML output.
 """
 from __future__ import annotations
 
@@ -108,7 +109,8 @@ _TOGGLE = re.compile(r'(<a\b[^>]*>(.*?)</a>\s*<details\b[^>]*>\s*)<summary>', re
 
 
 def _named_toggles(html: str) -> str:
-    """``html`` of the theme's sidebar with a name on every ``<summary>`` toggle."""
+    """``html`` of the theme's sidebar with a name on every ``<summary>`` toggle (the theme
+    returns its sidebar as BeautifulSoup, named in ``_name_sidebar_toggles``, or as text)."""
     def name(m):
         title = " ".join(re.sub(r"<[^>]+>", "", m.group(2)).split())
         label = _html.escape(f"Sections of {_html.unescape(title)}", quote=True)
@@ -121,9 +123,16 @@ def _name_sidebar_toggles(app, pagename, templatename, context, doctree):
     if original is None or getattr(original, "wecode_named", False):
         return
 
-    def generate_toctree_html(kind, *args, **kwargs):
-        out = original(kind, *args, **kwargs)
-        return _named_toggles(out) if isinstance(out, str) else out
+    def generate_toctree_html(*args, **kwargs):
+        out = original(*args, **kwargs)
+        if isinstance(out, str):
+            return _named_toggles(out)
+        for summary in out.select("details > summary") if hasattr(out, "select") else ():
+            item = summary.parent.parent          # <li><a>title</a><details><summary>
+            link = item.find("a") if item is not None else None
+            title = " ".join(link.get_text().split()) if link is not None else ""
+            summary["aria-label"] = f"Sections of {title}" if title else "Sections"
+        return out
 
     generate_toctree_html.wecode_named = True
     context["generate_toctree_html"] = generate_toctree_html
@@ -211,13 +220,15 @@ def _publish_notebooks(app, exception):
     if exception is not None or app.builder.format != "html":
         return
     editions = _load_book_script(app, "editions")
-    sources = sorted((pathlib.Path(app.srcdir) / "notebooks").glob("*.ipynb"))
+    root = pathlib.Path(app.srcdir) / "notebooks"
+    # the classroom notebooks and the build-it-yourself track (notebooks/build/)
+    sources = sorted(root.glob("*.ipynb")) + sorted(root.glob("build/*.ipynb"))
     for edition, folder in NOTEBOOK_EDITIONS.items():
         if edition == "instructor" and getattr(app.config, "hide_solutions", False):
             continue
         for source in sources:
-            editions.write_edition(source, pathlib.Path(app.outdir) / folder / source.name,
-                                   edition)
+            target = pathlib.Path(app.outdir) / folder / source.relative_to(root)
+            editions.write_edition(source, target, edition)
     logger.info("wecode: published the editions of %d notebooks in %s", len(sources),
                 ", ".join(NOTEBOOK_EDITIONS.values()))
 
