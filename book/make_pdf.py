@@ -367,7 +367,8 @@ def _count(pdf: bytes) -> int:
     return len(PdfReader(io.BytesIO(pdf)).pages)
 
 
-def contents_html(title: str, subtitle: str, pages: list[Page], offset: int) -> str:
+def contents_html(title: str, subtitle: str, pages: list[Page], offset: int,
+                  source: str = "make book, _build/html/index.html") -> str:
     rows = []
     last_part = None
     for p in pages:
@@ -395,7 +396,7 @@ h2 {{ font-size: 16pt; margin: 0 0 6mm; }}
 <div class="title">{html.escape(title)}</div>
 <div class="subtitle">{html.escape(subtitle)}</div>
 <div class="meta">Printed from the HTML book on {datetime.date.today().isoformat()}.
-The HTML book (<code>make book</code>, <code>_build/html/index.html</code>) is the same text;
+The HTML book (<code>{html.escape(source)}</code>) is the same text;
 links between its pages are links inside this file.</div>
 <div class="contents"><h2>Contents</h2>{''.join(rows)}</div>
 </body></html>"""
@@ -612,11 +613,14 @@ def assemble(printer: Printer, pages: list[Page], output: pathlib.Path,
     title = config.get("title", "wecode")
     subtitle = (f"A companion to Wind Energy Explained (2nd ed.), Sections 3.10-3.14 and "
                 f"Chapter 4 · wecode {__version__}")
+    source = "make book, _build/html/index.html"
     if edition in EDITIONS:
         subtitle += f". {EDITIONS[edition].subtitle}."
-    front = printer.print_html(contents_html(title, subtitle, pages, 0))
+        if edition == "student":
+            source = "make student-book, _build/student-html/index.html"
+    front = printer.print_html(contents_html(title, subtitle, pages, 0, source))
     n_front = _count(front)
-    front = printer.print_html(contents_html(title, subtitle, pages, n_front))
+    front = printer.print_html(contents_html(title, subtitle, pages, n_front, source))
     assert _count(front) == n_front
     labels = [("", "")] * n_front
     for p in pages:
