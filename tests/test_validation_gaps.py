@@ -171,3 +171,36 @@ def test_two_term_ritz_by_hand(omega, r0):
     if omega == 0.0:
         # the classic two-term polynomial Ritz values of the clamped-free beam
         np.testing.assert_allclose(got, [3.5327, 34.8069], atol=5e-5)
+
+
+# ------------------------------------------------------------------ VAWT multiple stream tube
+def test_multiple_streamtube_power_by_hand_from_its_tube_inductions():
+    # Found by a mutant that put the upwind crossing of each tube at pi + phi instead of
+    # pi - phi.  C_P = (lambda sigma / 4 pi) dphi sum over both crossings of
+    # (U_rel/U)^2 (C_l sin alpha - C_d cos alpha), each at its tube's a; the kinematics
+    # (3.147)/(3.149) are written here: s = lambda + (1-a) sin psi, n = (1-a) cos psi.
+    import wecode.vawt as v
+    foil = v.SymmetricLinearAirfoil(2 * np.pi, 0.01)
+    lam, sigma = np.array([3.0, 5.0]), 0.15
+    res = v.multiple_streamtube(lam, sigma, foil, n_tubes=24)
+    phi, dphi = v.tube_azimuths(24)
+    for j, x in enumerate(lam):
+        a = res.a[:, j]
+        total = 0.0
+        for psi in (phi, np.pi - phi):
+            s = x + (1 - a) * np.sin(psi)
+            n = (1 - a) * np.cos(psi)
+            al = np.arctan2(n, s)
+            cl, cd = 2 * np.pi * al, 0.01
+            total += np.sum((s**2 + n**2) * (cl * np.sin(al) - cd * np.cos(al)))
+        assert res.cp[j] == pytest.approx(x * sigma / (4 * np.pi) * dphi * total, rel=1e-9)
+
+
+def test_vawt_warns_when_a_table_misses_the_negative_angles():
+    # Found by a mutant that dropped the sign in the table-coverage check of the negative side.
+    import wecode
+    import wecode.vawt as v
+    alpha = np.linspace(-4.0, 40.0, 45)
+    table = wecode.Airfoil(alpha, 0.1 * alpha, np.full_like(alpha, 0.01))
+    with pytest.warns(UserWarning, match="table covers -4 to 40 deg"):
+        v.single_streamtube(np.array([3.0]), 0.1, table)
