@@ -327,8 +327,10 @@ def _data_directive(entry: Entry) -> list[str]:
     elif isinstance(obj, (tuple, dict)) and len(repr(obj)) <= 70:
         lines.append(f"   :value: {obj!r}")
     else:
-        lines.append(f"   :type: {type(obj).__module__.split('.')[0]}.{type(obj).__name__}"
-                     if type(obj).__module__ != "builtins" else f"   :type: {type(obj).__name__}")
+        # a private class is shown as its first public base (a ``_Parameters`` dict: dict)
+        cls = next(c for c in type(obj).__mro__ if not c.__name__.startswith("_"))
+        lines.append(f"   :type: {cls.__module__.split('.')[0]}.{cls.__name__}"
+                     if cls.__module__ != "builtins" else f"   :type: {cls.__name__}")
     lines.append("")
     doc = _data_doc(entry) or f"A {type(obj).__name__} of the package."
     lines += ["   " + line if line else "" for line in doc.splitlines()]
