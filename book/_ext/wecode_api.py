@@ -319,18 +319,24 @@ def _data_doc(entry: Entry) -> str:
     return ""
 
 
+def _public_type(obj) -> type:
+    """The type of ``obj``, or its first public base if the type itself is private."""
+    return next(t for t in type(obj).__mro__ if not t.__name__.startswith("_"))
+
+
 def _data_directive(entry: Entry) -> list[str]:
     obj = entry.obj
+    kind = _public_type(obj)
     lines = [f".. py:data:: {entry.name}"]
     if isinstance(obj, (bool, int, float, str)):
         lines.append(f"   :value: {obj!r}")
     elif isinstance(obj, (tuple, dict)) and len(repr(obj)) <= 70:
-        lines.append(f"   :value: {obj!r}")
+        lines.append(f"   :value: {kind(obj)!r}")
     else:
-        lines.append(f"   :type: {type(obj).__module__.split('.')[0]}.{type(obj).__name__}"
-                     if type(obj).__module__ != "builtins" else f"   :type: {type(obj).__name__}")
+        lines.append(f"   :type: {kind.__module__.split('.')[0]}.{kind.__name__}"
+                     if kind.__module__ != "builtins" else f"   :type: {kind.__name__}")
     lines.append("")
-    doc = _data_doc(entry) or f"A {type(obj).__name__} of the package."
+    doc = _data_doc(entry) or f"A {kind.__name__} of the package."
     lines += ["   " + line if line else "" for line in doc.splitlines()]
     return lines
 

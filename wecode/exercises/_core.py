@@ -2,7 +2,7 @@
 
 An :class:`Exercise` has named :class:`Part` s (a number, a vector of numbers, or a choice of
 words), parameters (the book's numbers, or seeded variants for a problem set) and a ``solve``
-function that computes every part with wecode.  :func:`compare` grades an answer part by part:
+function that computes every part with wecode.  ``compare`` grades an answer part by part:
 right or wrong, and for a wrong number the direction and, where the value matches a known slip
 (an exercise's own, or a generic one: degrees for radians, Hz for rad/s, a per cent for a
 fraction, kN for N), what the slip probably was.  It never prints the reference value.
@@ -58,7 +58,7 @@ class Slip:
 
 @dataclasses.dataclass(frozen=True)
 class Exercise:
-    """An exercise of the book (or a design problem), checkable by :func:`compare`."""
+    """An exercise of the book (or a design problem), checkable by ``compare``."""
 
     label: str
     section: str
