@@ -64,7 +64,7 @@ pages: install
 	$(PY) book/generate_pages.py
 
 book: install $(NPM_STAMP)
-	rm -rf _build/html _build/jupyter_execute
+	rm -rf _build/html _build/jupyter_execute _build/.doctrees
 	$(VENV)/bin/jupyter-book build . --warningiserror --nitpick --keep-going --quiet
 
 # The student edition of the HTML book, _build/student-html/: every page and exercise, no
