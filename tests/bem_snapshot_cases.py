@@ -22,7 +22,8 @@ FIELDS = ("a", "a_prime", "phi_deg", "cp_3_134", "converged")
 def _design_rotor(foil, lam=7.0, n=20, hub=0.5, R=5.0, B=3):
     dp = foil.design_point()
     r = wecode.hawt.element_midpoints(R, n, hub)
-    blade = wecode.hawt.optimum_blade(lam, B, R, r, dp.cl, dp.alpha_deg)
+    blade = wecode.hawt.optimum_blade(lam, blades=B, radius=R, r=r,
+                                      cl_design=dp.cl, alpha_design_deg=dp.alpha_deg)
     return wecode.hawt.Rotor(R, B, r, blade.chord, blade.twist_deg, foil, hub_radius=hub)
 
 
@@ -157,7 +158,7 @@ def _blade_columns(blade):
     out = {c: frame[c].to_numpy(dtype=float) for c in ("r", "local_tsr", "phi_deg", "chord",
                                                          "twist_deg", "solidity")}
     out["section_pitch_deg"] = frame[BLADE_SECTION_PITCH].to_numpy(dtype=float)
-    out["tip_pitch_deg"] = np.asarray(blade.tip_pitch_deg, dtype=float)
+    out["tip_pitch_deg"] = np.asarray(blade.pitch_deg, dtype=float)
     return out
 
 
@@ -211,8 +212,9 @@ def book_values():
     _solution("3.10/ingram", ingram.solve(8.0, tip_loss=False), out)
     r_opt = wecode.hawt.element_midpoints(5.0, 20, 0.5)
     dp = foil.design_point()
-    for c, v in _blade_columns(wecode.hawt.optimum_blade(7.0, 3, 5.0, r_opt, dp.cl,
-                                                         dp.alpha_deg)).items():
+    opt = wecode.hawt.optimum_blade(7.0, blades=3, radius=5.0, r=r_opt, cl_design=dp.cl,
+                                    alpha_design_deg=dp.alpha_deg)
+    for c, v in _blade_columns(opt).items():
         out[f"optimum_blade/{c}"] = v
 
     # 3.11: the WF-1 rotor by Method 1 and the simplified method

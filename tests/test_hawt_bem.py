@@ -27,9 +27,10 @@ def _design_rotor(foil=None, lam=7.0, n=20, hub=0.5, R=5.0, B=3):
     foil = wecode.hawt.s809_airfoil() if foil is None else foil
     dp = foil.design_point()
     r = wecode.hawt.element_midpoints(R, n, hub)
-    blade = wecode.hawt.optimum_blade(lam, B, R, r, dp.cl, dp.alpha_deg)
+    blade = wecode.hawt.optimum_blade(lam, blades=B, radius=R, r=r,
+                                      cl_design=dp.cl, alpha_design_deg=dp.alpha_deg)
     return (wecode.hawt.Rotor(R, B, r, blade.chord, blade.twist_deg, foil, hub_radius=hub),
-            blade.tip_pitch_deg)
+            blade.pitch_deg)
 
 
 @pytest.fixture(scope="module")
@@ -230,9 +231,10 @@ def test_cp_sum_converges_to_the_ideal_rotor():
     errs = []
     for n in (10, 40, 160):
         r = wecode.hawt.element_midpoints(R, n)
-        blade = wecode.hawt.optimum_blade(lam, 3, R, r, 1.0, 10.0)
+        blade = wecode.hawt.optimum_blade(lam, blades=3, radius=R, r=r,
+                                          cl_design=1.0, alpha_design_deg=10.0)
         rotor = wecode.hawt.Rotor(R, 3, r, blade.chord, blade.twist_deg, foil)
-        sol = rotor.solve(lam, blade.tip_pitch_deg, tip_loss=False)
+        sol = rotor.solve(lam, blade.pitch_deg, tip_loss=False)
         assert wecode.hawt.equal_element_local_speed_ratio_step(lam, n) == pytest.approx(
             sol.local_tsr[1] - sol.local_tsr[0])
         cp136 = wecode.hawt.power_coefficient_equal_elements(lam, sol.local_tsr,

@@ -75,8 +75,9 @@ def test_published_linear_airfoil_cases_have_no_flipped_triangle(case):
                                          if case == "design_pitch" else
                                          (40, 2.0, 0.0, -7.5, np.array([20.0])))
     r = H.element_midpoints(1.0, n)
-    blade = H.optimum_blade(2.0, 3, 1.0, r, 1.0, 10.0)
-    pitch = blade.tip_pitch_deg if pitches is None else pitches
+    blade = H.optimum_blade(2.0, blades=3, radius=1.0, r=r,
+                            cl_design=1.0, alpha_design_deg=10.0)
+    pitch = blade.pitch_deg if pitches is None else pitches
     rotor = H.Rotor(1.0, 3, r, chord_factor * blade.chord, blade.twist_deg,
                     H.LinearAirfoil(0.0, 0.1, cd))
     sol = rotor.solve(tsr, pitch)

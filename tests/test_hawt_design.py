@@ -58,8 +58,9 @@ def test_designed_blade_runs_at_the_design_angle_of_attack():
     foil = wecode.hawt.naca4415_wf1_airfoil()
     dp = foil.design_point()
     r = wecode.hawt.element_midpoints(5.0, 12, 0.5)
-    blade = wecode.hawt.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
-    tip_pitch = blade.tip_pitch_deg
+    blade = wecode.hawt.optimum_blade(7.0, blades=3, radius=5.0, r=r,
+                                      cl_design=dp.cl, alpha_design_deg=dp.alpha_deg)
+    tip_pitch = blade.pitch_deg
     # (3.113) with (3.114): twist = phi - alpha_design - tip pitch, zero at the tip
     tw = wecode.hawt.twist_from_section_pitch_deg(wecode.hawt.section_pitch_deg(blade.phi_deg, dp.alpha_deg),
                                          tip_pitch)
@@ -85,12 +86,13 @@ def test_optimum_rotor_has_glauert_induction_and_cp_below_references():
     dp = foil.design_point()
     R, B, lam = 5.0, 3, 7.0
     r = wecode.hawt.element_midpoints(R, 20)
-    blade = wecode.hawt.optimum_blade(lam, B, R, r, dp.cl, dp.alpha_deg)
+    blade = wecode.hawt.optimum_blade(lam, blades=B, radius=R, r=r,
+                                      cl_design=dp.cl, alpha_design_deg=dp.alpha_deg)
     rotor = wecode.hawt.Rotor(R, B, r, blade.chord, blade.twist_deg, foil)
-    sol = rotor.solve(lam, blade.tip_pitch_deg, tip_loss=False)
+    sol = rotor.solve(lam, blade.pitch_deg, tip_loss=False)
     np.testing.assert_allclose(sol.a, wecode.hawt.ideal_rotor_induction(blade.local_tsr), atol=1e-9)
     assert abs(sol.a[-1] - 1 / 3) < 1e-3
-    with_tip = rotor.cp(lam, blade.tip_pitch_deg)
+    with_tip = rotor.cp(lam, blade.pitch_deg)
     assert sol.cp < wecode.hawt.ideal_max_power_coefficient(lam)
     assert with_tip < wecode.hawt.wilson_max_power_coefficient(lam, B, dp.lift_to_drag)
     assert 0.4 < with_tip < 0.5
@@ -100,7 +102,8 @@ def test_optimum_rotor_has_glauert_induction_and_cp_below_references():
 def test_linearised_blade_recovers_a_linear_blade_and_fits_the_optimum():
     R = 10.0
     r = wecode.hawt.element_midpoints(R, 10, 1.0)
-    blade = wecode.hawt.optimum_blade(6.0, 3, R, r, 1.0, 6.0)
+    blade = wecode.hawt.optimum_blade(6.0, blades=3, radius=R, r=r,
+                                      cl_design=1.0, alpha_design_deg=6.0)
     # replace the optimum with an exactly linear blade: the fit must recover it
     lin = dataclasses.replace(blade, chord=0.9 - 0.05 * r, twist_deg=1.7 * (R - r))
     fit = wecode.hawt.linearize_blade(lin, span=(0.0, R))
@@ -141,3 +144,32 @@ def test_bad_design_input(kwargs, name):
     args.update(kwargs)
     with pytest.raises(ValueError, match=name):
         wecode.hawt.optimum_blade(**args)
+
+
+def test_optimum_blade_old_positional_form_warns_and_agrees():
+    """Issue 20: after tsr the arguments are keyword-only (Rotor takes radius, blades); the
+    previous positional order works for one release, with a DeprecationWarning."""
+    r = wecode.hawt.element_midpoints(5.0, 8, 0.5)
+    new = wecode.hawt.optimum_blade(7.0, blades=3, radius=5.0, r=r, cl_design=1.0,
+                                    alpha_design_deg=6.0)
+    with pytest.warns(DeprecationWarning, match="keyword"):
+        old = wecode.hawt.optimum_blade(7.0, 3, 5.0, r, 1.0, 6.0)
+    np.testing.assert_array_equal(old.chord, new.chord)
+    assert old.pitch_deg == new.pitch_deg
+    with pytest.warns(DeprecationWarning, match="pitch_deg"):
+        assert new.tip_pitch_deg == new.pitch_deg
+    with pytest.raises(TypeError, match="radius"):
+        wecode.hawt.optimum_blade(7.0, blades=3, r=r, cl_design=1.0, alpha_design_deg=6.0)
+    with pytest.raises(TypeError, match="blades"), pytest.warns(DeprecationWarning):
+        wecode.hawt.optimum_blade(7.0, 3, blades=3, radius=5.0, r=r, cl_design=1.0,
+                                  alpha_design_deg=6.0)
+
+
+def test_twist_from_section_pitch_old_keyword_warns():
+    np.testing.assert_allclose(wecode.hawt.twist_from_section_pitch_deg([5.0, 3.0],
+                                                                        pitch_deg=2.0), [3.0, 1.0])
+    with pytest.warns(DeprecationWarning, match="pitch_deg"):
+        old = wecode.hawt.twist_from_section_pitch_deg([5.0, 3.0], tip_pitch_deg=2.0)
+    np.testing.assert_allclose(old, [3.0, 1.0])
+    with pytest.raises(TypeError, match="pitch"):
+        wecode.hawt.twist_from_section_pitch_deg([5.0, 3.0], tip_pitch=2.0)

@@ -94,7 +94,7 @@ def test_unsteady_time_scales():
     b = wecode.hawt.nrel_phase_vi_blade()
     f = wecode.hawt.nrel_phase_vi_facts()
     tc, ti = wecode.hawt.unsteady_time_scales(b["r_m"], b["chord_m"], 71.9,
-                                              2 * f["tip_radius_m"], [7.0, 25.0])
+                                              radius=f["tip_radius_m"], wind_speed=[7.0, 25.0])
     # tip: c/(Omega r) ~ 0.01 s, the order the book quotes for the tip of a large turbine
     assert 0.005 < tc[-1] < 0.02
     # D/U ~ 1.4 s at 7 m/s, 0.4 s at 25 m/s
@@ -103,9 +103,20 @@ def test_unsteady_time_scales():
     # a chord travels one chord length in c/(Omega r): (time) * (speed) = chord
     np.testing.assert_allclose(tc * omega * b["r_m"], b["chord_m"])
     with pytest.raises(ValueError, match="wind_speed"):
-        wecode.hawt.unsteady_time_scales(1.0, 0.5, 71.9, 10.0, 0.0)
+        wecode.hawt.unsteady_time_scales(1.0, 0.5, 71.9, radius=5.0, wind_speed=0.0)
     with pytest.raises(ValueError, match="rotor_speed_rpm"):
-        wecode.hawt.unsteady_time_scales(1.0, 0.5, -1.0, 10.0, 5.0)
+        wecode.hawt.unsteady_time_scales(1.0, 0.5, -1.0, radius=5.0, wind_speed=5.0)
+    with pytest.raises(ValueError, match="radius"):
+        wecode.hawt.unsteady_time_scales(1.0, 0.5, 71.9, radius=0.0, wind_speed=5.0)
+    # the previous form (diameter by position or keyword) warns and gives the same times
+    with pytest.warns(DeprecationWarning, match="radius"):
+        old = wecode.hawt.unsteady_time_scales(b["r_m"], b["chord_m"], 71.9,
+                                               2 * f["tip_radius_m"], [7.0, 25.0])
+    np.testing.assert_allclose(old[1], ti)
+    with pytest.warns(DeprecationWarning):
+        old = wecode.hawt.unsteady_time_scales(b["r_m"], b["chord_m"], 71.9,
+                                               diameter=2 * f["tip_radius_m"], wind_speed=7.0)
+    np.testing.assert_allclose(old[1], ti[0])
 
 
 def test_missing_data_file_is_named():

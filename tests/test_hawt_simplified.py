@@ -59,9 +59,10 @@ def test_simplified_agrees_with_method1_on_unstalled_elements():
     R = 5.0
     r = wecode.hawt.element_midpoints(R, 10, 0.5)
     dp = FOIL.design_point()
-    blade = wecode.hawt.optimum_blade(7.0, 3, R, r, dp.cl, dp.alpha_deg)
+    blade = wecode.hawt.optimum_blade(7.0, blades=3, radius=R, r=r,
+                                      cl_design=dp.cl, alpha_design_deg=dp.alpha_deg)
     rotor = wecode.hawt.Rotor(R, 3, r, blade.chord, blade.twist_deg, FOIL, hub_radius=0.5)
-    tip = blade.tip_pitch_deg
+    tip = blade.pitch_deg
     for lam, tol_alpha, tol_a in ((7.0, 0.06, 0.002), (4.0, 0.9, 0.006)):
         for tl in (False, True):
             m1 = rotor.solve(lam, tip, method=1, tip_loss=tl)

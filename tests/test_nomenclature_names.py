@@ -43,9 +43,6 @@ SYNONYMS = {
 
 #: (where, name) -> branch; ``where`` is "topic.function"
 KNOWN_SYNONYMS = {
-    ("hawt.twist_from_section_pitch_deg", "tip_pitch_deg"): "bem",
-    ("hawt.LinearBlade.__init__", "tip_pitch_deg"): "bem",
-    ("hawt.unsteady_time_scales", "diameter"): "bem",
     ("hawt.simplified_q2", "cl_alpha_rad"): "bem",
     ("hawt.simplified_q3", "cl_alpha_rad"): "bem",
     ("vawt.SandiaDarrieus.__init__", "rpm"): "vawt",

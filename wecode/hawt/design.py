@@ -158,18 +158,38 @@ def optimum_chord(r, phi, blades, cl_design):
 
 
 @implements("3.113", "Twist relative to the tip", r"\theta_{T,i} = \theta_{p,i} - \theta_{p,0}")
-def twist_from_section_pitch_deg(section_pitch_deg, tip_pitch_deg):
+def twist_from_section_pitch_deg(section_pitch_deg, pitch_deg=None, **old):
     r"""Twist :math:`\theta_T = \theta_p - \theta_{p,0}`, Eq. (3.113) [deg].
 
     Parameters
     ----------
     section_pitch_deg : array_like
         Section pitch angle θ_p [deg] (chord line against the plane of rotation).
-    tip_pitch_deg : float
-        Pitch angle at the tip θ_p,0 [deg].
+    pitch_deg : float
+        Blade pitch angle θ_p,0 [deg] (the pitch at the tip).  The keyword ``tip_pitch_deg``
+        is accepted for one release, with a :class:`DeprecationWarning`.
     """
+    pitch_deg = _renamed(old, "tip_pitch_deg", "pitch_deg", pitch_deg,
+                         "twist_from_section_pitch_deg")
     return as_float_array("section_pitch_deg", section_pitch_deg) - \
-        as_float_array("tip_pitch_deg", tip_pitch_deg)
+        as_float_array("pitch_deg", pitch_deg)
+
+
+def _renamed(old, old_name, new_name, value, func):
+    """``value`` of ``new_name``, or of the deprecated keyword ``old_name`` in ``old`` (warns);
+    any other keyword in ``old`` is a TypeError."""
+    extra = set(old) - {old_name}
+    if extra:
+        raise TypeError(f"{func}() got an unexpected keyword argument {sorted(extra)[0]!r}")
+    if old_name in old:
+        if value is not None:
+            raise TypeError(f"{func}() got both {old_name!r} (deprecated) and {new_name!r}")
+        warnings.warn(f"{func}(): keyword {old_name!r} is deprecated; use {new_name!r}",
+                      DeprecationWarning, stacklevel=3)
+        return old[old_name]
+    if value is None:
+        raise TypeError(f"{func}() missing required argument: {new_name!r}")
+    return value
 
 
 @implements("3.114", "Section pitch from the relative wind angle and the design angle of attack",
@@ -195,8 +215,18 @@ def linear_twist_deg(r, radius, a2):
     return a2 * (check_positive("radius", radius) - as_float_array("r", r))
 
 
-def optimum_blade(tsr, blades, radius, r, cl_design, alpha_design_deg):
+_OPTIMUM_BLADE_ARGS = ("blades", "radius", "r", "cl_design", "alpha_design_deg")
+
+
+def optimum_blade(tsr, *old_positional, blades=None, radius=None, r=None, cl_design=None,
+                  alpha_design_deg=None):
     """Shape of the optimum blade by steps 5-6 of the design procedure, (3.110)-(3.114).
+
+    ``optimum_blade(tsr, blades=..., radius=..., r=..., cl_design=..., alpha_design_deg=...)``:
+    the arguments after ``tsr`` are keyword-only (``Rotor`` takes ``radius, blades`` in that
+    order; keywords make the order irrelevant).  The previous positional form
+    ``optimum_blade(tsr, blades, radius, r, cl_design, alpha_design_deg)`` still works for one
+    release, with a :class:`DeprecationWarning`.
 
     Parameters
     ----------
@@ -220,15 +250,33 @@ def optimum_blade(tsr, blades, radius, r, cl_design, alpha_design_deg):
         ``chord`` [m], ``twist_deg`` (θ_T, relative to the tip: zero at r = R by (3.113) with
         θ_p,0 the pitch of the last element extrapolated to the tip, see Notes),
         ``section_pitch_deg`` (θ_p,i), ``solidity`` (σ' = Bc/2πr), ``cl_design``,
-        ``alpha_design_deg``; and ``tsr``, ``blades``, ``radius``, ``tip_pitch_deg`` (θ_p,0).
+        ``alpha_design_deg``; and ``tsr``, ``blades``, ``radius``, ``pitch_deg`` (θ_p,0).
         ``to_frame()`` gives the element table as a :class:`pandas.DataFrame`.
 
     Notes
     -----
     θ_p,0 is the section pitch the optimum blade would have at r = R (from (3.111) and (3.114)
     at λ_r = λ), so ``twist_deg`` is the twist θ_T of (3.113) and a rotor built from this table
-    with blade pitch θ_p,0 reproduces the design; it is ``tip_pitch_deg``.
+    with blade pitch θ_p,0 reproduces the design; it is ``pitch_deg``.
     """
+    given = dict(blades=blades, radius=radius, r=r, cl_design=cl_design,
+                 alpha_design_deg=alpha_design_deg)
+    if old_positional:
+        if len(old_positional) > len(_OPTIMUM_BLADE_ARGS):
+            raise TypeError(f"optimum_blade() takes at most {len(_OPTIMUM_BLADE_ARGS) + 1} "
+                            f"arguments ({len(old_positional) + 1} given)")
+        warnings.warn("optimum_blade(tsr, blades, radius, r, cl_design, alpha_design_deg) by "
+                      "position is deprecated: pass the arguments after tsr by keyword",
+                      DeprecationWarning, stacklevel=2)
+        for name, value in zip(_OPTIMUM_BLADE_ARGS, old_positional):
+            if given[name] is not None:
+                raise TypeError(f"optimum_blade() got multiple values for argument {name!r}")
+            given[name] = value
+    missing = [n for n in _OPTIMUM_BLADE_ARGS if given[n] is None]
+    if missing:
+        raise TypeError("optimum_blade() missing required keyword argument(s): "
+                        + ", ".join(missing))
+    blades, radius, r, cl_design, alpha_design_deg = (given[n] for n in _OPTIMUM_BLADE_ARGS)
     lam = float(check_positive("tsr", tsr))
     b = float(check_range("blades", blades, 1.0))
     R = float(check_positive("radius", radius))
@@ -248,7 +296,7 @@ def optimum_blade(tsr, blades, radius, r, cl_design, alpha_design_deg):
                         chord=chord, twist_deg=twist, section_pitch_deg=pitch,
                         solidity=b * chord / (2.0 * np.pi * rr), cl_design=cl,
                         alpha_design_deg=ad, tsr=lam, blades=b, radius=R,
-                        tip_pitch_deg=tip_pitch)
+                        pitch_deg=tip_pitch)
 
 
 _BLADE_COLUMNS = ("r", "r_over_R", "local_tsr", "phi_deg", "chord", "twist_deg",
@@ -272,7 +320,7 @@ class OptimumBlade:
     tsr: float                     #: design tip speed ratio λ [-]
     blades: float                  #: number of blades B
     radius: float                  #: rotor radius R [m]
-    tip_pitch_deg: float           #: blade (tip) pitch θ_p,0 that goes with the twist [deg]
+    pitch_deg: float               #: blade (tip) pitch θ_p,0 that goes with the twist [deg]
 
     def to_frame(self):
         """The element table as a :class:`pandas.DataFrame` (one row per element)."""
@@ -287,11 +335,18 @@ class OptimumBlade:
 
     @property
     def attrs(self):
-        """Deprecated: ``tsr``, ``blades``, ``radius`` and ``tip_pitch_deg`` are attributes."""
-        warnings.warn("optimum_blade(...).attrs is deprecated: use .tip_pitch_deg, .radius, "
+        """Deprecated: ``tsr``, ``blades``, ``radius`` and ``pitch_deg`` are attributes."""
+        warnings.warn("optimum_blade(...).attrs is deprecated: use .pitch_deg, .radius, "
                       ".tsr and .blades", DeprecationWarning, stacklevel=2)
         return dict(tsr=self.tsr, blades=self.blades, radius=self.radius,
-                    tip_pitch_deg=self.tip_pitch_deg)
+                    tip_pitch_deg=self.pitch_deg)
+
+    @property
+    def tip_pitch_deg(self):
+        """Deprecated (one release): ``pitch_deg``, the name of θ_p,0 everywhere."""
+        warnings.warn("tip_pitch_deg is deprecated: use pitch_deg", DeprecationWarning,
+                      stacklevel=2)
+        return self.pitch_deg
 
 
 @dataclasses.dataclass(frozen=True)
@@ -302,8 +357,15 @@ class LinearBlade:
     b1: float              #: chord at r = 0 [m]
     a2: float              #: twist slope [deg/m]
     radius: float          #: rotor radius R [m]
-    tip_pitch_deg: float   #: blade pitch θ_p,0 that goes with the twist [deg]
+    pitch_deg: float       #: blade pitch θ_p,0 that goes with the twist [deg]
     span: tuple            #: (r_min, r_max) of the fit [m]
+
+    @property
+    def tip_pitch_deg(self):
+        """Deprecated (one release): ``pitch_deg``, the name of θ_p,0 everywhere."""
+        warnings.warn("tip_pitch_deg is deprecated: use pitch_deg", DeprecationWarning,
+                      stacklevel=2)
+        return self.pitch_deg
 
     def chord(self, r):
         """Chord [m] at radius ``r`` [m], Eq. (3.115)."""
@@ -347,7 +409,7 @@ def linearize_blade(blade, span=None) -> LinearBlade:
     a1, b1 = np.polyfit(r, blade.chord[sel], 1)
     x = R - r
     a2 = float(np.sum(x * blade.twist_deg[sel]) / np.sum(x * x))
-    return LinearBlade(float(a1), float(b1), a2, R, float(blade.tip_pitch_deg),
+    return LinearBlade(float(a1), float(b1), a2, R, float(blade.pitch_deg),
                        (float(lo), float(hi)))
 
 
@@ -380,7 +442,8 @@ def design_rotor(tsr, blades, radius, airfoil, n_elements=20, hub_radius=0.0,
 
     dp = airfoil.design_point()
     r = element_midpoints(radius, n_elements, hub_radius)
-    blade = optimum_blade(tsr, blades, radius, r, dp.cl, dp.alpha_deg)
+    blade = optimum_blade(tsr, blades=blades, radius=radius, r=r, cl_design=dp.cl,
+                          alpha_design_deg=dp.alpha_deg)
     lin = None
     chord, twist = blade.chord, blade.twist_deg
     if linearize:
@@ -389,7 +452,7 @@ def design_rotor(tsr, blades, radius, airfoil, n_elements=20, hub_radius=0.0,
         if np.any(chord <= 0):
             raise ValueError("the linear chord is not positive over the blade; choose span")
     rotor = Rotor(radius, blades, r, chord, twist, airfoil, hub_radius=hub_radius)
-    return RotorDesign(rotor, float(blade.tip_pitch_deg), blade, lin, float(tsr))
+    return RotorDesign(rotor, float(blade.pitch_deg), blade, lin, float(tsr))
 
 
 __deprecated__ = ["twist_from_section_pitch", "section_pitch", "linear_twist"]

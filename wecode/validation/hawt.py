@@ -86,9 +86,10 @@ def _s809_design_rotor(n=20):
     foil = w.hawt.s809_airfoil()
     dp = foil.design_point()
     r = w.hawt.element_midpoints(5.0, n, 0.5)
-    blade = w.hawt.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
+    blade = w.hawt.optimum_blade(7.0, blades=3, radius=5.0, r=r,
+                                 cl_design=dp.cl, alpha_design_deg=dp.alpha_deg)
     return (w.hawt.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5),
-            blade.tip_pitch_deg)
+            blade.pitch_deg)
 
 
 @validation_case("bem-fixed-point")
@@ -120,9 +121,10 @@ def bem_converges_to_the_ideal_rotor() -> ValidationCase:
     foil = w.LinearAirfoil(0.0, 0.1, 0.0)
     lam, n = 6.0, 160
     r = w.hawt.element_midpoints(1.0, n)
-    blade = w.hawt.optimum_blade(lam, 3, 1.0, r, 1.0, 10.0)
+    blade = w.hawt.optimum_blade(lam, blades=3, radius=1.0, r=r,
+                                 cl_design=1.0, alpha_design_deg=10.0)
     rotor = w.hawt.Rotor(1.0, 3, r, blade.chord, blade.twist_deg, foil)
-    sol = rotor.solve(lam, blade.tip_pitch_deg, tip_loss=False)
+    sol = rotor.solve(lam, blade.pitch_deg, tip_loss=False)
     cp = w.hawt.power_coefficient_equal_elements(lam, sol.local_tsr, np.radians(sol.phi_deg),
                                                  sol.cl, sol.cd, sol.F)
     err = float(abs(cp - w.hawt.ideal_max_power_coefficient(lam)))
@@ -152,9 +154,10 @@ def simplified_against_method1() -> ValidationCase:
     foil = w.hawt.naca4415_wf1_airfoil()
     r = w.hawt.element_midpoints(5.0, 10, 0.5)
     dp = foil.design_point()
-    blade = w.hawt.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
+    blade = w.hawt.optimum_blade(7.0, blades=3, radius=5.0, r=r,
+                                 cl_design=dp.cl, alpha_design_deg=dp.alpha_deg)
     rotor = w.hawt.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5)
-    tip = blade.tip_pitch_deg
+    tip = blade.pitch_deg
     worst = 0.0
     for tl in (False, True):
         m1 = rotor.solve(7.0, tip, method=1, tip_loss=tl)

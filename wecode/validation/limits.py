@@ -60,9 +60,10 @@ def _simplified_low_tsr_error():
     foil = wecode.hawt.naca4415_wf1_airfoil()
     r = wecode.hawt.element_midpoints(5.0, 10, 0.5)
     dp = foil.design_point()
-    blade = wecode.hawt.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
+    blade = wecode.hawt.optimum_blade(7.0, blades=3, radius=5.0, r=r,
+                                      cl_design=dp.cl, alpha_design_deg=dp.alpha_deg)
     rotor = wecode.hawt.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5)
-    tip = blade.tip_pitch_deg
+    tip = blade.pitch_deg
     m1 = rotor.solve(4.0, tip, method=1)
     sm = rotor.solve(4.0, tip, method="simplified")
     ok = m1.element_method == 1
