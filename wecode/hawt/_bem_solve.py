@@ -504,13 +504,15 @@ def _element_outputs(rotor, lam, pitch, raw, opts, name):
                 unloaded=unloaded, branch=raw.branch, method=raw.method)
 
 
-def assemble(rotor, lam, pitch, raw, opts, name):
-    """The fields of :class:`~wecode.hawt.bem.BEMSolution` for one block, as a dict.
+def assemble(rotor, lam, pitch, raw, opts, name, fields=None):
+    """The fields of :class:`~wecode.hawt.bem.BEMSolution` for one block, as a dict (only
+    ``fields``, when given: a C_P sweep forms no element table).
 
     An element that did not converge, or that is solved only by the propeller brake state
     (φ < 0, a > 1: beyond momentum theory), is flagged (``converged`` False) and has NaN in
     every field; the rotor sums of an operating point with such an element are NaN too.
     """
+    want = (lambda k: True) if fields is None else frozenset(fields).__contains__
     e = _element_outputs(rotor, lam, pitch, raw, opts, name)
     P, phi, a, ap, cl, cd, F, unloaded = (e[k] for k in ("P", "phi", "a", "ap", "cl", "cd", "F",
                                                         "unloaded"))
@@ -520,41 +522,57 @@ def assemble(rotor, lam, pitch, raw, opts, name):
         conv = conv & np.isfinite(arr)        # never a silent NaN: flagged
     conv = conv & (unloaded | consistent_triangle(phi, a, ap))
     s, c = np.sin(phi), np.cos(phi)
-    cn = np.where(unloaded, 0.0, cl * c + cd * s)
     cT = np.where(unloaded, 0.0, cl * s - cd * c)
     w = np.sqrt((1.0 - a) ** 2 + ((1.0 + ap) * P.lr) ** 2)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ct_loc = np.where(unloaded, 0.0, _local_thrust_coefficient(P.sig, a, s, c, cl, cd))
     B, R = rotor.blades, rotor.radius
-    torque_terms = B * lam[:, None] / (np.pi * R**3) * w**2 * rotor.chord * cT * rotor.r * \
-        rotor.dr
-    # (3.134) is built on the momentum relations of Method 1 (drag out of the induction); on
-    # elements in another state (high thrust, φ outside (0, 90°), drag in the induction) its
-    # term is the element's blade element torque, which (3.134) equals where those relations
-    # hold.
-    use134 = (~unloaded & ~e["high"] & (phi > 0) & (phi < 0.5 * np.pi)
-              & (not opts.induction_drag))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        cp_134 = _power_coefficient(lam, P.lr, s, c, cl, cd, np.where(use134, F, 0.0),
-                                    lam[:, None] * rotor.dr[None, :] / R) + \
-            np.sum(np.where(use134, 0.0, torque_terms), axis=-1)                  # (3.134)
     bad = ~conv
     all_ok = ~bad.any(axis=-1)
     nan = np.nan
-    out = dict(tsr=lam, pitch_deg=pitch, local_tsr=P.lr, solidity=np.array(P.sig),
-               a=a, a_prime=ap, phi_deg=np.degrees(phi),
-               alpha_deg=_angle_of_attack_deg(np.degrees(phi), P.theta),         # (3.129)
-               cl=cl, cd=cd, F=F, ct_local=ct_loc, c_normal=cn, c_tangential=cT, w=w)
-    out = {k: (np.where(bad, nan, v) if k not in ("tsr", "pitch_deg", "local_tsr", "solidity")
-               else v) for k, v in out.items()}
-    out.update(converged=conv, high_induction=e["high"] & conv, propeller_brake=brake,
-               element_method=np.asarray(e["method"], int),
-               cp=np.where(all_ok, np.sum(torque_terms, axis=-1), nan),
-               cp_3_134=np.where(all_ok, cp_134, nan),
-               ct=np.where(all_ok, B / (np.pi * R**2)
-                           * np.sum(w**2 * rotor.chord * cn * rotor.dr, axis=-1), nan),
-               unconverged_elements=bad.sum(axis=-1))
+    out = {}
+    if want("cp") or want("cp_3_134"):
+        torque_terms = B * lam[:, None] / (np.pi * R**3) * w**2 * rotor.chord * cT * \
+            rotor.r * rotor.dr
+    if want("cp"):
+        out["cp"] = np.where(all_ok, np.sum(torque_terms, axis=-1), nan)
+    if want("cp_3_134"):
+        # (3.134) is built on the momentum relations of Method 1 (drag out of the
+        # induction); on elements in another state (high thrust, φ outside (0, 90°), drag in
+        # the induction) its term is the element's blade element torque, which (3.134)
+        # equals where those relations hold.
+        use134 = (~unloaded & ~e["high"] & (phi > 0) & (phi < 0.5 * np.pi)
+                  & (not opts.induction_drag))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            cp_134 = _power_coefficient(lam, P.lr, s, c, cl, cd, np.where(use134, F, 0.0),
+                                        lam[:, None] * rotor.dr[None, :] / R) + \
+                np.sum(np.where(use134, 0.0, torque_terms), axis=-1)              # (3.134)
+        out["cp_3_134"] = np.where(all_ok, cp_134, nan)
+    if want("ct") or want("c_normal"):
+        cn = np.where(unloaded, 0.0, cl * c + cd * s)
+    if want("ct"):
+        out["ct"] = np.where(all_ok, B / (np.pi * R**2)
+                             * np.sum(w**2 * rotor.chord * cn * rotor.dr, axis=-1), nan)
+    if want("unconverged_elements"):
+        out["unconverged_elements"] = bad.sum(axis=-1)
+    element = dict(a=lambda: a, a_prime=lambda: ap, phi_deg=lambda: np.degrees(phi),
+                   alpha_deg=lambda: _angle_of_attack_deg(np.degrees(phi), P.theta),  # (3.129)
+                   cl=lambda: cl, cd=lambda: cd, F=lambda: F, ct_local=lambda: _ct_local(
+                       P, a, s, c, cl, cd, unloaded),
+                   c_normal=lambda: cn, c_tangential=lambda: cT, w=lambda: w)
+    for k, v in element.items():
+        if want(k):
+            out[k] = np.where(bad, nan, v())
+    for k, v in dict(tsr=lambda: lam, pitch_deg=lambda: pitch, local_tsr=lambda: P.lr,
+                     solidity=lambda: np.array(P.sig), converged=lambda: conv,
+                     high_induction=lambda: e["high"] & conv, propeller_brake=lambda: brake,
+                     element_method=lambda: np.asarray(e["method"], int)).items():
+        if want(k):
+            out[k] = v()
     return out
+
+
+def _ct_local(P, a, s, c, cl, cd, unloaded):
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(unloaded, 0.0, _local_thrust_coefficient(P.sig, a, s, c, cl, cd))
 
 
 def solve(rotor, lam, pitch, name, opts, fields=None, **extra):
@@ -564,7 +582,8 @@ def solve(rotor, lam, pitch, name, opts, fields=None, **extra):
     parts = []
     for i in range(0, lam.size, step):
         lb, pb = lam[i:i + step], pitch[i:i + step]
-        out = assemble(rotor, lb, pb, SOLVERS[name](rotor, lb, pb, opts, **extra), opts, name)
+        out = assemble(rotor, lb, pb, SOLVERS[name](rotor, lb, pb, opts, **extra), opts, name,
+                       fields)
         parts.append(out if fields is None else {k: out[k] for k in fields})
     if len(parts) == 1:
         return parts[0]
