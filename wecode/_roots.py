@@ -130,7 +130,7 @@ def illinois(f, lo, hi, flo, fhi, n_iter, ftol=1e-13, rel_width=4e-16):
     for _ in range(n_iter):
         if sel.size == 0:
             break
-        l, h, fl, fh = lo[sel], hi[sel], flo[sel], fhi[sel]
+        l, h, fl, fh = lo.take(sel), hi.take(sel), flo.take(sel), fhi.take(sel)
         with np.errstate(divide="ignore", invalid="ignore"):
             xs = h - fh * (h - l) / (fh - fl)
         bad = ~np.isfinite(xs) | (xs <= l) | (xs >= h)
@@ -138,7 +138,7 @@ def illinois(f, lo, hi, flo, fhi, n_iter, ftol=1e-13, rel_width=4e-16):
         fx = f(xs, sel)
         x[sel] = xs
         left = np.sign(fx) == np.sign(fl)              # root in [x, hi]
-        sd = side[sel]
+        sd = side.take(sel)
         # Illinois: halve the retained end's value when the same end is kept twice
         fh = np.where(left & (sd == 1), 0.5 * fh, fh)
         fl = np.where(~left & (sd == -1), 0.5 * fl, fl)

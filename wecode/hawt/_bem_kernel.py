@@ -84,8 +84,11 @@ class Points:
     el: np.ndarray
 
     def take(self, idx):
-        """The points ``idx`` (as a column, so that they broadcast against trial φ rows)."""
-        return Points(*(v[idx, None] for v in _values(self)))
+        """The points ``idx`` (integer indices; as a column, so that they broadcast against
+        trial φ rows)."""
+        return Points(self.lr.take(idx)[:, None], self.theta.take(idx)[:, None],
+                      self.sig.take(idx)[:, None], self.x.take(idx)[:, None],
+                      self.el.take(idx)[:, None])
 
 
 @dataclasses.dataclass(frozen=True)
@@ -221,7 +224,7 @@ class Terms:
     high: np.ndarray
 
 
-def element_terms(phi, pts, branch, opts, foils, blades):
+def element_terms(phi, pts, branch, opts, foils, blades, sin_cos=None):
     """The λ-free element relations at ``phi`` (broadcast against ``pts``), Eqs. (3.128)-(3.133).
 
     Composed of the registered kernels: α (3.129), the airfoil, F (3.128), a (3.131) or the
@@ -240,6 +243,8 @@ def element_terms(phi, pts, branch, opts, foils, blades):
     foils : wecode.hawt.bem._Airfoils
     blades : float
         B.
+    sin_cos : tuple of numpy.ndarray, optional
+        (sin φ, cos φ) if the caller has them.
 
     Returns
     -------
@@ -247,7 +252,7 @@ def element_terms(phi, pts, branch, opts, foils, blades):
     """
     alpha = _angle_of_attack_deg(np.degrees(phi), pts.theta)                  # (3.129)
     cl, cd = foils(alpha, pts.el)
-    s, c = np.sin(phi), np.cos(phi)
+    s, c = (np.sin(phi), np.cos(phi)) if sin_cos is None else sin_cos
     F = _tip_loss_factor(blades, pts.x, s) if opts.tip_loss else np.ones(np.shape(phi))
     Fs = np.where(F > 0, F, 1.0)          # F = 0 (tip node) is handled by the caller
     cd_i = cd if opts.induction_drag else 0.0
@@ -323,10 +328,11 @@ def element_residual(phi, pts, branch, opts, foils, blades):
         return s / (1.0 - a) - c / (1.0 + a_prime) / pts.lr
 
 
-def consistent_triangle(phi, a, a_prime):
-    """True where the velocity triangle of (3.127) is physical: sin φ has the sign of 1 − a
-    and cos φ that of 1 + a′ (the residual is also zero at φ + π with both flipped)."""
-    return (np.sin(phi) * (1.0 - a) > 0) & (np.cos(phi) * (1.0 + a_prime) > 0)
+def consistent_triangle(s, c, a, a_prime):
+    """True where the velocity triangle of (3.127) is physical: sin φ (``s``) has the sign of
+    1 − a and cos φ (``c``) that of 1 + a′ (the residual is also zero at φ + π with both
+    flipped)."""
+    return (s * (1.0 - a) > 0) & (c * (1.0 + a_prime) > 0)
 
 
 def element_state(phi, pts, branch, opts, foils, blades) -> ElementState:
@@ -351,10 +357,11 @@ def element_state(phi, pts, branch, opts, foils, blades) -> ElementState:
         (3.133); outside the branch's range it is continued (``valid`` says where a root of it
         solves the chosen branch), NaN where the branch is undefined.
     """
-    t = element_terms(phi, pts, branch, opts, foils, blades)
+    s, c = np.sin(phi), np.cos(phi)
+    t = element_terms(phi, pts, branch, opts, foils, blades, (s, c))
     second = t.num / pts.lr
     return ElementState(residual=np.where(t.defined, t.first - second, np.nan),
                         scale=np.abs(t.first) + np.abs(second),
-                        valid=t.valid & consistent_triangle(phi, t.a, t.a_prime), a=t.a,
+                        valid=t.valid & consistent_triangle(s, c, t.a, t.a_prime), a=t.a,
                         a_prime=t.a_prime, F=t.F, alpha_deg=t.alpha_deg, cl=t.cl, cd=t.cd,
                         cn=t.cn, ct=t.ct, high=t.high)

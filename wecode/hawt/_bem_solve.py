@@ -111,8 +111,9 @@ def _branch_roots(rotor, P, rows, tab, branch, opts, pairs=False):
 
     The sign of the residual R = first − num/λ_r on the grid is found from the table (one
     comparison per grid point); R itself is evaluated only at the ends of the cells refined.
-    Returns (root, found, cell, R(rows_without_root) on the grid), and with ``pairs`` the
-    (row, grid index) of the dips of R where a hidden pair of roots may be (:func:`_dips`).
+    Returns (root, found, cell, a function giving R(rows_without_root) on the grid, formed
+    only if called), and with ``pairs`` the (row, grid index) of the dips of R where a hidden
+    pair of roots may be (:func:`_dips`).
     """
     t, allowed, tab_of = tab
     tr = tab_of[rows] + P.el[rows]                        # table row of every point
@@ -156,10 +157,11 @@ def _branch_roots(rotor, P, rows, tab, branch, opts, pairs=False):
         lambda x, sel: element_residual(x[:, None], P.take(rows[sel]), branch, opts,
                                         rotor.airfoils, rotor.blades)[:, 0],
         accept, _WINDMILL, ends, cells)
-    miss = ~found
-    with np.errstate(divide="ignore", invalid="ignore"):
-        R = np.where(t.defined[tr[miss]], t.first[tr[miss]] - t.num[tr[miss]] * y[miss, None],
-                     np.nan)
+    def R():
+        miss = ~found
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.where(t.defined[tr[miss]],
+                            t.first[tr[miss]] - t.num[tr[miss]] * y[miss, None], np.nan)
     if pairs:
         pr, pj = dip
         keep = pj > np.where(found, cell, -1)[pr] + 1          # above the root found
@@ -291,7 +293,7 @@ def bracketed(rotor, lam, pitch, opts, need=None):
     phi[rows] = phi_m
     conv[rows] = ok_m
     if not ok_m.all():      # no root: the grid point of least |R|, never NaN
-        phi[rows[~ok_m]] = _least_residual(R_m[~ok_m[miss]])
+        phi[rows[~ok_m]] = _least_residual(R_m()[~ok_m[miss]])
     tab_h = _tables(rotor, pitch, Branch.HIGH_THRUST, opts)
     top = _last_valid_cell(tab_h, P, rows)
     hi_rows = np.flatnonzero((top >= 0) & (~ok_m | (top >= cell_m)))
@@ -434,7 +436,7 @@ def fixed_point(rotor, lam, pitch, opts, max_iter=2000, tol=1e-10, relaxation=1.
             if conv.all():
                 break
         phi = _relative_wind_angle_from_induction(a, ap, lr)
-    conv &= np.isfinite(phi) & consistent_triangle(phi, a, ap)
+    conv &= np.isfinite(phi) & consistent_triangle(np.sin(phi), np.cos(phi), a, ap)
     phi = np.where(np.isfinite(phi), phi, np.arctan2(1.0, lr))
     shape = lr.shape
     raw = Raw(phi, conv, np.full(shape, Branch.AUTO), np.full(shape, Method.METHOD2), a, ap)
@@ -520,8 +522,8 @@ def assemble(rotor, lam, pitch, raw, opts, name, fields=None):
     conv = e["conv"] & ~brake
     for arr in (a, ap, phi):
         conv = conv & np.isfinite(arr)        # never a silent NaN: flagged
-    conv = conv & (unloaded | consistent_triangle(phi, a, ap))
     s, c = np.sin(phi), np.cos(phi)
+    conv = conv & (unloaded | consistent_triangle(s, c, a, ap))
     cT = np.where(unloaded, 0.0, cl * s - cd * c)
     w = np.sqrt((1.0 - a) ** 2 + ((1.0 + ap) * P.lr) ** 2)
     B, R = rotor.blades, rotor.radius
