@@ -260,8 +260,9 @@ def element_terms(phi, pts, branch, opts, foils, blades, sin_cos=None):
         a_m = _axial_induction(s, c, pts.sig, cl, Fs, cd_i)                      # (3.131)
         a_prime = _angular_induction(s, c, pts.sig, cl, Fs, cd_i)                # (3.133)
         cn = cl * c + cd * s
-        if np.ndim(branch) == 0 and branch in (_MOMENTUM, _HIGH):
-            first, a, valid, defined, high = _one_branch(int(branch), c, s, a_m, cl, cd, cn,
+        one = _scalar_branch(branch)
+        if one in (_MOMENTUM, _HIGH):
+            first, a, valid, defined, high = _one_branch(one, c, s, a_m, cl, cd, cn,
                                                          Fs, pts.sig, opts.high_induction)
         else:
             first, a, valid, defined, high = _any_branch(np.asarray(branch), c, s, a_m, cl,
@@ -274,6 +275,16 @@ def element_terms(phi, pts, branch, opts, foils, blades, sin_cos=None):
 
 _MOMENTUM, _HIGH, _AUTO, _BRAKE = (int(Branch.MOMENTUM), int(Branch.HIGH_THRUST),
                                    int(Branch.AUTO), int(Branch.PROPELLER_BRAKE))
+
+
+def _scalar_branch(branch):
+    """``branch`` as an int if it is one branch (an int, a Branch or a 0-d array), else None
+    (cheaper than ``np.ndim``: this is asked at every evaluation of the residual)."""
+    if isinstance(branch, (int, np.integer)):
+        return int(branch)
+    if isinstance(branch, np.ndarray) and branch.ndim == 0:
+        return int(branch)
+    return None
 
 
 def _one_branch(branch, c, s, a_m, cl, cd, cn, Fs, sig, high_induction):
@@ -314,7 +325,7 @@ def element_residual(phi, pts, branch, opts, foils, blades):
     For the momentum branch only the terms of R are formed, from the same kernels: (3.129),
     the airfoil, (3.128), (3.131), (3.133); other branches go through :func:`element_terms`.
     """
-    if not (np.ndim(branch) == 0 and branch == _MOMENTUM):
+    if _scalar_branch(branch) != _MOMENTUM:
         t = element_terms(phi, pts, branch, opts, foils, blades)
         return np.where(t.defined, t.first - t.num / pts.lr, np.nan)
     cl, cd = foils(_angle_of_attack_deg(np.degrees(phi), pts.theta), pts.el)     # (3.129)

@@ -204,7 +204,9 @@ def _hidden_pairs(rotor, P, rows, branch, opts, root, found, cell, dips, levels=
         act, xs, fx = act[~got], xs[~got], fx[~got]
         if act.size == 0:
             break
-        k = np.clip(np.nanargmin(np.where(np.isnan(fx), np.inf, fx), axis=1), 1, n_sub - 1)
+        # the least R of each row (NaN never chosen), not at an end of the sub-grid
+        k = np.minimum(np.maximum(np.argmin(np.where(np.isnan(fx), np.inf, fx), axis=1), 1),
+                       n_sub - 1)
         rr = np.arange(act.size)
         lo, hi = lo.copy(), hi.copy()
         lo[act], hi[act] = xs[rr, k - 1], xs[rr, k + 1]
