@@ -224,7 +224,7 @@ class Terms:
     high: np.ndarray
 
 
-def element_terms(phi, pts, branch, opts, foils, blades, sin_cos=None):
+def element_terms(phi, pts, branch, opts, foils, blades, sin_cos=None, base=None):
     """The λ-free element relations at ``phi`` (broadcast against ``pts``), Eqs. (3.128)-(3.133).
 
     Composed of the registered kernels: α (3.129), the airfoil, F (3.128), a (3.131) or the
@@ -245,11 +245,33 @@ def element_terms(phi, pts, branch, opts, foils, blades, sin_cos=None):
         B.
     sin_cos : tuple of numpy.ndarray, optional
         (sin φ, cos φ) if the caller has them.
+    base : tuple, optional
+        :func:`base_terms` at the same φ and points, if the caller has them (the terms of
+        another branch share them).
 
     Returns
     -------
     Terms
     """
+    alpha, cl, cd, s, c, F, Fs, a_m, a_prime, cn, ct, num = (
+        base_terms(phi, pts, opts, foils, blades, sin_cos) if base is None else base)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        one = _scalar_branch(branch)
+        if one in (_MOMENTUM, _HIGH):
+            first, a, valid, defined, high = _one_branch(one, c, s, a_m, cl, cd, cn,
+                                                         Fs, pts.sig, opts.high_induction)
+        else:
+            first, a, valid, defined, high = _any_branch(np.asarray(branch), c, s, a_m, cl,
+                                                         cd, cn, Fs, pts.sig,
+                                                         opts.high_induction)
+    return Terms(first=first, num=num, valid=valid, defined=defined, a=a, a_prime=a_prime,
+                 F=F, alpha_deg=alpha, cl=cl, cd=cd, cn=cn, ct=ct, high=high)
+
+
+def base_terms(phi, pts, opts, foils, blades, sin_cos=None):
+    """The branch-free part of :func:`element_terms`: (α, C_l, C_d, sin φ, cos φ, F, F with
+    the tip node's F = 0 replaced by 1, a of (3.131), a′ of (3.133), C_n, C_t,
+    cos φ/(1 + a′)), composed of the registered kernels (3.129), (3.128), (3.131), (3.133)."""
     alpha = _angle_of_attack_deg(np.degrees(phi), pts.theta)                  # (3.129)
     cl, cd = foils(alpha, pts.el)
     s, c = (np.sin(phi), np.cos(phi)) if sin_cos is None else sin_cos
@@ -260,17 +282,8 @@ def element_terms(phi, pts, branch, opts, foils, blades, sin_cos=None):
         a_m = _axial_induction(s, c, pts.sig, cl, Fs, cd_i)                      # (3.131)
         a_prime = _angular_induction(s, c, pts.sig, cl, Fs, cd_i)                # (3.133)
         cn = cl * c + cd * s
-        one = _scalar_branch(branch)
-        if one in (_MOMENTUM, _HIGH):
-            first, a, valid, defined, high = _one_branch(one, c, s, a_m, cl, cd, cn,
-                                                         Fs, pts.sig, opts.high_induction)
-        else:
-            first, a, valid, defined, high = _any_branch(np.asarray(branch), c, s, a_m, cl,
-                                                         cd, cn, Fs, pts.sig,
-                                                         opts.high_induction)
         num = c / (1.0 + a_prime)
-    return Terms(first=first, num=num, valid=valid, defined=defined, a=a, a_prime=a_prime,
-                 F=F, alpha_deg=alpha, cl=cl, cd=cd, cn=cn, ct=cl * s - cd * c, high=high)
+    return alpha, cl, cd, s, c, F, Fs, a_m, a_prime, cn, cl * s - cd * c, num
 
 
 _MOMENTUM, _HIGH, _AUTO, _BRAKE = (int(Branch.MOMENTUM), int(Branch.HIGH_THRUST),

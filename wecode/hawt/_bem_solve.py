@@ -13,8 +13,8 @@ import numpy as np
 
 from .._errors import NoSolutionError
 from .._roots import illinois, scan_refine, sign_changes
-from ._bem_kernel import (HIGH_THRUST_SWITCH, _values, Branch, Method, Options, Points,
-                          buhl_a_from_ct, consistent_triangle, element_residual, element_state,
+from ._bem_kernel import (HIGH_THRUST_SWITCH, _values, base_terms, Branch, Method, Options,
+                          Points, buhl_a_from_ct, consistent_triangle, element_residual, element_state,
                           element_terms, phi_grid)
 from ._element_kernels import (_angle_of_attack_deg, _angular_induction, _axial_induction,
                        _axial_induction_high_thrust, _initial_angular_induction,
@@ -59,18 +59,29 @@ def _flat(P):
     return Points(*(np.ascontiguousarray(v).ravel() for v in _values(P)))
 
 
-def _tables(rotor, pitch, branch, opts):
+def _table_inputs(rotor, pitch, opts):
+    """What the tables of both branches share: the distinct pitches, the table row of every
+    operating point, the table points and their branch-free terms on the windmill grid."""
+    u, inv = np.unique(pitch, return_inverse=True)
+    T = Points(lr=None, theta=rotor.twist_deg[None, :, None] + u[:, None, None],
+               sig=rotor.solidity[None, :, None], x=rotor.r_over_R[None, :, None],
+               el=np.arange(rotor.n_elements)[None, :, None])
+    phi = _WINDMILL[None, None, :]
+    return u, inv, T, base_terms(phi, T, opts, rotor.airfoils, rotor.blades,
+                                 (_SIN[None, None, :], _COS[None, None, :]))
+
+
+def _tables(rotor, pitch, branch, opts, inputs=None):
     """λ-free kernel terms on the windmill grid per (distinct pitch, element).
 
     Returns (terms with rows (pitch, element) flattened, allowed, first table row of every
     flat point): ``allowed`` marks the grid cells where a root may be accepted (the branch
     defined and finite at both ends, its condition holding at one end at least).
+    ``inputs``: :func:`_table_inputs` of the same pitch and options, if the caller has them.
     """
-    u, inv = np.unique(pitch, return_inverse=True)
-    T = Points(lr=None, theta=rotor.twist_deg[None, :, None] + u[:, None, None],
-               sig=rotor.solidity[None, :, None], x=rotor.r_over_R[None, :, None],
-               el=np.arange(rotor.n_elements)[None, :, None])
-    t = element_terms(_WINDMILL[None, None, :], T, branch, opts, rotor.airfoils, rotor.blades)
+    u, inv, T, base = _table_inputs(rotor, pitch, opts) if inputs is None else inputs
+    t = element_terms(_WINDMILL[None, None, :], T, branch, opts, rotor.airfoils, rotor.blades,
+                      base=base)
     shape = (u.size, rotor.n_elements, _WINDMILL.size)
     t = type(t)(*(np.broadcast_to(v, shape).reshape(-1, shape[-1]) for v in _values(t)))
     ok = t.defined & np.isfinite(t.first) & np.isfinite(t.num)
@@ -286,7 +297,8 @@ def bracketed(rotor, lam, pitch, opts, need=None):
     rows = np.arange(n) if need is None else np.flatnonzero(need.ravel())
     phi, conv = np.full(n, np.nan), np.zeros(n, bool)
     branch = np.full(n, Branch.MOMENTUM)
-    tab_m = _tables(rotor, pitch, Branch.MOMENTUM, opts)
+    inputs = _table_inputs(rotor, pitch, opts)
+    tab_m = _tables(rotor, pitch, Branch.MOMENTUM, opts, inputs)
     phi_m, ok_m, cell_m, R_m, dips = _branch_roots(rotor, P, rows, tab_m, Branch.MOMENTUM,
                                                    opts, pairs=True)
     miss = ~ok_m
@@ -296,7 +308,7 @@ def bracketed(rotor, lam, pitch, opts, need=None):
     conv[rows] = ok_m
     if not ok_m.all():      # no root: the grid point of least |R|, never NaN
         phi[rows[~ok_m]] = _least_residual(R_m()[~ok_m[miss]])
-    tab_h = _tables(rotor, pitch, Branch.HIGH_THRUST, opts)
+    tab_h = _tables(rotor, pitch, Branch.HIGH_THRUST, opts, inputs)
     top = _last_valid_cell(tab_h, P, rows)
     hi_rows = np.flatnonzero((top >= 0) & (~ok_m | (top >= cell_m)))
     if hi_rows.size:
