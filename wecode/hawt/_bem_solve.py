@@ -99,22 +99,25 @@ def _dips(first, second, positive, alw):
     Only the few grid points near zero are gathered (no float array of the grid's size)."""
     shape = second.shape
     G = shape[-1]
-    near = positive & (second > (1.0 - 2.0 * _PAIR_DEPTH) * first)
+    if first.shape[1:] != shape[1:] or first.shape[0] not in (1, shape[0]):
+        raise ValueError("first must broadcast against second along the first axis only")
+    near = np.greater(second, (1.0 - 2.0 * _PAIR_DEPTH) * first)
+    near &= positive
     k = np.flatnonzero(near)
     j = k % G
-    k, j = k[(j > 0) & (j < G - 1)], j[(j > 0) & (j < G - 1)]
-    sec = second.reshape(-1)
-    fb = np.broadcast_to(first, shape)
-    idx = np.unravel_index(k, shape)
-    lead = idx[:-1]
+    inner = (j > 0) & (j < G - 1)
+    k, j = k[inner], j[inner]
+    row = k // G                                  # flat row of ``second``
+    fr = row if first.shape[0] == shape[0] else row % (first.size // G)   # row of ``first``
+    f1, sec, a1 = first.reshape(-1), second.reshape(-1), alw.reshape(-1)
+    at_f, at_a = fr * G + j, fr * (G - 1) + j
 
     def r_at(off):
-        return fb[lead + (j + off,)] - sec[k + off]
+        return f1.take(at_f + off) - sec.take(k + off)
 
     Rj = r_at(0)
-    ab = np.broadcast_to(alw, shape[:-1] + (G - 1,))
-    ok = (Rj < r_at(-1)) & (Rj <= r_at(1)) & ab[lead + (j - 1,)] & ab[lead + (j,)]
-    return (k // G)[ok], j[ok]
+    ok = (Rj < r_at(-1)) & (Rj <= r_at(1)) & a1.take(at_a - 1) & a1.take(at_a)
+    return row[ok], j[ok]
 
 
 def _branch_roots(rotor, P, rows, tab, branch, opts, pairs=False):
