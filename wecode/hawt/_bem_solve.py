@@ -125,8 +125,8 @@ def _branch_roots(rotor, P, rows, tab, branch, opts, pairs=False):
 
     The sign of the residual R = first − num/λ_r on the grid is found from the table (one
     comparison per grid point); R itself is evaluated only at the ends of the cells refined.
-    Returns (root, found, cell, a function giving R(rows_without_root) on the grid, formed
-    only if called), and with ``pairs`` the (row, grid index) of the dips of R where a hidden
+    Returns (root, found, cell, a function giving R on the grid of the rows it is given,
+    formed only if called), and with ``pairs`` the (row, grid index) of the dips of R where a hidden
     pair of roots may be (:func:`_dips`).
     """
     t, allowed, tab_of = tab
@@ -171,11 +171,12 @@ def _branch_roots(rotor, P, rows, tab, branch, opts, pairs=False):
         lambda x, sel: element_residual(x[:, None], P.take(rows[sel]), branch, opts,
                                         rotor.airfoils, rotor.blades)[:, 0],
         accept, _WINDMILL, ends, cells)
-    def R():
-        miss = ~found
+    def R(need):
+        """R on the grid of the rows ``need`` (bool over ``rows``)."""
+        sel = np.flatnonzero(need)
+        j = tr[sel]
         with np.errstate(divide="ignore", invalid="ignore"):
-            return np.where(t.defined[tr[miss]],
-                            t.first[tr[miss]] - t.num[tr[miss]] * y[miss, None], np.nan)
+            return np.where(t.defined[j], t.first[j] - t.num[j] * y[sel, None], np.nan)
     if pairs:
         pr, pj = dip
         keep = pj > np.where(found, cell, -1)[pr] + 1          # above the root found
@@ -304,13 +305,12 @@ def bracketed(rotor, lam, pitch, opts, need=None):
     tab_m = _tables(rotor, pitch, Branch.MOMENTUM, opts, inputs)
     phi_m, ok_m, cell_m, R_m, dips = _branch_roots(rotor, P, rows, tab_m, Branch.MOMENTUM,
                                                    opts, pairs=True)
-    miss = ~ok_m
     phi_m, ok_m, cell_m = _hidden_pairs(rotor, P, rows, Branch.MOMENTUM, opts, phi_m, ok_m,
                                         cell_m, dips)
     phi[rows] = phi_m
     conv[rows] = ok_m
     if not ok_m.all():      # no root: the grid point of least |R|, never NaN
-        phi[rows[~ok_m]] = _least_residual(R_m()[~ok_m[miss]])
+        phi[rows[~ok_m]] = _least_residual(R_m(~ok_m))
     tab_h = _tables(rotor, pitch, Branch.HIGH_THRUST, opts, inputs)
     top = _last_valid_cell(tab_h, P, rows)
     hi_rows = np.flatnonzero((top >= 0) & (~ok_m | (top >= cell_m)))
