@@ -8,6 +8,7 @@ that into the element and rotor outputs, again through :func:`element_state`.
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
 
@@ -184,6 +185,14 @@ def _branch_roots(rotor, P, rows, tab, branch, opts, pairs=False):
     return root, found, cell, R
 
 
+@functools.lru_cache(maxsize=4)
+def _unit_steps(n):
+    """``np.linspace(0, 1, n + 1)``, read-only (made once per ``n``)."""
+    t = np.linspace(0.0, 1.0, n + 1)
+    t.flags.writeable = False
+    return t
+
+
 def _hidden_pairs(rotor, P, rows, branch, opts, root, found, cell, dips, levels=3, n_sub=16):
     """Roots above ``root`` that the grid hides: two roots inside one or two cells.
 
@@ -197,9 +206,10 @@ def _hidden_pairs(rotor, P, rows, branch, opts, root, found, cell, dips, levels=
     pr, pj = dips
     if pr.size == 0:
         return root, found, cell
-    pts = Points(*(v[rows[pr]] for v in _values(P)))      # flat, one per dip
+    at = rows.take(pr)
+    pts = Points(*(v.take(at) for v in (P.lr, P.theta, P.sig, P.x, P.el)))   # one per dip
     lo, hi = _WINDMILL[pj - 1], _WINDMILL[pj + 1]
-    t = np.linspace(0.0, 1.0, n_sub + 1)[None, :]
+    t = _unit_steps(n_sub)[None, :]
     b_lo, b_hi = np.full(pr.size, np.nan), np.full(pr.size, np.nan)
     f_lo, f_hi = np.full(pr.size, np.nan), np.full(pr.size, np.nan)
     act = np.arange(pr.size)
