@@ -15,8 +15,8 @@ import numpy as np
 from .._errors import NoSolutionError
 from .._roots import illinois, scan_refine, sign_changes
 from ._bem_kernel import (HIGH_THRUST_SWITCH, _values, base_terms, Branch, Method, Options,
-                          Points, buhl_a_from_ct, consistent_triangle, element_residual, element_state,
-                          element_terms, phi_grid)
+                          Points, buhl_a_from_ct, consistent_triangle, element_residual,
+                          element_state, element_terms, phi_grid)
 from ._element_kernels import (_angle_of_attack_deg, _angular_induction, _axial_induction,
                        _axial_induction_high_thrust, _initial_angular_induction,
                        _initial_axial_induction, _local_thrust_coefficient, _power_coefficient,
@@ -127,8 +127,8 @@ def _branch_roots(rotor, P, rows, tab, branch, opts, pairs=False):
     The sign of the residual R = first − num/λ_r on the grid is found from the table (one
     comparison per grid point); R itself is evaluated only at the ends of the cells refined.
     Returns (root, found, cell, a function giving R on the grid of the rows it is given,
-    formed only if called), and with ``pairs`` the (row, grid index) of the dips of R where a hidden
-    pair of roots may be (:func:`_dips`).
+    formed only if called), and with ``pairs`` the (row, grid index) of the dips of R
+    where a hidden pair of roots may be (:func:`_dips`).
     """
     t, allowed, tab_of = tab
     tr = tab_of[rows] + P.el[rows]                        # table row of every point
