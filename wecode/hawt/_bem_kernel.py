@@ -84,8 +84,11 @@ class Points:
     el: np.ndarray
 
     def take(self, idx):
-        """The points ``idx`` (as a column, so that they broadcast against trial φ rows)."""
-        return Points(*(v[idx, None] for v in _values(self)))
+        """The points ``idx`` (integer indices; as a column, so that they broadcast against
+        trial φ rows)."""
+        return Points(self.lr.take(idx)[:, None], self.theta.take(idx)[:, None],
+                      self.sig.take(idx)[:, None], self.x.take(idx)[:, None],
+                      self.el.take(idx)[:, None])
 
 
 @dataclasses.dataclass(frozen=True)
@@ -221,7 +224,7 @@ class Terms:
     high: np.ndarray
 
 
-def element_terms(phi, pts, branch, opts, foils, blades):
+def element_terms(phi, pts, branch, opts, foils, blades, sin_cos=None, base=None):
     """The λ-free element relations at ``phi`` (broadcast against ``pts``), Eqs. (3.128)-(3.133).
 
     Composed of the registered kernels: α (3.129), the airfoil, F (3.128), a (3.131) or the
@@ -240,14 +243,38 @@ def element_terms(phi, pts, branch, opts, foils, blades):
     foils : wecode.hawt.bem._Airfoils
     blades : float
         B.
+    sin_cos : tuple of numpy.ndarray, optional
+        (sin φ, cos φ) if the caller has them.
+    base : tuple, optional
+        :func:`base_terms` at the same φ and points, if the caller has them (the terms of
+        another branch share them).
 
     Returns
     -------
     Terms
     """
+    alpha, cl, cd, s, c, F, Fs, a_m, a_prime, cn, ct, num = (
+        base_terms(phi, pts, opts, foils, blades, sin_cos) if base is None else base)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        one = _scalar_branch(branch)
+        if one in (_MOMENTUM, _HIGH):
+            first, a, valid, defined, high = _one_branch(one, c, s, a_m, cl, cd, cn,
+                                                         Fs, pts.sig, opts.high_induction)
+        else:
+            first, a, valid, defined, high = _any_branch(np.asarray(branch), c, s, a_m, cl,
+                                                         cd, cn, Fs, pts.sig,
+                                                         opts.high_induction)
+    return Terms(first=first, num=num, valid=valid, defined=defined, a=a, a_prime=a_prime,
+                 F=F, alpha_deg=alpha, cl=cl, cd=cd, cn=cn, ct=ct, high=high)
+
+
+def base_terms(phi, pts, opts, foils, blades, sin_cos=None):
+    """The branch-free part of :func:`element_terms`: (α, C_l, C_d, sin φ, cos φ, F, F with
+    the tip node's F = 0 replaced by 1, a of (3.131), a′ of (3.133), C_n, C_t,
+    cos φ/(1 + a′)), composed of the registered kernels (3.129), (3.128), (3.131), (3.133)."""
     alpha = _angle_of_attack_deg(np.degrees(phi), pts.theta)                  # (3.129)
     cl, cd = foils(alpha, pts.el)
-    s, c = np.sin(phi), np.cos(phi)
+    s, c = (np.sin(phi), np.cos(phi)) if sin_cos is None else sin_cos
     F = _tip_loss_factor(blades, pts.x, s) if opts.tip_loss else np.ones(np.shape(phi))
     Fs = np.where(F > 0, F, 1.0)          # F = 0 (tip node) is handled by the caller
     cd_i = cd if opts.induction_drag else 0.0
@@ -255,20 +282,22 @@ def element_terms(phi, pts, branch, opts, foils, blades):
         a_m = _axial_induction(s, c, pts.sig, cl, Fs, cd_i)                      # (3.131)
         a_prime = _angular_induction(s, c, pts.sig, cl, Fs, cd_i)                # (3.133)
         cn = cl * c + cd * s
-        if np.ndim(branch) == 0 and branch in (_MOMENTUM, _HIGH):
-            first, a, valid, defined, high = _one_branch(int(branch), c, s, a_m, cl, cd, cn,
-                                                         Fs, pts.sig, opts.high_induction)
-        else:
-            first, a, valid, defined, high = _any_branch(np.asarray(branch), c, s, a_m, cl,
-                                                         cd, cn, Fs, pts.sig,
-                                                         opts.high_induction)
         num = c / (1.0 + a_prime)
-    return Terms(first=first, num=num, valid=valid, defined=defined, a=a, a_prime=a_prime,
-                 F=F, alpha_deg=alpha, cl=cl, cd=cd, cn=cn, ct=cl * s - cd * c, high=high)
+    return alpha, cl, cd, s, c, F, Fs, a_m, a_prime, cn, cl * s - cd * c, num
 
 
 _MOMENTUM, _HIGH, _AUTO, _BRAKE = (int(Branch.MOMENTUM), int(Branch.HIGH_THRUST),
                                    int(Branch.AUTO), int(Branch.PROPELLER_BRAKE))
+
+
+def _scalar_branch(branch):
+    """``branch`` as an int if it is one branch (an int, a Branch or a 0-d array), else None
+    (cheaper than ``np.ndim``: this is asked at every evaluation of the residual)."""
+    if isinstance(branch, (int, np.integer)):
+        return int(branch)
+    if isinstance(branch, np.ndarray) and branch.ndim == 0:
+        return int(branch)
+    return None
 
 
 def _one_branch(branch, c, s, a_m, cl, cd, cn, Fs, sig, high_induction):
@@ -309,7 +338,7 @@ def element_residual(phi, pts, branch, opts, foils, blades):
     For the momentum branch only the terms of R are formed, from the same kernels: (3.129),
     the airfoil, (3.128), (3.131), (3.133); other branches go through :func:`element_terms`.
     """
-    if not (np.ndim(branch) == 0 and branch == _MOMENTUM):
+    if _scalar_branch(branch) != _MOMENTUM:
         t = element_terms(phi, pts, branch, opts, foils, blades)
         return np.where(t.defined, t.first - t.num / pts.lr, np.nan)
     cl, cd = foils(_angle_of_attack_deg(np.degrees(phi), pts.theta), pts.el)     # (3.129)
@@ -323,10 +352,11 @@ def element_residual(phi, pts, branch, opts, foils, blades):
         return s / (1.0 - a) - c / (1.0 + a_prime) / pts.lr
 
 
-def consistent_triangle(phi, a, a_prime):
-    """True where the velocity triangle of (3.127) is physical: sin φ has the sign of 1 − a
-    and cos φ that of 1 + a′ (the residual is also zero at φ + π with both flipped)."""
-    return (np.sin(phi) * (1.0 - a) > 0) & (np.cos(phi) * (1.0 + a_prime) > 0)
+def consistent_triangle(s, c, a, a_prime):
+    """True where the velocity triangle of (3.127) is physical: sin φ (``s``) has the sign of
+    1 − a and cos φ (``c``) that of 1 + a′ (the residual is also zero at φ + π with both
+    flipped)."""
+    return (s * (1.0 - a) > 0) & (c * (1.0 + a_prime) > 0)
 
 
 def element_state(phi, pts, branch, opts, foils, blades) -> ElementState:
@@ -351,10 +381,11 @@ def element_state(phi, pts, branch, opts, foils, blades) -> ElementState:
         (3.133); outside the branch's range it is continued (``valid`` says where a root of it
         solves the chosen branch), NaN where the branch is undefined.
     """
-    t = element_terms(phi, pts, branch, opts, foils, blades)
+    s, c = np.sin(phi), np.cos(phi)
+    t = element_terms(phi, pts, branch, opts, foils, blades, (s, c))
     second = t.num / pts.lr
     return ElementState(residual=np.where(t.defined, t.first - second, np.nan),
                         scale=np.abs(t.first) + np.abs(second),
-                        valid=t.valid & consistent_triangle(phi, t.a, t.a_prime), a=t.a,
+                        valid=t.valid & consistent_triangle(s, c, t.a, t.a_prime), a=t.a,
                         a_prime=t.a_prime, F=t.F, alpha_deg=t.alpha_deg, cl=t.cl, cd=t.cd,
                         cn=t.cn, ct=t.ct, high=t.high)

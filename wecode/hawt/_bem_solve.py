@@ -8,14 +8,15 @@ that into the element and rotor outputs, again through :func:`element_state`.
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
 
 from .._errors import NoSolutionError
 from .._roots import illinois, scan_refine, sign_changes
-from ._bem_kernel import (HIGH_THRUST_SWITCH, _values, Branch, Method, Options, Points,
-                          buhl_a_from_ct, consistent_triangle, element_residual, element_state,
-                          element_terms, phi_grid)
+from ._bem_kernel import (HIGH_THRUST_SWITCH, _values, base_terms, Branch, Method, Options,
+                          Points, buhl_a_from_ct, consistent_triangle, element_residual,
+                          element_state, element_terms, phi_grid)
 from ._element_kernels import (_angle_of_attack_deg, _angular_induction, _axial_induction,
                        _axial_induction_high_thrust, _initial_angular_induction,
                        _initial_axial_induction, _local_thrust_coefficient, _power_coefficient,
@@ -59,18 +60,29 @@ def _flat(P):
     return Points(*(np.ascontiguousarray(v).ravel() for v in _values(P)))
 
 
-def _tables(rotor, pitch, branch, opts):
+def _table_inputs(rotor, pitch, opts):
+    """What the tables of both branches share: the distinct pitches, the table row of every
+    operating point, the table points and their branch-free terms on the windmill grid."""
+    u, inv = np.unique(pitch, return_inverse=True)
+    T = Points(lr=None, theta=rotor.twist_deg[None, :, None] + u[:, None, None],
+               sig=rotor.solidity[None, :, None], x=rotor.r_over_R[None, :, None],
+               el=np.arange(rotor.n_elements)[None, :, None])
+    phi = _WINDMILL[None, None, :]
+    return u, inv, T, base_terms(phi, T, opts, rotor.airfoils, rotor.blades,
+                                 (_SIN[None, None, :], _COS[None, None, :]))
+
+
+def _tables(rotor, pitch, branch, opts, inputs=None):
     """λ-free kernel terms on the windmill grid per (distinct pitch, element).
 
     Returns (terms with rows (pitch, element) flattened, allowed, first table row of every
     flat point): ``allowed`` marks the grid cells where a root may be accepted (the branch
     defined and finite at both ends, its condition holding at one end at least).
+    ``inputs``: :func:`_table_inputs` of the same pitch and options, if the caller has them.
     """
-    u, inv = np.unique(pitch, return_inverse=True)
-    T = Points(lr=None, theta=rotor.twist_deg[None, :, None] + u[:, None, None],
-               sig=rotor.solidity[None, :, None], x=rotor.r_over_R[None, :, None],
-               el=np.arange(rotor.n_elements)[None, :, None])
-    t = element_terms(_WINDMILL[None, None, :], T, branch, opts, rotor.airfoils, rotor.blades)
+    u, inv, T, base = _table_inputs(rotor, pitch, opts) if inputs is None else inputs
+    t = element_terms(_WINDMILL[None, None, :], T, branch, opts, rotor.airfoils, rotor.blades,
+                      base=base)
     shape = (u.size, rotor.n_elements, _WINDMILL.size)
     t = type(t)(*(np.broadcast_to(v, shape).reshape(-1, shape[-1]) for v in _values(t)))
     ok = t.defined & np.isfinite(t.first) & np.isfinite(t.num)
@@ -88,22 +100,25 @@ def _dips(first, second, positive, alw):
     Only the few grid points near zero are gathered (no float array of the grid's size)."""
     shape = second.shape
     G = shape[-1]
-    near = positive & (second > (1.0 - 2.0 * _PAIR_DEPTH) * first)
+    if first.shape[1:] != shape[1:] or first.shape[0] not in (1, shape[0]):
+        raise ValueError("first must broadcast against second along the first axis only")
+    near = np.greater(second, (1.0 - 2.0 * _PAIR_DEPTH) * first)
+    near &= positive
     k = np.flatnonzero(near)
     j = k % G
-    k, j = k[(j > 0) & (j < G - 1)], j[(j > 0) & (j < G - 1)]
-    sec = second.reshape(-1)
-    fb = np.broadcast_to(first, shape)
-    idx = np.unravel_index(k, shape)
-    lead = idx[:-1]
+    inner = (j > 0) & (j < G - 1)
+    k, j = k[inner], j[inner]
+    row = k // G                                  # flat row of ``second``
+    fr = row if first.shape[0] == shape[0] else row % (first.size // G)   # row of ``first``
+    f1, sec, a1 = first.reshape(-1), second.reshape(-1), alw.reshape(-1)
+    at_f, at_a = fr * G + j, fr * (G - 1) + j
 
     def r_at(off):
-        return fb[lead + (j + off,)] - sec[k + off]
+        return f1.take(at_f + off) - sec.take(k + off)
 
     Rj = r_at(0)
-    ab = np.broadcast_to(alw, shape[:-1] + (G - 1,))
-    ok = (Rj < r_at(-1)) & (Rj <= r_at(1)) & ab[lead + (j - 1,)] & ab[lead + (j,)]
-    return (k // G)[ok], j[ok]
+    ok = (Rj < r_at(-1)) & (Rj <= r_at(1)) & a1.take(at_a - 1) & a1.take(at_a)
+    return row[ok], j[ok]
 
 
 def _branch_roots(rotor, P, rows, tab, branch, opts, pairs=False):
@@ -111,8 +126,9 @@ def _branch_roots(rotor, P, rows, tab, branch, opts, pairs=False):
 
     The sign of the residual R = first − num/λ_r on the grid is found from the table (one
     comparison per grid point); R itself is evaluated only at the ends of the cells refined.
-    Returns (root, found, cell, R(rows_without_root) on the grid), and with ``pairs`` the
-    (row, grid index) of the dips of R where a hidden pair of roots may be (:func:`_dips`).
+    Returns (root, found, cell, a function giving R on the grid of the rows it is given,
+    formed only if called), and with ``pairs`` the (row, grid index) of the dips of R
+    where a hidden pair of roots may be (:func:`_dips`).
     """
     t, allowed, tab_of = tab
     tr = tab_of[rows] + P.el[rows]                        # table row of every point
@@ -156,15 +172,25 @@ def _branch_roots(rotor, P, rows, tab, branch, opts, pairs=False):
         lambda x, sel: element_residual(x[:, None], P.take(rows[sel]), branch, opts,
                                         rotor.airfoils, rotor.blades)[:, 0],
         accept, _WINDMILL, ends, cells)
-    miss = ~found
-    with np.errstate(divide="ignore", invalid="ignore"):
-        R = np.where(t.defined[tr[miss]], t.first[tr[miss]] - t.num[tr[miss]] * y[miss, None],
-                     np.nan)
+    def R(need):
+        """R on the grid of the rows ``need`` (bool over ``rows``)."""
+        sel = np.flatnonzero(need)
+        j = tr[sel]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.where(t.defined[j], t.first[j] - t.num[j] * y[sel, None], np.nan)
     if pairs:
         pr, pj = dip
         keep = pj > np.where(found, cell, -1)[pr] + 1          # above the root found
         return root, found, cell, R, (pr[keep], pj[keep])
     return root, found, cell, R
+
+
+@functools.lru_cache(maxsize=4)
+def _unit_steps(n):
+    """``np.linspace(0, 1, n + 1)``, read-only (made once per ``n``)."""
+    t = np.linspace(0.0, 1.0, n + 1)
+    t.flags.writeable = False
+    return t
 
 
 def _hidden_pairs(rotor, P, rows, branch, opts, root, found, cell, dips, levels=3, n_sub=16):
@@ -180,9 +206,10 @@ def _hidden_pairs(rotor, P, rows, branch, opts, root, found, cell, dips, levels=
     pr, pj = dips
     if pr.size == 0:
         return root, found, cell
-    pts = Points(*(v[rows[pr]] for v in _values(P)))      # flat, one per dip
+    at = rows.take(pr)
+    pts = Points(*(v.take(at) for v in (P.lr, P.theta, P.sig, P.x, P.el)))   # one per dip
     lo, hi = _WINDMILL[pj - 1], _WINDMILL[pj + 1]
-    t = np.linspace(0.0, 1.0, n_sub + 1)[None, :]
+    t = _unit_steps(n_sub)[None, :]
     b_lo, b_hi = np.full(pr.size, np.nan), np.full(pr.size, np.nan)
     f_lo, f_hi = np.full(pr.size, np.nan), np.full(pr.size, np.nan)
     act = np.arange(pr.size)
@@ -202,7 +229,9 @@ def _hidden_pairs(rotor, P, rows, branch, opts, root, found, cell, dips, levels=
         act, xs, fx = act[~got], xs[~got], fx[~got]
         if act.size == 0:
             break
-        k = np.clip(np.nanargmin(np.where(np.isnan(fx), np.inf, fx), axis=1), 1, n_sub - 1)
+        # the least R of each row (NaN never chosen), not at an end of the sub-grid
+        k = np.minimum(np.maximum(np.argmin(np.where(np.isnan(fx), np.inf, fx), axis=1), 1),
+                       n_sub - 1)
         rr = np.arange(act.size)
         lo, hi = lo.copy(), hi.copy()
         lo[act], hi[act] = xs[rr, k - 1], xs[rr, k + 1]
@@ -282,17 +311,17 @@ def bracketed(rotor, lam, pitch, opts, need=None):
     rows = np.arange(n) if need is None else np.flatnonzero(need.ravel())
     phi, conv = np.full(n, np.nan), np.zeros(n, bool)
     branch = np.full(n, Branch.MOMENTUM)
-    tab_m = _tables(rotor, pitch, Branch.MOMENTUM, opts)
+    inputs = _table_inputs(rotor, pitch, opts)
+    tab_m = _tables(rotor, pitch, Branch.MOMENTUM, opts, inputs)
     phi_m, ok_m, cell_m, R_m, dips = _branch_roots(rotor, P, rows, tab_m, Branch.MOMENTUM,
                                                    opts, pairs=True)
-    miss = ~ok_m
     phi_m, ok_m, cell_m = _hidden_pairs(rotor, P, rows, Branch.MOMENTUM, opts, phi_m, ok_m,
                                         cell_m, dips)
     phi[rows] = phi_m
     conv[rows] = ok_m
     if not ok_m.all():      # no root: the grid point of least |R|, never NaN
-        phi[rows[~ok_m]] = _least_residual(R_m[~ok_m[miss]])
-    tab_h = _tables(rotor, pitch, Branch.HIGH_THRUST, opts)
+        phi[rows[~ok_m]] = _least_residual(R_m(~ok_m))
+    tab_h = _tables(rotor, pitch, Branch.HIGH_THRUST, opts, inputs)
     top = _last_valid_cell(tab_h, P, rows)
     hi_rows = np.flatnonzero((top >= 0) & (~ok_m | (top >= cell_m)))
     if hi_rows.size:
@@ -434,7 +463,7 @@ def fixed_point(rotor, lam, pitch, opts, max_iter=2000, tol=1e-10, relaxation=1.
             if conv.all():
                 break
         phi = _relative_wind_angle_from_induction(a, ap, lr)
-    conv &= np.isfinite(phi) & consistent_triangle(phi, a, ap)
+    conv &= np.isfinite(phi) & consistent_triangle(np.sin(phi), np.cos(phi), a, ap)
     phi = np.where(np.isfinite(phi), phi, np.arctan2(1.0, lr))
     shape = lr.shape
     raw = Raw(phi, conv, np.full(shape, Branch.AUTO), np.full(shape, Method.METHOD2), a, ap)
@@ -504,13 +533,15 @@ def _element_outputs(rotor, lam, pitch, raw, opts, name):
                 unloaded=unloaded, branch=raw.branch, method=raw.method)
 
 
-def assemble(rotor, lam, pitch, raw, opts, name):
-    """The fields of :class:`~wecode.hawt.bem.BEMSolution` for one block, as a dict.
+def assemble(rotor, lam, pitch, raw, opts, name, fields=None):
+    """The fields of :class:`~wecode.hawt.bem.BEMSolution` for one block, as a dict (only
+    ``fields``, when given: a C_P sweep forms no element table).
 
     An element that did not converge, or that is solved only by the propeller brake state
     (φ < 0, a > 1: beyond momentum theory), is flagged (``converged`` False) and has NaN in
     every field; the rotor sums of an operating point with such an element are NaN too.
     """
+    want = (lambda k: True) if fields is None else frozenset(fields).__contains__
     e = _element_outputs(rotor, lam, pitch, raw, opts, name)
     P, phi, a, ap, cl, cd, F, unloaded = (e[k] for k in ("P", "phi", "a", "ap", "cl", "cd", "F",
                                                         "unloaded"))
@@ -518,43 +549,59 @@ def assemble(rotor, lam, pitch, raw, opts, name):
     conv = e["conv"] & ~brake
     for arr in (a, ap, phi):
         conv = conv & np.isfinite(arr)        # never a silent NaN: flagged
-    conv = conv & (unloaded | consistent_triangle(phi, a, ap))
     s, c = np.sin(phi), np.cos(phi)
-    cn = np.where(unloaded, 0.0, cl * c + cd * s)
+    conv = conv & (unloaded | consistent_triangle(s, c, a, ap))
     cT = np.where(unloaded, 0.0, cl * s - cd * c)
     w = np.sqrt((1.0 - a) ** 2 + ((1.0 + ap) * P.lr) ** 2)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ct_loc = np.where(unloaded, 0.0, _local_thrust_coefficient(P.sig, a, s, c, cl, cd))
     B, R = rotor.blades, rotor.radius
-    torque_terms = B * lam[:, None] / (np.pi * R**3) * w**2 * rotor.chord * cT * rotor.r * \
-        rotor.dr
-    # (3.134) is built on the momentum relations of Method 1 (drag out of the induction); on
-    # elements in another state (high thrust, φ outside (0, 90°), drag in the induction) its
-    # term is the element's blade element torque, which (3.134) equals where those relations
-    # hold.
-    use134 = (~unloaded & ~e["high"] & (phi > 0) & (phi < 0.5 * np.pi)
-              & (not opts.induction_drag))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        cp_134 = _power_coefficient(lam, P.lr, s, c, cl, cd, np.where(use134, F, 0.0),
-                                    lam[:, None] * rotor.dr[None, :] / R) + \
-            np.sum(np.where(use134, 0.0, torque_terms), axis=-1)                  # (3.134)
     bad = ~conv
     all_ok = ~bad.any(axis=-1)
     nan = np.nan
-    out = dict(tsr=lam, pitch_deg=pitch, local_tsr=P.lr, solidity=np.array(P.sig),
-               a=a, a_prime=ap, phi_deg=np.degrees(phi),
-               alpha_deg=_angle_of_attack_deg(np.degrees(phi), P.theta),         # (3.129)
-               cl=cl, cd=cd, F=F, ct_local=ct_loc, c_normal=cn, c_tangential=cT, w=w)
-    out = {k: (np.where(bad, nan, v) if k not in ("tsr", "pitch_deg", "local_tsr", "solidity")
-               else v) for k, v in out.items()}
-    out.update(converged=conv, high_induction=e["high"] & conv, propeller_brake=brake,
-               element_method=np.asarray(e["method"], int),
-               cp=np.where(all_ok, np.sum(torque_terms, axis=-1), nan),
-               cp_3_134=np.where(all_ok, cp_134, nan),
-               ct=np.where(all_ok, B / (np.pi * R**2)
-                           * np.sum(w**2 * rotor.chord * cn * rotor.dr, axis=-1), nan),
-               unconverged_elements=bad.sum(axis=-1))
+    out = {}
+    if want("cp") or want("cp_3_134"):
+        torque_terms = B * lam[:, None] / (np.pi * R**3) * w**2 * rotor.chord * cT * \
+            rotor.r * rotor.dr
+    if want("cp"):
+        out["cp"] = np.where(all_ok, np.sum(torque_terms, axis=-1), nan)
+    if want("cp_3_134"):
+        # (3.134) is built on the momentum relations of Method 1 (drag out of the
+        # induction); on elements in another state (high thrust, φ outside (0, 90°), drag in
+        # the induction) its term is the element's blade element torque, which (3.134)
+        # equals where those relations hold.
+        use134 = (~unloaded & ~e["high"] & (phi > 0) & (phi < 0.5 * np.pi)
+                  & (not opts.induction_drag))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            cp_134 = _power_coefficient(lam, P.lr, s, c, cl, cd, np.where(use134, F, 0.0),
+                                        lam[:, None] * rotor.dr[None, :] / R) + \
+                np.sum(np.where(use134, 0.0, torque_terms), axis=-1)              # (3.134)
+        out["cp_3_134"] = np.where(all_ok, cp_134, nan)
+    if want("ct") or want("c_normal"):
+        cn = np.where(unloaded, 0.0, cl * c + cd * s)
+    if want("ct"):
+        out["ct"] = np.where(all_ok, B / (np.pi * R**2)
+                             * np.sum(w**2 * rotor.chord * cn * rotor.dr, axis=-1), nan)
+    if want("unconverged_elements"):
+        out["unconverged_elements"] = bad.sum(axis=-1)
+    element = dict(a=lambda: a, a_prime=lambda: ap, phi_deg=lambda: np.degrees(phi),
+                   alpha_deg=lambda: _angle_of_attack_deg(np.degrees(phi), P.theta),  # (3.129)
+                   cl=lambda: cl, cd=lambda: cd, F=lambda: F, ct_local=lambda: _ct_local(
+                       P, a, s, c, cl, cd, unloaded),
+                   c_normal=lambda: cn, c_tangential=lambda: cT, w=lambda: w)
+    for k, v in element.items():
+        if want(k):
+            out[k] = np.where(bad, nan, v())
+    for k, v in dict(tsr=lambda: lam, pitch_deg=lambda: pitch, local_tsr=lambda: P.lr,
+                     solidity=lambda: np.array(P.sig), converged=lambda: conv,
+                     high_induction=lambda: e["high"] & conv, propeller_brake=lambda: brake,
+                     element_method=lambda: np.asarray(e["method"], int)).items():
+        if want(k):
+            out[k] = v()
     return out
+
+
+def _ct_local(P, a, s, c, cl, cd, unloaded):
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(unloaded, 0.0, _local_thrust_coefficient(P.sig, a, s, c, cl, cd))
 
 
 def solve(rotor, lam, pitch, name, opts, fields=None, **extra):
@@ -564,7 +611,8 @@ def solve(rotor, lam, pitch, name, opts, fields=None, **extra):
     parts = []
     for i in range(0, lam.size, step):
         lb, pb = lam[i:i + step], pitch[i:i + step]
-        out = assemble(rotor, lb, pb, SOLVERS[name](rotor, lb, pb, opts, **extra), opts, name)
+        out = assemble(rotor, lb, pb, SOLVERS[name](rotor, lb, pb, opts, **extra), opts, name,
+                       fields)
         parts.append(out if fields is None else {k: out[k] for k in fields})
     if len(parts) == 1:
         return parts[0]

@@ -66,9 +66,10 @@ def _simplified_low_tsr_error():
     foil = h.naca4415_wf1_airfoil()
     r = h.element_midpoints(5.0, 10, 0.5)
     dp = foil.design_point()
-    blade = h.optimum_blade(7.0, 3, 5.0, r, dp.cl, dp.alpha_deg)
+    blade = h.optimum_blade(7.0, blades=3, radius=5.0, r=r, cl_design=dp.cl,
+                            alpha_design_deg=dp.alpha_deg)
     rotor = h.Rotor(5.0, 3, r, blade.chord, blade.twist_deg, foil, hub_radius=0.5)
-    tip = blade.tip_pitch_deg
+    tip = blade.pitch_deg
     m1 = rotor.solve(4.0, tip, method=1)
     sm = rotor.solve(4.0, tip, method="simplified")
     ok = m1.element_method == 1
@@ -174,9 +175,10 @@ def ideal_rotor_against_optimum_bem(tsr=7.0, n=100):
     """
     import wecode.hawt as h
     r = h.element_midpoints(1.0, n)
-    blade = h.optimum_blade(tsr, 3, 1.0, r, 1.0, 10.0)
+    blade = h.optimum_blade(tsr, blades=3, radius=1.0, r=r, cl_design=1.0,
+                            alpha_design_deg=10.0)
     rotor = h.Rotor(1.0, 3, r, blade.chord, blade.twist_deg, h.LinearAirfoil(0.0, 0.1, 0.0))
-    pitch = blade.tip_pitch_deg
+    pitch = blade.pitch_deg
     sol = rotor.solve(tsr, pitch)
     d_t = sol.ct_local * r * rotor.dr
     over = rotor.solve(1.5 * tsr, pitch)
