@@ -22,12 +22,7 @@ import wecode
 PACKAGE = pathlib.Path(wecode.__file__).parent
 
 #: (file relative to wecode/, what) -> the branch that removes it
-KNOWN = {
-    ("hawt/_bem_solve.py", "raise RuntimeError"): "bem",
-    ("vawt/_common.py", "NoMomentumSolutionError"): "vawt",
-    ("vawt/single_tube.py", "single_streamtube"): "vawt",
-    ("vawt/multiple_tube.py", "multiple_streamtube"): "vawt",
-}
+KNOWN: dict = {}
 
 
 def _sources():

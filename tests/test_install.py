@@ -116,18 +116,13 @@ def test_equation_renders_as_latex_in_a_notebook():
     assert latex.count("{") == latex.count("}")
 
 
-# Registered functions still behind a deprecated-keyword wrapper of the previous release; the
-# list only shrinks (issue 20: no registered function is a wrapper).
-_STILL_WRAPPED = {"3.137"}
-
-
 def test_registered_functions_are_not_wrapped():
     # The registry is metadata: the function registered for a number is the one defined in the
     # module (no wrapper), and it says which numbers it implements.
     for e in wecode.catalogue():
         if e.implemented:
             f = e.function
-            assert hasattr(f, "__wrapped__") == (e.number in _STILL_WRAPPED), e.number
+            assert not hasattr(f, "__wrapped__"), e.number
             assert not hasattr(f, "_repr_latex_"), e.number
             assert e.number in f.__wecode_equations__
             assert e.kernel is not None

@@ -8,7 +8,7 @@ from __future__ import annotations
 import functools
 import warnings
 
-__all__ = ["deprecated_alias", "renamed_keyword"]
+__all__ = ["deprecated_alias", "renamed_keyword", "deprecated_keyword"]
 
 
 def deprecated_alias(new_func, old_name):
@@ -37,3 +37,25 @@ def renamed_keyword(old, new):
             return func(*args, **kwargs)
         return wrapper
     return decorate
+
+
+def deprecated_keyword(deprecated, func, old, new, value, default, *, required=False):
+    """The value of keyword ``new``, or of its deprecated spelling ``old`` if that was given.
+
+    ``deprecated`` is the function's ``**deprecated`` (the old keywords it still accepts for one
+    release, CHANGELOG.md); ``value`` is what ``new`` received and ``default`` its default.
+    Warns with :class:`DeprecationWarning` for ``old``; ``TypeError`` for both spellings, for
+    any other keyword and, if ``required``, where neither was given (``value`` is ``None``).
+    """
+    if deprecated:
+        unknown = sorted(set(deprecated) - {old})
+        if unknown:
+            raise TypeError(f"{func}() got an unexpected keyword argument {unknown[0]!r}")
+        if value is not default:
+            raise TypeError(f"{func}() got both {old!r} (deprecated) and {new!r}")
+        warnings.warn(f"{func}(): keyword {old!r} is deprecated and will be removed in the next "
+                      f"release; use {new!r}", DeprecationWarning, stacklevel=3)
+        value = deprecated[old]
+    if required and value is None:
+        raise TypeError(f"{func}() missing required argument {new!r}")
+    return value

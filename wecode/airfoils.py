@@ -28,7 +28,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from ._deprecation import renamed_keyword
+from ._deprecation import deprecated_keyword, renamed_keyword
 from ._registry import implements
 from ._validation import as_float_array, check_same_length, scalar_or_array
 
@@ -164,10 +164,14 @@ class Airfoil:
         return self.design_point(alpha_range_deg).lift_to_drag
 
 
+def _linear_lift(alpha_deg, cl0, cl_alpha_per_deg):
+    # kernel of (3.137)
+    return cl0 + cl_alpha_per_deg * alpha_deg
+
+
 @implements("3.137", "Linear lift curve of the simplified method",
-            r"C_l = C_{l,0} + C_{l,\alpha}\,\alpha")
-@renamed_keyword("cl_alpha", "cl_alpha_per_deg")
-def linear_lift_coefficient(alpha_deg, cl0, cl_alpha_per_deg):
+            r"C_l = C_{l,0} + C_{l,\alpha}\,\alpha", kernel=_linear_lift)
+def linear_lift_coefficient(alpha_deg, cl0, cl_alpha_per_deg=None, **deprecated):
     r"""Linear lift coefficient, Eq. (3.137): :math:`C_l = C_{l,0} + C_{l,\alpha}\alpha`.
 
     Parameters
@@ -177,7 +181,8 @@ def linear_lift_coefficient(alpha_deg, cl0, cl_alpha_per_deg):
     cl0 : float
         Lift coefficient at α = 0 [-].
     cl_alpha_per_deg : float
-        Lift curve slope [1/deg] (the book's coefficients are per degree).
+        Lift curve slope [1/deg] (the book's coefficients are per degree); required
+        (``cl_alpha=`` is its deprecated spelling).
 
     Returns
     -------
@@ -185,8 +190,9 @@ def linear_lift_coefficient(alpha_deg, cl0, cl_alpha_per_deg):
         C_l [-].
     """
     alpha = as_float_array("alpha_deg", alpha_deg)
-    result = cl0 + cl_alpha_per_deg * alpha
-    return scalar_or_array(result)
+    slope = deprecated_keyword(deprecated, "linear_lift_coefficient", "cl_alpha",
+                               "cl_alpha_per_deg", cl_alpha_per_deg, None, required=True)
+    return scalar_or_array(_linear_lift(alpha, cl0, slope))
 
 
 @implements("3.138", "Quadratic drag curve of the simplified method",

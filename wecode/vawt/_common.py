@@ -17,6 +17,7 @@ import numpy as np
 from .._errors import NoSolutionError
 from .._roots import first_root  # noqa: F401  (the solvers' root search)
 from .._validation import check_positive, scalar_or_array  # noqa: F401  (the return rule)
+from .._deprecation import deprecated_keyword
 from ..airfoils import check_airfoil
 from ..constants import AIR_DENSITY
 
@@ -183,29 +184,6 @@ def report_unconverged(result, errors, what):
             "result.converged marking these.",
             bad, result)
     return result
-
-
-# --------------------------------------------------------------------------- deprecated keywords
-def deprecated_keyword(deprecated, func, old, new, value, default, *, required=False):
-    """The value of keyword ``new``, or of its deprecated spelling ``old`` if that was given.
-
-    ``deprecated`` is the function's ``**deprecated`` (the old keywords it still accepts for one
-    release, CHANGELOG.md); ``value`` is what ``new`` received and ``default`` its default.
-    Warns with :class:`DeprecationWarning` for ``old``; ``TypeError`` for both spellings, for
-    any other keyword and, if ``required``, where neither was given (``value`` is ``None``).
-    """
-    if deprecated:
-        unknown = sorted(set(deprecated) - {old})
-        if unknown:
-            raise TypeError(f"{func}() got an unexpected keyword argument {unknown[0]!r}")
-        if value is not default:
-            raise TypeError(f"{func}() got both {old!r} (deprecated) and {new!r}")
-        warnings.warn(f"{func}(): keyword {old!r} is deprecated and will be removed in the next "
-                      f"release; use {new!r}", DeprecationWarning, stacklevel=3)
-        value = deprecated[old]
-    if required and value is None:
-        raise TypeError(f"{func}() missing required argument {new!r}")
-    return value
 
 
 def air_density(deprecated, func, air_density):

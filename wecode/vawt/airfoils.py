@@ -25,7 +25,7 @@ from .._validation import (as_float_array, check_nonnegative, check_positive, ch
                            scalar_or_array)
 from .._deprecation import deprecated_alias
 from ..airfoils import LinearAirfoil, check_airfoil
-from ._common import deprecated_keyword
+from .._deprecation import deprecated_keyword
 from ._kernels import constant_drag as _constant_drag, symmetric_lift as _symmetric_lift
 
 __all__ = ["SymmetricLinearAirfoil", "symmetric_lift_coefficient",

@@ -29,7 +29,7 @@ import numpy as np
 from .._registry import implements
 from .._validation import check_nonnegative, check_positive, check_range
 from . import _common, _kernels
-from ._common import deprecated_keyword
+from .._deprecation import deprecated_keyword
 from .airfoils import linearize_airfoil
 
 __all__ = ["small_angle_induction_integral", "expanded_induction_integral",

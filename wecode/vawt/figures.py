@@ -21,7 +21,7 @@ from .multiple_tube import multiple_streamtube
 from .sandia import NACA0015_STAND_IN, compare_with_sandia
 from .single_tube import single_streamtube
 from . import _kernels
-from ._common import deprecated_keyword
+from .._deprecation import deprecated_keyword
 
 __all__ = ["figure_3_36", "figure_3_37", "figure_3_38", "figure_3_14_cp_tsr",
            "figure_3_14_induction_azimuth", "figure_3_14_closed_form_error",
