@@ -182,7 +182,7 @@ def test_the_printed_erratum_is_recognised_and_flagged():
 
 def test_answers_are_computed_by_wecode():
     """The registered equations run when an answer is computed (nothing is stored)."""
-    exercises._solve.cache_clear()
+    exercises._api._solve.cache_clear()
     with executed_equations() as seen:
         exercises.answer("ex-3-12-1")
         exercises.answer("ex-4-4-2-1", seed=11)

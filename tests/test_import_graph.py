@@ -23,12 +23,6 @@ PACKAGE = ROOT / "wecode"
 #: Cycles known and owned by another branch, to be removed there: a frozenset of the modules of
 #: each strongly connected component, with the branch that owns it.  Empty when none is left.
 KNOWN_CYCLES: dict[frozenset, str] = {
-    # validation._case imports the case modules (to register them), which import _case
-    frozenset({"wecode.validation._case", "wecode.validation.beams",
-               "wecode.validation.derivations", "wecode.validation.dynamics",
-               "wecode.validation.hawt", "wecode.validation.vawt"}): "valid",
-    # exercises.problem_sets imports answer, exercise, ... from the package that imports it
-    frozenset({"wecode.exercises", "wecode.exercises.problem_sets"}): "exer",
 }
 
 

@@ -35,7 +35,7 @@ def _variable(label: str) -> str:
 
 
 def _notebook(section, seed, key: bool) -> dict:
-    from . import answer, exercise, labels, rubric, statement, template_for
+    from ._api import answer, exercise, labels, rubric, statement, template_for
     names = labels(section, designs=True)
     if not names:
         raise ValueError(f"section must be one with exercises (e.g. 3.12, 4.3.2.1, 4), got "

@@ -20,6 +20,9 @@ from .references import (BLEVINS_BETA_L, HODGES_RUTKOWSKI_MODE1, INGRAM_2011, TA
                          TABLE_3_2_MISPRINTS)
 from .table import (book_equation_labels, kind_counts, limits_markdown, validation_frame,
                     validation_markdown)
+# The case modules register their cases with ._case when imported (imports run one way:
+# _case <- case modules <- this package).
+from . import hawt, vawt, beams, dynamics, derivations  # noqa: F401,E402
 
 __all__ = ["KINDS", "SOURCE_TYPES", "kind_counts", "TABLE_3_2_MISPRINTS", "ValidationCase", "case_functions", "run_case", "run_all", "validation_case",
            "validation_frame", "validation_markdown", "limits_markdown", "book_equation_labels", "Limit", "LIMITS",

@@ -96,7 +96,7 @@ def validation_case(key: str):
 
 def case_functions() -> dict[str, Callable[[], ValidationCase]]:
     """Every registered case function by key, in the order of the validation page."""
-    from . import beams, dynamics, hawt, vawt, derivations  # noqa: F401  (registers)
+    # the case modules registered themselves when wecode.validation imported them
     order = ("hawt", "vawt", "beams", "dynamics", "derivations")
     return dict(sorted(_REGISTRY.items(),
                        key=lambda kv: order.index(kv[1].__module__.rsplit(".", 1)[-1])))
