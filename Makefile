@@ -179,10 +179,13 @@ student-notebooks: $(if $(filter no,$(INSTALL)),,$(STAMP))
 	$(PY) book/editions.py student $(STUDENT_DIR) notebooks/*.ipynb
 	$(PY) book/editions.py student $(STUDENT_DIR)/build notebooks/build/*.ipynb
 
-# JupyterLab (the `notebooks` extra) on the classroom notebooks.
+# JupyterLab (the `notebooks` extra) on the student copies of the classroom notebooks (no
+# solutions; `make lab EDITION=instructor` opens notebooks/ itself, with the solutions).
+EDITION ?= student
 lab: $(if $(filter no,$(INSTALL)),,$(STAMP))
 	$(if $(filter no,$(INSTALL)),,$(PY) -m pip install --quiet -c requirements/constraints.txt -e ".[notebooks]")
-	$(VENV)/bin/jupyter lab --notebook-dir=notebooks
+	$(if $(filter instructor,$(EDITION)),,$(MAKE) --no-print-directory student-notebooks)
+	$(VENV)/bin/jupyter lab --notebook-dir=$(if $(filter instructor,$(EDITION)),notebooks,$(STUDENT_DIR))
 
 clean:
 	rm -rf _build .pytest_cache book/_static/katex book/_static/mathjax book/equation_index.md book/errata.md \
