@@ -64,16 +64,18 @@ pages: install
 	$(PY) book/generate_pages.py
 
 book: install $(NPM_STAMP)
-	rm -rf _build/html _build/jupyter_execute
+	rm -rf _build/html _build/jupyter_execute _build/.doctrees
 	$(VENV)/bin/jupyter-book build . --warningiserror --nitpick --keep-going --quiet
 
 # The student edition of the HTML book, _build/student-html/: every page and exercise, no
 # solution (sphinx-exercise's hide_solutions), for a lecturer to publish.  Nothing is executed
 # again: the pages executed by `make book` (_build/jupyter_execute) are reused through a
-# jupyter-cache (book/student_book.py), so build the book first after a change.
+# jupyter-cache (book/student_book.py), so build the book first after a change.  If a page has
+# no executed notebook (an incremental `make book` did not read it), the book is built afresh.
 student-book: install
 	@test -f _build/html/index.html -a -d _build/jupyter_execute || $(MAKE) book
-	$(PY) book/student_book.py
+	@$(PY) book/student_book.py || { status=$$?; test $$status = 3 || exit $$status; \
+	  rm -rf _build/.doctrees && $(MAKE) book && $(PY) book/student_book.py; }
 
 # The book as two PDFs in _build/pdf/: wecode-student.pdf (the student edition, no solutions)
 # and wecode-instructor.pdf (every solution worked): the chapters, Nomenclature, Validation and
@@ -177,10 +179,13 @@ student-notebooks: $(if $(filter no,$(INSTALL)),,$(STAMP))
 	$(PY) book/editions.py student $(STUDENT_DIR) notebooks/*.ipynb
 	$(PY) book/editions.py student $(STUDENT_DIR)/build notebooks/build/*.ipynb
 
-# JupyterLab (the `notebooks` extra) on the classroom notebooks.
+# JupyterLab (the `notebooks` extra) on the student copies of the classroom notebooks (no
+# solutions; `make lab EDITION=instructor` opens notebooks/ itself, with the solutions).
+EDITION ?= student
 lab: $(if $(filter no,$(INSTALL)),,$(STAMP))
 	$(if $(filter no,$(INSTALL)),,$(PY) -m pip install --quiet -c requirements/constraints.txt -e ".[notebooks]")
-	$(VENV)/bin/jupyter lab --notebook-dir=notebooks
+	$(if $(filter instructor,$(EDITION)),,$(MAKE) --no-print-directory student-notebooks)
+	$(VENV)/bin/jupyter lab --notebook-dir=$(if $(filter instructor,$(EDITION)),notebooks,$(STUDENT_DIR))
 
 clean:
 	rm -rf _build .pytest_cache book/_static/katex book/_static/mathjax book/equation_index.md book/errata.md \
