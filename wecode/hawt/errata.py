@@ -17,14 +17,15 @@ ERRATA = [
     ),
     Erratum(
         number="3.123",
-        printed=r"a_i = 1\big/\left[1 + 4\sin^2\varphi_i/(\sigma'_i C_{l,i}\cos\varphi_i)\right]"
-                r"\quad\text{(unnumbered, after (3.123): final } a_i \text{ of Method 1)}",
+        printed=r"a_i = 1\big/\left[1 + 4\sin^2\varphi_i/(\sigma'_i C_{l,i}\cos\varphi_i)\right]",
         correct=r"a_i = 1\big/\left[1 + 4F_i\sin^2\varphi_i/(\sigma'_i C_{l,i}\cos\varphi_i)\right]",
         shown_by="wecode.derivations.method1_relations: (3.117), which carries F_i, follows from "
                  "momentum with tip loss only with F in a/(1-a) = σ'C_l cosφ/(4F sin²φ); "
                  "tests/test_hawt_bem.py::test_method1_final_axial_induction_needs_tip_loss "
                  "shows that the printed form breaks the velocity triangle (3.127) when F < 1",
-        note="The same relation is printed with F in Method 2, Eq. (3.131). Without tip loss "
+        note="The relation is unnumbered in the book: it follows (3.123) and gives the final a_i "
+             "of Method 1. The same relation is printed with F in Method 2, Eq. (3.131). "
+             "Without tip loss "
              "(F = 1) the two forms agree.",
     ),
     Erratum(
