@@ -26,8 +26,11 @@ from __future__ import annotations
 
 from ._api import (_ALL, _BOOK, _DESIGNS, _EXTRAS, answer, auto_checked_fraction,  # noqa: F401
                    check, exercise, labels, level, params, rubric, statement, template_for)
-from ._core import LEVELS, Exercise, Part, Result, Slip  # noqa: F401
+from ._core import LEVELS as _LEVELS, Exercise, Part, Result, Slip  # noqa: F401
 from .build import check_implementation, implementations, reference  # noqa: F401
+
+#: The level of an exercise, from recall to open design: ``("apply", "analyse", "design")``.
+LEVELS = _LEVELS
 
 __all__ = ["labels", "check", "answer", "rubric", "level", "exercise", "statement", "template_for",
            "params", "problem_set", "implementations", "reference", "check_implementation",
