@@ -58,7 +58,7 @@ TOPICS = [
 
 #: Modules of wecode's namespace documented on their own pages (the topic modules, the figures
 #: and derivations; the validation cases on the book's validation page).
-_OWN_PAGES = {package for _, _, package, _ in TOPICS if package != "wecode"}
+_OWN_PAGES = {package for _, _, package, _ in TOPICS if package != "wecode"} | {"wecode.validation"}
 
 # Type names of other libraries (no inventory offline) and of the standard library's typing
 # helpers that autodoc writes into signatures and attribute types.
