@@ -138,6 +138,7 @@ def test_the_sidebar_toggles_get_names():
     """The theme's sidebar ``<summary>`` toggles (an icon only) are named after their section
     (book/_ext/wecode_book.py; axe's summary-name), whether the theme returns soup or text."""
     bs4 = pytest.importorskip("bs4")
+    pytest.importorskip("sphinx")          # the extension needs Sphinx (make test-min has none)
     ext = load_script("book/_ext/wecode_book.py")
     html = ('<ul><li class="toctree-l1 has-children"><a class="reference internal" href="x.html">'
             '3.10 Rotor <em>design</em></a><details><summary><span class="toctree-toggle" '
