@@ -128,7 +128,8 @@ def test_closed_forms_take_a_symmetric_linear_airfoil_and_refuse_a_cambered_one(
     with pytest.raises(ValueError, match="C_l,0 = 0.368"):
         vawt.closed_form_performance(LAM, SIGMA, wecode.hawt.naca4415_wf1_airfoil())
     with pytest.raises(ValueError, match="symmetric"):
-        vawt.linearize_airfoil(wecode.LinearAirfoil(0.0, 0.1, 0.01, cd_alpha1=0.001))
+        vawt.linearize_airfoil(wecode.LinearAirfoil(0.0, 0.1, 0.01, cd_alpha1=0.001,
+                                                     cd_alpha2=1e-4))
     # quadratic drag: only the constant-drag approximation (3.171) is at stake, so a warning
     with pytest.warns(UserWarning, match="constant drag"):
         perf = vawt.closed_form_performance(LAM, SIGMA, wecode.LinearAirfoil(0.0, 0.1, 0.01,

@@ -11,7 +11,8 @@ import numpy as np
 
 __all__ = ["as_float_array", "check_range", "check_positive", "check_nonnegative",
            "check_positive_because", "check_same_length", "check_samples", "broadcast",
-           "scalar_or_array"]
+           "scalar_or_array", "check_count", "check_whole_numbers", "check_flag",
+           "check_not_empty"]
 
 
 def as_float_array(name: str, value, *, allow_inf: bool = False) -> np.ndarray:
@@ -25,8 +26,14 @@ def as_float_array(name: str, value, *, allow_inf: bool = False) -> np.ndarray:
         if not allow_inf and math.isinf(number):
             raise ValueError(f"{name} must be finite")
         return np.asarray(number)
+    if isinstance(value, (bool, np.bool_, str, bytes)):
+        # True is not 1 and "3" is not 3: a flag or a string where a number is expected
+        raise ValueError(f"{name} must be numeric, got {type(value).__name__} {value!r}")
     try:
-        arr = np.asarray(value, dtype=float)
+        raw = np.asarray(value)
+        if raw.dtype.kind in "bUS":        # booleans, strings
+            raise TypeError
+        arr = np.asarray(raw, dtype=float)
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be numeric, got {value!r}") from None
     if np.isnan(arr).any():
@@ -113,3 +120,54 @@ def scalar_or_array(arr):
     """A result as a float array, or as a Python float when it is 0-d."""
     arr = np.asarray(arr, dtype=float)
     return arr if arr.ndim else float(arr)
+
+
+def check_count(name: str, value, minimum: int = 1, maximum: int | None = None) -> int:
+    """A count (blades, elements, stations, modes): a whole number in [minimum, maximum].
+
+    An ``int``, a numpy integer or a float with a whole value (``3.0``) is accepted;
+    ``True``/``False``, strings, fractions and arrays are refused with a ``ValueError`` that
+    names ``name`` and the allowed range (``True`` is not one blade).
+    """
+    rng = f">= {minimum}" if maximum is None else f"in [{minimum}, {maximum}]"
+    msg = f"{name} must be a whole number {rng}, got {value!r}"
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer,
+                                                                      np.floating)):
+        raise ValueError(msg)
+    if not math.isfinite(value) or value != int(value):
+        raise ValueError(msg)
+    n = int(value)
+    if n < minimum or (maximum is not None and n > maximum):
+        raise ValueError(msg)
+    return n
+
+
+def check_whole_numbers(name: str, value, minimum: float = 1.0) -> np.ndarray:
+    """Whole numbers ≥ ``minimum`` (a count that may be swept, e.g. blades B), as a float array.
+
+    Booleans and strings are refused (:func:`as_float_array`), and so is any fraction.
+    """
+    arr = check_range(name, value, minimum)
+    if np.any(arr != np.round(arr)):
+        bad = arr[arr != np.round(arr)].ravel()[0]
+        raise ValueError(f"{name} must be a whole number >= {minimum:g}, got {bad:g}")
+    return arr
+
+
+def check_flag(name: str, value) -> bool:
+    """A switch: ``True`` or ``False`` (a numpy bool too); ``ValueError`` naming ``name`` otherwise.
+
+    A string is refused: ``"no"`` and ``"False"`` are truthy in Python, so ``tip_loss="no"``
+    would switch tip loss on; ``0``, ``1`` and ``None`` are refused too.
+    """
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    raise ValueError(f"{name} must be True or False, got {type(value).__name__} {value!r}")
+
+
+def check_not_empty(name: str, arr):
+    """``arr`` if it has at least one value; ``ValueError`` naming ``name`` for an empty array."""
+    if np.size(arr) == 0:
+        raise ValueError(f"{name} must have at least one value, got an empty array "
+                         f"(shape {np.shape(arr)})")
+    return arr

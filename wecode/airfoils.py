@@ -125,7 +125,8 @@ class Airfoil:
     def __init__(self, alpha_deg, cl, cd, name: str = ""):
         alpha, cl, cd = check_polar(alpha_deg, cl, cd)
         if np.any(cd < 0):
-            raise ValueError("cd must be >= 0")
+            raise ValueError(f"cd must be >= 0, got {cd[cd < 0][0]:g} at alpha_deg = "
+                             f"{alpha[cd < 0][0]:g}")
         self.alpha_deg = alpha
         self._cl = cl
         self._cd = cd
@@ -162,6 +163,27 @@ class Airfoil:
     def max_lift_to_drag(self, alpha_range_deg=(-5.0, 20.0)) -> float:
         """Greatest C_l/C_d [-] of the table (see :meth:`design_point`)."""
         return self.design_point(alpha_range_deg).lift_to_drag
+
+
+def _check_drag_nonnegative(cd0, cd_alpha1, cd_alpha2):
+    """``ValueError`` unless C_d = C_d,0 + C_d,α1 α + C_d,α2 α² ≥ 0 for every α (as ``Airfoil``
+    refuses a negative C_d): C_d,0 ≥ 0, and with C_d,α2 > 0 the minimum C_d,0 − C_d,α1²/4C_d,α2
+    ≥ 0; with C_d,α2 = 0 the line must be flat (C_d,α1 = 0), or it turns negative at some α."""
+    if cd0 < 0:
+        raise ValueError(f"cd0 must be >= 0 (drag at alpha = 0), got {cd0:g}")
+    if cd_alpha2 == 0.0:
+        if cd_alpha1 != 0.0:
+            raise ValueError("cd_alpha1 must be 0 when cd_alpha2 = 0: a linear drag "
+                             f"{cd0:g} + {cd_alpha1:g} alpha is negative at "
+                             f"alpha = {-cd0 / cd_alpha1:g} deg and beyond")
+        return
+    least = cd0 - cd_alpha1**2 / (4.0 * cd_alpha2)
+    if least < 0:
+        raise ValueError(f"cd_alpha1 must be in [{-2 * np.sqrt(cd0 * cd_alpha2):g}, "
+                         f"{2 * np.sqrt(cd0 * cd_alpha2):g}] (|cd_alpha1| <= 2 sqrt(cd0 "
+                         f"cd_alpha2)) so that the drag is >= 0 at every angle; got "
+                         f"{cd_alpha1:g}, least drag {least:g} at alpha = "
+                         f"{-cd_alpha1 / (2 * cd_alpha2):g} deg")
 
 
 def _linear_lift(alpha_deg, cl0, cl_alpha_per_deg):
@@ -258,7 +280,8 @@ class LinearAirfoil:
         if vals["cl_alpha_per_deg"] <= 0:
             raise ValueError(f"cl_alpha_per_deg must be > 0, got {vals['cl_alpha_per_deg']:g}")
         if vals["cd_alpha2"] < 0:
-            raise ValueError("cd_alpha2 must be >= 0")
+            raise ValueError(f"cd_alpha2 must be >= 0, got {vals['cd_alpha2']:g}")
+        _check_drag_nonnegative(vals["cd0"], vals["cd_alpha1"], vals["cd_alpha2"])
         self.cl0 = vals["cl0"]
         self.cl_alpha_per_deg = vals["cl_alpha_per_deg"]
         self.cd0 = vals["cd0"]

@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 from .._lazy import lazy_module
 from .._validation import check_nonnegative, check_positive, check_same_length
+from .._validation import check_count
 from ._common import check_n_modes
 
 linalg = lazy_module("scipy.linalg")  # imported at first use
@@ -56,7 +57,7 @@ def fem_beam_frequencies(EI, mass_per_length, length, *, n_elements=20, rotor_sp
     ei = np.atleast_1d(check_positive("EI", EI))
     rho = np.atleast_1d(check_positive("mass_per_length", mass_per_length))
     L = float(check_positive("length", length))
-    ne = max(ei.size, rho.size, check_n_modes(n_elements) if ei.size == rho.size == 1 else 1)
+    ne = max(ei.size, rho.size, check_count("n_elements", n_elements, 1) if ei.size == rho.size == 1 else 1)
     ei = np.full(ne, ei[0]) if ei.size == 1 else ei
     rho = np.full(ne, rho[0]) if rho.size == 1 else rho
     check_same_length(EI=ei, mass_per_length=rho)

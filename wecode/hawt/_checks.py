@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validation import check_range
+from .._validation import check_range, check_whole_numbers
 
 #: Largest tip speed ratio accepted by the BEM solvers [-] (the validated range of the book's
 #: examples and of the φ grid: λ_r = 50 puts the windmill root at φ ≈ 1.1°).
@@ -15,10 +15,7 @@ MAX_TSR = 50.0
 
 def check_blades(blades):
     """Number of blades B: a whole number ≥ 1 (``ValueError`` otherwise)."""
-    b = check_range("blades", blades, 1.0)
-    if np.any(b != np.round(b)):
-        raise ValueError(f"blades must be a whole number >= 1, got {blades!r}")
-    return b
+    return check_whole_numbers("blades", blades, 1.0)
 
 
 def check_angle_deg(name, value):

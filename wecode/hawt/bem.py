@@ -59,7 +59,8 @@ import numpy as np
 from . import _bem_solve
 from .._deprecation import deprecated_alias, renamed_keyword
 from .._errors import NoSolutionError
-from .._validation import as_float_array, check_positive, check_range, scalar_or_array
+from .._validation import (as_float_array, check_flag, check_not_empty, check_positive,
+                           check_range, scalar_or_array)
 from ..constants import AIR_DENSITY
 from ._bem_kernel import HIGH_THRUST_SWITCH, Options
 from ._checks import MAX_TSR, check_angle_deg, check_blades, check_tsr
@@ -321,6 +322,12 @@ class OperatingPoint:
         return frame
 
 
+def _check_flags(**flags):
+    """``ValueError`` naming a switch (``tip_loss``, ``induction_drag``) that is not a bool."""
+    for name, value in flags.items():
+        check_flag(name, value)
+
+
 def _check_rotor_inputs(radius, blades, r, chord, twist_deg, hub_radius):
     R = float(check_positive("radius", radius))
     b = float(check_blades(blades))
@@ -408,8 +415,8 @@ class Rotor:
 
     # -------------------------------------------------------------- operating points
     def _operating_points(self, tsr, pitch_deg):
-        lam = check_tsr("tsr", tsr)
-        pitch = check_angle_deg("pitch_deg", pitch_deg)
+        lam = check_not_empty("tsr", check_tsr("tsr", tsr))
+        pitch = check_not_empty("pitch_deg", check_angle_deg("pitch_deg", pitch_deg))
         scalar = lam.ndim == 0 and pitch.ndim == 0
         try:
             lam, pitch = np.broadcast_arrays(np.atleast_1d(lam), np.atleast_1d(pitch))
@@ -467,6 +474,7 @@ class Rotor:
             Bad operating points, or an unknown or inapplicable option (named), before any
             solving.
         """
+        _check_flags(tip_loss=tip_loss, induction_drag=induction_drag)
         name, extra = _bem_solve.check_options(self, method, induction_drag,
                                                high_induction_model, max_iter, relaxation)
         lam, pitch, scalar = self._operating_points(tsr, pitch_deg)
@@ -506,6 +514,7 @@ class Rotor:
             raise ValueError(f"formula must be 'torque' or '3.134', got {formula!r}")
         if errors not in ("flag", "raise"):
             raise ValueError(f"errors must be 'flag' or 'raise', got {errors!r}")
+        _check_flags(tip_loss=tip_loss, induction_drag=induction_drag)
         name, extra = _bem_solve.check_options(self, method, induction_drag,
                                                high_induction_model, None, None)
         lam, pitch, scalar = self._operating_points(tsr, pitch_deg)
@@ -551,10 +560,10 @@ class Rotor:
         OperatingPoint
             Shaped like the broadcast inputs; Python floats for scalar inputs.
         """
-        u = check_positive("wind_speed", wind_speed)
-        n = check_positive("rotor_speed_rpm", rotor_speed_rpm)
-        rho = check_positive("air_density", air_density)
-        p = check_angle_deg("pitch_deg", pitch_deg)
+        u = check_not_empty("wind_speed", check_positive("wind_speed", wind_speed))
+        n = check_not_empty("rotor_speed_rpm", check_positive("rotor_speed_rpm", rotor_speed_rpm))
+        rho = check_not_empty("air_density", check_positive("air_density", air_density))
+        p = check_not_empty("pitch_deg", check_angle_deg("pitch_deg", pitch_deg))
         try:
             u, n, p, rho = np.broadcast_arrays(u, n, p, rho)
         except ValueError:
@@ -563,6 +572,7 @@ class Rotor:
         omega = n * np.pi / 30.0
         lam = omega * self.radius / u
         check_tsr("tip speed ratio ΩR/U", lam)
+        _check_flags(tip_loss=tip_loss, induction_drag=induction_drag)
         name, extra = _bem_solve.check_options(self, method, induction_drag,
                                                high_induction_model, None, None)
         opts = Options(bool(tip_loss), bool(induction_drag), high_induction_model)

@@ -20,7 +20,8 @@ from .._lazy import pandas as pd
 
 from .._deprecation import deprecated_alias
 from .._registry import implements
-from .._validation import as_float_array, check_positive, check_range
+from .._validation import as_float_array, check_count, check_flag, check_positive, check_range
+from ._checks import check_blades
 from ._element_kernels import optimum_relative_wind_angle_kernel as optimum_phi
 
 __all__ = ["local_speed_ratio", "optimum_relative_wind_angle", "optimum_chord",
@@ -73,7 +74,7 @@ def element_midpoints(radius, n_elements, hub_radius=0.0):
     """Midpoint radii of ``n_elements`` equal elements between ``hub_radius`` and ``radius`` [m]."""
     R = float(check_positive("radius", radius))
     h = float(check_range("hub_radius", hub_radius, 0.0, R, high_inclusive=False))
-    n = int(check_range("n_elements", n_elements, 1))
+    n = check_count("n_elements", n_elements, 1)
     edges = np.linspace(h, R, n + 1)
     return 0.5 * (edges[:-1] + edges[1:])
 
@@ -152,7 +153,7 @@ def optimum_chord(r, phi, blades, cl_design):
     """
     rr = check_range("r", r, 0.0)
     ph = as_float_array("phi", phi)
-    b = check_range("blades", blades, 1.0)
+    b = check_blades(blades)
     cl = check_positive("cl_design", cl_design)
     return 8.0 * np.pi * rr * (1.0 - np.cos(ph)) / (b * cl)
 
@@ -278,7 +279,7 @@ def optimum_blade(tsr, *old_positional, blades=None, radius=None, r=None, cl_des
                         + ", ".join(missing))
     blades, radius, r, cl_design, alpha_design_deg = (given[n] for n in _OPTIMUM_BLADE_ARGS)
     lam = float(check_positive("tsr", tsr))
-    b = float(check_range("blades", blades, 1.0))
+    b = float(check_count("blades", blades, 1))
     R = float(check_positive("radius", radius))
     rr = check_range("r", r, 0.0, R, low_inclusive=False).ravel()
     if np.any(np.diff(rr) <= 0):
@@ -440,6 +441,9 @@ def design_rotor(tsr, blades, radius, airfoil, n_elements=20, hub_radius=0.0,
     """
     from .bem import Rotor
 
+    check_count("blades", blades, 1)
+    check_count("n_elements", n_elements, 1)
+    linearize = check_flag("linearize", linearize)
     dp = airfoil.design_point()
     r = element_midpoints(radius, n_elements, hub_radius)
     blade = optimum_blade(tsr, blades=blades, radius=radius, r=r, cl_design=dp.cl,

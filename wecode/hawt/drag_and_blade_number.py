@@ -19,7 +19,7 @@ import warnings
 import numpy as np
 from .._registry import implements
 from ..constants import BETZ_LIMIT
-from .._validation import check_positive, check_range, scalar_or_array
+from .._validation import check_positive, check_range, check_whole_numbers, scalar_or_array
 
 __all__ = ["wilson_max_power_coefficient", "ideal_max_power_coefficient",
            "ideal_rotor_induction", "WILSON_VALIDITY", "BETZ_LIMIT"]
@@ -74,7 +74,7 @@ def wilson_max_power_coefficient(tsr, blades, lift_to_drag=np.inf):
     Manwell et al. (2009), Eq. (3.145); Wilson, Lissaman and Walker (1976).
     """
     lam = check_positive("tsr", tsr)
-    b = check_range("blades", blades, 1.0)
+    b = check_whole_numbers("blades", blades, 1.0)
     ld = check_positive("lift_to_drag", lift_to_drag, allow_inf=True)
     outside = []
     lo, hi = WILSON_VALIDITY["tsr"]

@@ -39,7 +39,7 @@ import numpy as np
 from .._errors import NoSolutionError
 from .._registry import implements
 from ..constants import GRAVITY
-from .._validation import (as_float_array, check_nonnegative, check_positive,
+from .._validation import (as_float_array, check_count, check_flag, check_nonnegative, check_positive,
                            check_positive_because, check_samples, scalar_or_array)
 
 __all__ = ["GRAVITY", "nonrotating_flap_frequency", "flap_inertia",
@@ -199,8 +199,7 @@ def uniform_blade_elements(blade_mass, radius, hinge_offset=0.0, n_elements=8):
     m = float(check_nonnegative("blade_mass", blade_mass))
     big_r = float(check_positive("radius", radius))
     e = float(_offset(hinge_offset))
-    if int(n_elements) != n_elements or n_elements < 1:
-        raise ValueError(f"n_elements must be a positive integer, got {n_elements!r}")
+    n_elements = check_count("n_elements", n_elements, 1)
     length = (1.0 - e) * big_r
     x, w = np.polynomial.legendre.leggauss(int(n_elements))
     return 0.5 * length * (x + 1.0), 0.5 * w * m
@@ -1065,16 +1064,17 @@ def simulate_flapping(beta0, rotor_speed, spring_term, offset_term=0.0, gravity_
             raise ValueError("rotor_speed must be > 0 (rad/s) to give the duration in "
                              "revolutions (2 pi/Omega per revolution); give t_end instead")
         t_final = revs * 2.0 * np.pi / omega
-        n = int(round(revs * points_per_revolution)) + 1 if n_points is None else int(n_points)
+        n = (int(round(revs * check_count("points_per_revolution", points_per_revolution, 1)))
+             + 1 if n_points is None else check_count("n_points", n_points, 2))
     else:
         t_final = float(check_positive("t_end", t_end))
-        n = 1001 if n_points is None else int(n_points)
+        n = 1001 if n_points is None else check_count("n_points", n_points, 2)
     if n < 2:
         raise ValueError(f"n_points must be ≥ 2, got {n}")
     t_eval = np.linspace(0.0, t_final, n)
     size = b0.size
     # the registered kernel of (4.75) or (4.72), which the integrator calls
-    accel = _nonlinear_acceleration if nonlinear else _linear_acceleration
+    accel = _nonlinear_acceleration if check_flag("nonlinear", nonlinear) else _linear_acceleration
 
     def rhs(t, y):
         beta, rate = y[:size], y[size:]

@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._deprecation import renamed_keyword
-from .._validation import check_nonnegative, check_positive
+from .._validation import check_count, check_nonnegative, check_positive
 
 __all__ = ["rotating_cantilever_flap_frequencies"]
 
@@ -59,11 +59,8 @@ def rotating_cantilever_flap_frequencies(EI, mass_per_length, length, rotor_spee
     big_l = float(check_positive("length", length))
     r0 = float(check_nonnegative("hub_radius", hub_radius))
     omega = check_nonnegative("rotor_speed", rotor_speed)
-    if not 2 <= int(n_terms) <= 12:
-        raise ValueError(f"n_terms must be in [2, 12], got {n_terms!r}")
-    if not 1 <= int(n_modes) <= int(n_terms):
-        raise ValueError(f"n_modes must be in [1, n_terms], got {n_modes!r}")
-    n = int(n_terms)
+    n = check_count("n_terms", n_terms, 2, 12)
+    n_modes = check_count("n_modes", n_modes, 1, n)
     xg, wg = np.polynomial.legendre.leggauss(n + 4)
     x = 0.5 * big_l * (xg + 1.0)
     w = 0.5 * big_l * wg

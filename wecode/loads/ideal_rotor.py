@@ -22,7 +22,7 @@ from .._deprecation import deprecated_alias
 from .._lazy import lazy_module
 from .._registry import implements
 from ..constants import AIR_DENSITY, BETZ_LIMIT
-from .._validation import (as_float_array, check_nonnegative, check_positive,
+from .._validation import (as_float_array, check_count, check_whole_numbers, check_nonnegative, check_positive,
                            check_positive_because, check_range, check_samples,
                            scalar_or_array)
 
@@ -42,7 +42,7 @@ IDEAL_POWER_COEFFICIENT = BETZ_LIMIT
 
 
 def _blades(blades):
-    return check_range("blades", blades, 1.0)
+    return check_whole_numbers("blades", blades, 1.0)
 
 
 def _rotor_thrust(u, r, ct, rho):
@@ -170,8 +170,7 @@ def root_flap_moment_integral(wind_speed, radius, blades, air_density=AIR_DENSIT
     b = _blades(blades)
     rho = check_positive("air_density", air_density)
     ct = check_nonnegative("thrust_coefficient", thrust_coefficient)
-    if int(n_points) != n_points or n_points < 1:
-        raise ValueError(f"n_points must be a positive integer, got {n_points!r}")
+    n_points = check_count("n_points", n_points, 1)
     u, big_r, b, rho, ct = np.broadcast_arrays(u, big_r, b, rho, ct)
     return scalar_or_array(_root_flap_moment_integral(u, big_r, b, rho, ct, n_points))
 

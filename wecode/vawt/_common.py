@@ -17,6 +17,7 @@ import numpy as np
 from .._errors import NoSolutionError
 from .._roots import first_root  # noqa: F401  (the solvers' root search)
 from .._validation import check_positive, scalar_or_array  # noqa: F401  (the return rule)
+from .._validation import check_count as _check_count
 from .._deprecation import deprecated_keyword
 from ..airfoils import check_airfoil
 from ..constants import AIR_DENSITY
@@ -67,9 +68,7 @@ def periodic_azimuth(n):
 
 def check_count(name, value, minimum):
     """An integer ≥ ``minimum``; ValueError naming ``name`` otherwise."""
-    if isinstance(value, bool) or not float(value).is_integer() or int(value) < minimum:
-        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
-    return int(value)
+    return _check_count(name, value, minimum)
 
 
 def largest_angle_of_attack(tsr, a):

@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._registry import implements
-from .._validation import as_float_array, check_positive, check_range
+from .._validation import as_float_array, check_whole_numbers, check_positive, check_range
 from . import _common, _kernels as _k
 from .airfoils import check_airfoil
 from ..constants import AIR_DENSITY
@@ -132,7 +132,7 @@ def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, c
     u = check_positive("wind_speed", wind_speed)
     lam = check_positive("tsr", tsr)
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
-    b = float(check_positive("blades", blades))
+    b = float(check_whole_numbers("blades", blades, 1.0))
     c = float(check_positive("chord", chord))
     rho = float(_common.air_density(deprecated, "streamtube_blade_force", air_density))
     check_airfoil(airfoil)

@@ -24,7 +24,7 @@ import numpy as np
 from .._deprecation import deprecated_alias
 from .._registry import implements
 from ..constants import AIR_DENSITY
-from .._validation import as_float_array, check_nonnegative, check_positive, check_range
+from .._validation import as_float_array, check_whole_numbers, check_nonnegative, check_positive, check_range
 from . import _common, _kernels as _k
 from ._common import NoMomentumSolutionError, StreamtubeResult
 from .airfoils import check_airfoil
@@ -307,7 +307,7 @@ def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
         :math:`\tilde F_D` [N/m], broadcast over ``wind_speed``, ``tsr``, ``a``.
     """
     u = check_positive("wind_speed", wind_speed)
-    b = check_positive("blades", blades)
+    b = check_whole_numbers("blades", blades, 1.0)
     c = check_positive("chord", chord)
     rho = _common.air_density(deprecated, "blade_element_streamwise_force", air_density)
     lam, a, phi = _prepare(tsr, a, airfoil, n_azimuth)
@@ -499,7 +499,7 @@ def torque_from_tangential_force(tangential_force, radius, height, blades):
     ft = as_float_array("tangential_force", tangential_force)
     r = check_positive("radius", radius)
     h = check_positive("height", height)
-    b = check_positive("blades", blades)
+    b = check_whole_numbers("blades", blades, 1.0)
     return _ret(_k.torque_from_tangential_force(ft, r, h, b))
 
 
@@ -540,7 +540,7 @@ def straight_blade_power(rotor_speed, radius, height, blades, chord, wind_speed,
     omega = check_positive("rotor_speed", rotor_speed)
     r = check_positive("radius", radius)
     h = check_positive("height", height)
-    b = check_positive("blades", blades)
+    b = check_whole_numbers("blades", blades, 1.0)
     c = check_positive("chord", chord)
     u = check_positive("wind_speed", wind_speed)
     rho = _common.air_density(deprecated, "straight_blade_power", air_density)
