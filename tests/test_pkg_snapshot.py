@@ -20,4 +20,11 @@ def test_snapshot_has_the_same_quantities():
 
 @pytest.mark.parametrize("key", sorted(SNAP.files))
 def test_result_equals_the_snapshot(key):
-    np.testing.assert_allclose(NOW[key], SNAP[key], rtol=1e-12, atol=0, err_msg=key)
+    rtol, atol = 1e-12, 0.0
+    if key.startswith("beams/myklestad"):
+        # Issue 27: the Myklestad search orthonormalises its two passes (no cancellation at
+        # high tension).  Its roots stop at a bracket of 1e-12 relative (rtol), so two
+        # searches agree to about twice that; mode shapes are normalised to 1 at the tip and
+        # differ by rounding (< 1e-12) only near the clamp, where they vanish.
+        rtol, atol = 3e-12, (1e-12 if key.endswith("deflection") else 0.0)
+    np.testing.assert_allclose(NOW[key], SNAP[key], rtol=rtol, atol=atol, err_msg=key)

@@ -47,6 +47,11 @@ def check_range(name: str, value, low: float = -np.inf, high: float = np.inf, *,
                 low_inclusive: bool = True, high_inclusive: bool = True,
                 allow_inf: bool = False) -> np.ndarray:
     """Check that every element of ``value`` lies in the interval [low, high] (or open ends)."""
+    if isinstance(value, (bool, np.bool_, str, bytes)):
+        lb = "[" if low_inclusive else "("
+        hb = "]" if high_inclusive else ")"
+        raise ValueError(f"{name} must be a number in {lb}{low:g}, {high:g}{hb}, got "
+                         f"{type(value).__name__} {value!r}")
     arr = as_float_array(name, value, allow_inf=allow_inf)
     if arr.ndim == 0:
         v = float(arr)
@@ -147,6 +152,9 @@ def check_whole_numbers(name: str, value, minimum: float = 1.0) -> np.ndarray:
 
     Booleans and strings are refused (:func:`as_float_array`), and so is any fraction.
     """
+    if isinstance(value, (bool, np.bool_, str, bytes)):
+        raise ValueError(f"{name} must be a whole number >= {minimum:g}, got "
+                         f"{type(value).__name__} {value!r}")
     arr = check_range(name, value, minimum)
     if np.any(arr != np.round(arr)):
         bad = arr[arr != np.round(arr)].ravel()[0]

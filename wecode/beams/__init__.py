@@ -3,7 +3,7 @@
 # (issue 20).  A name added to a module's __all__ is added here too (tests/test_api_reference.py).
 from .cantilever import (cantilever_frequency_equation, cantilever_beta_l, cantilever_mode_shape,
                          beam_frequency_parameter, cantilever_frequencies, BOOK_BETA_L_SQUARED)
-from .myklestad import (MyklestadConvergenceError, uniform_beam_stations, tapered_beam_stations,
+from .myklestad import (MAX_MASSES, MyklestadConvergenceError, uniform_beam_stations, tapered_beam_stations,
                         station_radii, centrifugal_tension, myklestad_transfer, MyklestadTransfer,
                         myklestad_sequence, MyklestadSequence, myklestad_residual,
                         myklestad_frequencies, myklestad_modes, MyklestadModes)
@@ -15,7 +15,8 @@ SECTIONS = (("4.29", "4.38", "4.3.2.2", "Vibration of cantilevered beams"),)
 #: Its modules of wecode.derivations.
 DERIVATIONS = ("beams",)
 
-__all__ = ["cantilever_frequency_equation", "cantilever_beta_l", "cantilever_mode_shape",
+__all__ = ["MAX_MASSES", "cantilever_frequency_equation", "cantilever_beta_l",
+           "cantilever_mode_shape",
            "beam_frequency_parameter", "cantilever_frequencies", "BOOK_BETA_L_SQUARED",
            "MyklestadConvergenceError", "uniform_beam_stations", "tapered_beam_stations",
            "station_radii", "centrifugal_tension", "myklestad_transfer", "MyklestadTransfer",

@@ -44,15 +44,25 @@ import numpy as np
 from .._errors import NoSolutionError
 from .._registry import implements
 from .._roots import illinois, scan_brackets
-from .._validation import check_nonnegative, check_positive, check_same_length, scalar_or_array
+from .._validation import (check_count, check_nonnegative, check_positive, check_same_length,
+                           scalar_or_array)
 from ._common import check_n_modes
 from .cantilever import cantilever_beta_l
 
-__all__ = ["MyklestadConvergenceError", "uniform_beam_stations", "tapered_beam_stations",
+__all__ = ["MAX_MASSES", "MyklestadConvergenceError", "uniform_beam_stations",
+           "tapered_beam_stations",
            "station_radii",
            "centrifugal_tension", "myklestad_transfer", "MyklestadTransfer",
            "myklestad_sequence", "MyklestadSequence", "myklestad_residual",
            "myklestad_frequencies", "myklestad_modes", "MyklestadModes"]
+
+
+#: Largest number of lumped masses accepted [-].  Up to it the frequencies converge
+#: monotonically (first order in the spacing when rotating), checked at
+#: Ω√(ρ̃L⁴/EI) = 0-200 on the uniform cantilever; one search costs about a second at 5000
+#: masses.  Beyond it a ``ValueError`` is raised at once: the lumped model's error at 5000
+#: masses (4e-5 of mode 1 at Ω√(ρ̃L⁴/EI) = 50) is far below that of any blade data.
+MAX_MASSES = 5000
 
 
 class MyklestadConvergenceError(NoSolutionError):
@@ -76,6 +86,10 @@ def _beam_arrays(masses, EI, lengths):
     ei = np.full(n, ei[0]) if ei.size == 1 else ei
     ln = np.full(n, ln[0]) if ln.size == 1 else ln
     check_same_length(masses=m, EI=ei, lengths=ln)
+    if n > MAX_MASSES:
+        raise ValueError(f"masses must have at most {MAX_MASSES} stations (MAX_MASSES), got "
+                         f"{n}; the uniform cantilever's mode 1 is within 4e-5 at "
+                         f"{MAX_MASSES} masses and Ω√(ρ̃L⁴/EI) = 50")
     return m, ei, ln
 
 
@@ -96,7 +110,7 @@ def uniform_beam_stations(EI, mass_per_length, length, n_masses):
     length : float
         Beam length L [m], > 0.
     n_masses : int
-        Number of lumped masses N (the book's n - 1), ≥ 1.
+        Number of lumped masses N (the book's n - 1), 1 ≤ N ≤ :data:`MAX_MASSES`.
 
     Returns
     -------
@@ -133,7 +147,7 @@ def tapered_beam_stations(length, mass_per_length_root, mass_per_length_tip, EI_
     EI_root, EI_tip : float
         Bending stiffness at the root and the tip [N m²], > 0.
     n_masses : int
-        Number of lumped masses N, ≥ 1.
+        Number of lumped masses N, 1 ≤ N ≤ :data:`MAX_MASSES`.
 
     Returns
     -------
@@ -159,10 +173,8 @@ def tapered_beam_stations(length, mass_per_length_root, mass_per_length_tip, EI_
 
 
 def _check_n_modes_like(name, value) -> int:
-    try:
-        return check_n_modes(value)
-    except ValueError:
-        raise ValueError(f"{name} must be an integer >= 1, got {value!r}") from None
+    """A station count in [1, :data:`MAX_MASSES`]; ``ValueError`` naming ``name`` otherwise."""
+    return check_count(name, value, 1, MAX_MASSES)
 
 
 def station_radii(lengths, hub_radius=0.0):
@@ -387,6 +399,86 @@ def _two_passes(lam, co, history=False):
     return out.reshape(out.shape[:-2] + (R, 4, 2 * K)) if R == 1 else out
 
 
+def _orthonormal_passes(lam, co, history=False):
+    """Both passes of :func:`_two_passes`, their two columns made orthonormal after every
+    station (Gram-Schmidt, positive diagonal): the same two-dimensional space of solutions
+    that satisfy the free-end conditions, without its growth.
+
+    With a large centrifugal tension the passes grow like exp(∫√(F/EI) ds) (about e^28 at
+    Ω√(ρ̃L⁴/EI) = 50) and both turn towards the same growing solution, so the determinant
+    y_{n,1}θ_{n,2} − y_{n,2}θ_{n,1} of the plain passes is a difference of two equal large
+    numbers (and the mode shape the combination of two equal large passes).  Orthonormalised,
+    the state is X_i = Q_i R_i ⋯ R_1 with det R_k > 0, so the scaled determinant det Q_n[0:2]
+    has the sign and the roots of Δ and no cancellation.
+
+    Returns D = det Q_n[0:2] (R, K); with ``history`` also the Q_i (n, R, 4, 2K) and the
+    R_i as (n, R, 3, K): r11, r12, r22 (the first is the identity).
+    """
+    R, K = lam.shape
+    state = np.zeros((R, 4, 2 * K))
+    state[:, 0, :K] = 1.0      # pass 1: y_1 = 1, θ_1 = 0
+    state[:, 1, K:] = 1.0      # pass 2: y_1 = 0, θ_1 = 1
+    m_lam = co["mT"] * np.concatenate([lam, lam], axis=1)
+    mats = co["A"]
+    if R == 1:
+        state, m_lam, mats = state[0], m_lam[:, 0], mats[:, 0]
+    hq = [state.copy()] if history else None
+    one = np.ones(state.shape[:-2] + (K,))
+    identity = np.stack([one, 0 * one, one], axis=-2)
+    hr = [identity] if history else None
+    for A, ml, ortho in zip(mats, m_lam, _orthonormalise_at(co, float(lam.max()))):
+        state[..., 3, :] -= ml * state[..., 0, :]               # (4.34)
+        state = A @ state                                       # (4.35)-(4.37)
+        if not ortho:
+            if history:
+                hq.append(state.copy())
+                hr.append(identity)
+            continue
+        a1, a2 = state[..., :K], state[..., K:]
+        r11 = np.sqrt(np.einsum("...ik,...ik->...k", a1, a1))
+        q1 = a1 / r11[..., None, :]
+        r12 = np.einsum("...ik,...ik->...k", q1, a2)
+        a2 = a2 - r12[..., None, :] * q1
+        r22 = np.sqrt(np.einsum("...ik,...ik->...k", a2, a2))
+        state = np.concatenate([q1, a2 / r22[..., None, :]], axis=-1)
+        if history:
+            hq.append(state.copy())
+            hr.append(np.stack([r11, r12, r22], axis=-2))
+    d = state[..., 0, :K] * state[..., 1, K:] - state[..., 0, K:] * state[..., 1, :K]
+    if R == 1:
+        d = d[None]
+    if not history:
+        return d
+    q, r = np.stack(hq), np.stack(hr)
+    if R == 1:
+        q, r = q[:, None], r[:, None]
+    return d, q, r
+
+
+def _orthonormalise_at(co, lam_max, growth=4.0):
+    """Stations after which :func:`_orthonormal_passes` orthonormalises (bool, (N,)).
+
+    Between two orthonormalisations the passes grow by at most about e^``growth``: each
+    section adds l_i(√(F_{i+1}/E_iI_i) + β_i), the exponent of the tension-stiffened and of the
+    bending (β_i⁴ = m_iω²/(E_iI_i l_i)) solutions, at the largest trial ω² ``lam_max``.  So the
+    two columns never drift apart by more than a few digits, at the cost of one
+    Gram-Schmidt step every few stations instead of every one.  The last station is
+    always included.
+    """
+    ln, m = co["l"][0], co["m"][0]
+    ei = ln / co["e"][0]                       # e = l/EI
+    f_next = np.max(co["tension"][..., 1:], axis=0)
+    rate = ln * (np.sqrt(f_next / ei) + (m * max(lam_max, 0.0) / (ei * ln)) ** 0.25)
+    out = np.zeros(ln.size, bool)
+    acc = 0.0
+    for i, x in enumerate(rate):
+        acc += x
+        if acc > growth:
+            out[i], acc = True, 0.0
+    out[-1] = True
+    return out
+
+
 def _attachment_values(lam, co):
     """y_n and θ_n of the two passes for trial ω² = ``lam`` (shape (R, K)).
 
@@ -479,9 +571,9 @@ def myklestad_residual(omega, masses, EI, lengths, rotor_speed=0.0, hub_radius=0
 
 # ----------------------------------------------------------------------------- root search
 def _determinant(omega, co):
-    """Frequency determinant Δ(ω) = y_{n,1}θ_{n,2} - y_{n,2}θ_{n,1}, for ``omega`` (R, K)."""
-    y1, t1, y2, t2 = _attachment_values(omega**2, co)
-    return y1 * t2 - y2 * t1
+    """Frequency determinant Δ(ω) = y_{n,1}θ_{n,2} - y_{n,2}θ_{n,1}, for ``omega`` (R, K),
+    divided by the positive growth of the passes (:func:`_orthonormal_passes`)."""
+    return _orthonormal_passes(omega**2, co)
 
 
 def _refine(det, brackets, rtol):
@@ -559,15 +651,35 @@ def _solve(m, ei, ln, rotor_speed, n_modes, hub_radius, rtol, det=None, n_grid=N
 def _shapes(freqs, co):
     """Deflection and slope (R, J, n) at all stations, y_1 = 1, at frequencies (R, J)."""
     J = freqs.shape[1]
-    hist = _two_passes(freqs**2, co, history=True)       # (n, R, 4, 2J)
-    y1, t1, y2, t2 = hist[-1, :, 0, :J], hist[-1, :, 1, :J], hist[-1, :, 0, J:], hist[-1, :, 1, J:]
-    # The sequence equations are linear in the starting state: pass 1 + b pass 2 starts from
-    # y_1 = 1, θ_1 = b, and b is chosen for zero slope at the attachment (or zero deflection,
-    # whichever is better conditioned: both vanish together at a natural frequency).
+    _, q, r = _orthonormal_passes(freqs**2, co, history=True)   # (n, R, 4, 2J), (n, R, 3, J)
+    # At the attachment the mode is the combination c of the two orthonormal columns with
+    # zero deflection and slope: c ⟂ the row of Q_n[0:2] of larger norm (both rows are
+    # parallel at a natural frequency).  Station i carries Q_i c_i with c_{i+1} = R_{i+1} c_i,
+    # so c is carried back to the free end by the triangular R_i^{-1} (the growth of the
+    # passes undone, not cancelled), and normalised to y_1 = 1 there.
+    qy, qt = q[-1, :, 0], q[-1, :, 1]
+    use_y = (qy[..., :J] ** 2 + qy[..., J:] ** 2) >= (qt[..., :J] ** 2 + qt[..., J:] ** 2)
+    row = np.where(use_y[:, None], np.stack([qy[..., :J], qy[..., J:]], axis=1),
+                   np.stack([qt[..., :J], qt[..., J:]], axis=1))       # (R, 2, J)
+    c = np.stack([-row[:, 1], row[:, 0]], axis=1)                      # (R, 2, J)
+    n = q.shape[0]
+    cs = np.empty((n,) + c.shape)
+    # R_i is the identity except after the stations that were orthonormalised
+    ortho = np.flatnonzero(np.any(r[:, :, 1] != 0.0, axis=(1, 2))
+                           | np.any(r[:, :, 0] != 1.0, axis=(1, 2)))
+    end = n
+    for i in ortho[::-1]:
+        cs[i:end] = c
+        r11, r12, r22 = r[i, :, 0], r[i, :, 1], r[i, :, 2]
+        c1 = c[:, 1] / r22
+        c = np.stack([(c[:, 0] - r12 * c1) / r11, c1], axis=1)
+        end = i
+    cs[:end] = c
+    y = q[:, :, 0, :J] * cs[:, :, 0] + q[:, :, 0, J:] * cs[:, :, 1]    # (n, R, J)
+    th = q[:, :, 1, :J] * cs[:, :, 0] + q[:, :, 1, J:] * cs[:, :, 1]
     with np.errstate(divide="ignore", invalid="ignore"):
-        b = np.where(np.abs(t2) >= np.abs(y2), -t1 / t2, -y1 / y2)
-    y = hist[:, :, 0, :J] + b * hist[:, :, 0, J:]
-    th = hist[:, :, 1, :J] + b * hist[:, :, 1, J:]
+        scale = 1.0 / y[0]
+    y, th = y * scale, th * scale
     return np.moveaxis(y, 0, -1), np.moveaxis(th, 0, -1)
 
 

@@ -15,10 +15,11 @@ from __future__ import annotations
 
 from ._case import (KINDS, SOURCE_TYPES, ValidationCase, case_functions, run_all, run_case,
                     validation_case)
-from .limits import LIMITS, Limit, limits_of_validity
+from .limits import LIMITS, BadInput, Limit, bad_inputs, limits_of_validity
 from .references import (BLEVINS_BETA_L, HODGES_RUTKOWSKI_MODE1, INGRAM_2011, TABLE_3_2,
                          TABLE_3_2_MISPRINTS)
-from .table import (book_equation_labels, kind_counts, limits_markdown, validation_frame,
+from .table import (bad_input_markdown, book_equation_labels, kind_counts, limits_markdown,
+                    validation_frame,
                     validation_markdown)
 # The case modules register their cases with ._case when imported (imports run one way:
 # _case <- case modules <- this package).
@@ -26,5 +27,5 @@ from . import hawt, vawt, beams, dynamics, derivations  # noqa: F401,E402
 
 __all__ = ["KINDS", "SOURCE_TYPES", "kind_counts", "TABLE_3_2_MISPRINTS", "ValidationCase", "case_functions", "run_case", "run_all", "validation_case",
            "validation_frame", "validation_markdown", "limits_markdown", "book_equation_labels", "Limit", "LIMITS",
-           "limits_of_validity", "INGRAM_2011", "TABLE_3_2", "HODGES_RUTKOWSKI_MODE1",
+           "limits_of_validity", "BadInput", "bad_inputs", "bad_input_markdown", "INGRAM_2011", "TABLE_3_2", "HODGES_RUTKOWSKI_MODE1",
            "BLEVINS_BETA_L"]

@@ -13,7 +13,7 @@ import numpy as np
 
 from ._format import pct, sci
 
-__all__ = ["Limit", "LIMITS", "limits_of_validity"]
+__all__ = ["Limit", "LIMITS", "limits_of_validity", "BadInput", "bad_inputs"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -334,3 +334,148 @@ def limits_of_validity() -> list[Limit]:
 LIMITS = ("BEM", "simplified method", "Wilson et al. fit", "VAWT stream tube models",
           "VAWT closed forms", "Myklestad's method", "hinge–spring flap model",
           "ideal-rotor loads")
+
+
+# ------------------------------------------------------------------ the bad-input table
+@dataclasses.dataclass(frozen=True)
+class BadInput:
+    """One row of the bad-input table: a call with one bad argument, and the same call with a
+    value just inside the allowed range.  ``call(bad)`` must raise ``ValueError`` naming
+    ``argument``; ``call(good)`` must not raise."""
+
+    function: str       #: the function or method, as a reader would call it
+    argument: str       #: the argument that is bad (and that the message names)
+    bad: object         #: the bad value
+    good: object        #: a value just inside the allowed range
+    allowed: str        #: the allowed range, in words
+    base: dict = dataclasses.field(repr=False, compare=False)  #: the other arguments
+    target: object = dataclasses.field(repr=False, compare=False)  #: the callable
+
+    def call(self, value):
+        """Call the function with ``argument=value`` and the other arguments of ``base``."""
+        return self.target(**{**self.base, self.argument: value})
+
+    def call_text(self) -> str:
+        """The bad call as a reader would type it: ``Rotor.solve(tsr=[])``."""
+        return f"{self.function}({self.argument}={_shown(self.bad)})"
+
+    def message(self) -> str:
+        """The ``ValueError`` message of the bad call ("" if it does not raise one)."""
+        try:
+            self.call(self.bad)
+        except ValueError as exc:
+            return str(exc)
+        return ""
+
+
+def _shown(value) -> str:
+    """A value as it would be typed: a list for a short array, its size for a long one."""
+    if isinstance(value, np.ndarray):
+        return repr(value.tolist()) if value.size <= 4 else f"<{value.size} values>"
+    return repr(value)
+
+
+def bad_inputs() -> list[BadInput]:
+    """The bad-input table: each row a bad argument of a public function and what it raises.
+
+    Booleans and strings where a count, a number or a flag is expected, empty sweeps, counts
+    that are not whole numbers and values outside their physical range.  The book's validation
+    page prints each row with the message of the exception, computed when it is built;
+    ``tests/test_validation_bad_input.py`` calls every row, bad and just inside.
+    """
+    import wecode
+    import wecode.beams as beams
+    import wecode.hawt as hawt
+    import wecode.hinge_spring as hs
+    import wecode.vawt as vawt
+    from ..beams.myklestad import MAX_MASSES
+
+    foil = wecode.LinearAirfoil(0.368, 0.0942, 0.00994, 0.000259, 0.0001055)
+    r = np.linspace(0.75, 4.75, 9)
+    rotor_args = dict(radius=5.0, blades=3, r=r, chord=0.3, twist_deg=10 * (1 - r / 5),
+                      airfoil=foil)
+    rotor = hawt.Rotor(**rotor_args)
+    lin = dict(cl0=0.368, cl_alpha_per_deg=0.0942, cd0=0.01)
+    blade = dict(tsr=7.0, blades=3, radius=5.0, r=r, cl_design=1.0, alpha_design_deg=7.0)
+    design = dict(tsr=7.0, blades=3, radius=5.0, airfoil=hawt.s809_airfoil(), n_elements=5)
+    stations = dict(zip(("masses", "EI", "lengths"), beams.uniform_beam_stations(1.0, 1.0, 1.0,
+                                                                                   20)))
+    flap = dict(beta0=0.1, rotor_speed=2.5, spring_term=9.0, revolutions=1.0,
+                points_per_revolution=8)
+    mts = hawt.MAX_TSR
+
+    def row(function, target, base, argument, bad, good, allowed):
+        return BadInput(function, argument, bad, good, allowed, base, target)
+
+    empty = np.array([])
+    return [
+        row("wecode.LinearAirfoil", wecode.LinearAirfoil, lin, "cd0", -0.05, 0.0, "≥ 0"),
+        row("wecode.LinearAirfoil", wecode.LinearAirfoil, {**lin, "cd_alpha2": 1e-4},
+            "cd_alpha1", 0.0021, 0.0019, "|C_d,α1| ≤ 2√(C_d,0 C_d,α2): C_d ≥ 0 at every α"),
+        row("wecode.LinearAirfoil", wecode.LinearAirfoil, lin, "cd_alpha1", 0.001, 0.0,
+            "0 when C_d,α2 = 0 (a sloping line turns negative)"),
+        row("wecode.LinearAirfoil", wecode.LinearAirfoil, lin, "cd_alpha2", -1e-4, 0.0, "≥ 0"),
+        row("wecode.Airfoil", wecode.Airfoil, dict(alpha_deg=[0.0, 10.0], cl=[0.0, 1.0]),
+            "cd", [0.01, -0.001], [0.01, 0.0], "≥ 0 at every angle"),
+        row("wecode.hawt.Rotor", hawt.Rotor, rotor_args, "blades", True, 1,
+            "a whole number ≥ 1 (not a bool)"),
+        row("wecode.hawt.Rotor", hawt.Rotor, rotor_args, "blades", 2.5, 3.0,
+            "a whole number ≥ 1"),
+        row("wecode.hawt.Rotor", hawt.Rotor, rotor_args, "blades", "3", 3,
+            "a number (not a string)"),
+        row("Rotor.solve", rotor.solve, {}, "tsr", empty, [7.0], "at least one value"),
+        row("Rotor.solve", rotor.solve, dict(tsr=7.0), "pitch_deg", empty, [0.0],
+            "at least one value"),
+        row("Rotor.solve", rotor.solve, {}, "tsr", mts * 1.001, mts, f"(0, {mts:g}]"),
+        row("Rotor.solve", rotor.solve, dict(tsr=7.0), "pitch_deg", 180.5, 180.0,
+            "[−180, 180] (not wrapped)"),
+        row("Rotor.solve", rotor.solve, dict(tsr=7.0), "tip_loss", "no", False,
+            "True or False (\"no\" is truthy)"),
+        row("Rotor.solve", rotor.solve, dict(tsr=7.0), "tip_loss", 0, False, "True or False"),
+        row("Rotor.solve", rotor.solve, dict(tsr=7.0), "induction_drag", "yes", True,
+            "True or False"),
+        row("Rotor.cp", rotor.cp, {}, "tsr", [], [7.0], "at least one value"),
+        row("Rotor.cp", rotor.cp, dict(tsr=7.0), "tip_loss", "no", False, "True or False"),
+        row("Rotor.operating_point", rotor.operating_point, dict(rotor_speed_rpm=100.0),
+            "wind_speed", empty, [8.0], "at least one value"),
+        row("Rotor.operating_point", rotor.operating_point,
+            dict(wind_speed=8.0, rotor_speed_rpm=100.0), "tip_loss", "off", True,
+            "True or False"),
+        row("wecode.hawt.optimum_blade", hawt.optimum_blade, blade, "blades", 2.5, 2,
+            "a whole number ≥ 1"),
+        row("wecode.hawt.optimum_blade", hawt.optimum_blade, blade, "blades", True, 1,
+            "a whole number ≥ 1 (not a bool)"),
+        row("wecode.hawt.optimum_chord", hawt.optimum_chord,
+            dict(r=r, phi=0.1, cl_design=1.0), "blades", 2.5, 2, "whole numbers ≥ 1"),
+        row("wecode.hawt.design_rotor", hawt.design_rotor, design, "blades", 2.5, 2,
+            "a whole number ≥ 1"),
+        row("wecode.hawt.design_rotor", hawt.design_rotor, design, "n_elements", True, 1,
+            "a whole number ≥ 1"),
+        row("wecode.hawt.design_rotor", hawt.design_rotor, design, "linearize", "no", False,
+            "True or False"),
+        row("wecode.hawt.element_midpoints", hawt.element_midpoints, dict(radius=5.0),
+            "n_elements", 2.5, 2, "a whole number ≥ 1"),
+        row("wecode.hawt.wilson_max_power_coefficient", hawt.wilson_max_power_coefficient,
+            dict(tsr=7.0), "blades", 2.5, 2, "whole numbers ≥ 1"),
+        row("wecode.beams.uniform_beam_stations", beams.uniform_beam_stations,
+            dict(EI=1.0, mass_per_length=1.0, length=1.0), "n_masses", MAX_MASSES + 1,
+            MAX_MASSES, f"a whole number in [1, {MAX_MASSES}]"),
+        row("wecode.beams.myklestad_frequencies", beams.myklestad_frequencies, stations,
+            "n_modes", True, 1, "a whole number ≥ 1 (and ≤ the masses)"),
+        row("wecode.beams.myklestad_frequencies", beams.myklestad_frequencies,
+            dict(EI=1.0, lengths=0.05), "masses", np.ones(MAX_MASSES + 1), np.ones(20),
+            f"at most {MAX_MASSES} masses"),
+        row("wecode.beams.fem_beam_frequencies", beams.fem_beam_frequencies,
+            dict(EI=1.0, mass_per_length=1.0, length=1.0), "n_elements", True, 2,
+            "a whole number ≥ 1"),
+        row("wecode.hinge_spring.simulate_flapping", hs.simulate_flapping, flap, "nonlinear",
+            "yes", True, "True or False"),
+        row("wecode.hinge_spring.simulate_flapping", hs.simulate_flapping, flap,
+            "points_per_revolution", 7.5, 8, "a whole number ≥ 1"),
+        row("wecode.hinge_spring.rotating_cantilever_flap_frequencies",
+            hs.rotating_cantilever_flap_frequencies,
+            dict(EI=1.0, mass_per_length=1.0, length=1.0, rotor_speed=1.0), "n_terms", 13, 12,
+            "a whole number in [2, 12]"),
+        row("wecode.vawt.tube_azimuths", vawt.tube_azimuths, {}, "n_tubes", "36", 36,
+            "a whole number ≥ 2"),
+    ]

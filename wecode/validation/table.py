@@ -6,7 +6,8 @@ import re
 
 from ._case import run_all
 
-__all__ = ["validation_frame", "validation_markdown", "kind_counts", "limits_markdown", "book_equation_labels"]
+__all__ = ["validation_frame", "validation_markdown", "kind_counts", "limits_markdown",
+           "bad_input_markdown", "book_equation_labels"]
 
 _CHAPTER_OF = {"3": "Chapter 3: Aerodynamics of wind turbines",
                "4": "Chapter 4: Mechanics and dynamics"}
@@ -113,4 +114,16 @@ def limits_markdown(limits=None) -> str:
     for lim in limits:
         lines.append(f"| {_cell(lim.model)} | {_cell(lim.limit)} | **{lim.action}**: "
                      f"{_cell(lim.behaviour)} | {{ref}}`{lim.section} <{lim.label}>` |")
+    return "\n".join(lines) + "\n"
+
+
+def bad_input_markdown(rows=None) -> str:
+    """The bad-input table as MyST Markdown: each bad call, the allowed range, and the message
+    of the ``ValueError`` it raises (computed by calling it)."""
+    from .limits import bad_inputs
+    rows = bad_inputs() if rows is None else rows
+    lines = ["| Bad call | Allowed | `ValueError` message |", "|---|---|---|"]
+    for row in rows:
+        lines.append(f"| `{_cell(row.call_text())}` | {_cell(row.allowed)} "
+                     f"| {_cell(row.message()) or '**(accepted)**'} |")
     return "\n".join(lines) + "\n"
