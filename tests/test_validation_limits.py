@@ -176,3 +176,51 @@ def test_wilson_row_says_the_fit_includes_wake_rotation(limits_text):
         warnings.simplefilter("ignore", UserWarning)
         many = wecode.hawt.wilson_max_power_coefficient(lam, 1e6, np.inf)
     assert np.all(many > ideal)          # the fit's B -> infinity limit is Betz, not Glauert
+
+
+def test_myklestad_converges_monotonically_up_to_max_masses_and_refuses_more(limits_text):
+    import time
+    row = _row(limits_text, "Myklestad", "Largest station count")
+    conv, exact = L.myklestad_convergence()
+    n_max = wecode.beams.MAX_MASSES
+    assert max(conv) == n_max and len(conv) == 3
+    # the exact value by an independent method: collocation converged in its own resolution,
+    # below the Rayleigh-Ritz upper bound of the hinge-spring module
+    assert exact == pytest.approx(L.rotating_cantilever_chebyshev(50.0, n=40)[0], rel=1e-7)
+    ritz = wecode.hinge_spring.rotating_cantilever_flap_frequencies(1.0, 1.0, 1.0, 50.0,
+                                                                    n_terms=12)[0]
+    assert exact <= ritz < exact * (1 + 1e-4)
+    ns = sorted(conv)
+    errors = [conv[n] - exact for n in ns]
+    assert all(e > 0 for e in errors)                       # from above, every count
+    assert errors[0] > errors[1] > errors[2]                # monotone up to MAX_MASSES
+    # first order in the spacing: halving it halves the error (to 1 %)
+    for e_coarse, e_fine in zip(errors, errors[1:]):
+        assert e_coarse / e_fine == pytest.approx(2.0, rel=0.01)
+    assert errors[-1] / exact < 5e-5                        # "within 4e-5" of the message
+    for n, v in conv.items():
+        assert f"{n} masses {v:.6f}" in row.limit
+    assert f"{exact:.6f}" in row.limit and row.action == "raises"
+    # beyond it: a ValueError naming the count, at once (before: 12,000 stations ran ~7 min)
+    t0 = time.perf_counter()
+    with pytest.raises(ValueError, match=rf"n_masses must be a whole number in \[1, {n_max}\]"):
+        wecode.beams.uniform_beam_stations(1.0, 1.0, 1.0, n_max + 1)
+    with pytest.raises(ValueError, match=f"at most {n_max}"):
+        wecode.beams.myklestad_frequencies(np.ones(n_max + 1), 1.0, 1.0 / (n_max + 1), 50.0)
+    assert time.perf_counter() - t0 < 0.5
+    wecode.beams.uniform_beam_stations(1.0, 1.0, 1.0, n_max)          # just inside
+
+
+def test_myklestad_solves_at_high_tension_where_the_plain_passes_cancelled():
+    # Omega-bar = 100: the plain passes grow like e^55, beyond double precision; the old search
+    # raised MyklestadConvergenceError at every station count.  Now the three modes converge
+    # to the collocation values, first order in the spacing.
+    st = [wecode.beams.uniform_beam_stations(1.0, 1.0, 1.0, n) for n in (200, 400)]
+    w200, w400 = (wecode.beams.myklestad_frequencies(*s, 100.0, 3) for s in st)
+    exact = L.rotating_cantilever_chebyshev(100.0, 3)
+    assert np.all(w200 > w400) and np.all(w400 > exact)
+    np.testing.assert_allclose((w200 - exact) / (w400 - exact), 2.0, rtol=0.05)
+    np.testing.assert_allclose(w400, exact, rtol=2.5e-3)          # mode 3: 2.0e-3
+    modes = wecode.beams.myklestad_modes(*st[1], 100.0, 3)
+    nodes = np.sum(np.diff(np.sign(modes.deflection[:, :-1]), axis=-1) != 0, axis=-1)
+    np.testing.assert_array_equal(nodes, [0, 1, 2])

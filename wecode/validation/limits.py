@@ -114,6 +114,45 @@ def myklestad_station_error(stations=(20, 200)):
     return out
 
 
+def rotating_cantilever_chebyshev(rotor_speed, n_modes=1, n=48):
+    """Flap frequencies of the uniform rotating cantilever (EI = ρ̃ = L = 1, no hub) by
+    Chebyshev collocation, a method independent of Myklestad's lumped masses.
+
+    (EI y″)″ − (F y′)′ = ρ̃ω² y with F = ρ̃Ω²(L² − x²)/2, clamped at x = 0 (y = y′ = 0) and
+    free at x = L (y″ = y‴ = 0), on ``n`` + 1 Chebyshev points; spectrally accurate (about
+    1e-8 relative at n = 48 for Ω up to 100: beyond, rounding in the fourth derivative grows).
+    """
+    import scipy.linalg
+    k = np.arange(n + 1)
+    t = np.cos(np.pi * k / n)
+    c = np.r_[2.0, np.ones(n - 1), 2.0] * (-1.0) ** k
+    d = np.outer(c, 1 / c) / (t[:, None] - t[None, :] + np.eye(n + 1))
+    d -= np.diag(d.sum(axis=1))
+    x, d = (t + 1) / 2, 2 * d                  # x in [0, 1]: index 0 the tip, n the root
+    d2 = d @ d
+    d3, d4 = d2 @ d, d2 @ d2
+    om2 = float(rotor_speed) ** 2
+    a = d4 - (np.diag(om2 * (1 - x**2) / 2) @ d2 + np.diag(-om2 * x) @ d)
+    b = np.eye(n + 1)
+    for i, row in ((n, np.eye(n + 1)[n]), (n - 1, d[n]), (0, d2[0]), (1, d3[0])):
+        a[i], b[i] = row, 0.0
+    lam = scipy.linalg.eigvals(a, b)
+    lam = np.sort(np.real(lam[np.isfinite(lam) & (np.real(lam) > 0)]))
+    return np.sqrt(lam[:n_modes])
+
+
+@functools.lru_cache(maxsize=None)
+def myklestad_convergence(rotor_speed=50.0, stations=None):
+    """Mode 1 of the uniform rotating cantilever by Myklestad's method at station counts up
+    to :data:`wecode.beams.MAX_MASSES` (default MAX/4, MAX/2, MAX), and the exact value by
+    :func:`rotating_cantilever_chebyshev`: ({n: ω₁}, exact)."""
+    import wecode.beams as b
+    stations = stations or tuple(b.MAX_MASSES // k for k in (4, 2, 1))
+    out = {n: float(b.myklestad_frequencies(*b.uniform_beam_stations(1.0, 1.0, 1.0, n),
+                                            rotor_speed, 1)[0]) for n in stations}
+    return out, float(rotating_cantilever_chebyshev(rotor_speed)[0])
+
+
 def hinge_offset_conditioning(omega_nonrotating=50.0, rotor_speed=1.0, offset=0.112,
                               change=1e-4):
     """How far e moves when ω_R changes by ``change`` (relative), at Z giving ``offset``.
@@ -201,6 +240,8 @@ def limits_of_validity() -> list[Limit]:
     simp_err, simp_alpha = _simplified_low_tsr_error()
     shift = flap_frequency_shift()
     myk = myklestad_station_error()
+    conv, conv_exact = myklestad_convergence()
+    from ..beams.myklestad import MAX_MASSES
     w_r, e0, e_up, _ = hinge_offset_conditioning()
     roots = vawt_tube_roots(3.5)
     stall_tsr, alpha_s = vawt_dynamic_stall_tsr()
@@ -313,6 +354,17 @@ def limits_of_validity() -> list[Limit]:
               + "; at rest " + " and ".join(pct(v[2]) for v in myk.values()),
               "returns the lumped model's frequencies; the user chooses the station count "
               "(`n_masses`)", "returns"),
+        Limit("Myklestad's method", "4.3.2.2",
+              f"Largest station count: {MAX_MASSES} masses. Up to it the frequencies "
+              "converge monotonically, first order in the spacing (uniform cantilever at "
+              "Ω√(ρ̃L⁴/EI) = 50, mode 1 against Chebyshev collocation, "
+              f"{conv_exact:.6f}: "
+              + ", ".join(f"{n} masses {v:.6f}" for n, v in conv.items())
+              + "); the two passes are orthonormalised every few stations, so a high "
+              "centrifugal tension (passes growing like e^28 at Ω√(ρ̃L⁴/EI) = 50) does not "
+              "cancel in the frequency determinant",
+              f"raises `ValueError` for more than {MAX_MASSES} masses (`n_masses` of "
+              "`uniform_beam_stations`, or the length of `masses`), at once", "raises"),
         Limit("hinge–spring flap model", "4.4.2",
               "Z = (ω_R² − ω_NR²)/Ω² is ill-conditioned when ω_NR ≫ Ω: at ω_NR = 50 rad/s and "
               f"Ω = 1 rad/s a change of 0.01 % in ω_R ({w_r:.4f} rad/s) moves e from "
