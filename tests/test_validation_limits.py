@@ -224,3 +224,43 @@ def test_myklestad_solves_at_high_tension_where_the_plain_passes_cancelled():
     modes = wecode.beams.myklestad_modes(*st[1], 100.0, 3)
     nodes = np.sum(np.diff(np.sign(modes.deflection[:, :-1]), axis=-1) != 0, axis=-1)
     np.testing.assert_array_equal(nodes, [0, 1, 2])
+
+
+# ------------------------------------------------------------------ BEM: Buhl's branch
+def test_buhl_branch_gives_an_element_more_power_than_the_momentum_optimum(limits_text):
+    row = _row(limits_text, "BEM", "fit to measured thrust")
+    assert row.action == "flags"
+    best = L.buhl_power_above_momentum()
+    cm, am, cb, ab = best[0.99]
+    assert am < 0.4 < ab and cb / cm - 1 > 0.2           # the tip: turbulent-wake state pays
+    assert best[0.95][2] == best[0.95][0]                 # inboard: no gain
+    # the solver itself: a one-element rotor built for the Buhl optimum at r/R = 0.99
+    # (C_l = 1 at α = 10°, chord from C_T = σ'(W/U)²C_l cos φ) lands on it, and its blade
+    # element torque gives the annulus power of the momentum-side formula
+    _, F, ap, phi = (float(v[0]) for v in L.annulus_power(np.array([ab]), 7.0, 0.99))
+    ct = 8 / 9 + (4 * F - 40 / 9) * ab + (50 / 9 - 4 * F) * ab**2
+    sigma = ct * np.sin(phi) ** 2 / ((1 - ab) ** 2 * np.cos(phi))
+    rotor = wecode.hawt.Rotor(1.0, 3, [0.99], [sigma * 2 * np.pi * 0.99 / 3],
+                              [np.degrees(phi) - 10.0], wecode.hawt.LinearAirfoil(0.0, 0.1, 0.0),
+                              dr=[0.01])
+    sol = rotor.solve(7.0, 0.0)
+    assert sol.converged[0] and sol.high_induction[0]
+    assert sol.a[0] == pytest.approx(ab, abs=1e-8) and sol.F[0] == pytest.approx(F, rel=1e-8)
+    be_power = sol.solidity[0] * sol.w[0] ** 2 * sol.c_tangential[0] * sol.local_tsr[0]
+    assert be_power == pytest.approx(cb, rel=1e-8)
+    assert be_power > 1.2 * cm
+    for x, (cm_, am_, cb_, ab_) in best.items():
+        if cb_ > cm_ * (1 + 1e-6):
+            assert f"C_P = {cb_:.3f} at a = {ab_:.2f}" in row.limit
+            assert f"optimum {cm_:.3f} (a = {am_:.2f}), +{pct(cb_ / cm_ - 1)}" in row.limit
+
+
+def test_annulus_momentum_optimum_is_glauerts_where_there_is_no_tip_loss():
+    # many blades (F = 1 to rounding): the optimum annulus is the ideal rotor with wake
+    # rotation, a from lambda_r^2 = (1-a)(4a-1)^2/(1-3a) and a' = (1-3a)/(4a-1)
+    best = L.buhl_power_above_momentum(7.0, 300, (0.4,))[0.4]
+    a = wecode.hawt.ideal_rotor_induction(2.8)
+    ap = (1 - 3 * a) / (4 * a - 1)
+    assert best[1] == pytest.approx(a, abs=2e-6)
+    assert best[0] == pytest.approx(4 * ap * (1 - a) * 2.8**2, rel=1e-9)
+    assert best[2] == best[0]

@@ -153,6 +153,59 @@ def myklestad_convergence(rotor_speed=50.0, stations=None):
     return out, float(rotating_cantilever_chebyshev(rotor_speed)[0])
 
 
+def annulus_power(a, tsr, r_over_R, blades=3, branch="buhl"):
+    """Power coefficient of one annulus with induction ``a`` (no drag), 4Fa′(1 − a)λ_r².
+
+    The blade element without drag makes dQ/(r dT) = tan φ, so a′(1 + a′) = C_T/(4Fλ_r²), with
+    C_T = 4Fa(1 − a) (``branch="momentum"``, every a) or, for a > 0.4, Buhl's
+    8/9 + (4F − 40/9)a + (50/9 − 4F)a² (``"buhl"``, as ``Rotor.solve`` by default); F is
+    Prandtl's tip factor at the angle tan φ = (1 − a)/(λ_r(1 + a′)), solved together.
+    Returns (C_P of the annulus, F, a′, φ [rad]), shaped like ``a``.
+    """
+    a = np.asarray(a, float)
+    x = float(r_over_R)
+    lr = float(tsr) * x
+
+    def state(phi):
+        F = 2 / np.pi * np.arccos(np.exp(-blades / 2 * (1 - x) / (x * np.sin(phi))))
+        ap = (1 - a) / (lr * np.tan(phi)) - 1          # the velocity triangle
+        ct = 4 * F * a * (1 - a)
+        if branch == "buhl":
+            ct = np.where(a <= 0.4, ct, 8 / 9 + (4 * F - 40 / 9) * a + (50 / 9 - 4 * F) * a**2)
+        return F, ap, 4 * F * ap * (1 + ap) * lr**2 - ct
+
+    # the residual is < 0 where a' = 0 (φ = atan((1 − a)/λ_r)) and > 0 as φ → 0: bisect in φ
+    lo, hi = np.full_like(a, 1e-9), np.arctan((1 - a) / lr)
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        up = state(mid)[2] > 0
+        lo, hi = np.where(up, mid, lo), np.where(up, hi, mid)
+    phi = 0.5 * (lo + hi)
+    F, ap, _ = state(phi)
+    return 4 * F * ap * (1 - a) * lr**2, F, ap, phi
+
+
+@functools.lru_cache(maxsize=None)
+def buhl_power_above_momentum(tsr=7.0, blades=3, r_over_R=(0.95, 0.97, 0.99)):
+    """The best annulus on Buhl's branch against the momentum optimum, at each r/R.
+
+    Returns {r/R: (C_P momentum optimum, its a, C_P Buhl optimum, its a)}: the largest of
+    :func:`annulus_power` over a in (0, 0.95], on a grid of 1e-3 refined by a grid of 1e-6
+    around its best point.
+    """
+    a = np.arange(1, 951) * 1e-3
+    out = {}
+    for x in r_over_R:
+        best = []
+        for branch in ("momentum", "buhl"):
+            i = int(np.argmax(annulus_power(a, tsr, x, blades, branch)[0]))
+            fine = np.linspace(a[max(i - 1, 0)], a[min(i + 1, a.size - 1)], 2001)
+            cp = annulus_power(fine, tsr, x, blades, branch)[0]
+            best += [float(cp.max()), float(fine[np.argmax(cp)])]
+        out[x] = tuple(best)
+    return out
+
+
 def hinge_offset_conditioning(omega_nonrotating=50.0, rotor_speed=1.0, offset=0.112,
                               change=1e-4):
     """How far e moves when ω_R changes by ``change`` (relative), at Z giving ``offset``.
@@ -240,6 +293,7 @@ def limits_of_validity() -> list[Limit]:
     simp_err, simp_alpha = _simplified_low_tsr_error()
     shift = flap_frequency_shift()
     myk = myklestad_station_error()
+    buhl = buhl_power_above_momentum()
     conv, conv_exact = myklestad_convergence()
     from ..beams.myklestad import MAX_MASSES
     w_r, e0, e_up, _ = hinge_offset_conditioning()
@@ -263,6 +317,19 @@ def limits_of_validity() -> list[Limit]:
               f"meets momentum theory for every F; `high_induction=\"book\"` is (3.132) as "
               "printed; each such element is flagged in `high_induction`, an element that only "
               "a propeller-brake state solves in `propeller_brake`", "flags"),
+        Limit(bem_model, "3.10",
+              "Buhl's high-thrust relation is a fit to measured thrust, not a momentum "
+              "balance: with it an element can give more power than momentum theory allows. "
+              "Best annulus, λ = 7, B = 3, no drag: "
+              + "; ".join((f"r/R = {x:g}: C_P = {cb:.3f} at a = {ab:.2f} against the "
+                           f"momentum optimum {cm:.3f} (a = {am:.2f}), +{pct(cb / cm - 1)}")
+                          if cb > cm * (1 + 1e-6) else
+                          f"r/R = {x:g}: no gain (the optimum has a = {am:.2f} ≤ 0.4)"
+                          for x, (cm, am, cb, ab) in buhl.items())
+              + ". A blade optimiser that maximises this BEM's power drives its tip elements "
+              "into the turbulent-wake state (a > 0.4) for power that is not there",
+              "returns the element's power and flags it in `high_induction`; a design should "
+              "keep `high_induction` False at its design point", "flags"),
         Limit(bem_model, "3.10",
               "Several roots of the residual in φ (stall, heavy loading), one of them the "
               "spurious momentum root near a ≈ 1",
