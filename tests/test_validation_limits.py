@@ -264,3 +264,54 @@ def test_annulus_momentum_optimum_is_glauerts_where_there_is_no_tip_loss():
     assert best[1] == pytest.approx(a, abs=2e-6)
     assert best[0] == pytest.approx(4 * ap * (1 - a) * 2.8**2, rel=1e-9)
     assert best[2] == best[0]
+
+
+# ------------------------------------------------------------------ the Wilson row (issue 27)
+def test_wilson_row_is_a_comparison_of_two_models_with_a_computed_tolerance():
+    import wecode.validation as validation
+    from wecode.validation import hawt as vh
+    case = validation.run_case("wilson-optimum-bem")
+    assert case.kind == "self-consistency" and "not a reference" in case.reference
+    assert "not known" in case.reference
+    t = vh.wilson_fit_against_prandtl_optima()
+    gap = np.max(np.abs(t["fit"] / t["optimum_3_122"] - 1))
+    assert 0.045 < gap <= case.tolerance < gap + 0.005      # the gap, rounded up to 0.5 %
+    assert case.passed and case.value < case.tolerance
+    assert validation.run_case("prandtl-optimum-bound").passed
+
+
+def test_the_prandtl_optimum_is_glauerts_ideal_rotor_when_f_is_one():
+    # F = 1: the per-annulus optimum is the ideal rotor with wake rotation, which wecode.hawt
+    # integrates by its own quadrature of a closed form; many blades approach it
+    for lam in (2.0, 7.0):
+        ideal = wecode.hawt.ideal_max_power_coefficient(lam)
+        assert L.optimum_rotor_power(lam, 3, "none") == pytest.approx(ideal, rel=1e-6)
+        assert L.optimum_rotor_power(lam, 3) < L.optimum_rotor_power(lam, 300) < ideal
+
+
+def test_no_prandtl_optimum_reproduces_the_fit_to_half_a_percent_below_lambda_15():
+    from wecode.validation import hawt as vh
+    t = vh.wilson_fit_against_prandtl_optima()
+    lam = t["tsr"]
+    for key in ("optimum_3_122", "optimum_no_r"):
+        dev = np.abs(t["fit"] / t[key] - 1)
+        assert np.all(dev[lam < 15] > 0.005), (key, dev)
+    # the audit's figure: the per-annulus optimum with F is 4.9 % below the fit at λ = 4
+    assert t["fit"][0] / t["optimum_3_122"][0] - 1 == pytest.approx(0.049, abs=5e-4)
+    # and at λ = 15 the (3.122) optimum does come within 0.5 %: "below 15" is the edge
+    assert abs(t["fit"][lam == 15] / t["optimum_3_122"][lam == 15] - 1) < 0.005
+    closest, at = vh.wilson_closest_prandtl_optimum()
+    assert 0.005 < closest < 0.011 and at == 10.0
+    # the older form of F (no r/R) is the book's F at r = R ... and smaller inboard
+    _, f_no, _, phi = L.annulus_power(np.array([0.3]), 7.0, 0.5, 3, "momentum", "no r/R")
+    assert f_no[0] == pytest.approx(2 / np.pi * np.arccos(np.exp(-1.5 * 0.5 / np.sin(phi[0]))))
+
+
+def test_the_3_112_blade_touches_the_optimum_mid_span_and_beats_it_only_on_buhls_branch():
+    from wecode.validation import hawt as vh
+    per = vh.blade_3_112_against_annulus_optimum()
+    for lam, (momentum, buhl, n_buhl) in per.items():
+        assert -1e-12 < momentum < 1e-8          # at the optimum where F = 1, never above
+        assert n_buhl >= 1 and buhl > 0.1         # the overloaded tip: above it
+    t = vh.wilson_fit_against_prandtl_optima()
+    assert np.all(t["blade_3_112"] > t["optimum_3_122"])

@@ -463,23 +463,109 @@ def wilson_fit_against_optimum_bem(n=100):
     return tsr, np.array(cp), w.wilson_max_power_coefficient(tsr, 3, np.inf)
 
 
+@functools.lru_cache(maxsize=None)
+def wilson_fit_against_prandtl_optima(tsr=(4.0, 7.0, 10.0, 15.0, 20.0)):
+    """The fit (3.145), B = 3, no drag, against optimum rotors with Prandtl's tip loss.
+
+    For each λ: the fit; the true optimum with (3.122), every annulus at its own best a
+    (:func:`wecode.validation.limits.optimum_rotor_power`); the same with the older form of
+    Prandtl's factor without r/R; and the (3.112) blade solved by BEM
+    (:func:`wilson_fit_against_optimum_bem`).  Returns a dict of arrays: ``tsr``, ``fit``,
+    ``optimum_3_122``, ``optimum_no_r``, ``blade_3_112``.
+    """
+    from .limits import optimum_rotor_power
+    w = _hawt()
+    lam = np.asarray(tsr, float)
+    bem_tsr, bem_cp, _ = wilson_fit_against_optimum_bem()
+    blade = np.array([bem_cp[np.flatnonzero(bem_tsr == x)[0]] for x in lam])
+    return dict(tsr=lam, fit=np.asarray(w.wilson_max_power_coefficient(lam, 3, np.inf)),
+                optimum_3_122=np.array([optimum_rotor_power(x, 3, "3.122") for x in lam]),
+                optimum_no_r=np.array([optimum_rotor_power(x, 3, "no r/R") for x in lam]),
+                blade_3_112=blade)
+
+
+def wilson_closest_prandtl_optimum(below=15.0):
+    """max over λ < ``below`` of the smallest |fit/optimum − 1| of the two Prandtl forms."""
+    t = wilson_fit_against_prandtl_optima()
+    dev = np.minimum(np.abs(t["fit"] / t["optimum_3_122"] - 1),
+                     np.abs(t["fit"] / t["optimum_no_r"] - 1))
+    sel = t["tsr"] < below
+    return float(dev[sel].min()), float(t["tsr"][sel][np.argmin(dev[sel])])
+
+
 @validation_case("wilson-optimum-bem")
 def wilson_fit_against_bem() -> ValidationCase:
     tsr, bem_cp, fit = wilson_fit_against_optimum_bem()
     rel = fit / bem_cp - 1
     err = float(np.max(np.abs(rel)))
-    tol = 0.05
+    t = wilson_fit_against_prandtl_optima()
+    model_gap = float(np.max(np.abs(t["fit"] / t["optimum_3_122"] - 1)))
+    # the tolerance is the computed gap between the fit and the Prandtl optimum, rounded up
+    # to 0.5 %: two models that differ by that much cannot be asked to agree better
+    tol = float(np.ceil(model_gap / 0.005) * 0.005)
+    closest, at = wilson_closest_prandtl_optimum()
     shown = ", ".join(f"{x:+.1%}".replace("%", " %") + f" (λ = {lam:g})"
                       for lam, x in zip(tsr, rel))
     return ValidationCase(
         "wilson-optimum-bem", "Wilson et al. fit of C_P,max", ("3.145",),
-        "the optimum rotors of Wilson, Lissaman and Walker (1976), which the fit reproduces to "
-        "0.5 %, recomputed here by BEM with a′ and Prandtl's tip loss (3.122)",
-        "independent reference", "C_P,max, B = 3, no drag", err, tol,
+        "wecode's own BEM of the optimum blade (3.112) with a′ and Prandtl's tip loss "
+        "(3.122): a comparison of two models, not a reference. The tip-loss model of "
+        "Wilson, Lissaman and Walker's (1976) optimisation is not known: no Prandtl optimum "
+        f"computed here reproduces the fit to 0.5 % below λ = 15 (closest {pct(closest)}, at "
+        f"λ = {at:g}; see Section 3.12)",
+        "self-consistency", "C_P,max, B = 3, no drag", err, tol,
         f"fit/BEM − 1 = {shown}", f"|fit/BEM − 1| ≤ {pct(tol)}",
         f"optimum blades (3.112) of 100 elements for λ = {tsr.min():g}-{tsr.max():g}, B = 3, "
-        "C_d = 0, solved at the design point", "3.12", source_type="published table",
-        tolerance_reason="the fit's 0.5 % is against Wilson et al.'s own optimisation, whose "
-                         "tip-loss model is not Prandtl's form (3.122) of this BEM; the two "
-                         "tip-loss models differ by about 4 % at λ = 4 (B = 3) and agree to "
-                         "0.1-0.8 % for λ ≥ 10. Not reproduced to 0.5 % here (see the limits table)")
+        "C_d = 0, solved at the design point", "3.12",
+        source_type="two models: the fit (3.145) and BEM",
+        tolerance_reason="the computed gap between the fit and the true per-annulus optimum "
+                         f"with Prandtl's (3.122), up to {pct(model_gap)} (λ = 4), rounded up "
+                         "to 0.5 %: it catches a slip in either model larger than the models' "
+                         "own difference, not a wrong model")
+
+
+@functools.lru_cache(maxsize=None)
+def blade_3_112_against_annulus_optimum(tsr=(4.0, 7.0, 10.0, 15.0, 20.0), n=100):
+    """Each element of the (3.112) blade by BEM against the best annulus at its radius.
+
+    Returns {λ: (largest element/best − 1 on the momentum branch, largest on Buhl's branch
+    (NaN if none), number of elements on Buhl's branch)}; no drag, B = 3, Prandtl's (3.122).
+    """
+    from .limits import best_annulus_power
+    w = _hawt()
+    foil = w.LinearAirfoil(0.0, 0.1, 0.0)
+    r = w.element_midpoints(1.0, n)
+    out = {}
+    for lam in tsr:
+        blade = w.optimum_blade(lam, blades=3, radius=1.0, r=r, cl_design=1.0,
+                                alpha_design_deg=10.0)
+        sol = w.Rotor(1.0, 3, r, blade.chord, blade.twist_deg, foil).solve(lam, blade.pitch_deg)
+        element = sol.solidity * sol.w**2 * sol.c_tangential * sol.local_tsr
+        ratio = element / best_annulus_power(lam, r) - 1
+        hi = sol.high_induction
+        out[float(lam)] = (float(ratio[~hi].max()),
+                           float(ratio[hi].max()) if hi.any() else float("nan"), int(hi.sum()))
+    return out
+
+
+@validation_case("prandtl-optimum-bound")
+def prandtl_optimum_bounds_the_blade() -> ValidationCase:
+    per = blade_3_112_against_annulus_optimum()
+    err = max(v[0] for v in per.values())
+    tol = 1e-8
+    worst = max(per, key=lambda k: np.nan_to_num(per[k][1], nan=-1.0))
+    return ValidationCase(
+        "prandtl-optimum-bound", "optimum rotor with tip loss, BEM", ("3.112", "3.122"),
+        "the best annulus with the same momentum equations and tip loss (3.122), at each "
+        "element's radius (bisection in φ, a to 2.5 × 10⁻⁵): an upper bound for any blade",
+        "self-consistency", "annulus C_P = 4Fa′(1 − a)λ_r² of every element", max(err, 0.0),
+        tol, f"element/best − 1 ≤ {sci(err, 1)} on the momentum branch; the "
+        f"{per[worst][2]} tip elements on Buhl's branch at λ = {worst:g} exceed it by up to "
+        f"{pct(per[worst][1])} (see the limits table)",
+        f"element/best − 1 ≤ {sci(tol, 1)}",
+        f"the (3.112) blade of 100 elements, B = 3, C_d = 0, λ = "
+        f"{min(per):g}-{max(per):g} at its design point, bracketed BEM", "3.12",
+        source_type="per-annulus optimisation",
+        tolerance_reason="no element on the momentum branch can beat the best annulus of "
+                         "the same equations; 10⁻⁸ covers the optimum's grid in a "
+                         "(2.5 × 10⁻⁵, where C_P is flat to about 10⁻⁹)")

@@ -153,21 +153,26 @@ def myklestad_convergence(rotor_speed=50.0, stations=None):
     return out, float(rotating_cantilever_chebyshev(rotor_speed)[0])
 
 
-def annulus_power(a, tsr, r_over_R, blades=3, branch="buhl"):
+def annulus_power(a, tsr, r_over_R, blades=3, branch="buhl", tip_loss="3.122"):
     """Power coefficient of one annulus with induction ``a`` (no drag), 4Fa′(1 − a)λ_r².
 
     The blade element without drag makes dQ/(r dT) = tan φ, so a′(1 + a′) = C_T/(4Fλ_r²), with
     C_T = 4Fa(1 − a) (``branch="momentum"``, every a) or, for a > 0.4, Buhl's
     8/9 + (4F − 40/9)a + (50/9 − 4F)a² (``"buhl"``, as ``Rotor.solve`` by default); F is
-    Prandtl's tip factor at the angle tan φ = (1 − a)/(λ_r(1 + a′)), solved together.
-    Returns (C_P of the annulus, F, a′, φ [rad]), shaped like ``a``.
+    Prandtl's tip factor at the angle tan φ = (1 − a)/(λ_r(1 + a′)), solved together (by
+    bisection in φ).  ``tip_loss``: ``"3.122"``, F = (2/π) cos⁻¹ exp(−(B/2)(1 − r/R)/((r/R)
+    sin φ)) as in the book and ``Rotor.solve``; ``"no r/R"``, the same without the r/R in the
+    denominator (an older form of Prandtl's factor); ``"none"``, F = 1.  ``a`` and
+    ``r_over_R`` broadcast.
+    Returns (C_P of the annulus, F, a′, φ [rad]).
     """
-    a = np.asarray(a, float)
-    x = float(r_over_R)
+    a, x = np.broadcast_arrays(np.asarray(a, float), np.asarray(r_over_R, float))
     lr = float(tsr) * x
+    denom = x if tip_loss == "3.122" else 1.0
 
     def state(phi):
-        F = 2 / np.pi * np.arccos(np.exp(-blades / 2 * (1 - x) / (x * np.sin(phi))))
+        F = (np.ones_like(phi) if tip_loss == "none" else
+             2 / np.pi * np.arccos(np.exp(-blades / 2 * (1 - x) / (denom * np.sin(phi)))))
         ap = (1 - a) / (lr * np.tan(phi)) - 1          # the velocity triangle
         ct = 4 * F * a * (1 - a)
         if branch == "buhl":
@@ -175,14 +180,34 @@ def annulus_power(a, tsr, r_over_R, blades=3, branch="buhl"):
         return F, ap, 4 * F * ap * (1 + ap) * lr**2 - ct
 
     # the residual is < 0 where a' = 0 (φ = atan((1 − a)/λ_r)) and > 0 as φ → 0: bisect in φ
-    lo, hi = np.full_like(a, 1e-9), np.arctan((1 - a) / lr)
-    for _ in range(60):
+    lo, hi = np.full(a.shape, 1e-9), np.arctan((1 - a) / lr)
+    for _ in range(48):                                # φ to 2e-15 rad
         mid = 0.5 * (lo + hi)
         up = state(mid)[2] > 0
         lo, hi = np.where(up, mid, lo), np.where(up, hi, mid)
     phi = 0.5 * (lo + hi)
     F, ap, _ = state(phi)
     return 4 * F * ap * (1 - a) * lr**2, F, ap, phi
+
+
+def optimum_rotor_power(tsr, blades=3, tip_loss="3.122", n=80):
+    """C_P of the optimum rotor with wake rotation and Prandtl's tip loss, no drag: every
+    annulus at its own best a (momentum branch), C_P = ∫₀¹ max_a C_P,annulus 2(r/R) d(r/R)
+    by Gauss-Legendre on ``n`` radii; a found on a grid of 2.5e-3 in [0.2, 0.45] refined to
+    2.5e-5 (C_P to about 1e-9).  The blade that gives it is not the (3.112) blade, designed without tip loss."""
+    xg, wg = np.polynomial.legendre.leggauss(n)
+    x, w = (xg + 1) / 2, wg / 2
+    return float(np.sum(best_annulus_power(tsr, x, blades, tip_loss) * 2 * x * w))
+
+
+def best_annulus_power(tsr, r_over_R, blades=3, tip_loss="3.122"):
+    """The largest :func:`annulus_power` on the momentum branch at each r/R (no drag)."""
+    x = np.atleast_1d(np.asarray(r_over_R, float))[None, :]
+    a = np.linspace(0.2, 0.45, 101)[:, None]
+    cp = annulus_power(a, tsr, x, blades, "momentum", tip_loss)[0]
+    i = np.argmax(cp, axis=0)
+    fine = a[np.maximum(i - 1, 0), 0] + np.linspace(0.0, 5e-3, 201)[:, None]
+    return annulus_power(fine, tsr, x, blades, "momentum", tip_loss)[0].max(axis=0)
 
 
 @functools.lru_cache(maxsize=None)
@@ -300,8 +325,12 @@ def limits_of_validity() -> list[Limit]:
     roots = vawt_tube_roots(3.5)
     stall_tsr, alpha_s = vawt_dynamic_stall_tsr()
     ct_opt, arm_opt, ct_over = ideal_rotor_against_optimum_bem()
-    from .hawt import wilson_fit_against_optimum_bem
+    from .hawt import (wilson_closest_prandtl_optimum, wilson_fit_against_optimum_bem,
+                       wilson_fit_against_prandtl_optima)
     w_tsr, w_bem, w_fit = wilson_fit_against_optimum_bem()
+    w_opt = wilson_fit_against_prandtl_optima()
+    w_gap = w_opt["fit"] / w_opt["optimum_3_122"] - 1
+    w_close, w_close_at = wilson_closest_prandtl_optimum()
     w_dev = np.abs(w_fit / w_bem - 1)
     n_single = int((~sandia_comparison_converged("single")).sum())
     n_multi = int((~sandia_comparison_converged("multiple")).sum())
@@ -354,9 +383,12 @@ def limits_of_validity() -> list[Limit]:
         Limit("Wilson et al. fit (3.145)", "3.12",
               f"Fitted for {lo:g} ≤ λ ≤ {hi:g}, C_l/C_d ≥ {WILSON_VALIDITY['lift_to_drag'][0]:g}, "
               f"B = {bmin:g}-{bmax:g}. It is a fit to optimum rotors with wake rotation (a′) and "
-              "tip loss; against wecode's optimum-rotor BEM with Prandtl's tip loss it differs "
-              f"by {pct(w_dev.max())} at λ = {w_tsr[np.argmax(w_dev)]:g} and by "
-              f"{pct(w_dev[w_tsr >= 10].max())} or less for λ ≥ 10 (a different tip-loss model)",
+              "tip loss, whose tip-loss model is not known: against the true optimum with "
+              f"Prandtl's (3.122) it is {pct(w_gap[0], 2)} high at λ = {w_opt['tsr'][0]:g}, and "
+              "no Prandtl optimum computed here reproduces it to 0.5 % below λ = 15 (closest "
+              f"{pct(w_close)} at λ = {w_close_at:g}); against wecode's BEM of the (3.112) "
+              f"blade it differs by {pct(w_dev.max())} at λ = {w_tsr[np.argmax(w_dev)]:g} and "
+              f"by {pct(w_dev[w_tsr >= 10].max())} or less for λ ≥ 10",
               "warns (`UserWarning`) outside the fitted range and still returns the value",
               "warns"),
         Limit("VAWT stream tube models", "3.14",
