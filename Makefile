@@ -29,7 +29,7 @@ XDIST = $(if $(filter 0,$(TEST_JOBS)),,-n $(TEST_JOBS) --dist loadscope)
 export PYTHONPATH := $(CURDIR)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: all book test install unit notebooks chromium benchmarks pages clean refresh-notebooks \
+.PHONY: all book test install lint unit notebooks chromium benchmarks pages clean refresh-notebooks \
 	test-min test-wheel wheel student-notebooks lab pdf student-book npm
 
 all: test
@@ -99,6 +99,10 @@ chromium:
 unit: install
 	$(PY) -m pytest -q $(XDIST) tests
 
+# ruff (pyflakes and pycodestyle's errors; configured in pyproject.toml), part of `make test`.
+lint: install
+	$(VENV)/bin/ruff check --quiet .
+
 notebooks: install
 	$(PY) -m pytest -q $(XDIST) --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
 
@@ -108,7 +112,7 @@ notebooks: install
 # the book build and then the other tests leave idle.  Their report follows the others'.
 NOTEBOOK_TESTS := tests/test_student_notebooks.py --nbval --nbval-sanitize-with \
 	notebooks/sanitize.cfg notebooks
-test: install $(if $(filter no,$(INSTALL)),,$(WHEEL_STAMP)) chromium
+test: install lint $(if $(filter no,$(INSTALL)),,$(WHEEL_STAMP)) chromium
 	@mkdir -p _build && rm -f _build/notebook-tests.log; \
 	echo "nice -n 19 $(PY) -m pytest -q $(NOTEBOOK_TESTS) $(PYTEST_ARGS) (report below)"; \
 	( nice -n 19 $(PY) -m pytest -q -p no:cacheprovider $(NOTEBOOK_TESTS) $(PYTEST_ARGS) \

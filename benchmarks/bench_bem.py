@@ -18,7 +18,6 @@ import time
 
 import numpy as np
 
-import wecode
 from wecode.hawt._bem_kernel import phi_grid as _phi_grid
 from wecode.hawt.figures import example_design
 

@@ -7,7 +7,6 @@ that implements an equation links the equation on its chapter page, and the chap
 """
 from __future__ import annotations
 
-import inspect
 import os
 import pathlib
 import re

@@ -15,7 +15,6 @@ import ast
 import inspect
 import pathlib
 
-import pytest
 
 import wecode
 

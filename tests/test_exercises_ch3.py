@@ -255,8 +255,8 @@ def test_ex_3_14_3_solidity():
 
 # --- The pages themselves -------------------------------------------------------------------
 
-import pathlib
-import re
+import pathlib  # noqa: E402
+import re  # noqa: E402
 
 CH3_PAGES = sorted((pathlib.Path(__file__).resolve().parents[1] / "book").glob(
     "[hv]awt/3_1*.md"))

@@ -123,7 +123,7 @@ def test_converged_elements_satisfy_momentum_and_blade_element_relations(s809_ro
     ok = sol.converged & ~sol.high_induction & (sol.phi_deg > 0) & (sol.phi_deg < 90)
     assert ok.sum() > 0.7 * ok.size
     phi = np.radians(sol.phi_deg)
-    s, c = np.sin(phi), np.cos(phi)
+    s = np.sin(phi)
     # thrust with C_l only (drag not in the book's induction)
     ct_be = wecode.hawt.local_thrust_coefficient(sol.solidity, sol.a, phi, sol.cl, 0.0)
     np.testing.assert_allclose(ct_be[ok], (4 * sol.a * sol.F * (1 - sol.a))[ok], rtol=1e-8,
@@ -425,12 +425,10 @@ def test_loads_are_dimensional_cp():
     np.testing.assert_allclose(out.cp, rotor.cp(omega * 5 / U, tip, formula="torque"),
                                rtol=1e-12)
     assert np.all(out.thrust > 0) and out.converged.all()
-    # the deprecated spellings still work, and warn
-    with pytest.deprecated_call():
-        old = rotor.loads(U, 100.0, tip, rho=1.2)
-    with pytest.deprecated_call():
-        drag = rotor.operating_point(U, 100.0, tip, rho=1.2, induction_drag=True)
-    np.testing.assert_allclose(old["torque"], drag.torque, rtol=1e-12)
+    # the spellings of before the first release are gone (no deprecation layer)
+    assert not hasattr(rotor, "loads")
+    with pytest.raises(TypeError, match="rho"):
+        rotor.operating_point(U, 100.0, tip, rho=1.2)
 
 
 def test_shapes_scalar_and_arrays(s809_rotor):
@@ -570,13 +568,12 @@ def test_results_are_frozen_and_scalars_are_floats(s809_rotor):
         assert name in vars(wecode.hawt.Rotor)
 
 
-def test_deprecated_names_warn_and_agree(s809_rotor):
-    rotor, tip = s809_rotor
-    with pytest.deprecated_call():
-        q = wecode.hawt.rotor_torque(rotor, 8.0, 100.0, tip)
-    assert q == pytest.approx(rotor.torque(8.0, 100.0, tip))
-    with pytest.deprecated_call():
-        assert wecode.hawt.relative_wind_angle(5.0, 2.0, 1.0) == wecode.hawt.relative_wind_angle_deg(5.0, 2.0, 1.0)
-    with pytest.deprecated_call():
-        assert wecode.hawt.angle_of_attack(8.0, 2.0, 1.0) == wecode.hawt.angle_of_attack_deg(8.0, 2.0, 1.0)
-    assert "relative_wind_angle" not in wecode.__all__ and "angle_of_attack" not in wecode.hawt.__all__
+def test_names_of_before_the_first_release_are_gone(s809_rotor):
+    rotor, _ = s809_rotor
+    for old in ("rotor_torque", "rotor_power", "rotor_operating_points", "relative_wind_angle",
+                "angle_of_attack"):
+        assert not hasattr(wecode.hawt, old), old
+    for old in ("cn", "cp_torque", "ct_rotor", "method"):
+        assert not hasattr(wecode.hawt.BEMSolution, old), old
+    with pytest.raises(TypeError, match="high_induction"):
+        rotor.solve(7.0, 0.0, high_induction="buhl")

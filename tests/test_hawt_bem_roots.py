@@ -8,7 +8,6 @@ against the bracketed root for several relaxations; bad input; the propeller-bra
 and tests for the physics slips that no test caught (thrust, blocks, joined tables, the
 no-root placeholder, Viterna's α).
 """
-import warnings
 
 import numpy as np
 import pytest

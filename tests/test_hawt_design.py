@@ -146,30 +146,22 @@ def test_bad_design_input(kwargs, name):
         wecode.hawt.optimum_blade(**args)
 
 
-def test_optimum_blade_old_positional_form_warns_and_agrees():
-    """Issue 20: after tsr the arguments are keyword-only (Rotor takes radius, blades); the
-    previous positional order works for one release, with a DeprecationWarning."""
+def test_optimum_blade_takes_keywords_after_tsr():
+    """Issue 20: after tsr the arguments are keyword-only (Rotor takes radius, blades)."""
     r = wecode.hawt.element_midpoints(5.0, 8, 0.5)
     new = wecode.hawt.optimum_blade(7.0, blades=3, radius=5.0, r=r, cl_design=1.0,
                                     alpha_design_deg=6.0)
-    with pytest.warns(DeprecationWarning, match="keyword"):
-        old = wecode.hawt.optimum_blade(7.0, 3, 5.0, r, 1.0, 6.0)
-    np.testing.assert_array_equal(old.chord, new.chord)
-    assert old.pitch_deg == new.pitch_deg
-    with pytest.warns(DeprecationWarning, match="pitch_deg"):
-        assert new.tip_pitch_deg == new.pitch_deg
+    assert not hasattr(new, "tip_pitch_deg")
+    with pytest.raises(TypeError):
+        wecode.hawt.optimum_blade(7.0, 3, 5.0, r, 1.0, 6.0)
     with pytest.raises(TypeError, match="radius"):
         wecode.hawt.optimum_blade(7.0, blades=3, r=r, cl_design=1.0, alpha_design_deg=6.0)
-    with pytest.raises(TypeError, match="blades"), pytest.warns(DeprecationWarning):
-        wecode.hawt.optimum_blade(7.0, 3, blades=3, radius=5.0, r=r, cl_design=1.0,
-                                  alpha_design_deg=6.0)
 
 
-def test_twist_from_section_pitch_old_keyword_warns():
+def test_twist_from_section_pitch_takes_pitch_deg():
     np.testing.assert_allclose(wecode.hawt.twist_from_section_pitch_deg([5.0, 3.0],
                                                                         pitch_deg=2.0), [3.0, 1.0])
-    with pytest.warns(DeprecationWarning, match="pitch_deg"):
-        old = wecode.hawt.twist_from_section_pitch_deg([5.0, 3.0], tip_pitch_deg=2.0)
-    np.testing.assert_allclose(old, [3.0, 1.0])
+    with pytest.raises(TypeError, match="tip_pitch_deg"):
+        wecode.hawt.twist_from_section_pitch_deg([5.0, 3.0], tip_pitch_deg=2.0)
     with pytest.raises(TypeError, match="pitch"):
         wecode.hawt.twist_from_section_pitch_deg([5.0, 3.0], tip_pitch=2.0)

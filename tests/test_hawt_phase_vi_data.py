@@ -108,15 +108,10 @@ def test_unsteady_time_scales():
         wecode.hawt.unsteady_time_scales(1.0, 0.5, -1.0, radius=5.0, wind_speed=5.0)
     with pytest.raises(ValueError, match="radius"):
         wecode.hawt.unsteady_time_scales(1.0, 0.5, 71.9, radius=0.0, wind_speed=5.0)
-    # the previous form (diameter by position or keyword) warns and gives the same times
-    with pytest.warns(DeprecationWarning, match="radius"):
-        old = wecode.hawt.unsteady_time_scales(b["r_m"], b["chord_m"], 71.9,
-                                               2 * f["tip_radius_m"], [7.0, 25.0])
-    np.testing.assert_allclose(old[1], ti)
-    with pytest.warns(DeprecationWarning):
-        old = wecode.hawt.unsteady_time_scales(b["r_m"], b["chord_m"], 71.9,
-                                               diameter=2 * f["tip_radius_m"], wind_speed=7.0)
-    np.testing.assert_allclose(old[1], ti[0])
+    # radius and wind speed by keyword only: a diameter by position is refused
+    with pytest.raises(TypeError):
+        wecode.hawt.unsteady_time_scales(b["r_m"], b["chord_m"], 71.9,
+                                         2 * f["tip_radius_m"], [7.0, 25.0])
 
 
 def test_missing_data_file_is_named():

@@ -15,16 +15,9 @@ from __future__ import annotations
 import ast
 import pathlib
 
-import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PACKAGE = ROOT / "wecode"
-
-#: Cycles known and owned by another branch, to be removed there: a frozenset of the modules of
-#: each strongly connected component, with the branch that owns it.  Empty when none is left.
-KNOWN_CYCLES: dict[frozenset, str] = {
-}
-
 
 def module_names() -> dict[str, pathlib.Path]:
     """Dotted name -> path of every module of wecode/."""
@@ -131,12 +124,4 @@ def test_the_graph_sees_function_level_and_relative_imports(tmp_path):
 
 def test_no_import_cycle():
     found = cycles(import_graph())
-    unknown = [sorted(c) for c in found if c not in KNOWN_CYCLES]
-    assert not unknown, f"import cycles in wecode/: {unknown}"
-
-
-@pytest.mark.parametrize("cycle", list(KNOWN_CYCLES), ids=lambda c: KNOWN_CYCLES[c])
-def test_known_cycles_are_still_there(cycle):
-    # a known exception is allowed, not required: once its branch removes it, this says so
-    if cycle not in cycles(import_graph()):
-        pytest.skip(f"{sorted(cycle)} is gone: remove it from KNOWN_CYCLES")
+    assert not found, f"import cycles in wecode/: {[sorted(c) for c in found]}"

@@ -22,7 +22,6 @@ import itertools
 import pathlib
 import re
 
-import wecode
 from wecode._topics import TOPICS
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent

@@ -5,14 +5,12 @@ from __future__ import annotations
 
 import importlib
 import json
-import re
 import subprocess
 import sys
 
 import pytest
 
 import wecode
-from wecode._moved import MOVED
 from wecode._topics import TOPICS
 
 #: The whole top level: what every topic shares, and the topic modules themselves.
@@ -56,23 +54,13 @@ def test_import_wecode_loads_no_topic():
     assert not [m for m in loaded if m.split(".")[1] in TOPICS + ("figures", "derivations")]
 
 
-@pytest.mark.parametrize("old", sorted(MOVED))
-def test_old_name_warns_and_names_the_new_spelling(old):
-    new = MOVED[old]
-    with pytest.warns(DeprecationWarning, match=re.escape(f"use wecode.{new}")):
-        obj = getattr(wecode, old)
-    assert obj is _resolve(new)
+@pytest.mark.parametrize("old", ["Rotor", "myklestad_frequencies", "rotor_torque",
+                                 "wilson_max_power_coefficient", "simulate_flapping"])
+def test_topic_names_are_not_top_level(old):
+    """The topic modules are the API: wecode.<topic name> of before 0.1.0 is gone."""
+    with pytest.raises(AttributeError, match=old):
+        getattr(wecode, old)
     assert old not in wecode.__all__
-
-
-def test_the_old_names_are_the_released_ones():
-    # 188 names in wecode.__all__ of 0.1.0 and 6 deprecated aliases: 22 stay, 172 moved
-    assert len(MOVED) == 172
-    assert not set(MOVED) & EXPECTED
-    assert MOVED["Rotor"] == "hawt.Rotor"
-    assert MOVED["myklestad_frequencies"] == "beams.myklestad_frequencies"
-    # one meaning: wecode.rotor_torque was the loads topic's alias of torque_from_coefficient
-    assert MOVED["rotor_torque"] == "loads.torque_from_coefficient"
 
 
 def test_unknown_names_still_raise_attribute_error():

@@ -96,24 +96,19 @@ def test_the_no_solution_error_has_one_base():
     assert not issubclass(vawt.NoMomentumSolutionError, ValueError)
 
 
-# ------------------------------------------------------------------ deprecated spellings
-@pytest.mark.parametrize("call, old, new", [
-    (lambda kw: vawt.mass_flow_per_height(2.0, 8.0, 0.2, **kw), "density", "air_density"),
+# ------------------------------------------------------------------ no old spellings
+@pytest.mark.parametrize("call, old", [
+    (lambda kw: vawt.mass_flow_per_height(2.0, 8.0, 0.2, **kw), "density"),
     (lambda kw: vawt.straight_blade_power(10.0, 2.0, 5.0, 3, 0.2, 8.0, 0.2,
                                           vawt.SymmetricLinearAirfoil(6.0, 0.01), **kw),
-     "density", "air_density"),
-    (lambda kw: vawt.streamtube_blade_force(0.3, 0.1, 8.0, 3.0, 0.2, 3, 0.2,
-                                            vawt.SymmetricLinearAirfoil(6.0, 0.01), **kw),
-     "density", "air_density"),
+     "density"),
+    (lambda kw: vawt.symmetric_lift_coefficient(0.1, **kw), "cl_alpha"),
+    (lambda kw: vawt.closed_form_optimum(0.1, **kw), "cl_alpha"),
+    (lambda kw: vawt.SymmetricLinearAirfoil(6.0, 0.01, **kw), "stall_deg"),
 ])
-def test_the_old_density_keyword_warns_and_agrees(call, old, new):
-    with pytest.warns(DeprecationWarning, match=new):
-        was = call({old: 1.1})
-    assert was == pytest.approx(call({new: 1.1}), rel=1e-15)
-    with pytest.raises(TypeError, match="both"):
-        call({old: 1.1, new: 1.2})
-    with pytest.raises(TypeError, match="unexpected keyword argument 'rho'"):
-        call({"rho": 1.1})
+def test_the_spellings_of_before_the_first_release_are_refused(call, old):
+    with pytest.raises(TypeError, match=f"unexpected keyword argument '{old}'"):
+        call({old: 1.1})
 
 
 @pytest.mark.parametrize("name, args", [
@@ -123,41 +118,24 @@ def test_the_old_density_keyword_warns_and_agrees(call, old, new):
     ("high_tsr_induction", (5.0, 0.1)),
     ("closed_form_optimum", (0.1,)),
 ])
-def test_the_old_lift_slope_keyword_warns_and_agrees(name, args):
+def test_the_lift_slope_is_required(name, args):
     f = getattr(vawt, name)
-    with pytest.warns(DeprecationWarning, match="cl_alpha_per_rad"):
-        was = f(*args, cl_alpha=5.8)
-    assert was == f(*args, cl_alpha_per_rad=5.8) == f(*args, 5.8)
-    with pytest.raises(TypeError, match="missing required argument 'cl_alpha_per_rad'"):
+    assert f(*args, cl_alpha_per_rad=5.8) == f(*args, 5.8)
+    with pytest.raises(TypeError, match="cl_alpha_per_rad"):
         f(*args)
 
 
-def test_the_old_argument_order_of_3_173_warns_and_agrees():
+def test_3_173_takes_tsr_then_a():
     lam, a = np.array([4.0, 6.0]), np.array([0.2, 0.3])
     new = vawt.high_tsr_power_coefficient(lam, a, 0.1, 0.01)
     assert new == pytest.approx(vawt.high_tsr_power_coefficient(a=a, tsr=lam, solidity=0.1,
                                                                 cd0=0.01))
-    with pytest.warns(DeprecationWarning, match=r"\(tsr, a, solidity, cd0\)"):
-        old = vawt.high_tsr_power_coefficient(a, lam, 0.1, 0.01)
-    np.testing.assert_array_equal(old, new)
+    # the old order (a, tsr) is no longer swapped: read as (tsr, a), a >= 1 is out of range
+    with pytest.raises(ValueError, match="'a'|a must|\\ba\\b"):
+        vawt.high_tsr_power_coefficient(a, lam, 0.1, 0.01)
     # the same order as small_angle_power_coefficient(tsr, a, ...)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         vawt.small_angle_power_coefficient(lam, a, 0.1, 5.8, 0.01)
-
-
-def test_the_old_stall_and_rpm_names_warn_and_agree():
-    with pytest.warns(DeprecationWarning, match="alpha_stall_deg"):
-        old = vawt.SymmetricLinearAirfoil(6.0, 0.01, stall_deg=12.0)
-    new = vawt.SymmetricLinearAirfoil(6.0, 0.01, alpha_stall_deg=12.0)
-    alpha = np.array([5.0, 13.0])
-    np.testing.assert_array_equal(old.cl(alpha), new.cl(alpha))
-    with pytest.warns(DeprecationWarning, match="alpha_stall_deg"):
-        assert new.stall_deg == new.alpha_stall_deg == 12.0
-    assert vawt.NACA0015_STAND_IN["alpha_stall_deg"] == 12.0
-    with pytest.warns(DeprecationWarning, match="alpha_stall_deg"):
-        assert vawt.NACA0015_STAND_IN["stall_deg"] == 12.0
+    assert not hasattr(vawt.sandia_5m_darrieus(), "rpm")
     assert "stall_deg" not in vawt.NACA0015_STAND_IN
-    data = vawt.sandia_5m_darrieus()
-    with pytest.warns(DeprecationWarning, match="rotor_speed_rpm"):
-        assert data.rpm == data.rotor_speed_rpm == 150.0

@@ -1,5 +1,5 @@
 """One vocabulary across the package (issue 13): one name, one meaning; one name per quantity;
-privates stay inside their topic; the error hierarchy; the deprecated names still work."""
+privates stay inside their topic; the error hierarchy; no deprecated names."""
 from __future__ import annotations
 
 import ast
@@ -17,11 +17,6 @@ from wecode._topics import TOPICS
 
 PACKAGE = pathlib.Path(wecode.__file__).parent
 
-# Names the BEM helper (issue 12) renames in wecode/hawt/bem.py, shaft_torque.py and
-# simplified.py; until that branch is merged they still break the rules checked here.
-# The lead removes this allow-list at the merge.
-_BEM_PENDING_COLLISIONS: set = set()   # (issue 12 merged: hawt angle_of_attack -> angle_of_attack_deg)
-_BEM_PENDING_AIR_DENSITY: set = set()  # (issue 12 merged: Rotor.loads rho -> air_density)
 
 
 def _all_modules():
@@ -53,7 +48,7 @@ def test_one_name_one_meaning_across_topics():
     exporters = _exporters()
     clashes = {name: topics for name, topics in owners.items() if len(topics) > 1
                and len({id(getattr(exporters[t], name)) for t in topics}) > 1}
-    assert set(clashes) <= _BEM_PENDING_COLLISIONS, clashes
+    assert not clashes, clashes
 
 
 def _public_callables(mod):
@@ -72,7 +67,7 @@ def test_no_public_signature_names_air_density_rho_or_density():
     for mod in _all_modules():
         for qualname, func in _public_callables(mod):
             params = inspect.signature(inspect.unwrap(func)).parameters
-            if {"rho", "density"} & set(params) and qualname not in _BEM_PENDING_AIR_DENSITY:
+            if {"rho", "density"} & set(params):
                 offenders.add(f"{mod.__name__}.{qualname}")
     assert not offenders, sorted(offenders)
 
@@ -106,8 +101,6 @@ def _literal_constants(path):
                                         if p.name != "constants.py"),
                          ids=lambda p: str(p.relative_to(PACKAGE)))
 def test_no_literal_constants_outside_constants_module(path):
-    if path.relative_to(PACKAGE).as_posix() in {"hawt/bem.py", "hawt/shaft_torque.py"}:
-        pytest.skip("BEM files: issue 12 replaces their literal 1.225 (removed at the merge)")
     assert not list(_literal_constants(path))
 
 
@@ -213,47 +206,24 @@ def test_functions_returning_degrees_end_in_deg():
     assert wecode.hawt.linear_twist_deg(1.0, 5.0, 2.0) == pytest.approx(8.0)
 
 
-# ------------------------------------------------------------------ deprecated names
-@pytest.mark.parametrize("old, new, args, kwargs", [
-    ("wecode.rotor_torque_loads", "wecode.loads.torque_from_coefficient", (0.05, 10.0, 20.0), {}),
-    ("wecode.vawt.rotor_torque", "wecode.vawt.torque_from_tangential_force",
-     (2.0, 3.0, 4.0, 2), {}),
-    ("wecode.vawt.linear_lift_coefficient", "wecode.vawt.symmetric_lift_coefficient",
-     (0.05, 6.0), {}),
-    ("wecode.hawt.section_pitch", "wecode.hawt.section_pitch_deg", (10.0, 4.0), {}),
-    ("wecode.hawt.twist_from_section_pitch", "wecode.hawt.twist_from_section_pitch_deg", (6.0, 2.0), {}),
-    ("wecode.hawt.linear_twist", "wecode.hawt.linear_twist_deg", (1.0, 5.0, 2.0), {}),
+# ------------------------------------------------------------------ no deprecation layer
+@pytest.mark.parametrize("module, old", [
+    ("loads", "rotor_torque"), ("vawt", "rotor_torque"), ("vawt", "rotor_power"),
+    ("vawt", "linear_lift_coefficient"), ("hawt", "section_pitch"),
+    ("hawt", "twist_from_section_pitch"), ("hawt", "linear_twist"),
 ])
-def test_deprecated_aliases_warn_and_agree(old, new, args, kwargs):
-    def get(dotted):
-        if dotted == "wecode.rotor_torque_loads":
-            return wecode.loads.rotor_torque
-        obj = wecode
-        for part in dotted.split(".")[1:]:
-            obj = getattr(obj, part)
-        return obj
-    old_name = old.rsplit(".", 1)[1].removesuffix("_loads")
-    assert old_name not in getattr(get(new.rsplit(".", 1)[0]) if new.count(".") > 1 else wecode,
-                                   "__all__") or old_name == "rotor_torque"
-    with pytest.warns(DeprecationWarning, match=new.rsplit(".", 1)[1]):
-        value = get(old)(*args, **kwargs)
-    assert value == pytest.approx(get(new)(*args, **kwargs))
+def test_aliases_of_before_the_first_release_are_gone(module, old):
+    """0.1.0 was never released: its renamed names are not kept (issue 26)."""
+    assert not hasattr(getattr(wecode, module), old)
 
 
-def test_deprecated_keywords_warn_and_agree():
-    with pytest.warns(DeprecationWarning, match="air_density"):
-        old = wecode.vawt.mass_flow_per_height(2.0, 8.0, 0.2, density=1.1)
-    assert old == pytest.approx(wecode.vawt.mass_flow_per_height(2.0, 8.0, 0.2, air_density=1.1))
-    with pytest.warns(DeprecationWarning, match="cl_alpha_per_deg"):
-        foil = wecode.LinearAirfoil(0.3, cl_alpha=0.1, cd0=0.01)
-    assert foil.cl_alpha_per_deg == 0.1
-    with pytest.warns(DeprecationWarning, match="cl_alpha_per_deg"):
-        assert foil.cl_alpha == 0.1
-    with pytest.warns(DeprecationWarning, match="cl_alpha_per_rad"):
-        old = wecode.vawt.high_tsr_induction(5.0, 0.2, cl_alpha=6.0)
-    assert old == pytest.approx(wecode.vawt.high_tsr_induction(5.0, 0.2, cl_alpha_per_rad=6.0))
-    with pytest.raises(TypeError, match="both"):
-        wecode.vawt.mass_flow_per_height(2.0, 8.0, 0.2, density=1.1, air_density=1.2)
+def test_keywords_of_before_the_first_release_are_refused():
+    with pytest.raises(TypeError, match="density"):
+        wecode.vawt.mass_flow_per_height(2.0, 8.0, 0.2, density=1.1)
+    with pytest.raises(TypeError, match="cl_alpha"):
+        wecode.LinearAirfoil(0.3, cl_alpha=0.1, cd0=0.01)
+    assert not hasattr(wecode.LinearAirfoil(0.3, 0.1, 0.01), "cl_alpha")
+    assert not list(PACKAGE.rglob("_deprecation.py")) and not list(PACKAGE.rglob("_moved.py"))
 
 
 # ------------------------------------------------------------------ one error hierarchy

@@ -17,8 +17,6 @@ numbered equation is findable by its number, every figure by its::
 
 ``import wecode`` is light: the topic modules are loaded on first access (``lazy_loader``,
 SPEC 1), and pandas, matplotlib, sympy and scipy's submodules when a function needs them.
-The names that were here until 0.1.0 (``wecode.Rotor``, ...) still work for one release, with a
-:class:`DeprecationWarning` naming the new spelling (CHANGELOG.md lists them).
 """
 import lazy_loader as _lazy_loader
 
@@ -51,15 +49,7 @@ __all__ = sorted(set(_EAGER) | set(_lazy_all))
 def __getattr__(name):
     if name in _lazy_all:
         return _lazy_getattr(name)
-    from ._moved import MOVED
-    if name not in MOVED:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    import importlib
-    import warnings
-    module, attr = MOVED[name].rsplit(".", 1)
-    warnings.warn(f"wecode.{name} is deprecated and will be removed in the next release; use "
-                  f"wecode.{MOVED[name]}", DeprecationWarning, stacklevel=2)
-    return getattr(importlib.import_module(f"{__name__}.{module}"), attr)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def __dir__():

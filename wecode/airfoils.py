@@ -23,12 +23,10 @@ Sections 3.10.1 (step 5) and 3.11.
 from __future__ import annotations
 
 import dataclasses
-import warnings
 from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from ._deprecation import deprecated_keyword, renamed_keyword
 from ._registry import implements
 from ._validation import as_float_array, check_same_length, scalar_or_array
 
@@ -171,7 +169,7 @@ def _linear_lift(alpha_deg, cl0, cl_alpha_per_deg):
 
 @implements("3.137", "Linear lift curve of the simplified method",
             r"C_l = C_{l,0} + C_{l,\alpha}\,\alpha", kernel=_linear_lift)
-def linear_lift_coefficient(alpha_deg, cl0, cl_alpha_per_deg=None, **deprecated):
+def linear_lift_coefficient(alpha_deg, cl0, cl_alpha_per_deg):
     r"""Linear lift coefficient, Eq. (3.137): :math:`C_l = C_{l,0} + C_{l,\alpha}\alpha`.
 
     Parameters
@@ -181,8 +179,7 @@ def linear_lift_coefficient(alpha_deg, cl0, cl_alpha_per_deg=None, **deprecated)
     cl0 : float
         Lift coefficient at α = 0 [-].
     cl_alpha_per_deg : float
-        Lift curve slope [1/deg] (the book's coefficients are per degree); required
-        (``cl_alpha=`` is its deprecated spelling).
+        Lift curve slope [1/deg] (the book's coefficients are per degree).
 
     Returns
     -------
@@ -190,9 +187,7 @@ def linear_lift_coefficient(alpha_deg, cl0, cl_alpha_per_deg=None, **deprecated)
         C_l [-].
     """
     alpha = as_float_array("alpha_deg", alpha_deg)
-    slope = deprecated_keyword(deprecated, "linear_lift_coefficient", "cl_alpha",
-                               "cl_alpha_per_deg", cl_alpha_per_deg, None, required=True)
-    return scalar_or_array(_linear_lift(alpha, cl0, slope))
+    return scalar_or_array(_linear_lift(alpha, cl0, cl_alpha_per_deg))
 
 
 @implements("3.138", "Quadratic drag curve of the simplified method",
@@ -249,7 +244,6 @@ class LinearAirfoil:
     meant for unstalled elements.
     """
 
-    @renamed_keyword("cl_alpha", "cl_alpha_per_deg")
     def __init__(self, cl0, cl_alpha_per_deg, cd0, cd_alpha1=0.0, cd_alpha2=0.0,
                  name: str = ""):
         vals = {k: float(as_float_array(k, v)) for k, v in
@@ -274,13 +268,6 @@ class LinearAirfoil:
     def cl_alpha_per_rad(self) -> float:
         """Lift curve slope [1/rad]."""
         return self.cl_alpha_per_deg * 180.0 / np.pi
-
-    @property
-    def cl_alpha(self) -> float:
-        """Deprecated: the lift curve slope per degree, now ``cl_alpha_per_deg``."""
-        warnings.warn("LinearAirfoil.cl_alpha is deprecated; use cl_alpha_per_deg (or "
-                      "cl_alpha_per_rad)", DeprecationWarning, stacklevel=2)
-        return self.cl_alpha_per_deg
 
     @property
     def zero_lift_alpha_deg(self) -> float:

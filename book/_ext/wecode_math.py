@@ -84,7 +84,7 @@ _WATCH_PARENT = "process.stdin.on('end', () => process.exit(0)); process.stdin.r
 
 
 def _server_class():
-    katex = _katex()
+    katex = _katex()  # noqa: F841  (raises if KaTeX is not installed)
 
     class Server(katex.KaTeXServer):
         @classmethod
@@ -227,7 +227,7 @@ def render(tex: str, display: bool) -> str:
     if where:
         raise EquationError(f"\\tag inside {where}: put \\tag{{...}} after \\end{{{where}}} "
                             "(MathJax cannot show a tag inside it)")
-    katex = _katex()
+    katex = _katex()  # noqa: F841  (raises if KaTeX is not installed)
     request = {"latex": tex, "katex_options": dict(KATEX_OPTIONS, displayMode=display)}
     try:
         response = _server().render(request, RENDER_TIMEOUT)

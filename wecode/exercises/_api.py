@@ -4,13 +4,12 @@ from __future__ import annotations
 import dataclasses
 import functools
 
-from ._core import (LEVELS, Exercise, Part, Result, Slip, _blank, as_plain, compare, seed_rng,
+from ._core import (Exercise, Result, _blank, as_plain, compare, seed_rng,
                     template)
 from .chapter3 import EXERCISES as _CHAPTER3
 from .chapter4 import EXERCISES as _CHAPTER4
 from .design import DESIGNS as _DESIGN_PROBLEMS
 from .extras import EXTRAS as _EXTRA_EXERCISES
-from .build import check_implementation, implementations, reference
 
 
 _BOOK = {ex.label: ex for ex in _CHAPTER3 + _CHAPTER4}

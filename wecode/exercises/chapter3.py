@@ -11,7 +11,7 @@ import functools
 import numpy as np
 
 from ..constants import AIR_DENSITY
-from ._core import Exercise, Part, Slip, _choice, _design, _design_cp, _s809
+from ._core import Exercise, Part, Slip, _choice, _design, _design_cp
 
 V = "vector"
 

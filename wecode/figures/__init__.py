@@ -9,7 +9,8 @@ their figure functions.  Importing it imports matplotlib, so ``import wecode`` d
 """
 import pathlib
 
-from .._figures import FigureInfo, register_figure, registered_figures
+from .._figures import FigureInfo, registered_figures
+from .._figures import register_figure as register_figure
 from ..hawt import figures as _hawt_figures
 from ..hawt import figures_phase_vi as _hawt_figures_phase_vi
 from ..vawt import figures as _vawt_figures

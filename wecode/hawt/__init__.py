@@ -65,12 +65,6 @@ __all__ = ["wilson_max_power_coefficient", "ideal_max_power_coefficient", "ideal
            "nrel_phase_vi_measured", "unsteady_time_scales", "PHASE_VI_MODELS",
            "BOOK_SPREAD_7MS_PERCENT", "phase_vi_predictions", "phase_vi_comparison"]
 
-# Deprecated names, kept for one release (they warn when called): see CHANGELOG.md.
-from .design import twist_from_section_pitch, section_pitch, linear_twist  # noqa: E402,F401
-from .bem import relative_wind_angle, angle_of_attack  # noqa: E402,F401
-# wecode.hawt.<name> only (wecode.loads.rotor_torque is the loads topic's deprecated alias)
-from .shaft_torque import rotor_operating_points, rotor_torque, rotor_power  # noqa: E402,F401
-
 
 def __getattr__(name):
     # TABLE_3_4 is a pandas DataFrame made on first use (wecode.hawt.design.__getattr__)

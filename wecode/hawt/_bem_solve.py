@@ -12,7 +12,6 @@ import functools
 
 import numpy as np
 
-from .._errors import NoSolutionError
 from .._roots import illinois, scan_refine, sign_changes
 from ._bem_kernel import (HIGH_THRUST_SWITCH, _values, base_terms, Branch, Method, Options,
                           Points, buhl_a_from_ct, consistent_triangle, element_residual,

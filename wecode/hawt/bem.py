@@ -57,7 +57,6 @@ import warnings
 import numpy as np
 
 from . import _bem_solve
-from .._deprecation import deprecated_alias, renamed_keyword
 from .._errors import NoSolutionError
 from .._validation import as_float_array, check_positive, check_range, scalar_or_array
 from ..constants import AIR_DENSITY
@@ -70,10 +69,6 @@ from .elements import (local_solidity, required_lift_coefficient, relative_wind_
                        axial_induction_high_thrust, angular_induction, power_coefficient,
                        equal_element_local_speed_ratio_step, power_coefficient_equal_elements)
 from ..airfoils import Airfoil, LinearAirfoil, check_airfoil
-
-relative_wind_angle = deprecated_alias(relative_wind_angle_deg, "relative_wind_angle")
-angle_of_attack = deprecated_alias(angle_of_attack_deg, "angle_of_attack")
-__deprecated__ = ["relative_wind_angle", "angle_of_attack"]
 
 __all__ = ["local_solidity", "required_lift_coefficient", "relative_wind_angle_deg",
            "tip_loss_factor", "axial_induction_final", "initial_axial_induction",
@@ -229,39 +224,12 @@ class BEMSolution:
     ct: np.ndarray             #: rotor thrust coefficient from the blade element thrust, T/(½ρπR²U²) [-]
     unconverged_elements: np.ndarray  #: number of flagged elements at each operating point
 
-    # Deprecated names (one release): see CHANGELOG.md
-    @property
-    def cn(self):
-        """Deprecated: ``c_normal``."""
-        return _deprecated_field(self, "cn", "c_normal")
-
-    @property
-    def cp_torque(self):
-        """Deprecated: ``cp`` (the blade element torque value)."""
-        return _deprecated_field(self, "cp_torque", "cp")
-
-    @property
-    def ct_rotor(self):
-        """Deprecated: ``ct`` (the rotor thrust coefficient)."""
-        return _deprecated_field(self, "ct_rotor", "ct")
-
-    @property
-    def method(self):
-        """Deprecated: ``element_method``."""
-        return _deprecated_field(self, "method", "element_method")
-
     @classmethod
     def from_fields(cls, fields, r, scalar):
         """The solution from the solver's arrays; one operating point's values if ``scalar``."""
         if scalar:
             fields = {k: (v[0] if v.ndim == 2 else v[0].item()) for k, v in fields.items()}
         return cls(r=r, **fields)
-
-
-def _deprecated_field(obj, old, new):
-    warnings.warn(f"{type(obj).__name__}.{old} is deprecated; use .{new}", DeprecationWarning,
-                  stacklevel=3)
-    return getattr(obj, new)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -418,7 +386,6 @@ class Rotor:
         return lam.ravel().astype(float), pitch.ravel().astype(float), scalar
 
     # -------------------------------------------------------------- solving
-    @renamed_keyword("high_induction", "high_induction_model")
     def solve(self, tsr, pitch_deg=0.0, *, method="bracketed", tip_loss=True,
               induction_drag=False, high_induction_model="buhl", max_iter=None,
               relaxation=None) -> BEMSolution:
@@ -474,7 +441,6 @@ class Rotor:
         out = _bem_solve.solve(self, lam, pitch, name, opts, **extra)
         return BEMSolution.from_fields(out, self.r, scalar)
 
-    @renamed_keyword("high_induction", "high_induction_model")
     def cp(self, tsr, pitch_deg=0.0, *, method="bracketed", tip_loss=True, induction_drag=False,
            formula="torque", high_induction_model="buhl", errors="flag"):
         """Power coefficient at each tip speed ratio (and pitch).
@@ -515,8 +481,6 @@ class Rotor:
         return float(out[0]) if scalar else out
 
     # -------------------------------------------------------------- dimensional outputs
-    @renamed_keyword("rho", "air_density")
-    @renamed_keyword("high_induction", "high_induction_model")
     def operating_point(self, wind_speed, rotor_speed_rpm, pitch_deg=0.0,
                         air_density=AIR_DENSITY, *, method="bracketed", tip_loss=True,
                         induction_drag=False, high_induction_model="buhl") -> "OperatingPoint":
@@ -528,7 +492,7 @@ class Rotor:
 
         with C_P from the blade element torque,
         :math:`Q = B\sum_i \tfrac12\rho W_i^2 c_i (C_l\sin\varphi - C_d\cos\varphi)_i r_i
-        \Delta r_i` (``BEMSolution.cp_torque``), and C_T from the blade element thrust.
+        \Delta r_i` (``BEMSolution.cp``), and C_T from the blade element thrust.
 
         Parameters
         ----------
@@ -587,29 +551,6 @@ class Rotor:
         """``operating_point(...).to_frame()``: one row per operating point."""
         return self.operating_point(wind_speed, rotor_speed_rpm, pitch_deg, air_density,
                                     **options).to_frame()
-
-    @renamed_keyword("rho", "air_density")
-    def loads(self, wind_speed, rotor_speed_rpm, pitch_deg=0.0, air_density=AIR_DENSITY,
-              method="bracketed", tip_loss=True, induction_drag=True, high_induction="buhl"):
-        """Deprecated: use :meth:`operating_point` (whose ``induction_drag`` defaults to False).
-
-        Returns the dict of the previous release: ``tsr``, ``torque``, ``power``, ``thrust``,
-        ``cp``, ``ct`` (flat arrays) and ``solution`` (the :class:`BEMSolution`).
-        """
-        # stacklevel 3: the caller, past the renamed_keyword wrapper
-        warnings.warn("Rotor.loads is deprecated; use Rotor.operating_point (note its default "
-                      "induction_drag=False)", DeprecationWarning, stacklevel=3)
-        u = np.atleast_1d(check_positive("wind_speed", wind_speed))
-        n = np.atleast_1d(check_positive("rotor_speed_rpm", rotor_speed_rpm))
-        p = np.atleast_1d(as_float_array("pitch_deg", pitch_deg))
-        u, n, p = (v.ravel() for v in np.broadcast_arrays(u, n, p))
-        op = self.operating_point(u, n, p, air_density, method=method, tip_loss=tip_loss,
-                                  induction_drag=induction_drag,
-                                  high_induction_model=high_induction)
-        sol = self.solve(op.tsr, p, method=method, tip_loss=tip_loss,
-                         induction_drag=induction_drag, high_induction_model=high_induction)
-        return dict(tsr=op.tsr, torque=op.torque, power=op.power, thrust=op.thrust, cp=op.cp,
-                    ct=op.ct, solution=sol)
 
 
 class BEMConvergenceError(NoSolutionError):

@@ -13,12 +13,10 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import warnings
 
 import numpy as np
 from .._lazy import pandas as pd
 
-from .._deprecation import deprecated_alias
 from .._registry import implements
 from .._validation import as_float_array, check_positive, check_range
 from ._element_kernels import optimum_relative_wind_angle_kernel as optimum_phi
@@ -26,7 +24,7 @@ from ._element_kernels import optimum_relative_wind_angle_kernel as optimum_phi
 __all__ = ["local_speed_ratio", "optimum_relative_wind_angle", "optimum_chord",
            "twist_from_section_pitch_deg", "section_pitch_deg", "linear_chord",
            "linear_twist_deg",
-           "optimum_blade", "OptimumBlade", "LinearBlade", "linearize_blade", "TABLE_3_4",
+           "optimum_blade", "OptimumBlade", "LinearBlade", "linearize_blade", "TABLE_3_4",  # noqa: F822
            "suggested_blade_number", "element_midpoints", "RotorDesign", "design_rotor"]
 
 
@@ -158,7 +156,7 @@ def optimum_chord(r, phi, blades, cl_design):
 
 
 @implements("3.113", "Twist relative to the tip", r"\theta_{T,i} = \theta_{p,i} - \theta_{p,0}")
-def twist_from_section_pitch_deg(section_pitch_deg, pitch_deg=None, **old):
+def twist_from_section_pitch_deg(section_pitch_deg, pitch_deg):
     r"""Twist :math:`\theta_T = \theta_p - \theta_{p,0}`, Eq. (3.113) [deg].
 
     Parameters
@@ -166,30 +164,10 @@ def twist_from_section_pitch_deg(section_pitch_deg, pitch_deg=None, **old):
     section_pitch_deg : array_like
         Section pitch angle θ_p [deg] (chord line against the plane of rotation).
     pitch_deg : float
-        Blade pitch angle θ_p,0 [deg] (the pitch at the tip).  The keyword ``tip_pitch_deg``
-        is accepted for one release, with a :class:`DeprecationWarning`.
+        Blade pitch angle θ_p,0 [deg] (the pitch at the tip).
     """
-    pitch_deg = _renamed(old, "tip_pitch_deg", "pitch_deg", pitch_deg,
-                         "twist_from_section_pitch_deg")
     return as_float_array("section_pitch_deg", section_pitch_deg) - \
         as_float_array("pitch_deg", pitch_deg)
-
-
-def _renamed(old, old_name, new_name, value, func):
-    """``value`` of ``new_name``, or of the deprecated keyword ``old_name`` in ``old`` (warns);
-    any other keyword in ``old`` is a TypeError."""
-    extra = set(old) - {old_name}
-    if extra:
-        raise TypeError(f"{func}() got an unexpected keyword argument {sorted(extra)[0]!r}")
-    if old_name in old:
-        if value is not None:
-            raise TypeError(f"{func}() got both {old_name!r} (deprecated) and {new_name!r}")
-        warnings.warn(f"{func}(): keyword {old_name!r} is deprecated; use {new_name!r}",
-                      DeprecationWarning, stacklevel=3)
-        return old[old_name]
-    if value is None:
-        raise TypeError(f"{func}() missing required argument: {new_name!r}")
-    return value
 
 
 @implements("3.114", "Section pitch from the relative wind angle and the design angle of attack",
@@ -215,18 +193,12 @@ def linear_twist_deg(r, radius, a2):
     return a2 * (check_positive("radius", radius) - as_float_array("r", r))
 
 
-_OPTIMUM_BLADE_ARGS = ("blades", "radius", "r", "cl_design", "alpha_design_deg")
-
-
-def optimum_blade(tsr, *old_positional, blades=None, radius=None, r=None, cl_design=None,
-                  alpha_design_deg=None):
+def optimum_blade(tsr, *, blades, radius, r, cl_design, alpha_design_deg):
     """Shape of the optimum blade by steps 5-6 of the design procedure, (3.110)-(3.114).
 
     ``optimum_blade(tsr, blades=..., radius=..., r=..., cl_design=..., alpha_design_deg=...)``:
     the arguments after ``tsr`` are keyword-only (``Rotor`` takes ``radius, blades`` in that
-    order; keywords make the order irrelevant).  The previous positional form
-    ``optimum_blade(tsr, blades, radius, r, cl_design, alpha_design_deg)`` still works for one
-    release, with a :class:`DeprecationWarning`.
+    order; keywords make the order irrelevant).
 
     Parameters
     ----------
@@ -259,24 +231,6 @@ def optimum_blade(tsr, *old_positional, blades=None, radius=None, r=None, cl_des
     at λ_r = λ), so ``twist_deg`` is the twist θ_T of (3.113) and a rotor built from this table
     with blade pitch θ_p,0 reproduces the design; it is ``pitch_deg``.
     """
-    given = dict(blades=blades, radius=radius, r=r, cl_design=cl_design,
-                 alpha_design_deg=alpha_design_deg)
-    if old_positional:
-        if len(old_positional) > len(_OPTIMUM_BLADE_ARGS):
-            raise TypeError(f"optimum_blade() takes at most {len(_OPTIMUM_BLADE_ARGS) + 1} "
-                            f"arguments ({len(old_positional) + 1} given)")
-        warnings.warn("optimum_blade(tsr, blades, radius, r, cl_design, alpha_design_deg) by "
-                      "position is deprecated: pass the arguments after tsr by keyword",
-                      DeprecationWarning, stacklevel=2)
-        for name, value in zip(_OPTIMUM_BLADE_ARGS, old_positional):
-            if given[name] is not None:
-                raise TypeError(f"optimum_blade() got multiple values for argument {name!r}")
-            given[name] = value
-    missing = [n for n in _OPTIMUM_BLADE_ARGS if given[n] is None]
-    if missing:
-        raise TypeError("optimum_blade() missing required keyword argument(s): "
-                        + ", ".join(missing))
-    blades, radius, r, cl_design, alpha_design_deg = (given[n] for n in _OPTIMUM_BLADE_ARGS)
     lam = float(check_positive("tsr", tsr))
     b = float(check_range("blades", blades, 1.0))
     R = float(check_positive("radius", radius))
@@ -326,28 +280,6 @@ class OptimumBlade:
         """The element table as a :class:`pandas.DataFrame` (one row per element)."""
         return pd.DataFrame({c: getattr(self, c) for c in _BLADE_COLUMNS})
 
-    # Deprecated for one release: the previous release returned a DataFrame
-    def __getitem__(self, key):
-        warnings.warn("optimum_blade(...)[column] is deprecated: optimum_blade returns a "
-                      "dataclass; use its attributes or .to_frame()", DeprecationWarning,
-                      stacklevel=2)
-        return self.to_frame().rename(columns={"section_pitch_deg": "pitch_deg"})[key]
-
-    @property
-    def attrs(self):
-        """Deprecated: ``tsr``, ``blades``, ``radius`` and ``pitch_deg`` are attributes."""
-        warnings.warn("optimum_blade(...).attrs is deprecated: use .pitch_deg, .radius, "
-                      ".tsr and .blades", DeprecationWarning, stacklevel=2)
-        return dict(tsr=self.tsr, blades=self.blades, radius=self.radius,
-                    tip_pitch_deg=self.pitch_deg)
-
-    @property
-    def tip_pitch_deg(self):
-        """Deprecated (one release): ``pitch_deg``, the name of θ_p,0 everywhere."""
-        warnings.warn("tip_pitch_deg is deprecated: use pitch_deg", DeprecationWarning,
-                      stacklevel=2)
-        return self.pitch_deg
-
 
 @dataclasses.dataclass(frozen=True)
 class LinearBlade:
@@ -359,13 +291,6 @@ class LinearBlade:
     radius: float          #: rotor radius R [m]
     pitch_deg: float       #: blade pitch θ_p,0 that goes with the twist [deg]
     span: tuple            #: (r_min, r_max) of the fit [m]
-
-    @property
-    def tip_pitch_deg(self):
-        """Deprecated (one release): ``pitch_deg``, the name of θ_p,0 everywhere."""
-        warnings.warn("tip_pitch_deg is deprecated: use pitch_deg", DeprecationWarning,
-                      stacklevel=2)
-        return self.pitch_deg
 
     def chord(self, r):
         """Chord [m] at radius ``r`` [m], Eq. (3.115)."""
@@ -453,11 +378,3 @@ def design_rotor(tsr, blades, radius, airfoil, n_elements=20, hub_radius=0.0,
             raise ValueError("the linear chord is not positive over the blade; choose span")
     rotor = Rotor(radius, blades, r, chord, twist, airfoil, hub_radius=hub_radius)
     return RotorDesign(rotor, float(blade.pitch_deg), blade, lin, float(tsr))
-
-
-__deprecated__ = ["twist_from_section_pitch", "section_pitch", "linear_twist"]
-# Deprecated names (one release): functions that return degrees end in ``_deg``.
-twist_from_section_pitch = deprecated_alias(twist_from_section_pitch_deg,
-                                            "twist_from_section_pitch")
-section_pitch = deprecated_alias(section_pitch_deg, "section_pitch")
-linear_twist = deprecated_alias(linear_twist_deg, "linear_twist")

@@ -19,17 +19,15 @@ Section 3.10.1.3.
 """
 from __future__ import annotations
 
-import warnings
 
 import numpy as np
 
-from .._deprecation import deprecated_alias
 from .._registry import implements
 from .._validation import as_float_array, check_positive, check_range, scalar_or_array
 from ._checks import check_angle_deg, check_blades
 from ._element_kernels import (_local_solidity, _required_lift_coefficient,
                               _relative_wind_angle_deg, _angle_of_attack_deg, _tip_loss_factor,
-                              optimum_relative_wind_angle_kernel, _initial_axial_induction,
+                              _initial_axial_induction,
                               _initial_angular_induction, _relative_wind_angle_from_induction,
                               _local_thrust_coefficient, _axial_induction,
                               _axial_induction_high_thrust, _angular_induction,
@@ -43,18 +41,6 @@ __all__ = ["local_solidity", "required_lift_coefficient", "relative_wind_angle_d
            "angle_of_attack_deg", "local_thrust_coefficient", "axial_induction",
            "axial_induction_high_thrust", "angular_induction", "power_coefficient",
            "equal_element_local_speed_ratio_step", "power_coefficient_equal_elements"]
-
-
-def _tip_loss_keyword(func, value, deprecated):
-    """``tip_loss_factor``, or the deprecated keyword ``tip_loss`` (one release)."""
-    if not deprecated:
-        return value
-    unknown = set(deprecated) - {"tip_loss"}
-    if unknown:
-        raise TypeError(f"{func}() got an unexpected keyword argument {sorted(unknown)[0]!r}")
-    warnings.warn(f"{func}(): keyword 'tip_loss' is deprecated; use 'tip_loss_factor'",
-                  DeprecationWarning, stacklevel=3)
-    return deprecated["tip_loss"]
 
 
 # ------------------------------------------------------------------ public functions
@@ -81,7 +67,7 @@ def local_solidity(blades, chord, r):
 @implements("3.117", "Lift coefficient required by momentum and blade element theory (Method 1)",
             r"C_{l,i} = 4F_i\,\frac{\sin\varphi_i(\cos\varphi_i - \lambda_{r,i}\sin\varphi_i)}"
             r"{\sigma'_i(\sin\varphi_i + \lambda_{r,i}\cos\varphi_i)}", kernel=_required_lift_coefficient)
-def required_lift_coefficient(phi, local_tsr, solidity, tip_loss_factor=1.0, **deprecated):
+def required_lift_coefficient(phi, local_tsr, solidity, tip_loss_factor=1.0):
     r"""Lift coefficient that satisfies momentum and blade element theory at φ, Eq. (3.117).
 
     .. math:: C_l = 4F\frac{\sin\varphi(\cos\varphi - \lambda_r\sin\varphi)}
@@ -101,7 +87,7 @@ def required_lift_coefficient(phi, local_tsr, solidity, tip_loss_factor=1.0, **d
     tip_loss_factor : array_like, default 1
         Tip loss factor F [-].
     """
-    F = _tip_loss_keyword("required_lift_coefficient", tip_loss_factor, deprecated)
+    F = tip_loss_factor
     ph = as_float_array("phi", phi)
     return _required_lift_coefficient(np.sin(ph), np.cos(ph),
                                       as_float_array("local_tsr", local_tsr),
@@ -134,9 +120,6 @@ def angle_of_attack_deg(phi_deg, twist_deg, pitch_deg=0.0):
                                 + check_angle_deg("pitch_deg", pitch_deg))
 
 
-relative_wind_angle = deprecated_alias(relative_wind_angle_deg, "relative_wind_angle")
-angle_of_attack = deprecated_alias(angle_of_attack_deg, "angle_of_attack")
-__deprecated__ = ["relative_wind_angle", "angle_of_attack"]
 
 
 @implements("3.120", "Prandtl tip loss factor",
@@ -230,7 +213,7 @@ def local_thrust_coefficient(solidity, a, phi, cl, cd):
 @implements("3.131", "Axial induction factor from momentum with tip loss (C_T < 0.96)",
             r"a_{i,j+1} = \left[1 + \frac{4F_{i,j}\sin^2\varphi_{i,j}}{\sigma'_i C_{l,i,j}"
             r"\cos\varphi_{i,j}}\right]^{-1}", kernel=_axial_induction)
-def axial_induction(phi, solidity, cl, tip_loss_factor=1.0, **deprecated):
+def axial_induction(phi, solidity, cl, tip_loss_factor=1.0):
     r"""Axial induction factor from momentum and blade element theory, Eq. (3.131).
 
     .. math:: a = \left[1 + \frac{4F\sin^2\varphi}{\sigma' C_l\cos\varphi}\right]^{-1}
@@ -238,7 +221,7 @@ def axial_induction(phi, solidity, cl, tip_loss_factor=1.0, **deprecated):
     written as :math:`\sigma'C_l\cos\varphi/(\sigma'C_l\cos\varphi + 4F\sin^2\varphi)`, which
     is finite for C_l = 0.  The same form (with F) ends Method 1; see the errata.
     """
-    F = _tip_loss_keyword("axial_induction", tip_loss_factor, deprecated)
+    F = tip_loss_factor
     ph = as_float_array("phi", phi)
     return _axial_induction(np.sin(ph), np.cos(ph), check_positive("solidity", solidity),
                             as_float_array("cl", cl), check_range("tip_loss_factor", F, 0.0, 1.0))
@@ -251,7 +234,7 @@ axial_induction_final = axial_induction
 @implements("3.132", "Axial induction factor in the high-thrust (turbulent wake) state",
             r"a_{i,j+1} = \frac{1}{F_{i,j}}\left[0.143 + \sqrt{0.0203 - 0.6427\,"
             r"(0.889 - C_{T_r,i,j})}\right]", kernel=_axial_induction_high_thrust)
-def axial_induction_high_thrust(ct_local, tip_loss_factor=1.0, **deprecated):
+def axial_induction_high_thrust(ct_local, tip_loss_factor=1.0):
     r"""Axial induction from Glauert's empirical thrust relation with tip loss, Eq. (3.132).
 
     .. math:: a = \frac{1}{F}\left[0.143 + \sqrt{0.0203 - 0.6427(0.889 - C_{T_r})}\right]
@@ -266,7 +249,7 @@ def axial_induction_high_thrust(ct_local, tip_loss_factor=1.0, **deprecated):
     tip_loss_factor : array_like, default 1
         F [-], in (0, 1].
     """
-    F = _tip_loss_keyword("axial_induction_high_thrust", tip_loss_factor, deprecated)
+    F = tip_loss_factor
     ct = as_float_array("ct_local", ct_local)
     if np.any(0.0203 - 0.6427 * (0.889 - ct) < 0):
         raise ValueError("ct_local must be >= 0.8574 for (3.132) to be real")
@@ -277,13 +260,13 @@ def axial_induction_high_thrust(ct_local, tip_loss_factor=1.0, **deprecated):
 @implements("3.133", "Angular induction factor",
             r"a'_{i,j+1} = \left[\frac{4F_{i,j}\cos\varphi_{i,j}}{\sigma'_i C_{l,i,j}} - 1"
             r"\right]^{-1}", kernel=_angular_induction)
-def angular_induction(phi, solidity, cl, tip_loss_factor=1.0, **deprecated):
+def angular_induction(phi, solidity, cl, tip_loss_factor=1.0):
     r"""Angular induction factor, Eq. (3.133).
 
     .. math:: a' = \left[\frac{4F\cos\varphi}{\sigma' C_l} - 1\right]^{-1}
               = \frac{\sigma'C_l}{4F\cos\varphi - \sigma'C_l}
     """
-    F = _tip_loss_keyword("angular_induction", tip_loss_factor, deprecated)
+    F = tip_loss_factor
     ph = as_float_array("phi", phi)
     return _angular_induction(np.sin(ph), np.cos(ph), check_positive("solidity", solidity),
                               as_float_array("cl", cl), check_range("tip_loss_factor", F, 0.0, 1.0))
@@ -293,8 +276,7 @@ def angular_induction(phi, solidity, cl, tip_loss_factor=1.0, **deprecated):
             r"C_P = \frac{8\Delta\lambda_r}{\lambda^2}\sum_{i=1}^{N} F_i\sin^2\varphi_i"
             r"(\cos\varphi_i - \lambda_{r,i}\sin\varphi_i)(\sin\varphi_i + \lambda_{r,i}"
             r"\cos\varphi_i)\left[1 - \frac{C_d}{C_l}\cot\varphi_i\right]\lambda_{r,i}^2", kernel=_power_coefficient)
-def power_coefficient(tsr, local_tsr, phi, cl, cd, tip_loss_factor=1.0, d_local_tsr=None,
-                      **deprecated):
+def power_coefficient(tsr, local_tsr, phi, cl, cd, tip_loss_factor=1.0, d_local_tsr=None):
     r"""Power coefficient from the element solution, Eq. (3.134).
 
     .. math:: C_P = \frac{8}{\lambda^2}\sum_i \Delta\lambda_{r,i} F_i\sin^2\varphi_i
@@ -320,7 +302,7 @@ def power_coefficient(tsr, local_tsr, phi, cl, cd, tip_loss_factor=1.0, d_local_
         C_P [-].  An element with C_l = 0 carries no lift, and (3.117) makes its first factors
         zero with it; its drag term is taken as zero instead of 0/0.
     """
-    F = _tip_loss_keyword("power_coefficient", tip_loss_factor, deprecated)
+    F = tip_loss_factor
     lam = check_positive("tsr", tsr)
     lr = as_float_array("local_tsr", local_tsr)
     n = lr.shape[-1]
@@ -345,14 +327,14 @@ def equal_element_local_speed_ratio_step(tsr, n_elements):
             r"\lambda_{r,i}\sin\varphi_i)(\sin\varphi_i + \lambda_{r,i}\cos\varphi_i)\left[1 - "
             r"\frac{C_d}{C_l}\cot\varphi_i\right]\lambda_{r,i}^2", kernel=_power_coefficient_equal_elements)
 def power_coefficient_equal_elements(tsr, local_tsr, phi, cl, cd, tip_loss_factor=1.0,
-                                     n_elements=None, **deprecated):
+                                     n_elements=None):
     r"""Power coefficient with hub plus blade in N equal elements, Eq. (3.136).
 
     The arrays hold the blade elements k…N only (those with an airfoil); ``n_elements`` is N,
     the count including the hub elements (default: the number of elements given, k = 1).
     It is (3.134) with Δλ_r = λ/N from (3.135).
     """
-    F = _tip_loss_keyword("power_coefficient_equal_elements", tip_loss_factor, deprecated)
+    F = tip_loss_factor
     lr = as_float_array("local_tsr", local_tsr)
     n = lr.shape[-1] if n_elements is None else n_elements
     ph = as_float_array("phi", phi)

@@ -34,7 +34,6 @@ from __future__ import annotations
 import functools
 import pathlib
 
-import warnings
 
 import numpy as np
 from .._lazy import pandas as pd
@@ -363,14 +362,11 @@ def nrel_phase_vi_measured() -> pd.DataFrame:
     return frame
 
 
-def unsteady_time_scales(r, chord, rotor_speed_rpm, *old_positional, radius=None,
-                         wind_speed=None, **old):
+def unsteady_time_scales(r, chord, rotor_speed_rpm, *, radius, wind_speed):
     """The two time scales of Section 3.13.3: chord transit c/(Ωr) and inflow D/U.
 
-    ``unsteady_time_scales(r, chord, rotor_speed_rpm, radius=..., wind_speed=...)``.  The
-    previous form ``unsteady_time_scales(r, chord, rotor_speed_rpm, diameter, wind_speed)``
-    (the rotor diameter, by position or as ``diameter=``) still works for one release, with a
-    :class:`DeprecationWarning`: the package gives a rotor's size by its radius.
+    ``unsteady_time_scales(r, chord, rotor_speed_rpm, radius=..., wind_speed=...)``: the
+    package gives a rotor's size by its radius.
 
     Parameters
     ----------
@@ -389,30 +385,6 @@ def unsteady_time_scales(r, chord, rotor_speed_rpm, *old_positional, radius=None
         c/(Ωr) [s] per element (the dynamic-stall time scale; the relative wind at the
         element is close to Ωr) and D/U [s] per wind speed (the dynamic-inflow time scale).
     """
-    if set(old) - {"diameter"}:
-        raise TypeError("unsteady_time_scales() got an unexpected keyword argument "
-                        f"{sorted(set(old) - {'diameter'})[0]!r}")
-    if len(old_positional) > 2:
-        raise TypeError("unsteady_time_scales() takes at most 5 arguments")
-    diameter = old.get("diameter")
-    if old_positional:
-        diameter = old_positional[0]
-        if len(old_positional) == 2:
-            if wind_speed is not None:
-                raise TypeError("unsteady_time_scales() got multiple values for 'wind_speed'")
-            wind_speed = old_positional[1]
-    if diameter is not None:
-        if radius is not None:
-            raise TypeError("unsteady_time_scales() got both a diameter (deprecated) and "
-                            "'radius'")
-        warnings.warn("unsteady_time_scales(r, chord, rotor_speed_rpm, diameter, wind_speed) "
-                      "is deprecated: pass radius= and wind_speed= by keyword",
-                      DeprecationWarning, stacklevel=2)
-        radius = 0.5 * check_positive("diameter", diameter)
-    if radius is None or wind_speed is None:
-        raise TypeError("unsteady_time_scales() missing required keyword argument(s): "
-                        + ", ".join(n for n, v in (("radius", radius),
-                                                   ("wind_speed", wind_speed)) if v is None))
     r = check_positive("r", r)
     c = check_positive("chord", chord)
     omega = check_positive("rotor_speed_rpm", rotor_speed_rpm) * np.pi / 30.0

@@ -20,13 +20,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._deprecation import renamed_keyword
 from .._validation import check_nonnegative, check_positive
 
 __all__ = ["rotating_cantilever_flap_frequencies"]
 
 
-@renamed_keyword("bending_stiffness", "EI")
 def rotating_cantilever_flap_frequencies(EI, mass_per_length, length, rotor_speed, *,
                                          hub_radius=0.0, n_modes=1, n_terms=8):
     """Flap natural frequencies of a rotating uniform cantilever blade (Rayleigh–Ritz).
@@ -34,8 +32,7 @@ def rotating_cantilever_flap_frequencies(EI, mass_per_length, length, rotor_spee
     Parameters
     ----------
     EI : float
-        Flapwise bending stiffness EI [N m²], > 0 (``bending_stiffness=`` is its deprecated
-        name).
+        Flapwise bending stiffness EI [N m²], > 0.
     mass_per_length : float
         μ [kg/m], > 0.
     length : float

@@ -21,6 +21,3 @@ __all__ = ["IDEAL_THRUST_COEFFICIENT", "IDEAL_POWER_COEFFICIENT", "AIR_DENSITY",
            "ideal_rotor_torque", "torque_coefficient", "torque_from_coefficient",
            "root_edgewise_moment", "ideal_tangential_force_per_length", "root_edgewise_shear",
            "ideal_rotor_loads"]
-
-# Deprecated names, kept for one release (they warn when called): see CHANGELOG.md.
-from .ideal_rotor import rotor_torque  # noqa: E402,F401

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._deprecation import deprecated_alias
 from .._lazy import lazy_module
 from .._registry import implements
 from ..constants import AIR_DENSITY, BETZ_LIMIT
@@ -476,8 +475,3 @@ def ideal_rotor_loads(wind_speed, radius, tsr, blades, air_density=AIR_DENSITY):
              "edgewise_moment": _root_edgewise_moment(torque, b),
              "edgewise_shear": shear_z}
     return {key: scalar_or_array(value) for key, value in loads.items()}
-
-
-__deprecated__ = ["rotor_torque"]
-# Deprecated name (one release): it hid the HAWT rotor's torque in ``wecode``'s namespace.
-rotor_torque = deprecated_alias(torque_from_coefficient, "rotor_torque")

@@ -21,7 +21,10 @@ _MATCH_SPEED = 3.0
 def _w():
     """The topic modules this file uses, as one namespace of their public names."""
     import types
-    import wecode.beams, wecode.hinge_spring, wecode.loads, wecode.vibrations
+    import wecode.beams
+    import wecode.hinge_spring
+    import wecode.loads
+    import wecode.vibrations
     ns = {}
     for mod in (wecode.vibrations, wecode.beams, wecode.hinge_spring, wecode.loads):
         ns.update({name: getattr(mod, name) for name in mod.__all__})

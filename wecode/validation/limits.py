@@ -7,11 +7,10 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import warnings
 
 import numpy as np
 
-from ._format import pct, sci
+from ._format import pct
 
 __all__ = ["Limit", "LIMITS", "limits_of_validity"]
 
@@ -219,7 +218,7 @@ def limits_of_validity() -> list[Limit]:
               f"switch to (3.132) at C_T,r > {sw:g} leaves no solution where F < {sw:g} "
               "(tip elements)",
               "uses Buhl's high-thrust relation by default (high_induction=\"buhl\"), which "
-              f"meets momentum theory for every F; `high_induction=\"book\"` is (3.132) as "
+              "meets momentum theory for every F; `high_induction=\"book\"` is (3.132) as "
               "printed; each such element is flagged in `high_induction`, an element that only "
               "a propeller-brake state solves in `propeller_brake`", "flags"),
         Limit(bem_model, "3.10",

@@ -59,6 +59,3 @@ __all__ = ["SymmetricLinearAirfoil", "symmetric_lift_coefficient", "constant_dra
            "tube_azimuths", "DEFAULT_N_TUBES", "SandiaDarrieus", "sandia_5m_darrieus",
            "NACA0015_STAND_IN", "SandiaComparison", "compare_with_sandia"]
 
-# Deprecated names, kept for one release (they warn when called): see CHANGELOG.md.
-from .airfoils import linear_lift_coefficient  # noqa: E402,F401
-from .single_tube import rotor_torque, rotor_power  # noqa: E402,F401

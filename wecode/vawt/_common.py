@@ -17,9 +17,7 @@ import numpy as np
 from .._errors import NoSolutionError
 from .._roots import first_root  # noqa: F401  (the solvers' root search)
 from .._validation import check_positive, scalar_or_array  # noqa: F401  (the return rule)
-from .._deprecation import deprecated_keyword
 from ..airfoils import check_airfoil
-from ..constants import AIR_DENSITY
 
 
 def _checked(values, deg, name):
@@ -186,8 +184,6 @@ def report_unconverged(result, errors, what):
     return result
 
 
-def air_density(deprecated, func, air_density):
-    """ρ [kg/m³] of ``func``, checked (> 0); ``density=`` is its deprecated spelling."""
-    rho = deprecated_keyword(deprecated, func, "density", "air_density", air_density,
-                             AIR_DENSITY)
-    return check_positive("air_density", rho)
+def air_density(air_density):
+    """ρ [kg/m³], checked (> 0)."""
+    return check_positive("air_density", air_density)

@@ -23,9 +23,7 @@ import numpy as np
 from .._registry import implements
 from .._validation import (as_float_array, check_nonnegative, check_positive, check_range,
                            scalar_or_array)
-from .._deprecation import deprecated_alias
 from ..airfoils import LinearAirfoil, check_airfoil
-from .._deprecation import deprecated_keyword
 from ._kernels import constant_drag as _constant_drag, symmetric_lift as _symmetric_lift
 
 __all__ = ["SymmetricLinearAirfoil", "symmetric_lift_coefficient",
@@ -34,7 +32,7 @@ __all__ = ["SymmetricLinearAirfoil", "symmetric_lift_coefficient",
 
 @implements("3.165", "Lift coefficient of a symmetric airfoil below stall (linear lift curve)",
             r"C_l = C_{l,\alpha}\,\alpha", kernel=_symmetric_lift)
-def symmetric_lift_coefficient(alpha, cl_alpha_per_rad=None, **deprecated):
+def symmetric_lift_coefficient(alpha, cl_alpha_per_rad):
     r"""Lift coefficient of a symmetric airfoil below stall, Eq. (3.165): :math:`C_l = C_{l,\alpha}\alpha`.
 
     Parameters
@@ -42,8 +40,7 @@ def symmetric_lift_coefficient(alpha, cl_alpha_per_rad=None, **deprecated):
     alpha : array_like
         Angle of attack α [rad].
     cl_alpha_per_rad : array_like
-        Slope of the lift curve C_l,α [1/rad], > 0 (thin-airfoil theory: 2π); required
-        (``cl_alpha=`` is its deprecated spelling).
+        Slope of the lift curve C_l,α [1/rad], > 0 (thin-airfoil theory: 2π).
 
     Returns
     -------
@@ -51,9 +48,7 @@ def symmetric_lift_coefficient(alpha, cl_alpha_per_rad=None, **deprecated):
         C_l [-].
     """
     alpha = as_float_array("alpha", alpha)
-    slope = deprecated_keyword(deprecated, "symmetric_lift_coefficient", "cl_alpha",
-                               "cl_alpha_per_rad", cl_alpha_per_rad, None, required=True)
-    slope = check_positive("cl_alpha_per_rad", slope)
+    slope = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
     return scalar_or_array(_symmetric_lift(alpha, slope))
 
 
@@ -101,8 +96,7 @@ class SymmetricLinearAirfoil(LinearAirfoil):
         Drag coefficient C_d,0 [-], ≥ 0.
     alpha_stall_deg : float, optional
         Stall angle α_s [deg], in (0, 90); ``None`` for no stall (linear lift at every angle).
-        The name of the stall angle across the package (``wecode.hawt.viterna_coefficients``);
-        ``stall_deg=`` is its deprecated spelling.
+        The name of the stall angle across the package (``wecode.hawt.viterna_coefficients``).
 
     Notes
     -----
@@ -113,11 +107,10 @@ class SymmetricLinearAirfoil(LinearAirfoil):
 
     symmetric = True
 
-    def __init__(self, cl_alpha_per_rad=2 * np.pi, cd0=0.0, alpha_stall_deg=None, **deprecated):
+    def __init__(self, cl_alpha_per_rad=2 * np.pi, cd0=0.0, alpha_stall_deg=None):
         slope = float(check_positive("cl_alpha_per_rad", cl_alpha_per_rad))
         cd0 = float(check_nonnegative("cd0", cd0))
-        stall = deprecated_keyword(deprecated, "SymmetricLinearAirfoil", "stall_deg",
-                                   "alpha_stall_deg", alpha_stall_deg, None)
+        stall = alpha_stall_deg
         if stall is not None:
             stall = float(check_range("alpha_stall_deg", stall, 0.0, 90.0,
                                       low_inclusive=False, high_inclusive=False))
@@ -131,13 +124,6 @@ class SymmetricLinearAirfoil(LinearAirfoil):
     def cl_alpha_per_rad(self) -> float:
         """Lift curve slope [1/rad], as given."""
         return self._slope_per_rad
-
-    @property
-    def stall_deg(self):
-        """Deprecated: the stall angle [deg], now ``alpha_stall_deg``."""
-        warnings.warn("SymmetricLinearAirfoil.stall_deg is deprecated; use alpha_stall_deg",
-                      DeprecationWarning, stacklevel=2)
-        return self.alpha_stall_deg
 
     def __repr__(self):
         return (f"SymmetricLinearAirfoil(cl_alpha_per_rad={self._slope_per_rad:g}, "
@@ -264,8 +250,3 @@ def _linear_fit_parameters(airfoil, amax, tol):
             UserWarning, stacklevel=3)
     return float(airfoil.cl_alpha_per_rad), float(airfoil.cd0)
 
-
-__deprecated__ = ["linear_lift_coefficient"]
-#: Deprecated: the name of (3.165) before it was told apart from the cambered fit (3.137),
-#: ``wecode.airfoils.linear_lift_coefficient`` (α in degrees, slope per degree).
-linear_lift_coefficient = deprecated_alias(symmetric_lift_coefficient, "linear_lift_coefficient")

@@ -29,7 +29,6 @@ import numpy as np
 from .._registry import implements
 from .._validation import check_nonnegative, check_positive, check_range
 from . import _common, _kernels
-from .._deprecation import deprecated_keyword
 from .airfoils import linearize_airfoil
 
 __all__ = ["small_angle_induction_integral", "expanded_induction_integral",
@@ -42,17 +41,15 @@ __all__ = ["small_angle_induction_integral", "expanded_induction_integral",
 _ret = _common.scalar_or_array
 
 
-def _lift_slope(deprecated, func, cl_alpha_per_rad):
-    """C_l,α [1/rad], checked; ``cl_alpha=`` is its deprecated spelling (CHANGELOG.md)."""
-    cla = deprecated_keyword(deprecated, func, "cl_alpha", "cl_alpha_per_rad", cl_alpha_per_rad,
-                             None, required=True)
-    return check_positive("cl_alpha_per_rad", cla)
+def _lift_slope(cl_alpha_per_rad):
+    """C_l,α [1/rad], checked (> 0)."""
+    return check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
 
 
-def _inputs(deprecated, func, y, solidity, cl_alpha_per_rad, n_azimuth):
+def _inputs(y, solidity, cl_alpha_per_rad, n_azimuth):
     y = check_positive("y", y)
     sigma = check_positive("solidity", solidity)
-    cla = _lift_slope(deprecated, func, cl_alpha_per_rad)
+    cla = _lift_slope(cl_alpha_per_rad)
     phi = _common.periodic_azimuth(_common.check_count("n_azimuth", n_azimuth, 8))
     y, sigma, cla = np.broadcast_arrays(y, sigma, cla)
     return y, sigma, cla, phi
@@ -129,8 +126,7 @@ def _closed_form_optimum(sigma, cla, cd0):
             r"\left\{(y+\sin\varphi)^2+\cos^2\varphi\right\}C_{l,\alpha}\,\alpha\cos\varphi\,"
             r"d\varphi,\quad \alpha = \frac{\cos\varphi}{y}",
             kernel=_small_angle_induction_integral)
-def small_angle_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64,
-                                   **deprecated):
+def small_angle_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):
     r"""1/(1−a) from (3.157) with C_l = C_l,α α and cos(φ+α) ≈ cos φ, Eq. (3.166).
 
     .. math:: \frac{1}{1-a} = 1 + \frac18\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}
@@ -156,8 +152,7 @@ def small_angle_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth
     numpy.ndarray or float
         1/(1−a) [-].
     """
-    y, sigma, cla, phi = _inputs(deprecated, "small_angle_induction_integral", y, solidity,
-                                 cl_alpha_per_rad, n_azimuth)
+    y, sigma, cla, phi = _inputs(y, solidity, cl_alpha_per_rad, n_azimuth)
     return _ret(_small_angle_induction_integral(y, sigma, cla, phi))
 
 
@@ -166,7 +161,7 @@ def small_angle_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth
             r"\left\{y^2 + 2y\sin\varphi + \sin^2\varphi + \cos^2\varphi\right\}C_{l,\alpha}"
             r"\frac{1}{y}\cos^2\varphi\,d\varphi",
             kernel=_expanded_induction_integral)
-def expanded_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64, **deprecated):
+def expanded_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):
     r"""1/(1−a) in the expanded form (3.167), by quadrature.
 
     .. math:: \frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac1\pi\int_0^{2\pi}
@@ -175,8 +170,7 @@ def expanded_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64
 
     Parameters and return as in :func:`small_angle_induction_integral`.
     """
-    y, sigma, cla, phi = _inputs(deprecated, "expanded_induction_integral", y, solidity,
-                                 cl_alpha_per_rad, n_azimuth)
+    y, sigma, cla, phi = _inputs(y, solidity, cl_alpha_per_rad, n_azimuth)
     return _ret(_expanded_induction_integral(y, sigma, cla, phi))
 
 
@@ -184,7 +178,7 @@ def expanded_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64
             r"\frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac{1}{\pi}\int_0^{2\pi}"
             r"\left\{y + 2\sin\varphi + \frac{1}{y}\right\}C_{l,\alpha}\cos^2\varphi\,d\varphi",
             kernel=_reduced_induction_integral)
-def reduced_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64, **deprecated):
+def reduced_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):
     r"""1/(1−a) in the form (3.168), by quadrature.
 
     .. math:: \frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac1\pi\int_0^{2\pi}
@@ -193,8 +187,7 @@ def reduced_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64,
 
     Parameters and return as in :func:`small_angle_induction_integral`.
     """
-    y, sigma, cla, phi = _inputs(deprecated, "reduced_induction_integral", y, solidity,
-                                 cl_alpha_per_rad, n_azimuth)
+    y, sigma, cla, phi = _inputs(y, solidity, cl_alpha_per_rad, n_azimuth)
     return _ret(_reduced_induction_integral(y, sigma, cla, phi))
 
 
@@ -202,7 +195,7 @@ def reduced_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64,
             r"\frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\left(y + \frac{1}{y}\right)"
             r"\approx 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\,y",
             kernel=_induction_closed_form)
-def induction_closed_form(y, solidity, cl_alpha_per_rad=None, high_tsr=False, **deprecated):
+def induction_closed_form(y, solidity, cl_alpha_per_rad, high_tsr=False):
     r"""1/(1−a) after integrating (3.168), Eq. (3.169).
 
     .. math:: \frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\left(y + \frac1y\right)
@@ -226,7 +219,7 @@ def induction_closed_form(y, solidity, cl_alpha_per_rad=None, high_tsr=False, **
     """
     y = check_positive("y", y)
     sigma = check_positive("solidity", solidity)
-    cla = _lift_slope(deprecated, "induction_closed_form", cl_alpha_per_rad)
+    cla = _lift_slope(cl_alpha_per_rad)
     return _ret(_induction_closed_form(y, sigma, cla, bool(high_tsr)))
 
 
@@ -240,7 +233,7 @@ def _warn_if_heavily_loaded(a, where):
 @implements("3.170", "High tip speed ratio induction factor of the single stream tube",
             r"a \approx \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\lambda",
             kernel=_high_tsr_induction)
-def high_tsr_induction(tsr, solidity, cl_alpha_per_rad=None, **deprecated):
+def high_tsr_induction(tsr, solidity, cl_alpha_per_rad):
     r"""Closed-form induction factor at high λ, Eq. (3.170).
 
     .. math:: a \approx \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\,\lambda
@@ -269,7 +262,7 @@ def high_tsr_induction(tsr, solidity, cl_alpha_per_rad=None, **deprecated):
     """
     lam = check_positive("tsr", tsr)
     sigma = check_positive("solidity", solidity)
-    cla = _lift_slope(deprecated, "high_tsr_induction", cl_alpha_per_rad)
+    cla = _lift_slope(cl_alpha_per_rad)
     a = _high_tsr_induction(lam, sigma, cla)
     _warn_if_heavily_loaded(a, "high_tsr_induction")
     return _ret(a)
@@ -280,8 +273,7 @@ def high_tsr_induction(tsr, solidity, cl_alpha_per_rad=None, **deprecated):
             r"C_P = \frac{1}{4}\frac{Bc}{R}\frac{C_{l,\alpha}}{\lambda}(1-a)^4(y^2+1)"
             r" - \frac{1}{2}\frac{Bc}{R}C_{d,0}\,\lambda(1-a)^2(y^2+1)",
             kernel=_small_angle_power_coefficient)
-def small_angle_power_coefficient(tsr, a, solidity, cl_alpha_per_rad=None, cd0=None,
-                                  **deprecated):
+def small_angle_power_coefficient(tsr, a, solidity, cl_alpha_per_rad, cd0):
     r"""Power coefficient from (3.164) with (3.165), (3.171) and small angles, Eq. (3.172) corrected.
 
     .. math:: C_P = \frac14\frac{Bc}{R}\frac{C_{l,\alpha}}{\lambda}(1-a)^4(y^2+1)
@@ -312,9 +304,7 @@ def small_angle_power_coefficient(tsr, a, solidity, cl_alpha_per_rad=None, cd0=N
     lam = check_positive("tsr", tsr)
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     sigma = check_positive("solidity", solidity)
-    cla = _lift_slope(deprecated, "small_angle_power_coefficient", cl_alpha_per_rad)
-    if cd0 is None:
-        raise TypeError("small_angle_power_coefficient() missing required argument 'cd0'")
+    cla = _lift_slope(cl_alpha_per_rad)
     cd0 = check_nonnegative("cd0", cd0)
     return _ret(_small_angle_power_coefficient(lam, a, sigma, cla, cd0))
 
@@ -330,10 +320,7 @@ def high_tsr_power_coefficient(tsr, a, solidity, cd0):
     with a from (3.170) for the rotor in question.  The first term is the actuator disc's
     power coefficient; the second the profile-drag loss, growing with λ³.
 
-    The arguments are in the order (tsr, a) of every VAWT function; before 0.2 this one took
-    (a, tsr).  For one release a call in the old order is recognised where it cannot be the new
-    one (every ``a`` ≥ 1, every ``tsr`` < 1), swapped, and warned about with
-    ``DeprecationWarning``; pass ``tsr=`` and ``a=`` by name to be safe in both.
+    The arguments are in the order (tsr, a) of every VAWT function.
 
     Parameters
     ----------
@@ -352,12 +339,6 @@ def high_tsr_power_coefficient(tsr, a, solidity, cd0):
         C_P [-].
     """
     lam = check_positive("tsr", tsr)
-    a = np.asarray(a, dtype=float)
-    if a.size and lam.size and np.all(a >= 1.0) and np.all(lam < 1.0):
-        warnings.warn("high_tsr_power_coefficient(a, tsr, ...) is deprecated: the order is "
-                      "(tsr, a, solidity, cd0); read as the old order (a >= 1, tsr < 1)",
-                      DeprecationWarning, stacklevel=2)
-        lam, a = check_positive("tsr", a), lam
     a = check_range("a", a, -np.inf, 1.0)
     sigma = check_positive("solidity", solidity)
     cd0 = check_nonnegative("cd0", cd0)
@@ -377,7 +358,7 @@ class ClosedFormOptimum:
 @implements("3.174", "Maximum power coefficient of the closed form (Betz limit without drag)",
             r"C_{P,\max} = \frac{16}{27} = 0.5926 \quad (C_{d,0} = 0,\ a = 1/3)",
             kernel=_closed_form_optimum)
-def closed_form_optimum(solidity, cl_alpha_per_rad=None, cd0=0.0, **deprecated):
+def closed_form_optimum(solidity, cl_alpha_per_rad, cd0=0.0):
     r"""Optimum of (3.173) with a from (3.170); without drag, Eq. (3.174).
 
     With k = σC_l,α/16, a = kλ and :math:`C_P(\lambda) = 4k\lambda(1-k\lambda)^2 -
@@ -403,7 +384,7 @@ def closed_form_optimum(solidity, cl_alpha_per_rad=None, cd0=0.0, **deprecated):
     ClosedFormOptimum
     """
     sigma = float(check_positive("solidity", solidity))
-    cla = float(_lift_slope(deprecated, "closed_form_optimum", cl_alpha_per_rad))
+    cla = float(_lift_slope(cl_alpha_per_rad))
     cd0 = float(check_nonnegative("cd0", cd0))
     lam, a, cp = _closed_form_optimum(sigma, cla, cd0)
     return ClosedFormOptimum(float(lam), float(a), float(cp))
@@ -418,13 +399,6 @@ class ClosedFormPerformance:
     cp: np.ndarray       #: power coefficient (3.173) [-]
     cl_alpha_per_rad: float  #: lift slope used [1/rad]
     cd0: float           #: drag coefficient used [-]
-
-    @property
-    def cl_alpha(self) -> float:
-        """Deprecated: the lift slope [1/rad], now :attr:`cl_alpha_per_rad`."""
-        warnings.warn("ClosedFormPerformance.cl_alpha is deprecated; use cl_alpha_per_rad",
-                      DeprecationWarning, stacklevel=2)
-        return self.cl_alpha_per_rad
 
 
 def closed_form_performance(tsr, solidity, airfoil):

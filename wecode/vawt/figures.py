@@ -21,7 +21,6 @@ from .multiple_tube import multiple_streamtube
 from .sandia import NACA0015_STAND_IN, compare_with_sandia
 from .single_tube import single_streamtube
 from . import _kernels
-from .._deprecation import deprecated_keyword
 
 __all__ = ["figure_3_36", "figure_3_37", "figure_3_38", "figure_3_14_cp_tsr",
            "figure_3_14_induction_azimuth", "figure_3_14_closed_form_error",
@@ -124,7 +123,6 @@ def figure_3_37(phi_deg=35.0, tsr=2.2, a=0.25):
     fig, ax = _diagram_axes((6.4, 5.0))
     # local frame: chord (direction of the relative wind, i.e. -e_t) horizontal to the right
     scale = 1.0 / tsr
-    along = tsr + (1 - a) * np.sin(phi)
     across = (1 - a) * np.cos(phi)
     o = np.array([0.0, 0.0])
     # blade outline on the chord line (x-axis), leading edge facing the oncoming relative wind
@@ -280,8 +278,8 @@ def figure_3_14_cp_tsr(solidities=(0.1, 0.2, 0.3), cd0=0.01):
                  "multiple stream tube model for several tip speed ratios (solid), with the "
                  "uniform value of the single stream tube (dashed); σ = 0.15, C_l,α = 2π, "
                  "C_d,0 = 0.01, without stall and with stall at 12°")
-def figure_3_14_induction_azimuth(solidity=0.15, tsrs=(2.0, 3.0, 4.0, 5.0), alpha_stall_deg=12.0,
-                                  **deprecated):
+def figure_3_14_induction_azimuth(solidity=0.15, tsrs=(2.0, 3.0, 4.0, 5.0),
+                                  alpha_stall_deg=12.0):
     """a(φ) of the multiple stream tube model across the rotor, and the single stream tube a.
 
     Parameters
@@ -289,15 +287,12 @@ def figure_3_14_induction_azimuth(solidity=0.15, tsrs=(2.0, 3.0, 4.0, 5.0), alph
     solidity : float, default 0.15
     tsrs : sequence of float, default (2, 3, 4, 5)
     alpha_stall_deg : float, default 12
-        Stall angle of the lower panel's airfoil [deg] (``stall_deg=`` is its deprecated
-        spelling).
+        Stall angle of the lower panel's airfoil [deg].
 
     Returns
     -------
     matplotlib.figure.Figure
     """
-    alpha_stall_deg = deprecated_keyword(deprecated, "figure_3_14_induction_azimuth", "stall_deg",
-                                         "alpha_stall_deg", alpha_stall_deg, 12.0)
     lam = np.asarray(tsrs, float)
     # Stacked, so that each panel is readable at the width of a book column.
     fig, axes = plt.subplots(2, 1, figsize=(7.0, 7.8), gridspec_kw={"hspace": 0.35})
@@ -327,14 +322,13 @@ def figure_3_14_induction_azimuth(solidity=0.15, tsrs=(2.0, 3.0, 4.0, 5.0), alph
                  "(3.170) minus the single stream tube C_P over tip speed ratio and solidity, "
                  "for a linear airfoil without stall and with stall at 12° (C_l,α = 2π, "
                  "C_d,0 = 0.01); white where a model has no solution with a < 1/2")
-def figure_3_14_closed_form_error(alpha_stall_deg=12.0, n_tsr=89, n_solidity=27, **deprecated):
+def figure_3_14_closed_form_error(alpha_stall_deg=12.0, n_tsr=89, n_solidity=27):
     """Maps of C_P(3.173) − C_P(single stream tube) over λ and σ, without and with stall.
 
     Parameters
     ----------
     alpha_stall_deg : float, default 12
-        Stall angle of the lower panel's airfoil [deg] (``stall_deg=`` is its deprecated
-        spelling).
+        Stall angle of the lower panel's airfoil [deg].
     n_tsr, n_solidity : int, default 89 and 27
         Grid points in λ (1 to 12) and σ (0.02 to 0.4).
 
@@ -342,8 +336,6 @@ def figure_3_14_closed_form_error(alpha_stall_deg=12.0, n_tsr=89, n_solidity=27,
     -------
     matplotlib.figure.Figure
     """
-    alpha_stall_deg = deprecated_keyword(deprecated, "figure_3_14_closed_form_error", "stall_deg",
-                                         "alpha_stall_deg", alpha_stall_deg, 12.0)
     lam = np.linspace(1.0, 12.0, n_tsr)
     sig = np.linspace(0.02, 0.4, n_solidity)
     levels = np.array([-0.2, -0.1, -0.05, -0.02, -0.01, 0.01, 0.02, 0.05, 0.1, 0.2])

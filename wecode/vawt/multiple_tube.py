@@ -51,7 +51,7 @@ def tube_azimuths(n_tubes=DEFAULT_N_TUBES):
             r"\Delta\tilde F_D = R\cos(\varphi)\,\Delta\varphi\,\rho\,2a(1-a)U^2",
             kernel=_k.streamtube_momentum_force)
 def streamtube_momentum_force(azimuth, delta_azimuth, radius, wind_speed, a,
-                              air_density=AIR_DENSITY, **deprecated):
+                              air_density=AIR_DENSITY):
     r"""Momentum-theory force per unit height on the stream tube at azimuth φ, Eq. (3.175).
 
     .. math:: \Delta\tilde F_D = R\,|\cos\varphi|\,\Delta\varphi\;\rho\,2a(1-a)U^2
@@ -83,7 +83,7 @@ def streamtube_momentum_force(azimuth, delta_azimuth, radius, wind_speed, a,
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = _common.air_density(deprecated, "streamtube_momentum_force", air_density)
+    rho = _common.air_density(air_density)
     return _ret(_k.streamtube_momentum_force(phi, dphi, r, u, a, rho))
 
 
@@ -92,7 +92,7 @@ def streamtube_momentum_force(azimuth, delta_azimuth, radius, wind_speed, a,
             r"\frac{1}{2}\rho U_{rel}^2 c\,C_l\cos(\varphi+\alpha)\,d\varphi",
             kernel=_k.streamtube_blade_force)
 def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, chord, airfoil,
-                           air_density=AIR_DENSITY, n_gauss=8, **deprecated):
+                           air_density=AIR_DENSITY, n_gauss=8):
     r"""Mean blade force per unit height on one stream tube, Eq. (3.176).
 
     .. math:: \Delta\tilde F_D = 2\,\frac{B}{2\pi}\int_{\varphi}^{\varphi+\Delta\varphi}
@@ -134,7 +134,7 @@ def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, c
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     b = float(check_positive("blades", blades))
     c = float(check_positive("chord", chord))
-    rho = float(_common.air_density(deprecated, "streamtube_blade_force", air_density))
+    rho = float(_common.air_density(air_density))
     check_airfoil(airfoil)
     n = _common.check_count("n_gauss", n_gauss, 1)
     return _ret(_k.streamtube_blade_force(phi, dphi, u, lam, a, b, c, airfoil, rho, n))
@@ -146,7 +146,7 @@ def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, c
             r"\cos(\varphi+\alpha)\,\Delta\varphi",
             kernel=_k.blade_pass_force_estimate)
 def blade_pass_force_estimate(azimuth, delta_azimuth, wind_speed, tsr, a, chord, airfoil,
-                              air_density=AIR_DENSITY, **deprecated):
+                              air_density=AIR_DENSITY):
     r"""The integrand of (3.176) at φ times Δφ, Eq. (3.177).
 
     .. math:: \int_\varphi^{\varphi+\Delta\varphi}\frac12\rho U_{rel}^2 c\,C_l
@@ -164,7 +164,7 @@ def blade_pass_force_estimate(azimuth, delta_azimuth, wind_speed, tsr, a, chord,
     lam = check_positive("tsr", tsr)
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     c = check_positive("chord", chord)
-    rho = _common.air_density(deprecated, "blade_pass_force_estimate", air_density)
+    rho = _common.air_density(air_density)
     check_airfoil(airfoil)
     return _ret(_k.blade_pass_force_estimate(phi, dphi, u, lam, a, c, airfoil, rho))
 

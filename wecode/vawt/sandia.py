@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import dataclasses
 import pathlib
-import warnings
 
 import numpy as np
 
@@ -39,13 +38,6 @@ class SandiaDarrieus:
     source: str              #: where the data come from
 
     @property
-    def rpm(self) -> float:
-        """Deprecated: the rotor speed [rpm], now ``rotor_speed_rpm``."""
-        warnings.warn("SandiaDarrieus.rpm is deprecated; use rotor_speed_rpm",
-                      DeprecationWarning, stacklevel=2)
-        return self.rotor_speed_rpm
-
-    @property
     def solidity(self) -> float:
         """σ = Bc/R at the equator [-]."""
         return self.blades * self.chord / self.radius
@@ -54,19 +46,7 @@ class SandiaDarrieus:
 #: Assumed stand-in for the NACA 0015 section at Re ≈ 3×10⁵ (not measured data): thin-airfoil
 #: lift slope 2π per radian, C_d,0 = 0.02 and an abrupt stall at 12°.  Parameters for
 #: :class:`wecode.vawt.SymmetricLinearAirfoil`.
-class _Parameters(dict):
-    """A dict whose deprecated key ``"stall_deg"`` still reads ``"alpha_stall_deg"``, with a
-    warning (one release; it is not among its keys, so ``**`` passes the new name only)."""
-
-    def __missing__(self, key):
-        if key == "stall_deg":
-            warnings.warn('NACA0015_STAND_IN["stall_deg"] is deprecated; use "alpha_stall_deg"',
-                          DeprecationWarning, stacklevel=2)
-            return self["alpha_stall_deg"]
-        raise KeyError(key)
-
-
-NACA0015_STAND_IN = _Parameters(cl_alpha_per_rad=2 * np.pi, cd0=0.02, alpha_stall_deg=12.0)
+NACA0015_STAND_IN = dict(cl_alpha_per_rad=2 * np.pi, cd0=0.02, alpha_stall_deg=12.0)
 
 
 def sandia_5m_darrieus(exclude_last: bool = False) -> SandiaDarrieus:

@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._deprecation import deprecated_alias
 from .._registry import implements
 from ..constants import AIR_DENSITY
 from .._validation import as_float_array, check_nonnegative, check_positive, check_range
@@ -214,7 +213,7 @@ def streamwise_force_from_momentum(mass_flow, velocity_change):
 @implements("3.153", "Mass flow rate per unit height through the rotor",
             r"\dot{\tilde m} = \rho\,2R\,U(1-a)",
             kernel=_k.mass_flow_per_height)
-def mass_flow_per_height(radius, wind_speed, a, air_density=AIR_DENSITY, **deprecated):
+def mass_flow_per_height(radius, wind_speed, a, air_density=AIR_DENSITY):
     r"""Mass flow per unit height through the rotor's width 2R, Eq. (3.153).
 
     .. math:: \dot{\tilde m} = \rho\,2R\,U(1-a)
@@ -238,14 +237,14 @@ def mass_flow_per_height(radius, wind_speed, a, air_density=AIR_DENSITY, **depre
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = _common.air_density(deprecated, "mass_flow_per_height", air_density)
+    rho = _common.air_density(air_density)
     return _ret(_k.mass_flow_per_height(r, u, a, rho))
 
 
 @implements("3.154", "Streamwise force per unit height from momentum theory",
             r"\tilde F_D = 4R\rho\,a(1-a)U^2",
             kernel=_k.momentum_streamwise_force)
-def momentum_streamwise_force(radius, wind_speed, a, air_density=AIR_DENSITY, **deprecated):
+def momentum_streamwise_force(radius, wind_speed, a, air_density=AIR_DENSITY):
     r"""Momentum-theory force per unit height on the rotor, Eq. (3.154).
 
     .. math:: \tilde F_D = 4R\rho\,a(1-a)U^2
@@ -255,7 +254,7 @@ def momentum_streamwise_force(radius, wind_speed, a, air_density=AIR_DENSITY, **
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = _common.air_density(deprecated, "momentum_streamwise_force", air_density)
+    rho = _common.air_density(air_density)
     return _ret(_k.momentum_streamwise_force(r, u, a, rho))
 
 
@@ -274,8 +273,7 @@ def _prepare(tsr, a, airfoil, n_azimuth):
             r"\cos(\alpha+\varphi)\,d\varphi",
             kernel=_k.blade_element_streamwise_force)
 def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
-                                   air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH,
-                                   **deprecated):
+                                   air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Blade-element force per unit height in the wind direction, Eq. (3.155).
 
     .. math:: \tilde F_D = \frac{B}{2\pi}\int_0^{2\pi}\frac12\rho U_{rel}^2 c\,C_l
@@ -309,7 +307,7 @@ def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
     u = check_positive("wind_speed", wind_speed)
     b = check_positive("blades", blades)
     c = check_positive("chord", chord)
-    rho = _common.air_density(deprecated, "blade_element_streamwise_force", air_density)
+    rho = _common.air_density(air_density)
     lam, a, phi = _prepare(tsr, a, airfoil, n_azimuth)
     return _ret(_k.blade_element_streamwise_force(u, lam, a, b, c, airfoil, rho, phi))
 
@@ -434,8 +432,7 @@ def mean_power(rotor_speed, torque):
 @implements("3.160", "Tangential (chordwise) force per unit length of blade",
             r"\tilde F_T = \frac{1}{2}\rho U_{rel}^2 c\,(C_l\sin\alpha - C_d\cos\alpha)",
             kernel=_k.tangential_force_per_length)
-def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_density=AIR_DENSITY,
-                                **deprecated):
+def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_density=AIR_DENSITY):
     r"""Driving force per unit blade length, Eq. (3.160).
 
     .. math:: \tilde F_T = \frac12\rho U_{rel}^2 c\,(C_l\sin\alpha - C_d\cos\alpha)
@@ -463,7 +460,7 @@ def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_densit
     al = as_float_array("alpha", alpha)
     cl = as_float_array("cl", cl)
     cd = as_float_array("cd", cd)
-    rho = _common.air_density(deprecated, "tangential_force_per_length", air_density)
+    rho = _common.air_density(air_density)
     return _ret(_k.tangential_force_per_length(w, c, al, cl, cd, rho))
 
 
@@ -508,7 +505,7 @@ def torque_from_tangential_force(tangential_force, radius, height, blades):
             r"(C_l\sin\alpha - C_d\cos\alpha)\,d\varphi",
             kernel=_k.straight_blade_power)
 def straight_blade_power(rotor_speed, radius, height, blades, chord, wind_speed, a, airfoil,
-                         air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH, **deprecated):
+                         air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Power of a straight-blade rotor with a uniform induction factor, Eq. (3.162).
 
     .. math:: P = \Omega R H\frac{Bc}{2\pi}\int_0^{2\pi}\frac12\rho U_{rel}^2
@@ -543,7 +540,7 @@ def straight_blade_power(rotor_speed, radius, height, blades, chord, wind_speed,
     b = check_positive("blades", blades)
     c = check_positive("chord", chord)
     u = check_positive("wind_speed", wind_speed)
-    rho = _common.air_density(deprecated, "straight_blade_power", air_density)
+    rho = _common.air_density(air_density)
     _, a, phi = _prepare(omega * r / u, a, airfoil, n_azimuth)
     return _ret(_k.straight_blade_power(omega, r, h, b, c, u, a[..., 0], airfoil, rho, phi))
 
@@ -551,8 +548,7 @@ def straight_blade_power(rotor_speed, radius, height, blades, chord, wind_speed,
 @implements("3.163", "Power coefficient on the projected area 2RH",
             r"C_P = \frac{P}{\frac{1}{2}\rho\,2RH\,U^3}",
             kernel=_k.power_coefficient_from_power)
-def power_coefficient_from_power(power, radius, height, wind_speed, air_density=AIR_DENSITY,
-                                 **deprecated):
+def power_coefficient_from_power(power, radius, height, wind_speed, air_density=AIR_DENSITY):
     r"""Power coefficient on the projected (frontal) area 2RH, Eq. (3.163).
 
     .. math:: C_P = \frac{P}{\frac12\rho\,2RH\,U^3}
@@ -576,7 +572,7 @@ def power_coefficient_from_power(power, radius, height, wind_speed, air_density=
     r = check_positive("radius", radius)
     h = check_positive("height", height)
     u = check_positive("wind_speed", wind_speed)
-    rho = _common.air_density(deprecated, "power_coefficient_from_power", air_density)
+    rho = _common.air_density(air_density)
     return _ret(_k.power_coefficient_from_power(p, r, h, u, rho))
 
 
@@ -686,7 +682,4 @@ def single_streamtube(tsr, solidity, airfoil, *, n_azimuth=DEFAULT_N_AZIMUTH, er
     return _common.report_unconverged(result, errors, "exists")
 
 
-__deprecated__ = ["rotor_torque", "rotor_power"]
 # Deprecated names (one release): they collided with the HAWT rotor's torque and power.
-rotor_torque = deprecated_alias(torque_from_tangential_force, "rotor_torque")
-rotor_power = deprecated_alias(straight_blade_power, "rotor_power")
