@@ -1,7 +1,9 @@
 """The two editions of a classroom notebook: the student's and the instructor's.
 
-* **Student edition**: the classroom notebook without the cells tagged ``solution`` (every other
-  cell, with its stored output, kept as it is).  This is the notebook a chapter page links first.
+* **Student edition**: the classroom notebook without the cells tagged ``solution``, and
+  without the stored output of every cell that checks an answer (tagged ``check``: it was run
+  on the worked solution and would say "right" before any work).  Every other cell, with its
+  output, is kept as it is.  This is the notebook a chapter page links first.
 * **Instructor's edition**: the classroom notebook as it is, with its worked solutions, and a
   first cell saying so.
 
@@ -20,6 +22,9 @@ import sys
 #: The tag of a cell that belongs to the instructor's edition only.
 SOLUTION_TAG = "solution"
 
+#: The tag of a cell that checks an answer: its stored output is the worked solution's.
+CHECK_TAG = "check"
+
 #: The first cell of an instructor's copy.
 INSTRUCTOR_LABEL = (
     "**Instructor's edition, with worked solutions.** Students work from the student notebook "
@@ -36,9 +41,13 @@ def is_solution(cell: dict) -> bool:
 
 
 def student_copy(notebook: dict) -> dict:
-    """The student edition: ``notebook`` (nbformat JSON) without its solution cells."""
+    """The student edition: ``notebook`` (nbformat JSON) without its solution cells, and its
+    checks without their stored output."""
     nb = copy.deepcopy(notebook)
     nb["cells"] = [c for c in nb["cells"] if not is_solution(c)]
+    for cell in nb["cells"]:
+        if CHECK_TAG in _tags(cell) and cell.get("cell_type") == "code":
+            cell["outputs"], cell["execution_count"] = [], None
     nb.setdefault("metadata", {})["wecode_edition"] = "student"
     return nb
 

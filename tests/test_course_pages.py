@@ -15,6 +15,7 @@
 from __future__ import annotations
 
 import ast
+import html
 import html.parser
 import json
 import os
@@ -126,14 +127,27 @@ def _solution_cells(nb: dict) -> list:
     return [c for c in nb["cells"] if "solution" in c.get("metadata", {}).get("tags", [])]
 
 
-def test_student_copy_drops_exactly_the_solution_cells():
-    for path in NOTEBOOKS:
+def _checks(cell: dict) -> bool:
+    return cell["cell_type"] == "code" and "check" in cell.get("metadata", {}).get("tags", [])
+
+
+def test_student_copy_drops_exactly_the_solution_cells_and_the_checks_outputs():
+    cleared = 0
+    for path in NOTEBOOKS + sorted((ROOT / "notebooks" / "build").glob("*.ipynb")):
         nb = json.loads(path.read_text(encoding="utf-8"))
         student = editions.student_copy(nb)
         assert not _solution_cells(student)
-        assert [c for c in nb["cells"] if not editions.is_solution(c)] == student["cells"]
+        kept = [c for c in nb["cells"] if not editions.is_solution(c)]
+        assert [c["source"] for c in kept] == [c["source"] for c in student["cells"]]
+        for old, new in zip(kept, student["cells"]):
+            if _checks(old):      # run on the worked solution: it said "right"
+                assert new["outputs"] == [] and new["execution_count"] is None, path.name
+                cleared += bool(old["outputs"])
+            else:
+                assert old == new, path.name
         assert student["metadata"]["wecode_edition"] == "student"
         assert nb.get("metadata", {}).get("wecode_edition") is None     # the source untouched
+    assert cleared >= 30          # the stored "right" of the classroom exercises, build track
 
 
 def test_instructor_copy_is_labelled_and_keeps_the_solutions():
@@ -156,6 +170,73 @@ def test_no_answer_is_promised_outside_the_solutions(path):
     for cell in nb["cells"]:
         source = "".join(cell["source"])
         assert not DANGLING.search(source), source[:200]
+
+
+# --- the exercises: one text, in wecode.exercises ------------------------------------------
+
+_WECODE_EXERCISE = re.compile(r"^```\{wecode-exercise\} (\S+)\n```$", re.M)
+
+
+def _page_exercises(page: pathlib.Path) -> list[str]:
+    return _WECODE_EXERCISE.findall(page.read_text(encoding="utf-8"))
+
+
+def test_every_book_exercise_is_rendered_from_wecode_exercises_on_its_page():
+    """No statement is typed on a page: each exercise is ``{wecode-exercise} label`` (the
+    directive renders the statement of wecode.exercises), in the Exercises section of the page
+    of its section, followed by its gated solution; together they are the book's exercises."""
+    from wecode import exercises
+
+    found = []
+    for page in CHAPTER_PAGES:
+        text = page.read_text(encoding="utf-8")
+        section = text[text.index("\n## Exercises\n"):]
+        assert "{exercise}" not in text, f"{page.name}: a typed exercise statement"
+        labels = _page_exercises(page)
+        assert len(labels) >= 3, page.name
+        sec = re.search(r"^\((sec-[\d-]+)\)=", text, re.M).group(1)[4:].replace("-", ".")
+        for label in labels:
+            assert f"```{{wecode-exercise}} {label}\n" in section, label
+            assert exercises.exercise(label).section.startswith(sec), (page.name, label, sec)
+            assert f"```{{solution-start}} {label}\n" in section, f"{label}: no solution"
+        found += labels
+    assert sorted(found) == sorted(exercises.labels())
+
+
+def _text(fragment: str) -> str:
+    """The visible text and the TeX of the math (KaTeX's annotation) of an HTML fragment."""
+    text = html.unescape(re.sub(r"<[^>]+>", " ", fragment))
+    return " ".join(text.replace("\u2019", "'").replace("\u2018", "'").split())
+
+
+def _squeezed(text: str) -> str:
+    return "".join(text.split())
+
+
+@pytest.mark.parametrize("page", CHAPTER_PAGES, ids=_ids(CHAPTER_PAGES))
+def test_built_exercise_shows_label_statement_numbers_and_check_line(page):
+    """On the built page each exercise shows "Exercise 3.10-2", the statement with the
+    checker's numbers (its math and its words, as ``exercises.statement`` gives them), its
+    level and the one line that checks it, with its parts."""
+    from wecode import exercises
+
+    built = _built(page).read_text(encoding="utf-8")
+    for label in _page_exercises(page):
+        ex = exercises.exercise(label)
+        m = re.search(r'<div class="[^"]*wecode-exercise[^"]*" id="' + label
+                      + r'">(.*?)</section>\s*</div>', built, re.S)
+        assert m, f"{label}: not on the built page"
+        shown = _text(m.group(1))
+        number = label[3:].replace("-", ".")[::-1].replace(".", "-", 1)[::-1]
+        assert shown.startswith(f"Exercise {number} ({ex.title})"), shown[:80]
+        statement = exercises.statement(label)
+        for k, piece in enumerate(re.split(r"\$([^$]+)\$", statement)):
+            words = re.sub(r"[*`]", "", piece) if k % 2 == 0 else piece
+            assert _squeezed(words) in _squeezed(shown), (label, words)
+        assert _squeezed(f'Level: {ex.level}. Check it: exercises.check("{label}", answer)'
+                         ) in _squeezed(shown), label
+        for part in ex.parts if len(ex.parts) > 1 else ():
+            assert _squeezed(f"{part.name}: {part.text}") in _squeezed(shown), (label, part.name)
 
 
 # --- the built book -------------------------------------------------------------------------
@@ -189,11 +270,34 @@ def test_first_notebook_link_is_the_student_edition(page):
     student, instructor = (built.parent / urllib.parse.unquote(h) for h in parser.links[:2])
     student_nb = json.loads(student.read_text(encoding="utf-8"))
     assert not _solution_cells(student_nb), f"{student} has solution cells"
+    assert not any(_checks(c) and c["outputs"] for c in student_nb["cells"]), student
     assert not any(DANGLING.search("".join(c["source"])) for c in student_nb["cells"])
     instructor_nb = json.loads(instructor.read_text(encoding="utf-8"))
     assert _solution_cells(instructor_nb), f"{instructor} has no solutions"
     assert "Instructor's edition" in "".join(instructor_nb["cells"][0]["source"])
     assert student.name == instructor.name
+
+
+_REVEALS = re.compile(r"\b(check|check_implementation|answer|reference)\(")
+
+
+def test_published_student_notebooks_say_nothing_before_any_work():
+    """Every student notebook of the HTML edition (the build track's too): no stored output in
+    a cell that checks or computes an answer (which the classroom copy ran on the solution)."""
+    folder = HTML / "notebooks" / "student"
+    if not folder.is_dir():
+        _built(CHAPTER_PAGES[0])                    # skips (or fails) without a built book
+    published = sorted(folder.rglob("*.ipynb"))
+    assert len(published) == len(NOTEBOOKS) + len(list((ROOT / "notebooks" / "build").glob(
+        "*.ipynb")))
+    checks = 0
+    for path in published:
+        for cell in json.loads(path.read_text(encoding="utf-8"))["cells"]:
+            source = "".join(cell["source"])
+            if cell["cell_type"] == "code" and (_checks(cell) or _REVEALS.search(source)):
+                checks += 1
+                assert not cell["outputs"], (path.name, source[:80])
+    assert checks >= 50
 
 
 # --- formatting code on the pages -----------------------------------------------------------

@@ -265,7 +265,7 @@ CH3_PAGES = sorted((pathlib.Path(__file__).resolve().parents[1] / "book").glob(
 @pytest.mark.parametrize("page", CH3_PAGES, ids=[p.name for p in CH3_PAGES])
 def test_page_has_three_exercises_with_executed_solutions(page):
     text = page.read_text("utf-8")
-    exercises = re.findall(r"```\{exercise\}\n:label: (\S+)", text)
+    exercises = re.findall(r"^```\{wecode-exercise\} (\S+)$", text, re.M)
     assert len(exercises) >= 3, f"{page.name}: {len(exercises)} exercises"
     for label in exercises:
         m = re.search(r"```\{solution-start\} " + re.escape(label) + r"\n(.*?)```\{solution-end\}",

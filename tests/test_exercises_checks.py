@@ -24,12 +24,17 @@ BOOK = pathlib.Path(__file__).resolve().parents[1] / "book"
 
 
 def _book_exercises():
-    """{label: lead word} of every sphinx-exercise directive in the book's pages."""
+    """{label: lead word} of every exercise on the book's pages (``{wecode-exercise} label``).
+
+    The lead word ("**Compute.**") is the first words of the statement in wecode.exercises,
+    which the directive renders.
+    """
     found = {}
     for page in BOOK.rglob("*.md"):
         text = page.read_text(encoding="utf-8")
-        for m in re.finditer(r"```\{exercise\}\n:label: (\S+)\n+\*\*([^*]+)\*\*", text):
-            found[m.group(1)] = m.group(2).rstrip(".").strip()
+        for label in re.findall(r"^```\{wecode-exercise\} (\S+)$", text, re.M):
+            lead = re.match(r"\*\*([^*]+)\*\*", exercises.exercise(label).statement)
+            found[label] = lead.group(1).rstrip(".").strip() if lead else ""
     return found
 
 

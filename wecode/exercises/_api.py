@@ -117,11 +117,8 @@ def rubric(label: str) -> str:
 
 
 def statement(label: str, seed: int | None = None) -> str:
-    """The exercise's text with its (book or seeded) numbers."""
-    ex = exercise(label)
-    p = {k: (", ".join(f"{x:g}" for x in v) if isinstance(v, (tuple, list)) else
-             (f"{v:g}" if isinstance(v, float) else v)) for k, v in params(label, seed).items()}
-    return ex.statement.format(**p)
+    """The exercise's text (Markdown) with its (book or seeded) numbers (``Exercise.text``)."""
+    return exercise(label).text(params(label, seed))
 
 
 def template_for(label: str, parts=None) -> str:

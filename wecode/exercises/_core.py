@@ -13,6 +13,7 @@ import functools
 
 import dataclasses
 import math
+import re
 import zlib
 from typing import Any, Callable
 
@@ -64,7 +65,7 @@ class Exercise:
     section: str
     level: str
     title: str
-    statement: str                    #: with ``{name}`` placeholders for the parameters
+    statement: str                    #: Markdown with ``{name}`` placeholders (see :meth:`text`)
     parts: tuple
     book: dict                        #: the book's parameters
     solve: Callable[[dict], dict]     #: parameters -> the value of every part
@@ -78,6 +79,41 @@ class Exercise:
     @property
     def free_text(self) -> bool:
         return not self.parts and self.design is None
+
+    def text(self, params: dict | None = None) -> str:
+        """The statement (Markdown with ``$math$``) with the numbers of ``params`` (the book's).
+
+        The one text of the exercise: the chapter page, the notebook and the problem sets show
+        it.  A placeholder ``{name}`` takes the parameter ``name`` (``%g``; a tuple as "7, 6,
+        5"), ``{name/1000}`` divides it first, ``{name:tex}`` writes a large or small number
+        as ``1.5\\times10^{7}`` (inside ``$...$``), ``{name:and}`` a tuple as "7, 6 and 5".
+        Other braces (LaTeX's) are left alone.
+        """
+        params = self.book if params is None else params
+        return _PLACEHOLDER.sub(lambda m: _fill(m, params), self.statement)
+
+
+_PLACEHOLDER = re.compile(r"\{([A-Za-z_]\w*)(?:/([0-9.e+-]+))?(?::(tex|and))?\}")
+
+
+def _fill(m: re.Match, params: dict) -> str:
+    name, scale, style = m.groups()
+    if name not in params:
+        return m.group(0)
+    value = params[name]
+    values = value if isinstance(value, (tuple, list)) else (value,)
+    words = []
+    for v in values:
+        v = v / float(scale) if scale else v
+        if style == "tex" and v != 0 and not 1e-2 <= abs(v) < 1e5:
+            mantissa, exponent = f"{v:.4e}".split("e")
+            words.append(rf"{float(mantissa):g}\times10^{{{int(exponent)}}}")
+        else:
+            words.append(f"{v:g}" if isinstance(v, (float, int, np.floating, np.integer))
+                         and not isinstance(v, bool) else str(v))
+    if style == "and" and len(words) > 1:
+        return ", ".join(words[:-1]) + " and " + words[-1]
+    return ", ".join(words)
 
 
 @dataclasses.dataclass(frozen=True)

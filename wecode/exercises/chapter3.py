@@ -221,10 +221,11 @@ YES_NO = dict(y="yes", true="yes", n="no", false="no")
 EXERCISES = [
     Exercise(
         "ex-3-10-1", "3.10", "design", "A lower design tip speed ratio",
-        "Design the rotor of Section 3.10 (three blades, R = 5 m, S809, 20 elements, hub "
-        "0.5 m) for lambda = {tsr} instead of 7. Compute its power coefficient at its design "
-        "point with tip loss (cp) and without (cp_no_tip_loss). Is it worse than the lambda = "
-        "7 design by more than 0.005 in C_P (worse: 'yes' or 'no')?",
+        r"**Change a design parameter.** Design the same rotor (three blades, $R = 5$ m, S809, 20 "
+        r"elements, hub 0.5 m) for $\lambda = {tsr}$ instead of 7. Compute its power coefficient "
+        r"at its design point, with and without tip loss, and compare with the $\lambda = 7$ "
+        r"design. Is the lower design tip speed ratio worse (by more than 0.005 in $C_P$), as the "
+        r"ideal rotor with wake rotation would suggest?",
         (Part("cp", "C_P at the design point, with tip loss [-]", atol=0.002, rtol=0),
          Part("cp_no_tip_loss", "C_P at the design point, without tip loss [-]", atol=0.002,
               rtol=0),
@@ -236,10 +237,12 @@ EXERCISES = [
                "7 the two balance. Full marks for naming both losses and their trends."),
     Exercise(
         "ex-3-10-2", "3.10", "analyse", "Two blades instead of three",
-        "Design the lambda = {tsr} rotor of Section 3.10 with {blades} blades. Predict, then "
-        "compute: the chord ratio c(B = {blades})/c(B = 3), the power coefficient at the design "
-        "point of the new rotor (cp_new) and of the three-bladed one (cp_three), with tip loss, "
-        "and the new rotor's C_P without tip loss (cp_no_tip_loss).",
+        r"**Predict, then check.** Design the $\lambda = {tsr}$ rotor with **{blades}** blades "
+        r"instead of three. Predict first: by what factor does the chord change, and does the "
+        r"power coefficient at the design point change without tip loss? With tip loss? Then "
+        r"compute the chord ratio $c(B = {blades})/c(B = 3)$, the power coefficients with tip "
+        r"loss of the new rotor and of the three-bladed one, and the new rotor's without tip "
+        r"loss.",
         (Part("chord_ratio", "c(B)/c(B = 3) [-]", rtol=0.002),
          Part("cp_new", "C_P of the new rotor, with tip loss [-]", atol=0.002, rtol=0),
          Part("cp_three", "C_P of the three-bladed rotor, with tip loss [-]", atol=0.002,
@@ -255,9 +258,10 @@ EXERCISES = [
                "solidity enters, so C_P is the same; F depends on B."),
     Exercise(
         "ex-3-10-3", "3.10", "design", "Where to fit the linear blade",
-        "Fit the linear blade of step 7 over r = {r_start} to 4.5 m instead of 2.5 to 4.5 m. "
-        "Find its maximum power coefficient over 2 <= lambda <= 14 (241 points), the tip speed "
-        "ratio where it occurs, and the chord slope a1 of the fit.",
+        r"**Change a design parameter.** Step 7 fitted the straight blade over $r = 2.5$ to 4.5 "
+        r"m. Fit it over $r = {r_start}$ to 4.5 m instead. Find the maximum power coefficient of "
+        r"the new blade over $2 \le \lambda \le 14$ (241 points), the tip speed ratio where it "
+        r"occurs, and the chord slope $a_1$ of the fit. Why does it change?",
         (Part("cp_max", "largest C_P over 2 <= lambda <= 14 [-]", atol=0.002, rtol=0),
          Part("tsr_at_max", "lambda of the largest C_P [-]", atol=0.11, rtol=0),
          Part("chord_slope", "chord slope a1 of (3.115) [-]", atol=0.002, rtol=0)),
@@ -267,8 +271,10 @@ EXERCISES = [
                "chord line, more twist, closer to the optimum inboard; the price is material."),
     Exercise(
         "ex-3-11-1", "3.11", "apply", "The simplified method without tip loss",
-        "Solve the WF-1 element of Figure 3.32 (section pitch {pitch_deg} deg) by the "
-        "simplified method without tip loss (F = 1): give alpha [deg], C_l and a.",
+        r"**Compute.** Solve the WF-1 element of Figure 3.32 (section pitch {pitch_deg}°) by the "
+        r"simplified method *without* tip loss ($F = 1$, no iteration at all). Give $\alpha$, "
+        r"$C_l$ and the axial induction factor $a$, and compare with the values with tip loss "
+        r"($\alpha = 6.70°$, $a = 0.38$).",
         (Part("alpha_deg", "angle of attack [deg]", atol=0.02, rtol=0),
          Part("cl", "lift coefficient [-]", atol=0.003, rtol=0),
          Part("a", "axial induction factor [-]", atol=0.002, rtol=0)),
@@ -281,9 +287,10 @@ EXERCISES = [
         rubric="F = 1 needs slightly more lift for the same momentum balance: alpha up, a down."),
     Exercise(
         "ex-3-11-2", "3.11", "analyse", "More section pitch",
-        "Set the section pitch of the WF-1 element to theta_p = {pitch_deg} deg (tip loss "
-        "included). Does alpha fall by theta_p, by 'more' or by 'less' (falls_by)? Then give "
-        "alpha [deg], phi [deg] and a.",
+        r"**Predict, then check.** Pitch the same element further towards feather (leading edge "
+        r"into the wind): set the section pitch to $\theta_p = {pitch_deg}°$ (tip loss included). "
+        r"Before computing: does the angle of attack fall by {pitch_deg}°, by more, or by less? "
+        r"Then compute $\alpha$, $\varphi$ and $a$.",
         (_choice("falls_by", "by 'more' or 'less' than theta_p?", "more", "less", "exactly"),
          Part("alpha_deg", "angle of attack [deg]", atol=0.02, rtol=0),
          Part("phi_deg", "angle of the relative wind [deg]", atol=0.02, rtol=0),
@@ -298,9 +305,11 @@ EXERCISES = [
                "back part of the pitch."),
     Exercise(
         "ex-3-11-3", "3.11", "analyse", "Where the simplified method drifts",
-        "For the ten-element WF-1 rotor, compute at lambda = {tsr} the largest difference in "
-        "alpha between the simplified method and Method 1 (elements solved by Method 1), and "
-        "the largest angle of attack of Method 1.",
+        r"**Explain a trend.** For the ten-element WF-1 rotor above, compute the largest "
+        r"difference in $\alpha$ between the simplified method and Method 1 (on the elements that "
+        r"Method 1 solves) at $\lambda = {tsr:and}$, together with the largest angle of attack of "
+        r"Method 1. Why does the difference grow as $\lambda$ falls, and at which $\lambda$ does "
+        r"the comparison stop meaning anything for the real rotor?",
         (Part("largest_difference_deg", "three differences [deg]", V, atol=0.01, rtol=0),
          Part("largest_alpha_deg", "three largest angles of attack [deg]", V, atol=0.05,
               rtol=0)),
@@ -309,10 +318,10 @@ EXERCISES = [
                "Near lambda = 4 (alpha about 18 deg) neither method describes the real rotor."),
     Exercise(
         "ex-3-12-1", "3.12", "apply", "Two or three blades",
-        "A two-bladed rotor at lambda = {tsr_two} or a three-bladed one at lambda = "
-        "{tsr_three}, both with C_l/C_d = {lift_to_drag}: give both maximum power coefficients "
-        "(3.145), which is better ('two' or 'three'), and by how many per cent (relative to "
-        "the lower one).",
+        r"**Compute.** A designer can choose between a two-bladed rotor at $\lambda = {tsr_two}$ "
+        r"and a three-bladed rotor at $\lambda = {tsr_three}$, both with an airfoil of $C_l/C_d = "
+        r"{lift_to_drag}$ (the LS(1) at $4°$). Give both maximum achievable power coefficients "
+        r"(3.145). Which is higher, and by how many per cent (relative to the lower one)?",
         (Part("cp_two", "C_P,max of the two-bladed rotor [-]", atol=0.001, rtol=0),
          Part("cp_three", "C_P,max of the three-bladed rotor [-]", atol=0.001, rtol=0),
          _choice("better", "'two' or 'three'", "two", "three", **{"2": "two", "3": "three"}),
@@ -324,9 +333,10 @@ EXERCISES = [
                "in drag, which grows with lambda."),
     Exercise(
         "ex-3-12-2", "3.12", "analyse", "Drag moves the optimum",
-        "Halve the lift-to-drag ratio of a {blades}-bladed optimum rotor from {lift_to_drag} to "
-        "half of it. Does the best tip speed ratio 'rise' or 'fall'? Give the best lambda and "
-        "C_P,max for both on 4 <= lambda <= 20 (1601 points), original first.",
+        r"**Predict, then check.** Halve the lift-to-drag ratio of a {blades}-bladed optimum "
+        r"rotor from {lift_to_drag} to {lift_to_drag/2}. Predict first: does its best tip speed "
+        r"ratio rise or fall? Then find the best $\lambda$ and $C_{P,\max}$ for both on $4 \le "
+        r"\lambda \le 20$ (1601 points), the original first.",
         (_choice("direction", "'rise' or 'fall'", "rise", "fall", **RISE_FALL),
          Part("best_tsr", "best lambda, both [-]", V, atol=0.02, rtol=0),
          Part("cp_max", "C_P,max, both [-]", V, atol=0.001, rtol=0)),
@@ -337,9 +347,9 @@ EXERCISES = [
                "slowly: more drag moves the balance to a lower lambda."),
     Exercise(
         "ex-3-12-3", "3.12", "design", "A better airfoil for two blades",
-        "How large must the lift-to-drag ratio of the two-bladed rotor of Exercise 1 (lambda = "
-        "{tsr_two}) be for it to match the three-bladed one at lambda = {tsr_three} with C_l/C_d "
-        "= {lift_to_drag}?",
+        r"**Change a design parameter.** How large must the lift-to-drag ratio of the two-bladed "
+        r"rotor of Exercise 3.12-1 ($\lambda = {tsr_two}$) be for it to match the three-bladed "
+        r"one at $\lambda = {tsr_three}$ with $C_l/C_d = {lift_to_drag}$?",
         (Part("lift_to_drag", "C_l/C_d needed [-]", rtol=0.01),),
         dict(tsr_two=10.0, tsr_three=7.0, lift_to_drag=85), _solve_3_12_3,
         vary=_vary_3_12_1, params_from="ex-3-12-1",
@@ -347,10 +357,11 @@ EXERCISES = [
                "appearance."),
     Exercise(
         "ex-3-13-1", "3.13", "apply", "Tip loss at 7 m/s",
-        "With the standard NREL Phase VI model, compute the low-speed shaft torque at 7 m/s, "
-        "71.9 rpm and rho = {air_density} kg/m^3 with and without tip loss [N m], the per cent "
-        "by which leaving tip loss out raises it, and which is closer to the measured 790-801 N m "
-        "('with' or 'without' tip loss).",
+        r"**Compute.** With the standard model (`wecode.hawt.nrel_phase_vi()`, FAST's "
+        r"element-wise tables), compute the low-speed shaft torque at 7 m/s, 71.9 rpm and $\rho = "
+        r"{air_density}$ kg/m³ with and without tip loss. By how many per cent does leaving tip "
+        r"loss out raise it, and which is closer to the measured 790–801 N·m, with or without tip "
+        r"loss?",
         (Part("torque", "torque with tip loss [N m]", rtol=0.005),
          Part("torque_no_tip_loss", "torque without tip loss [N m]", rtol=0.005),
          Part("percent", "(without / with - 1) [%]", atol=0.2, rtol=0),
@@ -360,8 +371,10 @@ EXERCISES = [
         rubric="One modelling option moves the prediction by more than the accuracy wanted."),
     Exercise(
         "ex-3-13-2", "3.13", "analyse", "Air density",
-        "Repeat the 7 m/s prediction (71.9 rpm, with tip loss) with rho = {new_density} kg/m^3 "
-        "instead of {air_density} kg/m^3. Give the ratio of the new torque to the old.",
+        r"**Predict, then check.** Repeat the 7 m/s prediction (71.9 rpm, with tip loss) with the "
+        r"standard air density $\rho = {new_density}$ kg/m³ instead of {air_density} kg/m³. "
+        r"Predict the ratio of the new torque to the old before computing it. Why is it so "
+        r"simple?",
         (Part("ratio", "torque(new) / torque(old) [-]", rtol=2e-4),),
         dict(air_density=1.246, new_density=AIR_DENSITY), _solve_3_13_2,
         vary=lambda rng: dict(air_density=round(float(rng.uniform(1.20, 1.26)), 3),
@@ -370,16 +383,19 @@ EXERCISES = [
         rubric="At fixed wind and rotor speed lambda is fixed and nothing else depends on rho."),
     Exercise(
         "ex-3-13-3", "3.13", "analyse", "How much of the blade is stalled",
-        "For the standard model at 71.9 rpm, compute the per cent of the S809 elements whose "
-        "angle of attack exceeds 15 deg at {wind_speeds} m/s.",
+        r"**Explain a trend.** For the standard model at 71.9 rpm, compute the angle of attack of "
+        r"every S809 element at {wind_speeds:and} m/s and the per cent of them beyond the 2-D "
+        r"stall angle of about 15°. Use it to explain the shape of the measured torque curve of "
+        r"Figure 3.35 and why the 2-D tables fail above 10 m/s.",
         (Part("percent_stalled", "per cent at each wind speed [%]", V, atol=1.5, rtol=0),),
         dict(wind_speeds=(7.0, 10.0, 15.0)), _solve_3_13_3,
         rubric="No stall at 7 m/s; inboard stall from 10 m/s; past it the 2-D tables set the "
                "torque (lift stops, drag rises), while the real blade keeps lift (stall delay)."),
     Exercise(
         "ex-3-14-1", "3.14", "apply", "The swing of the angle of attack",
-        "For a = {a}, find the largest angle of attack over a revolution at lambda = {tsr} from "
-        "the exact relation (3.149) and from the estimate (3.150), in degrees.",
+        r"**Compute.** For $a = {a}$, find the largest angle of attack over a revolution at "
+        r"$\lambda = {tsr:and}$, in degrees, from the exact relation (3.149), and compare it with "
+        r"the high-$\lambda$ estimate $(1-a)/\lambda$ of (3.150). Which airfoils would stall?",
         (Part("alpha_exact_deg", "largest alpha by (3.149), both lambda [deg]", V, atol=0.05,
               rtol=0),
          Part("alpha_estimate_deg", "largest alpha by (3.150), both lambda [deg]", V,
@@ -392,9 +408,10 @@ EXERCISES = [
                "stays in the attached range."),
     Exercise(
         "ex-3-14-2", "3.14", "analyse", "Drag lowers the optimum",
-        "With the closed forms, sigma = {solidity} and C_l,alpha = 2 pi, double the profile "
-        "drag from C_d,0 = {cd0}. Does the optimum tip speed ratio 'rise' or 'fall'? Give "
-        "lambda_opt, a and C_P,max for both (original first).",
+        r"**Predict, then check.** With the closed forms, $\sigma = {solidity}$ and $C_{l,\alpha} "
+        r"= 2\pi$, double the profile drag from $C_{d,0} = {cd0}$ to {cd0/0.5}. Predict first: "
+        r"does the optimum tip speed ratio rise or fall? Then compute $\lambda_{opt}$, $a$ and "
+        r"$C_{P,\max}$ for both (the original first).",
         (_choice("direction", "'rise' or 'fall'", "rise", "fall", **RISE_FALL),
          Part("tsr_opt", "lambda_opt, both [-]", V, atol=0.01, rtol=0),
          Part("a", "induction factor at the optimum, both [-]", V, atol=0.002, rtol=0),
@@ -405,10 +422,11 @@ EXERCISES = [
         rubric="The drag loss grows as lambda^3, the actuator-disc part more slowly."),
     Exercise(
         "ex-3-14-3", "3.14", "design", "Doubling the solidity",
-        "Double the solidity from sigma = {solidity} (C_l,alpha = 2 pi, C_d,0 = 0.01, no stall). "
-        "For both: the closed-form lambda_opt and C_P,max, and the best C_P of the numerical "
-        "single stream tube on 2 <= lambda <= 12; does the closed form still hold ('yes' or "
-        "'no', within 0.005 in C_P)?",
+        r"**Change a design parameter.** Double the solidity from $\sigma = {solidity}$ to "
+        r"{solidity/0.5} ($C_{l,\alpha} = 2\pi$, $C_{d,0} = 0.01$, no stall). Compute the "
+        r"closed-form optimum ($\lambda_{opt}$, $C_{P,\max}$) and the best $C_P$ of the numerical "
+        r"single stream tube on $2 \le \lambda \le 12$ for both. Does the closed form still hold "
+        r"at the higher solidity (within 0.005 in $C_P$)?",
         (Part("tsr_opt", "closed-form lambda_opt, both [-]", V, atol=0.02, rtol=0),
          Part("cp_max", "closed-form C_P,max, both [-]", V, atol=0.002, rtol=0),
          Part("cp_numerical", "best numerical C_P, both [-]", V, atol=0.002, rtol=0),

@@ -257,9 +257,9 @@ HIGHER_LOWER = dict(higher="higher", lower="lower", up="higher", down="lower",
 EXERCISES = [
     Exercise(
         "ex-4-3-1-1", "4.3.1", "apply", "Root moment and stress",
-        "A {length} m blade carries a uniform flapwise load of {load} N/m. Its root section has "
-        "I = {inertia} m^4 and the outer fibre is c = {c} m from the neutral axis. Find the root "
-        "bending moment (4.2) [N m] and the largest bending stress (4.3) [Pa].",
+        r"**Compute.** A {length} m blade carries a uniform flapwise load of {load} N/m. Its root "
+        r"section has $I = {inertia:tex}$ m⁴ and the outer fibre is $c = {c}$ m from the neutral "
+        r"axis. Find the root bending moment (4.2) and the largest bending stress (4.3).",
         (Part("moment", "root bending moment [N m]", rtol=0.005),
          Part("stress", "largest bending stress [Pa]", rtol=0.005)),
         dict(load=800.0, length=30.0, inertia=5e-3, c=0.5), _solve_4_3_1_1, vary=_vary_4_3_1_1,
@@ -267,9 +267,10 @@ EXERCISES = [
                     lambda p, r: dict(moment=2 * r["moment"], stress=2 * r["stress"])),)),
     Exercise(
         "ex-4-3-1-2", "4.3.1", "analyse", "A longer blade",
-        "The blade of Exercise 1 is made {factor} times as long with the same root section. By "
-        "what factor does the root moment grow (a) if the load per unit length stays the same, "
-        "(b) if the total load stays the same?",
+        r"**Predict, then check.** The blade of Exercise 4.3.1-1 is made {factor} times as long, "
+        r"with the same root section. Predict by what factor the root moment grows (a) if the "
+        r"load per unit length stays the same, (b) if instead the *total* load $W$ stays the "
+        r"same. Then check with `wecode`.",
         (Part("factor_same_load", "(a) factor [-]", rtol=0.002),
          Part("factor_same_total", "(b) factor [-]", rtol=0.002)),
         dict(load=800.0, length=30.0, inertia=5e-3, c=0.5, factor=1.5), _solve_4_3_1_2,
@@ -279,11 +280,12 @@ EXERCISES = [
         rubric="M = w L^2/2 = W L/2: L^2 with w fixed, L with W fixed."),
     Exercise(
         "ex-4-3-1-3", "4.3.1", "design", "A different gearbox",
-        "The drive train of Section 4.3.1 (rotor {rotor_rpm} rpm, J1 = 4e6 kg m^2, K1 = 2e8 N "
-        "m/rad, generator J2 = 60 kg m^2 on K2 = 1.5e5 N m/rad, generator {generator_rpm_old} "
-        "rpm) gets a gearbox for a generator at {generator_rpm} rpm. Give the new ratio n, the "
-        "generator inertia referred to the rotor shaft [kg m^2], the new torsional natural "
-        "frequency [rad/s], and whether it 'rise's or 'fall's.",
+        r"**Change a design parameter.** The gearbox of the drive train above (rotor {rotor_rpm} "
+        r"rpm, $J_1 = 4\times10^6$ kg m², $K_1 = 2\times10^8$ N m/rad, generator $J_2 = 60$ kg m² "
+        r"on $K_2 = 1.5\times10^5$ N m/rad) is replaced by one for a generator that runs at "
+        r"{generator_rpm} rpm instead of {generator_rpm_old} rpm. What is the new ratio $n$, what "
+        r"is the generator inertia referred to the rotor shaft, and what is the new torsional "
+        r"natural frequency (rad/s): does it rise or fall? Explain why.",
         (Part("ratio", "gear ratio n [-]", rtol=0.002),
          Part("referred_inertia", "n^2 J2 [kg m^2]", rtol=0.005),
          Part("frequency", "torsional natural frequency [rad/s]", rtol=0.005),
@@ -297,8 +299,9 @@ EXERCISES = [
                "over the softer referred shaft."),
     Exercise(
         "ex-4-3-1-4", "4.3.1", "apply", "The fastest yaw rate",
-        "The gyroscopic moment on a rotor of J = {inertia} kg m^2 at {rpm} rpm must not exceed "
-        "{moment} N m. What is the fastest allowed yaw rate, in degrees per second?",
+        r"**Compute a limit.** The gyroscopic moment on the rotor of this page ($J = "
+        r"{inertia:tex}$ kg m², {rpm} rpm) must not exceed {moment/1000} kN m. What is the "
+        r"fastest allowed yaw rate, in degrees per second?",
         (Part("yaw_rate_deg", "yaw rate [deg/s]", rtol=0.005),),
         dict(inertia=4e6, rpm=20.0, moment=5e5), _solve_4_3_1_4,
         vary=lambda rng: dict(inertia=round(float(rng.uniform(2, 8)), 1) * 1e6,
@@ -308,9 +311,9 @@ EXERCISES = [
                     lambda p, r: dict(yaw_rate_deg=r["yaw_rate_deg"] * RPM)),)),
     Exercise(
         "ex-4-3-2-1-1", "4.3.2.1", "apply", "A tower-top mass",
-        "A nacelle and rotor of {mass} kg sit on a tower of top stiffness k = {stiffness} N/m "
-        "(tower mass neglected). Find omega_n [rad/s], f_n [Hz] and the critical damping c_c "
-        "(4.22) [N s/m].",
+        r"**Compute.** A nacelle and rotor of {mass/1000} t sit on top of a tower whose stiffness "
+        r"at the top is $k = {stiffness/1e6}$ MN/m (the tower's own mass neglected). Find the "
+        r"natural frequency $\omega_n$ in rad/s and in Hz, and the critical damping $c_c$ (4.22).",
         (Part("omega_n", "natural frequency [rad/s]", rtol=0.002),
          Part("f_n", "natural frequency [Hz]", rtol=0.002),
          Part("critical_damping", "c_c [N s/m]", rtol=0.005)),
@@ -321,8 +324,11 @@ EXERCISES = [
                     lambda p, r: dict(critical_damping=r["critical_damping"] / 2)),)),
     Exercise(
         "ex-4-3-2-1-2", "4.3.2.1", "analyse", "At resonance and far above",
-        "A structure with xi = {xi} is forced at r = 1 and at r = {r}. Give the amplification "
-        "x k / F0 (4.27) and the phase lag (4.26) [deg] at each.",
+        r"**Predict, then check.** A lightly damped structure, $\xi = {xi}$, is forced (a) "
+        r"exactly at its natural frequency, $r = 1$, and (b) at $r = {r}$ times it (for $r = 3$: "
+        r"a tower forced by the blade passing of a three-bladed rotor turning at the tower's "
+        r"natural frequency). Predict the amplification $xk/F_0$ (4.27) and the phase lag (4.26) "
+        r"in each case without a calculator, then check.",
         (Part("amplification_at_1", "x k/F0 at r = 1 [-]", rtol=0.005),
          Part("lag_deg_at_1", "lag at r = 1 [deg]", atol=0.1, rtol=0),
          Part("amplification_at_r", "x k/F0 at the second r [-]", rtol=0.01),
@@ -333,14 +339,17 @@ EXERCISES = [
                "dominates (about 1/(r^2 - 1), nearly antiphase)."),
     Exercise(
         "ex-4-3-2-1-3", "4.3.2.1", "design", "Damping for a given amplification",
-        "A component is forced at r = {r}, and the amplification must stay below {target}. How "
-        "large must the damping ratio be?",
+        r"**Change a design parameter.** A component is forced at {r/0.01} % of its natural "
+        r"frequency ($r = {r}$), and the designer wants the amplification below {target}. How "
+        r"large must the damping ratio be? Solve (4.27) by hand, then check it with a root "
+        r"finder.",
         (Part("xi", "damping ratio [-]", rtol=0.005),),
         dict(r=0.9, target=4.0), _solve_4_3_2_1_3, vary=_vary_4_3_2_1_3),
     Exercise(
         "ex-4-3-2-1-4", "4.3.2.1", "analyse", "Cycles to halve",
-        "Released from a displacement, how many cycles does a damped oscillator (4.23) take for "
-        "its amplitude to halve, for xi = {xi}?",
+        r"**Explain a trend.** Released from a displacement, how many cycles does a damped "
+        r"oscillator (4.23) take for its amplitude to halve, for $\xi$ = {xi:and}? Why does the "
+        r"answer not depend on the mass or the stiffness?",
         (Part("cycles", "cycles for each xi [-]", V, rtol=0.005),),
         dict(xi=(0.005, 0.02, 0.05)), _solve_4_3_2_1_4,
         vary=lambda rng: dict(xi=tuple(sorted(float(x) for x in
@@ -352,9 +361,9 @@ EXERCISES = [
                "sqrt(1 - xi^2)/(2 pi xi)."),
     Exercise(
         "ex-4-3-2-2-1", "4.3.2.2", "apply", "A uniform blade",
-        "A uniform {length} m blade has rho~ = {mass_per_length} kg/m and EI = {EI} N m^2. As a "
-        "cantilever at rest, find its first three flapwise natural frequencies (4.31) in rad/s "
-        "and in Hz.",
+        r"**Compute.** A uniform {length} m blade has $\tilde\rho = {mass_per_length}$ kg/m and "
+        r"$EI = {EI:tex}$ N m². Treating it as a cantilever at rest, find its first three "
+        r"flapwise natural frequencies (4.31) in rad/s and in Hz.",
         (Part("omega", "three frequencies [rad/s]", V, rtol=0.002),
          Part("f", "three frequencies [Hz]", V, rtol=0.002)),
         dict(EI=1.5e7, mass_per_length=75.0, length=20.0), _solve_4_3_2_2_1,
@@ -363,8 +372,9 @@ EXERCISES = [
                               length=float(rng.integers(15, 41)))),
     Exercise(
         "ex-4-3-2-2-2", "4.3.2.2", "analyse", "A taller tower",
-        "The 30 m tower of Section 4.3.2.2 (EI = 2e10 N m^2, 1500 kg/m) is made {height} m tall "
-        "with the same tube. By what factor does each natural frequency change?",
+        r"**Predict, then check.** The 30 m tower of this page is made {height} m tall with the "
+        r"same tube (same $EI = 2\times10^{10}$ N m² and $\tilde\rho = 1500$ kg/m). Predict the "
+        r"factor by which each natural frequency changes, then check with `wecode`.",
         (Part("factor", "new / old frequency [-]", rtol=0.002),),
         dict(height=40.0), _solve_4_3_2_2_2,
         vary=lambda rng: dict(height=float(rng.choice([35.0, 40.0, 45.0, 50.0, 60.0]))),
@@ -374,8 +384,9 @@ EXERCISES = [
         rubric="(4.31): omega_i proportional to 1/L^2 for the same section."),
     Exercise(
         "ex-4-3-2-2-3", "4.3.2.2", "design", "How tall for 1 Hz",
-        "Keeping the tube of Section 4.3.2.2 (EI = 2e10 N m^2, 1500 kg/m), how tall may the "
-        "tower be for its first natural frequency to stay at or above {f_min} Hz?",
+        r"**Change a design parameter.** Keeping the tube of this page ($EI = 2\times10^{10}$ N "
+        r"m², 1500 kg/m), how tall may the tower be for its first natural frequency to stay at or "
+        r"above {f_min} Hz?",
         (Part("height", "largest height [m]", rtol=0.003),),
         dict(f_min=1.0), _solve_4_3_2_2_3,
         vary=lambda rng: dict(f_min=_r(rng, 0.8, 1.6, 1)),
@@ -385,9 +396,10 @@ EXERCISES = [
                     lambda p, r: dict(height=30.0 * (r["height"] / 30.0) ** 2)))),
     Exercise(
         "ex-4-3-2-2-4", "4.3.2.2", "analyse", "Centrifugal stiffening by mode",
-        "For the tapered example blade (100 stations), compute the first three flapwise "
-        "frequencies at rest and at Omega = {rotor_speed} rad/s. Give each mode's increase [%] "
-        "and the mode (1, 2 or 3) that gains most.",
+        r"**Explain a trend.** For the tapered example blade, compute the first three flapwise "
+        r"frequencies at rest and at $\Omega = {rotor_speed}$ rad/s with 100 stations. By how "
+        r"many per cent does each mode gain from centrifugal stiffening, which mode (1, 2 or 3) "
+        r"gains most, and why?",
         (Part("increase_percent", "increase of modes 1-3 [%]", V, atol=0.05, rtol=0),
          Part("mode", "the mode that gains most (1, 2 or 3)", atol=0, rtol=0)),
         dict(rotor_speed=3.0), _solve_4_3_2_2_4,
@@ -396,10 +408,11 @@ EXERCISES = [
                "faster: a large share of the softest mode."),
     Exercise(
         "ex-4-4-1-1", "4.4.1", "apply", "Loads of an ideal rotor",
-        "A three-bladed ideal rotor of radius {radius} m runs at lambda = 7 in {wind_speed} m/s "
-        "(rho = 1.225 kg/m^3). Find the thrust [N], the root flapwise moment [N m] and shear [N] "
-        "of one blade, and the root flapwise stress [Pa] of a thin tube of diameter {diameter} m "
-        "and wall {wall} m (I = pi d^3 t/8, c = d/2).",
+        r"**Compute.** A three-bladed ideal rotor of radius {radius} m runs at $\lambda = 7$ in a "
+        r"wind of {wind_speed} m/s (air density 1.225 kg/m³). Find the rotor thrust, the root "
+        r"flapwise moment and root shear force of one blade, and the root flapwise stress if the "
+        r"root is a thin circular tube of diameter $d = {diameter}$ m and wall $t = {wall/0.001}$ "
+        r"mm ($I_\beta \approx \pi d^3 t/8$, $c = d/2$).",
         (Part("thrust", "rotor thrust [N]", rtol=0.005),
          Part("flap_moment", "root flapwise moment of one blade [N m]", rtol=0.005),
          Part("flap_shear", "root flapwise shear of one blade [N]", rtol=0.005),
@@ -413,9 +426,10 @@ EXERCISES = [
                     lambda p, r: dict(flap_shear=r["thrust"], flap_moment=3 * r["flap_moment"])))),
     Exercise(
         "ex-4-4-1-2", "4.4.1", "analyse", "Fewer blades",
-        "The rotor of Exercise 1 is built with {blades} blades at the same radius, wind speed and "
-        "lambda. Give the ratios new/old of the thrust, the torque, and the root flapwise and "
-        "edgewise moments of one blade.",
+        r"**Predict, then check.** The rotor of Exercise 4.4.1-1 is built with {blades} blades "
+        r"instead of three, at the same radius, wind speed and tip speed ratio. Predict how the "
+        r"thrust, the torque, and the root flapwise and edgewise moments *of one blade* change "
+        r"(the ratios new/old), then check with `wecode.loads.ideal_rotor_loads`.",
         (Part("thrust_ratio", "thrust [-]", rtol=0.002),
          Part("torque_ratio", "torque [-]", rtol=0.002),
          Part("flap_moment_ratio", "flapwise moment of one blade [-]", rtol=0.002),
@@ -429,9 +443,10 @@ EXERCISES = [
         rubric="The ideal rotor's thrust and torque do not depend on B; each blade carries 1/B."),
     Exercise(
         "ex-4-4-1-3", "4.4.1", "design", "A faster rotor",
-        "The designer raises the tip speed ratio of the rotor of Exercise 1 from 7 to {tsr}. Give "
-        "the ratios new/old of the rotor speed, the flapwise moment, the torque, the edgewise "
-        "moment and the edgewise shear.",
+        r"**Change a design parameter.** The designer raises the tip speed ratio of the rotor of "
+        r"Exercise 4.4.1-1 from 7 to {tsr}. Which loads change, and by what factor (the ratios "
+        r"new/old of the rotor speed, the flapwise moment, the torque, the edgewise moment and "
+        r"shear)? Why does a faster rotor not lower the flapwise moment?",
         (Part("rotor_speed_ratio", "rotor speed [-]", rtol=0.002),
          Part("flap_moment_ratio", "flapwise moment [-]", rtol=0.002),
          Part("torque_ratio", "torque [-]", rtol=0.002),
@@ -444,10 +459,14 @@ EXERCISES = [
                "torque; slender blades carry the same flapwise moment with a thinner root."),
     Exercise(
         "ex-4-4-2-1", "4.4.2", "apply", "Matching the hinge-spring model",
-        "A {radius} m blade of {mass} kg has its first flap frequency at {omega_nr} rad/s at rest "
-        "and at {omega_r} rad/s when the rotor turns at {rotor_speed} rad/s. Find Z, the hinge "
-        "offset e (4.58), epsilon (4.74), the flap inertia I_b (4.59) [kg m^2] and the hinge "
-        "spring K_beta (4.60) [N m/rad].",
+        r"**Compute.** A blade of {mass} kg on a rotor of radius $R = {radius}$ m has its first "
+        r"flap frequency at {omega_nr} rad/s at rest and at {omega_r} rad/s when the rotor turns "
+        r"at {rotor_speed} rad/s. Find the stiffening ratio $Z$, the hinge offset $e$ (4.58), the "
+        r"offset term $\varepsilon$ (4.74), the flap inertia $I_b$ (4.59) and the hinge spring "
+        r"$K_\beta$ (4.60) of the matching hinge–spring model." "\n\n"
+        r"*Which (4.59)?* Use it with $(1-e)^2$, as this book gives it. The textbook prints "
+        r"$(1-e)^3$ (an erratum); with the printed form $I_b$ and $K_\beta$ come out smaller by "
+        r"the factor $1-e$, and $Z$, $e$ and $\varepsilon$ are the same.",
         (Part("Z", "stiffening ratio [-]", rtol=0.002),
          Part("e", "hinge offset e [-]", rtol=0.01),
          Part("epsilon", "offset term [-]", rtol=0.01),
@@ -459,9 +478,10 @@ EXERCISES = [
         rubric="Z from the two frequencies; e from Z; I_b of a uniform blade about the hinge."),
     Exercise(
         "ex-4-4-2-2", "4.4.2", "analyse", "The offset raises the frequency",
-        "For the blade of Exercise 1, will the hinge-spring model predict a 'higher' or a "
-        "'lower' flap frequency at Omega = {new_speed} rad/s than a blade hinged on the axis "
-        "with the same omega_NR (4.56)? Give both frequencies [rad/s] and the difference [%].",
+        r"**Predict, then check.** For the blade of Exercise 4.4.2-1, will the hinge–spring model "
+        r"predict a higher or a lower flap frequency at $\Omega = {new_speed}$ rad/s than a blade "
+        r"hinged on the axis with the same $\omega_{NR}$ (4.56)? By roughly how much, in per "
+        r"cent? Check both.",
         (_choice("direction", "'higher' or 'lower'", "higher", "lower", **HIGHER_LOWER),
          Part("with_offset", "the model's frequency [rad/s]", rtol=0.002),
          Part("on_axis", "the frequency hinged on the axis [rad/s]", rtol=0.002),
@@ -470,17 +490,19 @@ EXERCISES = [
         rubric="The offset adds epsilon Omega^2 to omega_R^2."),
     Exercise(
         "ex-4-4-2-3", "4.4.2", "apply", "Yaw rate for a flap moment",
-        "At what steady yaw rate does the gyroscopic flap moment (4.76) on the blade of Exercise "
-        "1, turning at {rotor_speed} rad/s, reach an amplitude of {moment} N m? In deg/s.",
+        r"**Compute a limit.** At what steady yaw rate does the gyroscopic flap moment (4.76) on "
+        r"the blade of Exercise 4.4.2-1, turning at {rotor_speed} rad/s, reach an amplitude of "
+        r"{moment/1e6} MN m? Give the answer in degrees per second.",
         (Part("yaw_rate_deg", "yaw rate [deg/s]", rtol=0.005),),
         BLADE_4_4_2, _solve_4_4_2_3, vary=_vary_4_4_2_1, params_from="ex-4-4-2-1",
         slips=(Slip(ERRATUM_4_59, _printed_yaw, accept=True),),
         erratum="Depends on I_b of (4.59): see ex-4-4-2-1."),
     Exercise(
         "ex-4-4-2-4", "4.4.2", "design", "A spring for 2P",
-        "Keeping the hinge offset of Exercise 1, how stiff must the blade be at rest (omega_NR "
-        "[rad/s]) for its rotating flap frequency at {rotor_speed} rad/s to be 2P? By what "
-        "factor must K_beta grow?",
+        r"**Change a design parameter.** Keeping the hinge offset of Exercise 4.4.2-1, how stiff "
+        r"must the blade be at rest ($\omega_{NR}$) for its rotating flap frequency at "
+        r"{rotor_speed} rad/s to be 2P, twice the rotor speed? By what factor must $K_\beta$ "
+        r"grow?",
         (Part("omega_nr", "omega_NR [rad/s]", rtol=0.003),
          Part("k_factor", "factor on K_beta [-]", rtol=0.005)),
         BLADE_4_4_2, _solve_4_4_2_4, vary=_vary_4_4_2_1, params_from="ex-4-4-2-1",
