@@ -48,6 +48,7 @@ sphinx:
     wecode_math: book/_ext
     wecode_search: book/_ext
     wecode_api: book/_ext
+    wecode_equations: book/_ext
   config:
     nitpicky: true
     nb_execution_raise_on_error: true

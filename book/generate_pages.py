@@ -95,12 +95,13 @@ def equation_tests(tests_dir: pathlib.Path = ROOT / "tests",
 
 
 def equation_labels(book_dir: pathlib.Path = ROOT / "book") -> set[str]:
-    """Equation numbers that a chapter labels with ``(eq-3-145)=`` (so they can be linked)."""
+    """Equation numbers that a chapter labels with ``(eq-3-145)=`` or shows with ``{equation}``."""
     import re
 
     found = set()
     for path in book_dir.rglob("*.md"):
-        for m in re.finditer(r"^[ \t>]*\(eq-(\d+)-(\d+[ab]?)\)=\s*$", path.read_text("utf-8"), re.M):
+        for m in re.finditer(r"^[ \t>]*(?:\(eq-|`{3,}\{equation\}[ \t]+)(\d+)[-.](\d+[ab]?)\)?=?[ \t]*$",
+                             path.read_text("utf-8"), re.M):
             found.add(f"{m.group(1)}.{m.group(2)}")
     return found
 

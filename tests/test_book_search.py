@@ -49,8 +49,9 @@ def test_search_index_has_equation_entries():
     # one entry per labelled equation in the chapters
     labels = set()
     for path in (ROOT / "book").rglob("*.md"):
-        labels |= {f"{a}.{b}" for a, b in re.findall(r"^[ \t>]*\(eq-(\d+)-(\d+[a-z]?)\)=\s*$",
-                                                       path.read_text("utf-8"), re.M)}
+        labels |= {f"{a}.{b}" for a, b in re.findall(
+            r"^[ \t>]*(?:\(eq-|`{3,}\{equation\}[ \t]+)(\d+)[-.](\d+[ab]?)\)?=?[ \t]*$",
+            path.read_text("utf-8"), re.M)}
     assert labels and labels <= set(entries)
 
 

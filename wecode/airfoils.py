@@ -200,8 +200,6 @@ def linear_lift_coefficient(alpha_deg, cl0, cl_alpha_per_deg=None, **deprecated)
 def quadratic_drag_coefficient(alpha_deg, cd0, cd_alpha1, cd_alpha2):
     r"""Quadratic drag coefficient, Eq. (3.138).
 
-    .. math:: C_d = C_{d,0} + C_{d,\alpha 1}\alpha + C_{d,\alpha 2}\alpha^2
-
     Parameters
     ----------
     alpha_deg : array_like

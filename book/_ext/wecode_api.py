@@ -211,7 +211,8 @@ class Sources:
 
 _CODE_CELL = re.compile(r"^(?P<fence>`{3,}|~{3,})\{code-cell\}[^\n]*\n(?P<body>.*?)^(?P=fence)[ \t]*$",
                         re.M | re.S)
-_EQ_LABEL = re.compile(r"^[ \t>]*\(eq-(\d+)-(\d+[ab]?)\)=[ \t]*$", re.M)
+#: ``(eq-3-145)=`` or ``{equation} 3.145`` (book/_ext/wecode_equations.py)
+_EQ_LABEL = re.compile(r"^[ \t>]*(?:\(eq-|`{3,}\{equation\}[ \t]+)(\d+)[-.](\d+[ab]?)\)?=?[ \t]*$", re.M)
 _FIG_LABEL = re.compile(r"(?:^[ \t]*:name:[ \t]*|^[ \t]*\()fig-(\d+)-(\d+)\b", re.M)
 _FROM_IMPORT = re.compile(r"^[ \t]*from[ \t]+(wecode(?:\.\w+)*)[ \t]+import[ \t]+"
                           r"(\([^)]*\)|[^\n#]+)", re.M)

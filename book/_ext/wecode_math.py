@@ -18,7 +18,7 @@ for screen readers and for copying.
   carrying the page, the line and KaTeX's message.  When the build finishes, the written pages
   are searched for such elements and the build fails with an :class:`EquationError` naming
   every page, line and message, also without ``-W``.
-* **Equation numbers.** The book numbers equations with the textbook's numbers, ``\\tag{3.131}``
+* **Equation numbers.** The book numbers equations with the textbook's numbers, ``\\tag{...}``
   (KaTeX prints the tag at the right); the label written before the equation, ``(eq-3-131)=``,
   becomes the ``id`` of the equation's ``div.math``, so ``#eq-3-131`` links to it.
 * **Without the local KaTeX** (a plain ``jupyter-book build .`` before ``make book``) the build

@@ -57,11 +57,9 @@ def _scaled_frequency_equation(b):
 
 
 @implements("4.32", "Frequency equation of the uniform cantilever (roots (βL)_i)",
-            r"\cosh(\beta L)_i\,\cos(\beta L)_i + 1 = 0")
+            r"\cosh(\beta L)_i \cos(\beta L)_i + 1 = 0")
 def cantilever_beta_l(n_modes):
     r"""The first ``n_modes`` roots (βL)_i of the cantilever frequency equation (4.32).
-
-    .. math:: \cosh(\beta L)_i \cos(\beta L)_i + 1 = 0
 
     Each root is bracketed in [(i-1)π, iπ], where cos(βL) + 1/cosh(βL) (the equation divided
     by cosh βL) changes sign exactly once, and refined by bisection on all brackets at once to
@@ -105,18 +103,17 @@ def _cantilever_mode_shape(b, xi):
 
 
 @implements("4.29", "Mode shape of the uniform cantilever, normalised to 1 at the free end",
-            r"y_i = A\left[\cosh\frac{(\beta L)_i x}{L} - \cos\frac{(\beta L)_i x}{L} - "
-            r"\frac{\sinh(\beta L)_i - \sin(\beta L)_i}{\cosh(\beta L)_i + \cos(\beta L)_i}"
-            r"\left(\sinh\frac{(\beta L)_i x}{L} - \sin\frac{(\beta L)_i x}{L}\right)\right]",
+            r"\begin{aligned} "
+            r"y_i = A\biggl[\, &\cosh\frac{(\beta L)_i x}{L} - \cos\frac{(\beta L)_i x}{L} "
+            r"\\ "
+            r"&- \frac{\sinh(\beta L)_i - \sin(\beta L)_i}{\cosh(\beta L)_i + \cos(\beta "
+            r"L)_i} \\ "
+            r"&\times \left(\sinh\frac{(\beta L)_i x}{L} - \sin\frac{(\beta L)_i "
+            r"x}{L}\right)\biggr] "
+            r"\end{aligned}",
             kernel=_cantilever_mode_shape)
 def cantilever_mode_shape(mode, x_over_L):
     r"""Mode shape i of the uniform cantilever, Eq. (4.29), with y_i = 1 at the free end.
-
-    .. math::
-
-        y_i = A\left[\cosh\frac{(\beta L)_i x}{L} - \cos\frac{(\beta L)_i x}{L}
-        - \sigma_i\left(\sinh\frac{(\beta L)_i x}{L} - \sin\frac{(\beta L)_i x}{L}\right)\right],
-        \qquad \sigma_i = \frac{\sinh(\beta L)_i - \sin(\beta L)_i}{\cosh(\beta L)_i + \cos(\beta L)_i}
 
     The constant A is chosen so that y_i(L) = 1, as the book suggests.  The hyperbolic part is
     evaluated as ½(1-σ)e^z + ½(1+σ)e^{-z} with 1-σ computed without cancellation, so high
@@ -159,8 +156,6 @@ def _beam_frequency_parameter(w, ei, rho, L):
 def beam_frequency_parameter(omega, EI, mass_per_length, length):
     r"""Dimensionless frequency parameter βL of a uniform beam, Eq. (4.30) (corrected).
 
-    .. math:: (\beta L)^4 = \frac{\tilde\rho\,\omega^2 L^4}{EI}
-
     (The extraction of the book prints ρ̃ω²/(EIL⁴), which is not dimensionless; see the
     errata.)
 
@@ -191,8 +186,6 @@ def beam_frequency_parameter(omega, EI, mass_per_length, length):
             r"\omega_i = \frac{(\beta L)_i^2}{L^2}\sqrt{\frac{EI}{\tilde\rho}}")
 def cantilever_frequencies(EI, mass_per_length, length, n_modes=3):
     r"""First ``n_modes`` natural frequencies of a uniform cantilever, Eq. (4.31), in rad/s.
-
-    .. math:: \omega_i = \frac{(\beta L)_i^2}{L^2}\sqrt{\frac{EI}{\tilde\rho}}
 
     with (βL)_i the roots of (4.32) from :func:`cantilever_beta_l`.
 

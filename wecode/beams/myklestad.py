@@ -199,8 +199,6 @@ def _centrifugal_tension(m, x, omega_r):
 def centrifugal_tension(masses, lengths, rotor_speed, hub_radius=0.0):
     r"""Centrifugal tension F_i at every station, Eqs. (4.33a)-(4.33b).
 
-    .. math:: F_i = \Omega^2\sum_{j=1}^{i-1} m_j x_j, \qquad F_{i+1} = F_i + \Omega^2 m_i x_i
-
     F_{i+1} is the tension carried by section i (between mass i and station i + 1).
 
     Parameters
@@ -305,24 +303,23 @@ class MyklestadTransfer:
 
 @implements("4.34", "Myklestad sequence: shear force", r"S_{i+1} = S_i - m_i\,\omega^2 y_i")
 @implements("4.35", "Myklestad sequence: bending moment",
-            r"M_{i+1} = \frac{M_i - S_{i+1}\left(l_i - \frac{F_{i+1} l_i^3}{3E_iI_i}\right) + "
-            r"F_{i+1}\theta_i l_i}{1 - \frac{F_{i+1} l_i^2}{2E_iI_i}}")
+            r"\begin{aligned} "
+            r"M_{i+1} &= \frac{M_i - S_{i+1}\,a_i + F_{i+1}\,\theta_i\, l_i}{b_i} , \\ "
+            r"a_i &= l_i - \frac{F_{i+1} l_i^3}{3E_iI_i} , \qquad "
+            r"b_i = 1 - \frac{F_{i+1} l_i^2}{2E_iI_i} "
+            r"\end{aligned}")
 @implements("4.36", "Myklestad sequence: slope",
-            r"\theta_{i+1} = \theta_i + M_{i+1}\frac{l_i}{E_iI_i} + S_{i+1}\frac{l_i^2}{2E_iI_i}")
+            r"\begin{aligned} "
+            r"\theta_{i+1} = \theta_i &+ M_{i+1}\frac{l_i}{E_iI_i} \\ "
+            r"&+ S_{i+1}\frac{l_i^2}{2E_iI_i} "
+            r"\end{aligned}")
 @implements("4.37", "Myklestad sequence: deflection",
-            r"y_{i+1} = y_i + \theta_i l_i + M_{i+1}\frac{l_i^2}{2E_iI_i} + "
-            r"S_{i+1}\frac{l_i^3}{3E_iI_i}")
+            r"\begin{aligned} "
+            r"y_{i+1} = y_i + \theta_i l_i &+ M_{i+1}\frac{l_i^2}{2E_iI_i} \\ "
+            r"&+ S_{i+1}\frac{l_i^3}{3E_iI_i} "
+            r"\end{aligned}")
 def myklestad_transfer(masses, EI, lengths, rotor_speed=0.0, hub_radius=0.0):
     r"""The Myklestad sequence equations (4.34)-(4.37) of every section of a rotating beam.
-
-    .. math::
-
-        S_{i+1} &= S_i - m_i\omega^2 y_i \\
-        M_{i+1} &= \frac{M_i - S_{i+1}\left(l_i - F_{i+1}l_i^3/(3E_iI_i)\right)
-                  + F_{i+1}\theta_i l_i}{1 - F_{i+1}l_i^2/(2E_iI_i)} \\
-        \theta_{i+1} &= \theta_i + M_{i+1}\frac{l_i}{E_iI_i} + S_{i+1}\frac{l_i^2}{2E_iI_i} \\
-        y_{i+1} &= y_i + \theta_i l_i + M_{i+1}\frac{l_i^2}{2E_iI_i}
-                  + S_{i+1}\frac{l_i^3}{3E_iI_i}
 
     with the tension F_{i+1} of (4.33b).  (4.34) is the form derived from the free body of
     Figure 4.9 (the printed extra term -F_{i+1}θ_i is an erratum).  Everything that evaluates

@@ -78,7 +78,7 @@ def element_midpoints(radius, n_elements, hub_radius=0.0):
     return 0.5 * (edges[:-1] + edges[1:])
 
 
-@implements("3.110", "Local speed ratio", r"\lambda_{r,i} = \lambda\,(r_i/R)")
+@implements("3.110", "Local speed ratio", r"\lambda_{r,i} = \lambda\,\frac{r_i}{R}")
 def local_speed_ratio(tsr, r, radius):
     r"""Local speed ratio :math:`\lambda_r = \lambda r/R`, Eq. (3.110).
 
@@ -103,7 +103,7 @@ def local_speed_ratio(tsr, r, radius):
 
 
 @implements("3.111", "Relative wind angle of the optimum rotor with wake rotation",
-            r"\varphi_i = \tfrac{2}{3}\tan^{-1}(1/\lambda_{r,i})", kernel=optimum_phi)
+            r"\varphi_i = \tfrac{2}{3}\tan^{-1}\!\left(\frac{1}{\lambda_{r,i}}\right)", kernel=optimum_phi)
 @implements("3.121", "First estimate of the relative wind angle (Method 1)",
             r"\varphi_{i,1} = \tfrac{2}{3}\tan^{-1}(1/\lambda_{r,i})", kernel=optimum_phi)
 @implements("3.124", "First estimate of the relative wind angle (Method 2)",
@@ -128,11 +128,9 @@ def optimum_relative_wind_angle(local_tsr):
 
 
 @implements("3.112", "Chord of the optimum blade",
-            r"c_i = \frac{8\pi r_i}{B\,C_{l,\mathrm{design},i}}\,(1-\cos\varphi_i)")
+            r"c_i = \frac{8\pi r_i\,(1 - \cos\varphi_i)}{B\,C_{l,\mathrm{design},i}}")
 def optimum_chord(r, phi, blades, cl_design):
     r"""Chord of the optimum blade with wake rotation, Eq. (3.112) [m].
-
-    .. math:: c = \frac{8\pi r}{B C_{l,\mathrm{design}}}(1 - \cos\varphi)
 
     Parameters
     ----------
@@ -193,7 +191,7 @@ def _renamed(old, old_name, new_name, value, func):
 
 
 @implements("3.114", "Section pitch from the relative wind angle and the design angle of attack",
-            r"\theta_{p,i} = \varphi_i - \alpha_{\mathrm{design},i}")
+            r"\varphi_i = \theta_{p,i} + \alpha_{\mathrm{design},i}")
 def section_pitch_deg(phi_deg, alpha_design_deg):
     r"""Section pitch :math:`\theta_p = \varphi - \alpha_{\mathrm{design}}`, Eq. (3.114) [deg].
 
@@ -209,7 +207,7 @@ def linear_chord(r, a1, b1):
     return a1 * as_float_array("r", r) + b1
 
 
-@implements("3.116", "Linear twist for fabrication", r"\theta_{T,i} = a_2 (R - r_i)")
+@implements("3.116", "Linear twist for fabrication", r"\theta_{T,i} = a_2\,(R - r_i)")
 def linear_twist_deg(r, radius, a2):
     """Linear twist :math:`\\theta_T = a_2(R - r)`, Eq. (3.116) [deg]; ``a2`` [deg/m]."""
     return a2 * (check_positive("radius", radius) - as_float_array("r", r))

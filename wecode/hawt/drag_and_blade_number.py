@@ -31,17 +31,14 @@ WILSON_VALIDITY = {"tsr": (4.0, 20.0), "lift_to_drag": (25.0, np.inf), "blades":
 
 @implements("3.145", "Maximum power coefficient of an optimum rotor with B blades and drag "
             "(Wilson, Lissaman and Walker)",
-            r"C_{P,\max} = \frac{16}{27}\,\lambda\left[\lambda + \frac{1.32 + "
-            r"\left(\frac{\lambda-8}{20}\right)^2}{B^{2/3}}\right]^{-1} - "
-            r"\frac{0.57\,\lambda^2}{\frac{C_l}{C_d}\left(\lambda + \frac{1}{2B}\right)}")
+            r"\begin{aligned} "
+            r"C_{P,\max} = {} & \frac{16}{27}\,\lambda\left[\lambda + \frac{1.32 + "
+            r"\left(\frac{\lambda-8}{20}\right)^2}{B^{2/3}}\right]^{-1} \\ "
+            r"& - \frac{0.57\,\lambda^2}{\frac{C_l}{C_d}\left(\lambda + "
+            r"\frac{1}{2B}\right)} "
+            r"\end{aligned}")
 def wilson_max_power_coefficient(tsr, blades, lift_to_drag=np.inf):
     r"""Maximum achievable power coefficient with finite blade number and drag, Eq. (3.145).
-
-    .. math::
-
-        C_{P,\max} = \frac{16}{27}\lambda\left[\lambda + \frac{1.32 +
-        \left(\frac{\lambda - 8}{20}\right)^2}{B^{2/3}}\right]^{-1}
-        - \frac{0.57\lambda^2}{\frac{C_l}{C_d}\left(\lambda + \frac{1}{2B}\right)}
 
     Parameters
     ----------

@@ -79,13 +79,11 @@ def local_solidity(blades, chord, r):
 
 
 @implements("3.117", "Lift coefficient required by momentum and blade element theory (Method 1)",
-            r"C_{l,i} = 4F_i\,\frac{\sin\varphi_i(\cos\varphi_i - \lambda_{r,i}\sin\varphi_i)}"
-            r"{\sigma'_i(\sin\varphi_i + \lambda_{r,i}\cos\varphi_i)}", kernel=_required_lift_coefficient)
+            r"C_{l,i} = \frac{4F_i\sin\varphi_i}{\sigma'_i}\, "
+            r"\frac{\cos\varphi_i - \lambda_{r,i}\sin\varphi_i} "
+            r"{\sin\varphi_i + \lambda_{r,i}\cos\varphi_i}", kernel=_required_lift_coefficient)
 def required_lift_coefficient(phi, local_tsr, solidity, tip_loss_factor=1.0, **deprecated):
     r"""Lift coefficient that satisfies momentum and blade element theory at φ, Eq. (3.117).
-
-    .. math:: C_l = 4F\frac{\sin\varphi(\cos\varphi - \lambda_r\sin\varphi)}
-              {\sigma'(\sin\varphi + \lambda_r\cos\varphi)}
 
     (drag neglected in the induction, as in the book).  Where it meets the airfoil's
     C_l(α) with φ = α + θ_T + θ_p,0 the element is solved (Method 1, Figure 3.30).
@@ -140,19 +138,22 @@ __deprecated__ = ["relative_wind_angle", "angle_of_attack"]
 
 
 @implements("3.120", "Prandtl tip loss factor",
-            r"F_i = \frac{2}{\pi}\cos^{-1}\left[\exp\left(-\frac{(B/2)\,[1 - r_i/R]}"
-            r"{(r_i/R)\sin\varphi_i}\right)\right]", kernel=_tip_loss_factor)
+            r"\begin{aligned} "
+            r"F_i &= \frac{2}{\pi}\cos^{-1}\!\left[\exp(-f_i)\right], \\ "
+            r"f_i &= \frac{(B/2)\,[1 - r_i/R]}{(r_i/R)\sin\varphi_i} "
+            r"\end{aligned}", kernel=_tip_loss_factor)
 @implements("3.122", "Tip loss factor for the next iteration (Method 1)",
-            r"F_{i,j} = \frac{2}{\pi}\cos^{-1}\left[\exp\left(-\frac{(B/2)\,[1 - r_i/R]}"
-            r"{(r_i/R)\sin\varphi_{i,j}}\right)\right]", kernel=_tip_loss_factor)
+            r"\begin{aligned} "
+            r"F_{i,j} &= \frac{2}{\pi}\cos^{-1}\!\left[\exp(-f_{i,j})\right], \\ "
+            r"f_{i,j} &= \frac{(B/2)\,[1 - r_i/R]}{(r_i/R)\sin\varphi_{i,j}} "
+            r"\end{aligned}", kernel=_tip_loss_factor)
 @implements("3.128", "Tip loss factor in the iteration of Method 2",
-            r"F_{i,j} = \frac{2}{\pi}\cos^{-1}\left[\exp\left(-\frac{(B/2)\,[1 - r_i/R]}"
-            r"{(r_i/R)\sin\varphi_{i,j}}\right)\right]", kernel=_tip_loss_factor)
+            r"\begin{aligned} "
+            r"F_{i,j} &= \frac{2}{\pi}\cos^{-1}\!\left[\exp(-f_{i,j})\right], \\ "
+            r"f_{i,j} &= \frac{(B/2)\,[1 - r_i/R]}{(r_i/R)\sin\varphi_{i,j}} "
+            r"\end{aligned}", kernel=_tip_loss_factor)
 def tip_loss_factor(blades, r_over_R, phi):
     r"""Prandtl tip loss factor, Eqs. (3.120), (3.122), (3.128).
-
-    .. math:: F = \frac{2}{\pi}\cos^{-1}\left[\exp\left(-\frac{(B/2)(1 - r/R)}
-              {(r/R)\sin\varphi}\right)\right]
 
     Parameters
     ----------
@@ -175,8 +176,8 @@ def tip_loss_factor(blades, r_over_R, phi):
 
 
 @implements("3.125", "First estimate of the axial induction factor (Method 2)",
-            r"a_{i,1} = \left[1 + \frac{4\sin^2\varphi_{i,1}}{\sigma'_i C_{l,\mathrm{design}}"
-            r"\cos\varphi_{i,1}}\right]^{-1}", kernel=_initial_axial_induction)
+            r"a_{i,1} = \frac{1}{1 + 4\sin^2\varphi_{i,1}\,/\, "
+            r"(\sigma'_i C_{l,\mathrm{design}}\cos\varphi_{i,1})}", kernel=_initial_axial_induction)
 def initial_axial_induction(phi, solidity, cl_design):
     r"""Starting value of a for Method 2 from the design condition, Eq. (3.125)."""
     ph = as_float_array("phi", phi)
@@ -198,7 +199,10 @@ def initial_angular_induction(a):
 
 
 @implements("3.127", "Relative wind angle from the induction factors",
-            r"\tan\varphi_{i,j} = \frac{1 - a_{i,j}}{(1 + a'_{i,j})\,\lambda_{r,i}}", kernel=_relative_wind_angle_from_induction)
+            r"\begin{aligned} "
+            r"\tan\varphi_{i,j} &= \frac{U(1-a_{i,j})}{\Omega r(1+a'_{i,j})} \\ "
+            r"&= \frac{1 - a_{i,j}}{(1 + a'_{i,j})\lambda_{r,i}} "
+            r"\end{aligned}", kernel=_relative_wind_angle_from_induction)
 def relative_wind_angle_from_induction(a, a_prime, local_tsr):
     r"""Angle of the relative wind from the velocity triangle, Eq. (3.127) [rad].
 
@@ -211,12 +215,12 @@ def relative_wind_angle_from_induction(a, a_prime, local_tsr):
 
 
 @implements("3.130", "Local thrust coefficient",
-            r"C_{T_r,i,j} = \frac{\sigma'_i (1-a_{i,j})^2 (C_{l,i,j}\cos\varphi_{i,j} + "
-            r"C_{d,i,j}\sin\varphi_{i,j})}{\sin^2\varphi_{i,j}}", kernel=_local_thrust_coefficient)
+            r"\begin{aligned} "
+            r"C_{T_r,i,j} = {} & \frac{\sigma'_i (1-a_{i,j})^2}{\sin^2\varphi_{i,j}} \\ "
+            r"& \times (C_{l,i,j}\cos\varphi_{i,j} + C_{d,i,j}\sin\varphi_{i,j}) "
+            r"\end{aligned}", kernel=_local_thrust_coefficient)
 def local_thrust_coefficient(solidity, a, phi, cl, cd):
     r"""Local thrust coefficient from blade element theory, Eq. (3.130).
-
-    .. math:: C_{T_r} = \frac{\sigma'(1-a)^2(C_l\cos\varphi + C_d\sin\varphi)}{\sin^2\varphi}
 
     The element thrust :math:`dT = B\tfrac12\rho U_{rel}^2(C_l\cos\varphi + C_d\sin\varphi)c\,dr`
     with :math:`U_{rel} = U(1-a)/\sin\varphi`, normalised by :math:`\tfrac12\rho U^2 2\pi r\,dr`.
@@ -228,12 +232,10 @@ def local_thrust_coefficient(solidity, a, phi, cl, cd):
 
 
 @implements("3.131", "Axial induction factor from momentum with tip loss (C_T < 0.96)",
-            r"a_{i,j+1} = \left[1 + \frac{4F_{i,j}\sin^2\varphi_{i,j}}{\sigma'_i C_{l,i,j}"
-            r"\cos\varphi_{i,j}}\right]^{-1}", kernel=_axial_induction)
+            r"a_{i,j+1} = \frac{1}{1 + 4F_{i,j}\sin^2\varphi_{i,j}\,/\, "
+            r"(\sigma'_i C_{l,i,j}\cos\varphi_{i,j})}", kernel=_axial_induction)
 def axial_induction(phi, solidity, cl, tip_loss_factor=1.0, **deprecated):
     r"""Axial induction factor from momentum and blade element theory, Eq. (3.131).
-
-    .. math:: a = \left[1 + \frac{4F\sin^2\varphi}{\sigma' C_l\cos\varphi}\right]^{-1}
 
     written as :math:`\sigma'C_l\cos\varphi/(\sigma'C_l\cos\varphi + 4F\sin^2\varphi)`, which
     is finite for C_l = 0.  The same form (with F) ends Method 1; see the errata.
@@ -249,12 +251,12 @@ axial_induction_final = axial_induction
 
 
 @implements("3.132", "Axial induction factor in the high-thrust (turbulent wake) state",
-            r"a_{i,j+1} = \frac{1}{F_{i,j}}\left[0.143 + \sqrt{0.0203 - 0.6427\,"
-            r"(0.889 - C_{T_r,i,j})}\right]", kernel=_axial_induction_high_thrust)
+            r"\begin{aligned} "
+            r"a_{i,j+1} &= \frac{1}{F_{i,j}}\left[0.143 + \sqrt{s_{i,j}}\right], \\ "
+            r"s_{i,j} &= 0.0203 - 0.6427\,(0.889 - C_{T_r,i,j}) "
+            r"\end{aligned}", kernel=_axial_induction_high_thrust)
 def axial_induction_high_thrust(ct_local, tip_loss_factor=1.0, **deprecated):
     r"""Axial induction from Glauert's empirical thrust relation with tip loss, Eq. (3.132).
-
-    .. math:: a = \frac{1}{F}\left[0.143 + \sqrt{0.0203 - 0.6427(0.889 - C_{T_r})}\right]
 
     Used where :math:`C_{T_r} > 0.96`.  At F = 1 and C_T = 0.96 it gives a = 0.3998, where
     momentum theory :math:`C_T = 4a(1-a)` gives 0.4: the two branches meet (nearly) there.
@@ -278,11 +280,7 @@ def axial_induction_high_thrust(ct_local, tip_loss_factor=1.0, **deprecated):
             r"a'_{i,j+1} = \left[\frac{4F_{i,j}\cos\varphi_{i,j}}{\sigma'_i C_{l,i,j}} - 1"
             r"\right]^{-1}", kernel=_angular_induction)
 def angular_induction(phi, solidity, cl, tip_loss_factor=1.0, **deprecated):
-    r"""Angular induction factor, Eq. (3.133).
-
-    .. math:: a' = \left[\frac{4F\cos\varphi}{\sigma' C_l} - 1\right]^{-1}
-              = \frac{\sigma'C_l}{4F\cos\varphi - \sigma'C_l}
-    """
+    r"""Angular induction factor, Eq. (3.133)."""
     F = _tip_loss_keyword("angular_induction", tip_loss_factor, deprecated)
     ph = as_float_array("phi", phi)
     return _angular_induction(np.sin(ph), np.cos(ph), check_positive("solidity", solidity),
@@ -290,17 +288,16 @@ def angular_induction(phi, solidity, cl, tip_loss_factor=1.0, **deprecated):
 
 
 @implements("3.134", "Power coefficient as a sum over blade elements",
-            r"C_P = \frac{8\Delta\lambda_r}{\lambda^2}\sum_{i=1}^{N} F_i\sin^2\varphi_i"
-            r"(\cos\varphi_i - \lambda_{r,i}\sin\varphi_i)(\sin\varphi_i + \lambda_{r,i}"
-            r"\cos\varphi_i)\left[1 - \frac{C_d}{C_l}\cot\varphi_i\right]\lambda_{r,i}^2", kernel=_power_coefficient)
+            r"\begin{aligned} "
+            r"C_P = \frac{8\,\Delta\lambda_r}{\lambda^2}\sum_{i=1}^{N} & F_i\sin^2\varphi_i "
+            r"\\ "
+            r"& \times (\cos\varphi_i - \lambda_{r,i}\sin\varphi_i) \\ "
+            r"& \times (\sin\varphi_i + \lambda_{r,i}\cos\varphi_i) \\ "
+            r"& \times \left[1 - \frac{C_d}{C_l}\cot\varphi_i\right]\lambda_{r,i}^2 "
+            r"\end{aligned}", kernel=_power_coefficient)
 def power_coefficient(tsr, local_tsr, phi, cl, cd, tip_loss_factor=1.0, d_local_tsr=None,
                       **deprecated):
     r"""Power coefficient from the element solution, Eq. (3.134).
-
-    .. math:: C_P = \frac{8}{\lambda^2}\sum_i \Delta\lambda_{r,i} F_i\sin^2\varphi_i
-              (\cos\varphi_i - \lambda_{r,i}\sin\varphi_i)(\sin\varphi_i + \lambda_{r,i}
-              \cos\varphi_i)\left[1 - \frac{C_{d,i}}{C_{l,i}}\cot\varphi_i\right]
-              \lambda_{r,i}^2
 
     a midpoint sum of :math:`C_P = (8/\lambda^2)\int F a'(1-a)\lambda_r^3[1-(C_d/C_l)\cot
     \varphi]\,d\lambda_r` with a and a' of Method 1.  The last axis is the element axis.
@@ -332,7 +329,7 @@ def power_coefficient(tsr, local_tsr, phi, cl, cd, tip_loss_factor=1.0, d_local_
                                               check_range("tip_loss_factor", F, 0.0, 1.0), dlr))
 
 
-@implements("3.135", "Local speed ratio step of N equal elements", r"\Delta\lambda_r = \lambda/N", kernel=_equal_element_local_speed_ratio_step)
+@implements("3.135", "Local speed ratio step of N equal elements", r"\Delta\lambda_r = \lambda_{r,i} - \lambda_{r,i-1} = \lambda/N", kernel=_equal_element_local_speed_ratio_step)
 def equal_element_local_speed_ratio_step(tsr, n_elements):
     r""":math:`\Delta\lambda_r = \lambda_{r,i} - \lambda_{r,i-1} = \lambda/N`, Eq. (3.135), for
     hub plus blade divided into N equal elements."""
@@ -341,9 +338,12 @@ def equal_element_local_speed_ratio_step(tsr, n_elements):
 
 
 @implements("3.136", "Power coefficient with N equal elements from the first airfoil element k",
-            r"C_P = \frac{8}{\lambda N}\sum_{i=k}^{N} F_i\sin^2\varphi_i(\cos\varphi_i - "
-            r"\lambda_{r,i}\sin\varphi_i)(\sin\varphi_i + \lambda_{r,i}\cos\varphi_i)\left[1 - "
-            r"\frac{C_d}{C_l}\cot\varphi_i\right]\lambda_{r,i}^2", kernel=_power_coefficient_equal_elements)
+            r"\begin{aligned} "
+            r"C_P = \frac{8}{\lambda N}\sum_{i=k}^{N} & F_i\sin^2\varphi_i \\ "
+            r"& \times (\cos\varphi_i - \lambda_{r,i}\sin\varphi_i) \\ "
+            r"& \times (\sin\varphi_i + \lambda_{r,i}\cos\varphi_i) \\ "
+            r"& \times \left[1 - \frac{C_d}{C_l}\cot\varphi_i\right]\lambda_{r,i}^2 "
+            r"\end{aligned}", kernel=_power_coefficient_equal_elements)
 def power_coefficient_equal_elements(tsr, local_tsr, phi, cl, cd, tip_loss_factor=1.0,
                                      n_elements=None, **deprecated):
     r"""Power coefficient with hub plus blade in N equal elements, Eq. (3.136).

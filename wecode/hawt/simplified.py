@@ -50,8 +50,10 @@ def simplified_q1(cl0, d1, d2, section_pitch_rad, solidity, tip_loss=1.0):
 
 
 @implements("3.141", "Coefficient q2 of the angle-of-attack quadratic",
-            r"q_2 = C_{l,\alpha}d_2 + d_1 C_{l,0} - \frac{4F}{\sigma'}(d_1\cos\theta_p - "
-            r"d_2\sin\theta_p)")
+            r"\begin{aligned} "
+            r"q_2 = {} & C_{l,\alpha}\,d_2 + d_1\,C_{l,0} \\ "
+            r"& - \frac{4F}{\sigma'}\,(d_1\cos\theta_p - d_2\sin\theta_p) "
+            r"\end{aligned}")
 def simplified_q2(cl0, cl_alpha_rad, d1, d2, section_pitch_rad, solidity, tip_loss=1.0):
     r""":math:`q_2 = C_{l,\alpha}d_2 + d_1C_{l,0} - (4F/\sigma')(d_1\cos\theta_p - d_2\sin
     \theta_p)`, Eq. (3.141); C_l,α per radian."""
@@ -61,7 +63,7 @@ def simplified_q2(cl0, cl_alpha_rad, d1, d2, section_pitch_rad, solidity, tip_lo
 
 
 @implements("3.142", "Coefficient q3 of the angle-of-attack quadratic",
-            r"q_3 = C_{l,\alpha}d_1 + \frac{4F}{\sigma'}\,d_2\cos\theta_p")
+            r"q_3 = C_{l,\alpha}\,d_1 + \frac{4F}{\sigma'}\,d_2\cos\theta_p")
 def simplified_q3(cl_alpha_rad, d1, d2, section_pitch_rad, solidity, tip_loss=1.0):
     r""":math:`q_3 = C_{l,\alpha}d_1 + (4F/\sigma')d_2\cos\theta_p`, Eq. (3.142)."""
     return cl_alpha_rad * d1 + 4.0 * tip_loss / solidity * d2 * np.cos(section_pitch_rad)

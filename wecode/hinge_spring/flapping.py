@@ -105,12 +105,13 @@ def _flap_inertia(r, mu):
 
 
 @implements("4.50", "Blade mass moment of inertia about the flapping hinge as an integral",
-            r"I_b = \int_0^R r^2\,\mathrm dm = \int_0^R r^2\,\mu(r)\,\mathrm dr",
+            r"\begin{aligned} "
+            r"I_b &= \int_0^R r^2\,\mathrm dm \\ "
+            r"&= \int_0^R r^2\,\mu(r)\,\mathrm dr "
+            r"\end{aligned}",
             kernel=_flap_inertia)
 def flap_inertia(r, mass_per_length):
     r"""Blade mass moment of inertia about the flapping hinge, Eq. (4.50).
-
-    .. math:: I_b = \int r^2\,\mathrm dm = \int r^2\,\mu(r)\,\mathrm dr
 
     for a mass per unit length μ given at stations r (measured from the hinge) and taken as
     linear between them.  Simpson's rule on each segment is exact for the cubic integrand, so
@@ -144,8 +145,6 @@ def _uniform_blade_flap_inertia(m, big_r, e):
             "to tip)", r"I_b = m_B\,\frac{R^2}{3}\,(1-e)^2", kernel=_uniform_blade_flap_inertia)
 def uniform_blade_flap_inertia(blade_mass, radius, hinge_offset=0.0):
     r"""Flap inertia of a uniform rigid blade about its hinge, Eqs. (4.51) and (4.59).
-
-    .. math:: I_b = m_B\,\frac{R^2}{3}\,(1-e)^2
 
     for a uniform blade of mass m_B that runs from the hinge at eR to the tip at R (length
     (1 − e)R).  With no offset (e = 0) it is (4.51), :math:`I_b = m_B R^2/3`.  The book prints
@@ -214,12 +213,12 @@ def _rotating_flap_frequency(wnr, omega, eps):
 @implements("4.54", "Flap natural frequency of a rotating hinged blade without spring or "
             "offset", r"\omega = \Omega", kernel=_rotating_flap_frequency)
 @implements("4.56", "Rotating flap natural frequency of the hinge-spring blade",
-            r"\omega_R^2 = K_\beta/I_b + \Omega^2(1+\varepsilon) = \omega_{NR}^2 + "
-            r"\Omega^2(1+\varepsilon)", kernel=_rotating_flap_frequency)
+            r"\begin{aligned} "
+            r"\omega_R^2 &= K_\beta/I_b + \Omega^2 \\ "
+            r"&= \omega_{NR}^2 + \Omega^2 "
+            r"\end{aligned}", kernel=_rotating_flap_frequency)
 def rotating_flap_frequency(omega_nonrotating, rotor_speed, offset_term=0.0):
     r"""Rotating flap natural frequency of the hinge–spring blade, Eqs. (4.54) and (4.56).
-
-    .. math:: \omega_R = \sqrt{\omega_{NR}^2 + \Omega^2(1+\varepsilon)}
 
     With no offset (ε = 0) it is (4.56), :math:`\omega_R^2 = \omega_{NR}^2 + \Omega^2`; with no
     spring either it is (4.54), ω = Ω.  With offset it is the frequency of the free equation
@@ -246,13 +245,12 @@ def rotating_flap_frequency(omega_nonrotating, rotor_speed, offset_term=0.0):
 
 
 @implements("4.52", "Centrifugal restoring moment on a rotating hinged blade",
-            r"I_b\ddot\beta = \int_0^R[-r\sin\beta]\,\mathrm dF_c = "
-            r"\int_0^R[r\cos\beta\,\Omega^2][-r\sin\beta]\,\rho_{blade}\,\mathrm dr")
+            r"\begin{aligned} "
+            r"I_b\ddot\beta &= \int_0^R[-r\sin\beta]\,\mathrm dF_c \\ "
+            r"&= \int_0^R[r\cos\beta\,\Omega^2][-r\sin\beta]\,\rho_{blade}\,\mathrm dr "
+            r"\end{aligned}")
 def centrifugal_flap_moment(beta, rotor_speed, *, r, dm):
     r"""Centrifugal restoring moment about a hinge on the rotor axis, the integral of (4.52).
-
-    .. math:: I_b\ddot\beta = \int_0^R[-r\sin\beta]\,\mathrm dF_c
-              = -\int_0^R r\sin\beta\;r\cos\beta\,\Omega^2\,\mathrm dm
 
     as a sum over blade elements (see :func:`uniform_blade_elements`), without the small-angle
     approximation.  Broadcasts ``beta`` and ``rotor_speed`` over the leading axes.
@@ -282,8 +280,10 @@ def _rotational_stiffening_ratio(wr, wnr, omega):
 
 
 @implements("4.57", "Rotational stiffening ratio Z; Z ≠ 1 when a real blade departs from "
-            "the hinge-at-axis model", r"Z = \frac{\omega_R^2-\omega_{NR}^2}{\Omega^2}"
-            r"\quad(\omega_R^2 \ne \omega_{NR}^2 + \Omega^2 \Leftrightarrow Z \ne 1)",
+            "the hinge-at-axis model", r"\begin{aligned} "
+                                       r"& \omega_R^2 \ne \omega_{NR}^2 + \Omega^2 \\ "
+                                       r"& \Leftrightarrow Z = \frac{\omega_R^2-\omega_{NR}^2}{\Omega^2} \ne 1 "
+                                       r"\end{aligned}",
             kernel=_rotational_stiffening_ratio)
 def rotational_stiffening_ratio(omega_rotating, omega_nonrotating, rotor_speed):
     r"""Ratio :math:`Z = (\omega_R^2 - \omega_{NR}^2)/\Omega^2` of the rotational stiffening.
@@ -319,12 +319,13 @@ def _hinge_offset_from_ratio(z):
 
 
 @implements("4.58", "Non-dimensional hinge offset from the rotational stiffening ratio Z",
-            r"e = \frac{2(Z-1)}{3+2(Z-1)}, \quad Z = \frac{\omega_R^2-\omega_{NR}^2}{\Omega^2}",
+            r"\begin{aligned} "
+            r"e &= \frac{2(Z-1)}{3 + 2(Z-1)}, \\ "
+            r"Z &= \frac{\omega_R^2 - \omega_{NR}^2}{\Omega^2} "
+            r"\end{aligned}",
             kernel=_hinge_offset_from_ratio)
 def hinge_offset_from_ratio(z):
     r"""Hinge offset e of the hinge–spring model from Z, Eq. (4.58).
-
-    .. math:: e = \frac{2(Z-1)}{3 + 2(Z-1)}
 
     the root of Z = 1 + ε(e) with ε = 3e/[2(1 − e)] (4.74): the offset makes the model's
     rotational stiffening Ω²(1 + ε) equal the real blade's ω_R² − ω_NR².  e rises from 0 at
@@ -415,11 +416,9 @@ def _offset_term(e):
 
 
 @implements("4.74", "Offset term of the flapping equation for a uniform blade",
-            r"\varepsilon = \frac{m_B e r_g R}{I_b} = \frac{3e}{2(1-e)}", kernel=_offset_term)
+            r"\varepsilon = \frac{m_B\,e\,r_g\,R}{I_b} = \frac{3e}{2(1-e)}", kernel=_offset_term)
 def offset_term(hinge_offset):
     r"""Offset term ε of the flapping equation for a uniform blade, Eq. (4.74).
-
-    .. math:: \varepsilon = \frac{m_B\,e\,r_g\,R}{I_b} = \frac{3e}{2(1-e)}
 
     with r_g = R(1 − e)/2 the hinge-to-centre-of-mass distance and I_b = m_B R²(1 − e)²/3.
 
@@ -484,29 +483,38 @@ def _nonlinear_acceleration(b, psi, omega, k, eps, g):
 
 
 @implements("4.48", "Flapping of a non-rotating hinge-spring blade",
-            r"\ddot\beta = -(K_\beta/I_b)\,\beta",
+            r"\ddot\beta = -\left(K_\beta/I_b\right)\beta",
             kernel=_linear_acceleration)
 @implements("4.53", "Small-angle flapping of a rotating hinged blade without spring",
-            r"\ddot\beta = -\frac{\Omega^2}{I_b}\,\beta\int_0^R r^2\,\mathrm dm = -\Omega^2\beta",
+            r"\begin{aligned} "
+            r"\ddot\beta &= -\frac{\Omega^2}{I_b}\,\beta\int_0^R r^2\,\mathrm dm \\ "
+            r"&= -\Omega^2\beta "
+            r"\end{aligned}",
             kernel=_linear_acceleration)
 @implements("4.55", "Flapping of a rotating hinge-spring blade without offset",
-            r"\ddot\beta + (K_\beta/I_b + \Omega^2)\,\beta = 0",
+            r"\ddot\beta + \left(K_\beta/I_b + \Omega^2\right)\beta = 0",
             kernel=_linear_acceleration)
 @implements("4.61", "Free flapping of the hinge-spring blade with offset and gravity",
-            r"\ddot\beta + [\Omega^2(1+\varepsilon) + G\cos\psi + K_\beta/I_b]\,\beta = 0",
+            r"\begin{aligned} "
+            r"\ddot\beta + \bigl[&\Omega^2(1+\varepsilon) + G\cos\psi \\ "
+            r"&+ K_\beta/I_b\bigr]\beta = 0 "
+            r"\end{aligned}",
             kernel=_linear_acceleration)
 @implements("4.73", "Linearised free flapping without offset",
-            r"\ddot\beta + [\Omega^2 + G\cos\psi + K_\beta/I_b]\,\beta = 0",
+            r"\begin{aligned} "
+            r"\ddot\beta + \bigl[&\Omega^2 + G\cos\psi \\ "
+            r"&+ K_\beta/I_b\bigr]\beta = 0 "
+            r"\end{aligned}",
             kernel=_linear_acceleration)
 @implements("4.75", "Linearised free flapping equation with offset",
-            r"\ddot\beta + [\Omega^2(1+\varepsilon) + G\cos\psi + K_\beta/I_b]\,\beta = 0",
+            r"\begin{aligned} "
+            r"\ddot\beta + \bigl[&\Omega^2(1+\varepsilon) + G\cos\psi \\ "
+            r"&+ K_\beta/I_b\bigr]\beta = 0 "
+            r"\end{aligned}",
             kernel=_linear_acceleration)
 def flap_acceleration(beta, azimuth, rotor_speed, spring_term, offset_term=0.0,
                       gravity_term=0.0):
     r"""Flap acceleration of the linearised free flapping equation, Eqs. (4.61)/(4.75).
-
-    .. math:: \ddot\beta = -\left[\Omega^2(1+\varepsilon) + G\cos\psi
-              + K_\beta/I_b\right]\beta
 
     Its special cases are the book's simpler models: ε = 0 is (4.73); ε = G = 0 is (4.55);
     with no spring either it is (4.53), β̈ = −Ω²β; with Ω = 0 and G = 0 it is (4.48),
@@ -547,8 +555,10 @@ def _flap_state(beta, azimuth, rotor_speed, spring_term, offset_term, gravity_te
 
 
 @implements("4.72", "Free flapping equation before the small-angle approximation",
-            r"I_b\ddot\beta + I_b\cos\beta\,\Omega^2\sin\beta + g\cos\psi\,\sin\beta\,m_B r_g"
-            r" + K_\beta\beta = 0", kernel=_nonlinear_acceleration)
+            r"\begin{aligned} "
+            r"I_b\ddot\beta &+ I_b\cos\beta\,\Omega^2\sin\beta \\ "
+            r"&+ g\cos\psi\,\sin\beta\,m_B r_g + K_\beta\beta = 0 "
+            r"\end{aligned}", kernel=_nonlinear_acceleration)
 def flap_acceleration_nonlinear(beta, azimuth, rotor_speed, spring_term, offset_term=0.0,
                                 gravity_term=0.0):
     r"""Flap acceleration without the small-angle approximation, Eq. (4.72) divided by I_b.
@@ -584,7 +594,7 @@ def _centrifugal_force(r, b, omega, m):
     return r * np.cos(b) * omega**2 * m
 
 
-@implements("4.62", "Centrifugal force on a blade element", r"F_c = r\cos\beta\,\Omega^2\,dm",
+@implements("4.62", "Centrifugal force on a blade element", r"F_c = r\cos\beta\,\Omega^2\,\mathrm dm",
             kernel=_centrifugal_force)
 def centrifugal_force(r, beta, rotor_speed, dm):
     r"""Centrifugal force on a blade element, Eq. (4.62): :math:`F_c = r\cos\beta\,\Omega^2 dm`.
@@ -618,7 +628,7 @@ def _centrifugal_moment(r, b, omega, m):
 
 
 @implements("4.63", "Moment of the centrifugal force about the flapping hinge",
-            r"M_c = r\sin\beta\,[r\cos\beta\,\Omega^2\,dm]", kernel=_centrifugal_moment)
+            r"M_c = r\sin\beta\left[r\cos\beta\,\Omega^2\,\mathrm dm\right]", kernel=_centrifugal_moment)
 def centrifugal_moment(r, beta, rotor_speed, dm):
     r"""Moment of the centrifugal force about the hinge, Eq. (4.63).
 
@@ -648,7 +658,7 @@ def _gravity_force(psi, m, g):
 
 
 @implements("4.64", "Component of gravity along the blade on an element",
-            r"F_g = g\cos\psi\,dm", kernel=_gravity_force)
+            r"F_g = g\cos\psi\,\mathrm dm", kernel=_gravity_force)
 def gravity_force(azimuth, dm, gravity=GRAVITY):
     r"""Gravity force along the blade on an element, Eq. (4.64): :math:`F_g = g\cos\psi\,dm`.
 
@@ -678,7 +688,7 @@ def _gravity_moment(r, b, psi, m, g):
 
 
 @implements("4.65", "Moment of the gravity force about the flapping hinge",
-            r"M_g = r\sin\beta\,[g\cos\psi\,dm]", kernel=_gravity_moment)
+            r"M_g = r\sin\beta\left[g\cos\psi\,\mathrm dm\right]", kernel=_gravity_moment)
 def gravity_moment(r, beta, azimuth, dm, gravity=GRAVITY):
     r"""Moment of the gravity component about the hinge, Eq. (4.65):
     :math:`M_g = r\sin\beta\,g\cos\psi\,dm`.
@@ -737,7 +747,7 @@ def _inertial_moment(r, a, m):
 
 
 @implements("4.67", "Moment of the flapping inertia force of an element",
-            r"M_f = r^2\ddot\beta\,dm", kernel=_inertial_moment)
+            r"M_f = r^2\ddot\beta\,\mathrm dm", kernel=_inertial_moment)
 def inertial_moment(r, beta_ddot, dm):
     r"""Moment of the element's flapping inertia force, Eq. (4.67): :math:`M_f = r^2\ddot\beta dm`.
 
@@ -773,15 +783,15 @@ def _flap_moment_sum(b, bdd, psi, omega, k, r, m, g):
 @implements("4.68", "Sum of the moments about the flapping hinge (free motion)",
             r"\sum M = M_f + M_c + M_g + M_s = 0", kernel=_flap_moment_sum)
 @implements("4.69", "Moment balance integrated over the blade",
-            r"\int_0^R (M_f + M_c + M_g) + M_s = 0", kernel=_flap_moment_sum)
+            r"\int_0^R \left(M_f + M_c + M_g\right) + M_s = 0", kernel=_flap_moment_sum)
 @implements("4.70", "Moment balance with the element moments written out",
-            r"\int_0^R[r^2\ddot\beta + r\cos\beta\,r\sin\beta\,\Omega^2 + r g\cos\psi\sin\beta]"
-            r"\,\mathrm dm + K_\beta\beta = 0", kernel=_flap_moment_sum)
+            r"\begin{aligned} "
+            r"\int_0^R \bigl[&r^2\ddot\beta + r\cos\beta\,r\sin\beta\,\Omega^2 \\ "
+            r"&+ r g\cos\psi\sin\beta\bigr]\,\mathrm dm + K_\beta\beta = 0 "
+            r"\end{aligned}", kernel=_flap_moment_sum)
 def flap_moment_sum(beta, beta_ddot, azimuth, rotor_speed, *, spring_constant, r, dm,
                     gravity=GRAVITY):
     r"""Sum of the moments about the flapping hinge, Eqs. (4.68)-(4.70).
-
-    .. math:: \sum M = \sum_{\text{elements}}(M_f + M_c + M_g) + M_s
 
     with the element moments (4.63), (4.65), (4.67) summed over the blade's elements (the
     integral of (4.69)/(4.70); use :func:`uniform_blade_elements` for an exact quadrature) and
@@ -852,8 +862,6 @@ def _yaw_gyroscopic_moment(q, omega, psi, i):
             r"M_{yaw} = -2\,q\,\Omega\cos\psi\,I_b", kernel=_yaw_gyroscopic_moment)
 def yaw_gyroscopic_moment(yaw_rate, rotor_speed, *, azimuth, flap_inertia):
     r"""Gyroscopic flap moment on a blade under a steady yaw rate q, Eq. (4.76).
-
-    .. math:: M_{yaw} = -2\,q\,\Omega\cos\psi\,I_b
 
     The Coriolis acceleration 2 q × v of the blade elements, v = Ω × r, is out of the rotor
     plane; its moment about the hinge is a cosine cyclic.  The yaw rate is about the tower

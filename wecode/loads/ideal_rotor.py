@@ -88,7 +88,7 @@ def _root_flap_moment(t, r, b):
 
 
 @implements("4.41", "Root flapwise bending moment of one blade of an ideal rotor",
-            r"M_\beta = \frac{T}{B}\,\frac{2}{3}R", kernel=_root_flap_moment)
+            r"M_\beta = \frac{T}{B}\,\frac23 R", kernel=_root_flap_moment)
 def root_flap_moment(thrust, radius, blades):
     r"""Root flapwise bending moment of one blade of an ideal rotor, Eq. (4.41).
 
@@ -130,16 +130,12 @@ def _root_flap_moment_integral(u, big_r, b, rho, ct, n_points):
 
 
 @implements("4.40", "Root flapwise bending moment as the integral of r dT over one blade",
-            r"M_\beta = \frac{1}{B}\int_0^R r\left[\tfrac12\rho\pi\tfrac89 U^2\,2r\,dr\right]",
+            r"M_\beta = \frac1B\int_0^R r\left[\tfrac12\rho\pi\,\tfrac89\,U^2\,2r\,\mathrm "
+            r"dr\right]",
             kernel=_root_flap_moment_integral)
 def root_flap_moment_integral(wind_speed, radius, blades, air_density=AIR_DENSITY,
                               thrust_coefficient=IDEAL_THRUST_COEFFICIENT, n_points=16):
     r"""Root flapwise moment of one blade by integrating the annular thrust, Eq. (4.40).
-
-    .. math::
-
-        M_\beta = \frac1B\int_0^R r\,\mathrm dT, \qquad
-        \mathrm dT = C_T\,\tfrac12\rho U^2\,2\pi r\,\mathrm dr ,
 
     evaluated by Gauss–Legendre quadrature on ``n_points`` nodes for every operating point
     at once (exact for this quadratic integrand with any ``n_points`` ≥ 2; the quadrature is
@@ -241,13 +237,13 @@ def _ideal_rotor_torque(u, r, omega, rho):
 
 
 @implements("4.44", "Torque of the ideal rotor",
-            r"Q = \frac{P}{\Omega} = \frac{16}{27}\,\frac{\tfrac12\rho\pi R^2U^3}{\Omega}"
-            r" = \frac{8}{27}\,\frac{\rho\pi R^2U^3}{\Omega}", kernel=_ideal_rotor_torque)
+            r"\begin{aligned} "
+            r"Q = \frac{P}{\Omega} &= \frac{16}{27}\,\frac{\tfrac12\rho\pi R^2U^3}{\Omega} "
+            r"\\ "
+            r"&= \frac{8}{27}\,\frac{\rho\pi R^2U^3}{\Omega} "
+            r"\end{aligned}", kernel=_ideal_rotor_torque)
 def ideal_rotor_torque(wind_speed, radius, rotor_speed, air_density=AIR_DENSITY):
     r"""Mean torque of the ideal (Betz) rotor, Eq. (4.44): :math:`Q = P/\Omega`.
-
-    .. math:: Q = \frac{16}{27}\,\frac{\tfrac12\rho\pi R^2U^3}{\Omega}
-                = \frac{8}{27}\,\frac{\rho\pi R^2U^3}{\Omega}
 
     Parameters
     ----------
@@ -306,8 +302,6 @@ def _torque_from_coefficient(cq, u, r, rho):
             r"Q = C_Q\,\tfrac12\rho\pi R^3 U^2", kernel=_torque_from_coefficient)
 def torque_from_coefficient(torque_coeff, wind_speed, radius, air_density=AIR_DENSITY):
     r"""Rotor torque from the torque coefficient, Eq. (4.45) (corrected).
-
-    .. math:: Q = C_Q\,\tfrac12\rho\pi R^3U^2, \qquad C_Q = C_P/\lambda
 
     The book prints :math:`R^2`, which gives a force, not a torque; with
     :math:`\lambda = \Omega R/U` the definition :math:`Q = P/\Omega` needs :math:`R^3` (see the

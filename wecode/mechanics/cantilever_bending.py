@@ -30,8 +30,6 @@ def _uniform_load_bending_moment(w, length, x):
 def uniform_load_bending_moment(x, load_per_length, length):
     r"""Bending moment at a distance x from the fixed end of a uniformly loaded cantilever, Eq. (4.1).
 
-    .. math:: M(x) = \frac{w}{2}(L - x)^2
-
     Parameters
     ----------
     x : array_like
@@ -69,8 +67,6 @@ def _max_bending_moment_uniform_load(w, length):
 def max_bending_moment_uniform_load(load_per_length, length):
     r"""Root bending moment of a uniformly loaded cantilever, Eq. (4.2).
 
-    .. math:: M_{\max} = \frac{wL^2}{2} = \frac{WL}{2}, \qquad W = wL
-
     Parameters
     ----------
     load_per_length : array_like
@@ -98,8 +94,6 @@ def _max_bending_stress(m, c, inertia):
             r"\sigma_{\max} = \frac{M_{\max}\,c}{I}", kernel=_max_bending_stress)
 def max_bending_stress(moment, distance_from_neutral_axis, area_moment_of_inertia):
     r"""Bending stress at distance c from the neutral axis, Eq. (4.3).
-
-    .. math:: \sigma_{\max} = \frac{M_{\max} c}{I}
 
     Parameters
     ----------

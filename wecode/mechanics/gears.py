@@ -37,8 +37,6 @@ def _gear_output_torque(q1, s1, s2):
 def gear_output_torque(torque_1, speed_1, speed_2):
     r"""Torque on shaft 2 of an ideal (lossless) gear pair, from Eq. (4.10).
 
-    .. math:: Q_1\Omega_1 = Q_2\Omega_2 \quad\Rightarrow\quad Q_2 = Q_1\,\frac{\Omega_1}{\Omega_2}
-
     Parameters
     ----------
     torque_1 : array_like
@@ -67,9 +65,6 @@ def _gear_output_speed(s1, n1, n2):
             r"\Omega_1/\Omega_2 = N_2/N_1", kernel=_gear_output_speed)
 def gear_output_speed(speed_1, teeth_1, teeth_2):
     r"""Speed of gear 2 meshing with gear 1, from Eq. (4.11).
-
-    .. math:: \frac{\Omega_1}{\Omega_2} = \frac{N_2}{N_1} \quad\Rightarrow\quad
-              \Omega_2 = \Omega_1\,\frac{N_1}{N_2}
 
     Parameters
     ----------

@@ -64,8 +64,6 @@ def _precession_rate(w, a, j, spin):
 def precession_rate(weight, arm, polar_inertia, spin_speed):
     r"""Rate of precession of a spinning wheel supported at one end, Eq. (4.13).
 
-    .. math:: \omega = \frac{W a}{J\Omega}
-
     Parameters
     ----------
     weight : array_like
@@ -99,8 +97,6 @@ def _gyroscopic_moment_vector(w, s, j3):
             r"\boldsymbol{\omega}\times J\boldsymbol{\Omega}", kernel=_gyroscopic_moment_vector)
 def gyroscopic_moment_vector(precession_rate, polar_inertia, spin):
     r"""Moment vector needed to precess a spinning body, Eq. (4.14).
-
-    .. math:: \sum\mathbf{M} = \boldsymbol{\omega}\times J\boldsymbol{\Omega}
 
     This is the rate of change of the angular momentum J**Ω** when it is carried round at the
     precession rate **ω** (the spin speed itself constant).

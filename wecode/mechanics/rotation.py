@@ -59,8 +59,6 @@ def _net_moment_from_momentum(h, t):
 def net_moment_from_momentum(angular_momentum, time):
     r"""Net moment about the mass centre from a time history of angular momentum, Eq. (4.5).
 
-    .. math:: \sum M = \frac{\mathrm{d}H}{\mathrm{d}t}
-
     The derivative is taken numerically with second-order central differences
     (:func:`numpy.gradient`, one-sided second order at the ends), so it also holds when J varies.
 
@@ -100,8 +98,6 @@ def _angular_acceleration(q, j):
 def angular_acceleration(torque, polar_inertia, axis=None):
     r"""Angular acceleration α from the applied torques, Eqs. (4.6)-(4.7).
 
-    .. math:: \sum Q = J\alpha \quad\Rightarrow\quad \alpha = \frac{\sum Q}{J}
-
     Parameters
     ----------
     torque : array_like
@@ -132,7 +128,7 @@ def _rotational_kinetic_energy(j, omega):
     return 0.5 * j * omega**2
 
 
-@implements("4.8", "Kinetic energy of a rotating body", r"E = \tfrac{1}{2} J\,\Omega^2",
+@implements("4.8", "Kinetic energy of a rotating body", r"E = \tfrac{1}{2}\,J\,\Omega^2",
             kernel=_rotational_kinetic_energy)
 def rotational_kinetic_energy(polar_inertia, rotor_speed):
     r"""Kinetic energy E = ½JΩ², Eq. (4.8).

@@ -125,17 +125,15 @@ def _closed_form_optimum(sigma, cla, cd0):
 
 
 @implements("3.166", "Single stream tube induction with linear lift at small angles",
-            r"\frac{1}{1-a} = 1 + \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}"
-            r"\left\{(y+\sin\varphi)^2+\cos^2\varphi\right\}C_{l,\alpha}\,\alpha\cos\varphi\,"
-            r"d\varphi,\quad \alpha = \frac{\cos\varphi}{y}",
+            r"\begin{aligned} "
+            r"\frac{1}{1-a} = {} & 1 + \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi} \\ "
+            r"& \times \int_0^{2\pi} \left\{(y+\sin\varphi)^2+\cos^2\varphi\right\} \\ "
+            r"& \times C_{l,\alpha}\,\alpha\cos\varphi\,\mathrm{d}\varphi, \quad \alpha = \cos\varphi/y "
+            r"\end{aligned}",
             kernel=_small_angle_induction_integral)
 def small_angle_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64,
                                    **deprecated):
     r"""1/(1−a) from (3.157) with C_l = C_l,α α and cos(φ+α) ≈ cos φ, Eq. (3.166).
-
-    .. math:: \frac{1}{1-a} = 1 + \frac18\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}
-              \left\{(y+\sin\varphi)^2 + \cos^2\varphi\right\} C_{l,\alpha}\,\alpha\cos\varphi\,
-              \mathrm{d}\varphi
 
     with the high-λ angle of attack (3.150), α = (1−a)cos φ/λ = cos φ/y.  The integral is the
     periodic trapezoidal rule (exact here for ``n_azimuth`` ≥ 8: the integrand is a
@@ -162,16 +160,15 @@ def small_angle_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth
 
 
 @implements("3.167", "The bracket of (3.166) expanded, with α = cos φ / y",
-            r"\frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac{1}{\pi}\int_0^{2\pi}"
-            r"\left\{y^2 + 2y\sin\varphi + \sin^2\varphi + \cos^2\varphi\right\}C_{l,\alpha}"
-            r"\frac{1}{y}\cos^2\varphi\,d\varphi",
+            r"\begin{aligned} "
+            r"\frac{1}{1-a} = {} & 1 + \frac{1}{16}\frac{Bc}{R}\frac{1}{\pi}\int_0^{2\pi} "
+            r"\left\{y^2 + 2y\sin\varphi \right. \\ "
+            r"& \left. + \sin^2\varphi + \cos^2\varphi\right\} "
+            r"C_{l,\alpha}\frac{1}{y}\cos^2\varphi\,\mathrm{d}\varphi "
+            r"\end{aligned}",
             kernel=_expanded_induction_integral)
 def expanded_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64, **deprecated):
     r"""1/(1−a) in the expanded form (3.167), by quadrature.
-
-    .. math:: \frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac1\pi\int_0^{2\pi}
-              \left\{y^2 + 2y\sin\varphi + \sin^2\varphi + \cos^2\varphi\right\}
-              C_{l,\alpha}\frac1y\cos^2\varphi\,\mathrm{d}\varphi
 
     Parameters and return as in :func:`small_angle_induction_integral`.
     """
@@ -181,15 +178,14 @@ def expanded_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64
 
 
 @implements("3.168", "The bracket of (3.167) reduced with sin² + cos² = 1",
-            r"\frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac{1}{\pi}\int_0^{2\pi}"
-            r"\left\{y + 2\sin\varphi + \frac{1}{y}\right\}C_{l,\alpha}\cos^2\varphi\,d\varphi",
+            r"\begin{aligned} "
+            r"\frac{1}{1-a} = {} & 1 + \frac{1}{16}\frac{Bc}{R}\frac{1}{\pi} \\ "
+            r"& \times \int_0^{2\pi} \left\{y + 2\sin\varphi + \frac{1}{y}\right\} "
+            r"C_{l,\alpha}\cos^2\varphi\,\mathrm{d}\varphi "
+            r"\end{aligned}",
             kernel=_reduced_induction_integral)
 def reduced_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64, **deprecated):
     r"""1/(1−a) in the form (3.168), by quadrature.
-
-    .. math:: \frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}\frac1\pi\int_0^{2\pi}
-              \left\{y + 2\sin\varphi + \frac1y\right\} C_{l,\alpha}\cos^2\varphi\,
-              \mathrm{d}\varphi
 
     Parameters and return as in :func:`small_angle_induction_integral`.
     """
@@ -199,14 +195,14 @@ def reduced_induction_integral(y, solidity, cl_alpha_per_rad=None, n_azimuth=64,
 
 
 @implements("3.169", "Single stream tube induction after the integration (and for y >> 1)",
-            r"\frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\left(y + \frac{1}{y}\right)"
-            r"\approx 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\,y",
+            r"\begin{aligned} "
+            r"\frac{1}{1-a} &= 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\left(y + "
+            r"\frac{1}{y}\right) \\ "
+            r"&\approx 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\,y "
+            r"\end{aligned}",
             kernel=_induction_closed_form)
 def induction_closed_form(y, solidity, cl_alpha_per_rad=None, high_tsr=False, **deprecated):
     r"""1/(1−a) after integrating (3.168), Eq. (3.169).
-
-    .. math:: \frac{1}{1-a} = 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\left(y + \frac1y\right)
-              \approx 1 + \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\,y
 
     Parameters
     ----------
@@ -238,12 +234,10 @@ def _warn_if_heavily_loaded(a, where):
 
 
 @implements("3.170", "High tip speed ratio induction factor of the single stream tube",
-            r"a \approx \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\lambda",
+            r"a \approx \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\,\lambda",
             kernel=_high_tsr_induction)
 def high_tsr_induction(tsr, solidity, cl_alpha_per_rad=None, **deprecated):
     r"""Closed-form induction factor at high λ, Eq. (3.170).
-
-    .. math:: a \approx \frac{1}{16}\frac{Bc}{R}C_{l,\alpha}\,\lambda
 
     It follows *exactly* from the approximate form of (3.169) with y = λ/(1−a): then
     a/(1−a) = σC_l,αλ/(16(1−a)).  All its error comes from the approximations before it.
@@ -277,15 +271,15 @@ def high_tsr_induction(tsr, solidity, cl_alpha_per_rad=None, **deprecated):
 
 @implements("3.172", "Single stream tube power coefficient with linear lift, constant drag and "
             "small angles (corrected: 1/4, not 1/(4π))",
-            r"C_P = \frac{1}{4}\frac{Bc}{R}\frac{C_{l,\alpha}}{\lambda}(1-a)^4(y^2+1)"
-            r" - \frac{1}{2}\frac{Bc}{R}C_{d,0}\,\lambda(1-a)^2(y^2+1)",
+            r"\begin{aligned} "
+            r"C_P = {} & \frac{1}{4}\frac{Bc}{R}\frac{C_{l,\alpha}}{\lambda}(1-a)^4(y^2+1) "
+            r"\\ "
+            r"& - \frac{1}{2}\frac{Bc}{R}C_{d,0}\,\lambda(1-a)^2(y^2+1) "
+            r"\end{aligned}",
             kernel=_small_angle_power_coefficient)
 def small_angle_power_coefficient(tsr, a, solidity, cl_alpha_per_rad=None, cd0=None,
                                   **deprecated):
     r"""Power coefficient from (3.164) with (3.165), (3.171) and small angles, Eq. (3.172) corrected.
-
-    .. math:: C_P = \frac14\frac{Bc}{R}\frac{C_{l,\alpha}}{\lambda}(1-a)^4(y^2+1)
-              - \frac12\frac{Bc}{R}C_{d,0}\,\lambda(1-a)^2(y^2+1), \qquad y = \frac{\lambda}{1-a}
 
     The print has 1/(4π) in the first term; the integral of cos²φ over the revolution is π,
     which cancels the π of (3.164), and (3.173) follows only with 1/4 (see
@@ -324,8 +318,6 @@ def small_angle_power_coefficient(tsr, a, solidity, cl_alpha_per_rad=None, cd0=N
             kernel=_high_tsr_power_coefficient)
 def high_tsr_power_coefficient(tsr, a, solidity, cd0):
     r"""Closed-form power coefficient at high λ, Eq. (3.173).
-
-    .. math:: C_P \approx 4a(1-a)^2 - \frac12\frac{Bc}{R}C_{d,0}\lambda^3
 
     with a from (3.170) for the rotor in question.  The first term is the actuator disc's
     power coefficient; the second the profile-drag loss, growing with λ³.

@@ -54,8 +54,6 @@ def streamtube_momentum_force(azimuth, delta_azimuth, radius, wind_speed, a,
                               air_density=AIR_DENSITY, **deprecated):
     r"""Momentum-theory force per unit height on the stream tube at azimuth φ, Eq. (3.175).
 
-    .. math:: \Delta\tilde F_D = R\,|\cos\varphi|\,\Delta\varphi\;\rho\,2a(1-a)U^2
-
     The tube's width is R|cos φ|Δφ; the book writes cos φ for the half of the circle where it
     is positive.
 
@@ -88,15 +86,16 @@ def streamtube_momentum_force(azimuth, delta_azimuth, radius, wind_speed, a,
 
 
 @implements("3.176", "Blade-element force on one stream tube, two blade passes per revolution",
-            r"\Delta\tilde F_D = 2\,\frac{B}{2\pi}\int_{\varphi}^{\varphi+\Delta\varphi}"
-            r"\frac{1}{2}\rho U_{rel}^2 c\,C_l\cos(\varphi+\alpha)\,d\varphi",
+            r"\begin{aligned} "
+            r"\Delta\tilde F_D = {} & "
+            r"2\,\frac{B}{2\pi}\int_{\varphi}^{\varphi+\Delta\varphi} "
+            r"\tfrac{1}{2}\rho U_{rel}^2 c \\ "
+            r"& \times C_l\cos(\varphi+\alpha)\,\mathrm{d}\varphi "
+            r"\end{aligned}",
             kernel=_k.streamtube_blade_force)
 def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, chord, airfoil,
                            air_density=AIR_DENSITY, n_gauss=8, **deprecated):
     r"""Mean blade force per unit height on one stream tube, Eq. (3.176).
-
-    .. math:: \Delta\tilde F_D = 2\,\frac{B}{2\pi}\int_{\varphi}^{\varphi+\Delta\varphi}
-              \frac12\rho U_{rel}^2 c\,C_l\cos(\varphi + \alpha)\,\mathrm{d}\varphi
 
     The factor 2 counts the two crossings of the tube per revolution, whose forces are equal for
     a symmetric airfoil (see :func:`streamtube_induction_term`).  The integral is done with
@@ -141,17 +140,17 @@ def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, c
 
 
 @implements("3.177", "One-point estimate of the blade-element integral over a stream tube",
-            r"\int_{\varphi}^{\varphi+\Delta\varphi}\frac{1}{2}\rho U_{rel}^2 c\,C_l"
-            r"\cos(\varphi+\alpha)\,d\varphi \approx \frac{1}{2}\rho U_{rel}^2 c\,C_l"
-            r"\cos(\varphi+\alpha)\,\Delta\varphi",
+            r"\begin{aligned} "
+            r"& \int_{\varphi}^{\varphi+\Delta\varphi}\frac{1}{2}\rho U_{rel}^2 "
+            r"c\,C_l\cos(\varphi+\alpha) "
+            r"\,\mathrm{d}\varphi \\ "
+            r"& \qquad \approx \frac{1}{2}\rho U_{rel}^2 "
+            r"c\,C_l\cos(\varphi+\alpha)\,\Delta\varphi "
+            r"\end{aligned}",
             kernel=_k.blade_pass_force_estimate)
 def blade_pass_force_estimate(azimuth, delta_azimuth, wind_speed, tsr, a, chord, airfoil,
                               air_density=AIR_DENSITY, **deprecated):
     r"""The integrand of (3.176) at φ times Δφ, Eq. (3.177).
-
-    .. math:: \int_\varphi^{\varphi+\Delta\varphi}\frac12\rho U_{rel}^2 c\,C_l
-              \cos(\varphi+\alpha)\,\mathrm{d}\varphi
-              \approx \frac12\rho U_{rel}^2 c\,C_l\cos(\varphi + \alpha)\,\Delta\varphi
 
     A one-point rule at the lower end: its relative error is O(Δφ) (O(Δφ²) if φ is taken at
     the centre of the interval, as :func:`multiple_streamtube` does).
@@ -170,14 +169,13 @@ def blade_pass_force_estimate(azimuth, delta_azimuth, wind_speed, tsr, a, chord,
 
 
 @implements("3.178", "Momentum balance of one stream tube (multiple stream tube theory)",
-            r"a(1-a) = \frac{1}{4\pi}\frac{Bc}{R}\left(\frac{U_{rel}}{U}\right)^2 C_l"
-            r"\frac{\cos(\varphi+\alpha)}{\cos\varphi}",
+            r"\begin{aligned} "
+            r"a(1-a) = {} & \frac{1}{4\pi}\frac{Bc}{R}\left(\frac{U_{rel}}{U}\right)^2 \\ "
+            r"& \times C_l\,\frac{\cos(\varphi+\alpha)}{\cos\varphi} "
+            r"\end{aligned}",
             kernel=_k.streamtube_induction_term)
 def streamtube_induction_term(azimuth, tsr, a, solidity, airfoil):
     r"""Right side of the stream tube balance (3.178); equals a(1−a) at a solution.
-
-    .. math:: a(1-a) = \frac{1}{4\pi}\frac{Bc}{R}\left(\frac{U_{rel}}{U}\right)^2 C_l
-              \frac{\cos(\varphi + \alpha)}{|\cos\varphi|}
 
     with U_rel/U from (3.147) and α from (3.149) at the tube's a.  The book writes cos φ for
     the half circle where it is positive; with abs(cos φ) the term is the same at the tube's two

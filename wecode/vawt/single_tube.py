@@ -54,12 +54,13 @@ def _kinematic_inputs(azimuth, tsr, a):
 
 # --------------------------------------------------------------------------- kinematics
 @implements("3.146", "Velocity relative to the blade of a straight-blade VAWT",
-            r"U_{rel}^2 = \{\Omega R + (1-a)U\sin\varphi\}^2 + \{(1-a)U\cos\varphi\}^2",
+            r"\begin{aligned} "
+            r"U_{rel}^2 = {} & \{\Omega R + (1-a)U\sin\varphi\}^2 \\ "
+            r"& + \{(1-a)U\cos\varphi\}^2 "
+            r"\end{aligned}",
             kernel=_k.relative_velocity)
 def relative_velocity(azimuth, blade_speed, wind_speed, a):
     r"""Speed of the air relative to the blade, Eq. (3.146).
-
-    .. math:: U_{rel}^2 = \{\Omega R + (1-a)U\sin\varphi\}^2 + \{(1-a)U\cos\varphi\}^2
 
     Parameters
     ----------
@@ -89,8 +90,6 @@ def relative_velocity(azimuth, blade_speed, wind_speed, a):
             kernel=_k.relative_velocity_ratio)
 def relative_velocity_ratio(azimuth, tsr, a):
     r"""Relative velocity over wind speed, Eq. (3.147).
-
-    .. math:: \frac{U_{rel}}{U} = \sqrt{\{\lambda + (1-a)\sin\varphi\}^2 + \{(1-a)\cos\varphi\}^2}
 
     Parameters
     ----------
@@ -130,8 +129,6 @@ def relative_velocity_ratio_high_tsr(azimuth, tsr, a):
 def angle_of_attack(azimuth, tsr, a):
     r"""Angle of attack around the circle, Eq. (3.149).
 
-    .. math:: \alpha = \tan^{-1}\left[\frac{(1-a)\cos\varphi}{\lambda + (1-a)\sin\varphi}\right]
-
     Evaluated with the two-argument arctangent, which equals the printed form wherever
     λ + (1−a) sin φ > 0 (always when λ > 1 − a) and stays correct beyond ±90° where the blade
     moves downwind slower than the wind (λ < 1 − a).
@@ -155,8 +152,6 @@ def angle_of_attack(azimuth, tsr, a):
             kernel=_k.angle_of_attack_high_tsr)
 def angle_of_attack_high_tsr(azimuth, tsr, a):
     r"""High-λ, small-angle approximation of the angle of attack, Eq. (3.150).
-
-    .. math:: \alpha \approx \frac{(1-a)\cos\varphi}{\lambda}
 
     Same parameters as :func:`angle_of_attack`; returns α [rad].
     """
@@ -217,8 +212,6 @@ def streamwise_force_from_momentum(mass_flow, velocity_change):
 def mass_flow_per_height(radius, wind_speed, a, air_density=AIR_DENSITY, **deprecated):
     r"""Mass flow per unit height through the rotor's width 2R, Eq. (3.153).
 
-    .. math:: \dot{\tilde m} = \rho\,2R\,U(1-a)
-
     Parameters
     ----------
     radius : array_like
@@ -248,8 +241,6 @@ def mass_flow_per_height(radius, wind_speed, a, air_density=AIR_DENSITY, **depre
 def momentum_streamwise_force(radius, wind_speed, a, air_density=AIR_DENSITY, **deprecated):
     r"""Momentum-theory force per unit height on the rotor, Eq. (3.154).
 
-    .. math:: \tilde F_D = 4R\rho\,a(1-a)U^2
-
     Parameters as in :func:`mass_flow_per_height`; returns [N/m].
     """
     r = check_positive("radius", radius)
@@ -270,16 +261,13 @@ def _prepare(tsr, a, airfoil, n_azimuth):
 
 @implements("3.155", "Streamwise force per unit height from blade element theory, averaged "
             "over a revolution",
-            r"\tilde F_D = \frac{B}{2\pi}\int_0^{2\pi}\frac{1}{2}\rho U_{rel}^2 c\,C_l"
-            r"\cos(\alpha+\varphi)\,d\varphi",
+            r"\tilde F_D = \frac{B}{2\pi}\int_0^{2\pi}\tfrac{1}{2}\rho U_{rel}^2 c\, "
+            r"C_l\cos(\alpha+\varphi)\,\mathrm{d}\varphi",
             kernel=_k.blade_element_streamwise_force)
 def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
                                    air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH,
                                    **deprecated):
     r"""Blade-element force per unit height in the wind direction, Eq. (3.155).
-
-    .. math:: \tilde F_D = \frac{B}{2\pi}\int_0^{2\pi}\frac12\rho U_{rel}^2 c\,C_l
-              \cos(\alpha + \varphi)\,\mathrm{d}\varphi
 
     Only lift is counted, as in the book (the drag's share, C_d sin(α+φ), is left out).  The
     integral is the periodic trapezoidal rule on ``n_azimuth`` nodes.
@@ -315,14 +303,15 @@ def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
 
 
 @implements("3.156", "Momentum balance of the single stream tube",
-            r"a(1-a) = \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}"
-            r"\left(\frac{U_{rel}}{U}\right)^2 C_l\cos(\alpha+\varphi)\,d\varphi",
+            r"\begin{aligned} "
+            r"a(1-a) = {} & \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi} \\ "
+            r"& \times \int_0^{2\pi} \left(\frac{U_{rel}}{U}\right)^2 "
+            r"C_l\cos(\alpha+\varphi)\, "
+            r"\mathrm{d}\varphi "
+            r"\end{aligned}",
             kernel=_k.blade_element_induction_term)
 def blade_element_induction_term(tsr, a, solidity, airfoil, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Right side of the single stream tube balance (3.156); equals a(1−a) at a solution.
-
-    .. math:: a(1-a) = \frac18\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}
-              \left(\frac{U_{rel}}{U}\right)^2 C_l\cos(\alpha + \varphi)\,\mathrm{d}\varphi
 
     Parameters
     ----------
@@ -346,17 +335,15 @@ def blade_element_induction_term(tsr, a, solidity, airfoil, n_azimuth=DEFAULT_N_
 
 
 @implements("3.157", "Induction factor from y = λ/(1-a) (the book's iteration variable)",
-            r"\frac{1}{1-a} = 1 + \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}"
-            r"\left\{(y+\sin\varphi)^2+\cos^2\varphi\right\}C_l\cos\left\{\varphi+"
-            r"\tan^{-1}\left[\frac{\cos\varphi}{y+\sin\varphi}\right]\right\}d\varphi",
+            r"\begin{aligned} "
+            r"\frac{1}{1-a} = {} & 1 + \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi} \\ "
+            r"& \times \int_0^{2\pi} \left\{(y+\sin\varphi)^2+\cos^2\varphi\right\} \\ "
+            r"& \times C_l\cos\left\{\varphi+\tan^{-1}\left[\frac{\cos\varphi}{y+\sin\varphi} "
+            r"\right]\right\} \mathrm{d}\varphi "
+            r"\end{aligned}",
             kernel=_k.induction_from_y)
 def induction_from_y(y, solidity, airfoil, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Induction factor a for a given y = λ/(1−a), Eq. (3.157).
-
-    .. math:: \frac{1}{1-a} = 1 + \frac18\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}
-              \left\{(y+\sin\varphi)^2 + \cos^2\varphi\right\} C_l
-              \cos\left\{\varphi + \tan^{-1}\frac{\cos\varphi}{y + \sin\varphi}\right\}
-              \mathrm{d}\varphi
 
     with C_l taken at α = tan⁻¹[cos φ/(y + sin φ)] (the two-argument arctangent).  Together with
     (3.158), λ = y(1 − a), this is the book's scheme: pick y, get a, then λ.
@@ -406,7 +393,7 @@ def tsr_from_y(y, a):
 
 # --------------------------------------------------------------------------- power
 @implements("3.159", "Power as rotor speed times the torque averaged over a revolution",
-            r"P = \Omega\frac{1}{2\pi}\int_0^{2\pi} Q\,d\varphi",
+            r"P = \Omega\frac{1}{2\pi}\int_0^{2\pi} Q\,\mathrm{d}\varphi",
             kernel=_k.mean_power)
 def mean_power(rotor_speed, torque):
     r"""Mean power over a revolution, Eq. (3.159): :math:`P = \Omega\frac{1}{2\pi}\int_0^{2\pi}Q\,\mathrm{d}\varphi`.
@@ -437,8 +424,6 @@ def mean_power(rotor_speed, torque):
 def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_density=AIR_DENSITY,
                                 **deprecated):
     r"""Driving force per unit blade length, Eq. (3.160).
-
-    .. math:: \tilde F_T = \frac12\rho U_{rel}^2 c\,(C_l\sin\alpha - C_d\cos\alpha)
 
     Parameters
     ----------
@@ -474,8 +459,6 @@ def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_densit
 def torque_from_tangential_force(tangential_force, radius, height, blades):
     r"""Torque of B straight blades of height H at radius R, Eq. (3.161) corrected.
 
-    .. math:: Q = B\,R\,H\,\tilde F_T
-
     The print reads Q = BHF̃_T, which is a force, not a torque; the text before it ("the product
     of the radius and the tangential force") and (3.162) have the radius.  See
     ``wecode.vawt.errata``.
@@ -504,15 +487,14 @@ def torque_from_tangential_force(tangential_force, radius, height, blades):
 
 
 @implements("3.162", "Rotor power averaged over one revolution",
-            r"P = \Omega R H\frac{Bc}{2\pi}\int_0^{2\pi}\frac{1}{2}\rho U_{rel}^2"
-            r"(C_l\sin\alpha - C_d\cos\alpha)\,d\varphi",
+            r"\begin{aligned} "
+            r"P = \Omega R H\frac{Bc}{2\pi}\int_0^{2\pi} & \tfrac{1}{2}\rho U_{rel}^2 \\ "
+            r"& \times (C_l\sin\alpha - C_d\cos\alpha)\,\mathrm{d}\varphi "
+            r"\end{aligned}",
             kernel=_k.straight_blade_power)
 def straight_blade_power(rotor_speed, radius, height, blades, chord, wind_speed, a, airfoil,
                          air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH, **deprecated):
     r"""Power of a straight-blade rotor with a uniform induction factor, Eq. (3.162).
-
-    .. math:: P = \Omega R H\frac{Bc}{2\pi}\int_0^{2\pi}\frac12\rho U_{rel}^2
-              (C_l\sin\alpha - C_d\cos\alpha)\,\mathrm{d}\varphi
 
     Parameters
     ----------
@@ -555,8 +537,6 @@ def power_coefficient_from_power(power, radius, height, wind_speed, air_density=
                                  **deprecated):
     r"""Power coefficient on the projected (frontal) area 2RH, Eq. (3.163).
 
-    .. math:: C_P = \frac{P}{\frac12\rho\,2RH\,U^3}
-
     Parameters
     ----------
     power : array_like
@@ -581,15 +561,15 @@ def power_coefficient_from_power(power, radius, height, wind_speed, air_density=
 
 
 @implements("3.164", "Power coefficient of the single stream tube",
-            r"C_P = \frac{\lambda}{4\pi}\frac{Bc}{R}\int_0^{2\pi}\left(\frac{U_{rel}}{U}\right)^2"
-            r"C_l\sin\alpha\left(1 - \frac{C_d}{C_l\tan\alpha}\right)d\varphi",
+            r"\begin{aligned} "
+            r"C_P = \frac{\lambda}{4\pi}\frac{Bc}{R}\int_0^{2\pi} & "
+            r"\left(\frac{U_{rel}}{U}\right)^2 "
+            r"C_l\sin\alpha \\ "
+            r"& \times \left(1 - \frac{C_d}{C_l\tan\alpha}\right)\mathrm{d}\varphi "
+            r"\end{aligned}",
             kernel=_k.single_streamtube_power_coefficient)
 def single_streamtube_power_coefficient(tsr, a, solidity, airfoil, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Power coefficient for a uniform induction factor, Eq. (3.164).
-
-    .. math:: C_P = \frac{\lambda}{4\pi}\frac{Bc}{R}\int_0^{2\pi}
-              \left(\frac{U_{rel}}{U}\right)^2 C_l\sin\alpha
-              \left(1 - \frac{C_d}{C_l\tan\alpha}\right)\mathrm{d}\varphi
 
     evaluated in the equivalent form (U_rel/U)²(C_l sin α − C_d cos α), which has no 0/0 where
     C_l or α vanish.

@@ -31,13 +31,13 @@ def _amplitude_ratio(r, xi):
 
 
 @implements("4.27", "Non-dimensional steady-state amplitude of forced vibration",
-            r"\frac{xk}{F_0} = \frac{1}{\sqrt{\left[1-(\omega/\omega_n)^2\right]^2 + "
-            r"\left[2\xi(\omega/\omega_n)\right]^2}}", kernel=_amplitude_ratio)
+            r"\begin{aligned} "
+            r"\frac{xk}{F_0} &= \frac{1}{D}, \\ "
+            r"D &= \sqrt{\left[1-(\omega/\omega_n)^2\right]^2 "
+            r"+ \left[2\xi(\omega/\omega_n)\right]^2} "
+            r"\end{aligned}", kernel=_amplitude_ratio)
 def amplitude_ratio(freq_ratio, damping_ratio):
     r"""Dynamic amplification x k/F₀ of the steady forced response, Eq. (4.27) (corrected).
-
-    .. math:: \frac{xk}{F_0} = \frac{1}{\sqrt{\left[1 - r^2\right]^2 + \left[2\xi r\right]^2}},
-              \qquad r = \omega/\omega_n
 
     The extraction of the book prints the second term as [2ξ(ω/ω_n)²]; substitution into
     (4.24) shows it is [2ξ(ω/ω_n)]² (see the errata page).
@@ -73,8 +73,6 @@ def _phase_angle(r, xi):
 def phase_angle(freq_ratio, damping_ratio):
     r"""Phase lag φ of the steady forced response x = X sin(ωt − φ), Eq. (4.26).
 
-    .. math:: \phi = \tan^{-1}\left[\frac{2\xi r}{1 - r^2}\right], \qquad r = \omega/\omega_n
-
     in the quadrant of (1 − r², 2ξr), so that φ runs from 0 (slow forcing) through π/2 at
     resonance to π (fast forcing).  The principal value of tan⁻¹ would give negative lags above
     resonance, which do not satisfy (4.24).  The printed (4.26) is not wrong (tan φ is the
@@ -101,13 +99,13 @@ def phase_angle(freq_ratio, damping_ratio):
 
 
 @implements("4.25", "Steady-state response to a harmonic force",
-            r"x(t) = \frac{F_0}{k}\,\frac{\sin(\omega t - \phi)}{\sqrt{\left[1-(\omega/\omega_n)^2"
-            r"\right]^2 + \left[2\xi(\omega/\omega_n)\right]^2}}")
+            r"\begin{aligned} "
+            r"x(t) &= \frac{F_0}{k}\,\frac{\sin(\omega t - \phi)}{D}, \\ "
+            r"D &= \sqrt{\left[1-(\omega/\omega_n)^2\right]^2 "
+            r"+ \left[2\xi(\omega/\omega_n)\right]^2} "
+            r"\end{aligned}")
 def forced_response(t, mass, stiffness, damping, force_amplitude, forcing_frequency):
     r"""Steady-state response of a mass-spring-damper to F₀ sin(ωt), Eq. (4.25) (corrected).
-
-    .. math:: x(t) = \frac{F_0}{k}\,\frac{\sin(\omega t - \phi)}
-              {\sqrt{\left[1-r^2\right]^2 + \left[2\xi r\right]^2}}, \qquad r = \omega/\omega_n
 
     with φ from :func:`phase_angle` (4.26).  This is the particular solution of (4.24); the
     free (transient) response of :func:`damped_free_response` adds to it and dies out.

@@ -59,8 +59,6 @@ def _spring_mass_acceleration(x, v, m, k, c, f):
 def spring_mass_acceleration(displacement, velocity, mass, stiffness, damping=0.0, force=0.0):
     r"""Acceleration of a mass-spring-damper from Newton's second law, Eqs. (4.15), (4.21), (4.24).
 
-    .. math:: \ddot{x} = \frac{F(t) - c\dot{x} - kx}{m}
-
     With c = 0 and F = 0 this is (4.15); with F = 0, (4.21); with F = F₀ sin ωt, (4.24).  Use it
     as the right-hand side of an ODE integration.
 
@@ -96,14 +94,17 @@ def spring_mass_acceleration(displacement, velocity, mass, stiffness, damping=0.
 
 
 @implements("4.16", "Free undamped response released from rest at x0",
-            r"x = x_0\cos(\omega_n t), \quad \omega_n = \sqrt{k/m}")
+            r"\begin{aligned} "
+            r"x &= x_0\cos(\omega_n t), \\ "
+            r"\omega_n &= \sqrt{k/m} "
+            r"\end{aligned}")
 @implements("4.17", "Free undamped response with initial displacement and velocity",
-            r"x = x_0\cos(\omega_n t) + \frac{\dot{x}_0}{\omega_n}\sin(\omega_n t)")
+            r"\begin{aligned} "
+            r"x &= x_0\cos(\omega_n t) \\ "
+            r"&\quad + \frac{\dot{x}_0}{\omega_n}\sin(\omega_n t) "
+            r"\end{aligned}")
 def undamped_free_response(t, mass, stiffness, x0, v0=0.0):
     r"""Free response of an undamped mass on a spring, Eqs. (4.16)-(4.17).
-
-    .. math:: x(t) = x_0\cos(\omega_n t) + \frac{\dot{x}_0}{\omega_n}\sin(\omega_n t),
-              \qquad \omega_n = \sqrt{k/m}
 
     With ``v0 = 0`` (released from rest) this is (4.16).
 
@@ -163,11 +164,9 @@ def harmonic_motion(t, amplitude, frequency, phase):
 
 
 @implements("4.19", "Amplitude of free undamped vibration from the initial conditions",
-            r"C = \sqrt{x_0^2 + \left(\dot{x}_0/\omega_n\right)^2}")
+            r"C = \sqrt{x_0^2 + \left(\frac{\dot{x}_0}{\omega_n}\right)^2}")
 def free_vibration_amplitude(x0, v0, natural_frequency):
     r"""Amplitude C of the free undamped response, Eq. (4.19).
-
-    .. math:: C = \sqrt{x_0^2 + \left(\frac{\dot{x}_0}{\omega_n}\right)^2}
 
     Parameters
     ----------
@@ -188,12 +187,12 @@ def free_vibration_amplitude(x0, v0, natural_frequency):
 
 
 @implements("4.20", "Phase angle of free undamped vibration from the initial conditions",
-            r"\phi = \tan^{-1}\left(\frac{x_0\,\omega_n}{\dot{x}_0}\right)"
-            r"\ \text{(in the quadrant of } (\dot{x}_0, x_0\omega_n)\text{)}")
+            r"\begin{aligned} "
+            r"\phi &= \tan^{-1}\left(\frac{x_0\,\omega_n}{\dot{x}_0}\right) \\ "
+            r"&\text{in the quadrant of } (\dot{x}_0,\ x_0\omega_n) "
+            r"\end{aligned}")
 def free_vibration_phase(x0, v0, natural_frequency):
     r"""Phase angle φ of the free undamped response x = C sin(ω_n t + φ), Eq. (4.20).
-
-    .. math:: \phi = \tan^{-1}\left(\frac{x_0\omega_n}{\dot{x}_0}\right)
 
     taken in the quadrant of the point (ẋ₀, x₀ω_n), i.e. ``arctan2(x0 * wn, v0)``, since
     sin φ = x₀/C and cos φ = ẋ₀/(ω_n C).  (The principal value of tan⁻¹ alone is right only for
@@ -220,7 +219,7 @@ def free_vibration_phase(x0, v0, natural_frequency):
 
 
 @implements("4.22", "Critical damping constant",
-            r"c_c = 2\sqrt{km} = 2m\omega_n")
+            r"c = c_c = 2\sqrt{km} = 2m\omega_n")
 def critical_damping(mass, stiffness):
     r"""Critical damping constant c_c = 2√(km) = 2mω_n, Eq. (4.22).
 
@@ -348,15 +347,14 @@ def _damped_free_response(t, wn, xi, x0, v0):
 
 
 @implements("4.23", "Free response of an underdamped system",
-            r"x = C e^{-\xi\omega_n t}\sin(\omega_d t + \phi), \quad "
-            r"\omega_d = \omega_n\sqrt{1-\xi^2}", kernel=_damped_free_response)
+            r"\begin{aligned} "
+            r"x &= C e^{-\xi\omega_n t}\sin(\omega_d t + \phi), \\ "
+            r"\omega_d &= \omega_n\sqrt{1-\xi^2} "
+            r"\end{aligned}", kernel=_damped_free_response)
 def damped_free_response(t, mass, stiffness, damping, x0, v0=0.0):
     r"""Free response of a damped mass on a spring, Eq. (4.23), for any damping.
 
     Underdamped (ξ < 1), Eq. (4.23):
-
-    .. math:: x = C e^{-\xi\omega_n t}\sin(\omega_d t + \phi),
-              \qquad \omega_d = \omega_n\sqrt{1-\xi^2}
 
     with C and φ from :func:`damped_free_amplitude_phase`.  The two cases the book names but
     does not write out are included so that a sweep over ξ is seamless:

@@ -31,8 +31,6 @@ def _torsional_acceleration(th, j, k):
 def torsional_acceleration(angle, polar_inertia, torsional_stiffness):
     r"""Angular acceleration of a disc on a torsional spring, Eq. (4.28).
 
-    .. math:: J\ddot{\theta} = -k_\theta\theta
-
     Parameters
     ----------
     angle : array_like
