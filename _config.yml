@@ -49,6 +49,7 @@ sphinx:
     wecode_search: book/_ext
     wecode_api: book/_ext
     wecode_exercises: book/_ext
+    wecode_equations: book/_ext
   config:
     nitpicky: true
     nb_execution_raise_on_error: true
