@@ -372,8 +372,10 @@ def limits_of_validity() -> list[Limit]:
               "user's (`nrel_phase_vi(polars=...)`)", "returns"),
         Limit(bem_model, "3.10",
               "Inputs outside their physical range (radius, blades, chord, twist, element "
-              "positions, λ, pitch)", "raises `ValueError` naming the parameter and the range",
-              "raises"),
+              "positions, λ, pitch), booleans or strings where a count, a number or a switch "
+              "is expected, empty sweeps",
+              "raises `ValueError` naming the parameter and the range, before any solving "
+              "(one call of each kind in the bad-input table below)", "raises"),
         Limit("simplified method", "3.11",
               f"Small angles: at λ = 4 (α up to {simp_alpha:.0f}°) the angle of attack departs "
               f"from Method 1 by up to {simp_err:.1f}°; linear lift only",
