@@ -720,7 +720,8 @@ def myklestad_frequencies(masses, EI, lengths, rotor_speed=0.0, n_modes=3, *,
     Raises
     ------
     ValueError
-        Bad input (names the parameter), or n_modes larger than the number of masses.
+        Bad input (names the parameter), n_modes larger than the number of masses, or more
+        than :data:`MAX_MASSES` masses.
     MyklestadConvergenceError
         (a :class:`wecode.NoSolutionError`, so a ``RuntimeError``) if the requested number of
         modes cannot be bracketed or separated.
@@ -728,7 +729,8 @@ def myklestad_frequencies(masses, EI, lengths, rotor_speed=0.0, n_modes=3, *,
     Notes
     -----
     A lumped model of N masses has N frequencies, but only the lowest ones approximate the
-    beam; near the top of its spectrum the determinant suffers from cancellation.  Use many
+    beam.  The two passes are orthonormalised every few stations, so that a high centrifugal
+    tension (passes that grow like exp(∫√(F/EI) ds)) does not cancel in the determinant.  Use many
     more stations than modes (the discretisation error is discussed in the chapter: second
     order in the spacing without rotation, first order with it).
     """
