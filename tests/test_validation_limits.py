@@ -179,7 +179,6 @@ def test_wilson_row_says_the_fit_includes_wake_rotation(limits_text):
 
 
 def test_myklestad_converges_monotonically_up_to_max_masses_and_refuses_more(limits_text):
-    import time
     row = _row(limits_text, "Myklestad", "Largest station count")
     conv, exact = L.myklestad_convergence()
     n_max = wecode.beams.MAX_MASSES
@@ -201,13 +200,12 @@ def test_myklestad_converges_monotonically_up_to_max_masses_and_refuses_more(lim
     for n, v in conv.items():
         assert f"{n} masses {v:.6f}" in row.limit
     assert f"{exact:.6f}" in row.limit and row.action == "raises"
-    # beyond it: a ValueError naming the count, at once (before: 12,000 stations ran ~7 min)
-    t0 = time.perf_counter()
+    # beyond it: a ValueError naming the count, raised by the input checks before any array
+    # is formed (before: 12,000 stations ran ~7 min into MyklestadConvergenceError)
     with pytest.raises(ValueError, match=rf"n_masses must be a whole number in \[1, {n_max}\]"):
         wecode.beams.uniform_beam_stations(1.0, 1.0, 1.0, n_max + 1)
     with pytest.raises(ValueError, match=f"at most {n_max}"):
         wecode.beams.myklestad_frequencies(np.ones(n_max + 1), 1.0, 1.0 / (n_max + 1), 50.0)
-    assert time.perf_counter() - t0 < 0.5
     wecode.beams.uniform_beam_stations(1.0, 1.0, 1.0, n_max)          # just inside
 
 

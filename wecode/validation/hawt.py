@@ -473,7 +473,7 @@ def wilson_fit_against_prandtl_optima(tsr=(4.0, 7.0, 10.0, 15.0, 20.0)):
     (:func:`wilson_fit_against_optimum_bem`).  Returns a dict of arrays: ``tsr``, ``fit``,
     ``optimum_3_122``, ``optimum_no_r``, ``blade_3_112``.
     """
-    from .limits import optimum_rotor_power
+    from ._annulus import optimum_rotor_power
     w = _hawt()
     lam = np.asarray(tsr, float)
     bem_tsr, bem_cp, _ = wilson_fit_against_optimum_bem()
@@ -531,7 +531,7 @@ def blade_3_112_against_annulus_optimum(tsr=(4.0, 7.0, 10.0, 15.0, 20.0), n=100)
     Returns {λ: (largest element/best − 1 on the momentum branch, largest on Buhl's branch
     (NaN if none), number of elements on Buhl's branch)}; no drag, B = 3, Prandtl's (3.122).
     """
-    from .limits import best_annulus_power
+    from ._annulus import best_annulus_power
     w = _hawt()
     foil = w.LinearAirfoil(0.0, 0.1, 0.0)
     r = w.element_midpoints(1.0, n)

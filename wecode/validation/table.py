@@ -122,8 +122,8 @@ def bad_input_markdown(rows=None) -> str:
     of the ``ValueError`` it raises (computed by calling it)."""
     from .limits import bad_inputs
     rows = bad_inputs() if rows is None else rows
-    lines = ["| Bad call | Allowed | `ValueError` message |", "|---|---|---|"]
+    lines = ["| Bad call; what is allowed | `ValueError` message |", "|---|---|"]
     for row in rows:
-        lines.append(f"| `{_cell(row.call_text())}` | {_cell(row.allowed)} "
+        lines.append(f"| `{_cell(row.call_text())}`; allowed: {_cell(row.allowed)} "
                      f"| {_cell(row.message()) or '**(accepted)**'} |")
     return "\n".join(lines) + "\n"
