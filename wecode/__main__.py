@@ -6,7 +6,8 @@ Examples::
     wecode figure 3.34 --lift-to-drag inf 100 50 25 -o fig.svg
     wecode equation 3.145
     wecode list equations
-    wecode problem-set 3.12 --seed 7 -o sets/    # a seeded problem set and its answer key
+    wecode problem-set 3.12 --seed 7 -o sets/ --key-dir keys/   # a problem set, its key apart
+    wecode grade submissions/ -o grades.csv      # a grade sheet from submitted notebooks
 
 (``python -m wecode`` is the same program.)  A mistake in the input (an unknown equation or
 figure, a parameter out of range, a file that cannot be written) is reported on one line on
@@ -147,12 +148,48 @@ def _list(args) -> int:
 
 def _problem_set(args) -> int:
     from .exercises import problem_set
+    from .exercises.problem_sets import SECRET_ENV, secret_from_env
+
+    secret = secret_from_env()
+    if args.key_dir is not None and secret is None:
+        print(f"{_prog()}: warning: {SECRET_ENV} is not set: anyone who knows a seed can "
+              "write its answer key (set a secret of your own to salt the seeds)",
+              file=sys.stderr)
+    written = []
+    for seed in args.seed:
+        try:
+            written.append(problem_set(args.section, seed, args.output, args.key_dir,
+                                       secret=secret, self_checks=not args.no_self_checks))
+        except (ValueError, OSError) as exc:
+            raise UserError(f"problem-set: {exc}") from None
+    for path, key in written:
+        print(f"problem set written to {path}")
+        if key is not None:
+            print(f"answer key written to {key}")
+    if args.key_dir is None:
+        print("no answer key written (--key-dir DIR writes it to a folder of its own)")
+    if secret is not None:
+        print(f"the seeds are salted with {SECRET_ENV}: keep it to grade these sets")
+    return 0
+
+
+def _grade(args) -> int:
+    from .exercises.grading import grade
 
     try:
-        paths = problem_set(args.section, args.seed, args.output)
+        summary = grade(args.submissions, args.output, timeout=args.timeout,
+                        cell_timeout=args.cell_timeout, jobs=args.jobs, section=args.section,
+                        hide=args.hide, gradebook=args.gradebook)
     except (ValueError, OSError) as exc:
-        raise UserError(f"problem-set: {exc}") from None
-    print(f"problem set written to {paths[0]}\nanswer key written to {paths[1]}")
+        raise UserError(f"grade: {exc}") from None
+    for line in summary["warnings"]:
+        print(f"{_prog()}: warning: {line}", file=sys.stderr)
+    print(f"{len(summary['students'])} submissions graded in {summary['seconds']:.1f} s "
+          f"(sandbox: {summary['sandbox']})")
+    for student, (points, out_of, run) in summary["students"].items():
+        print(f"  {student}: {points:g} of {out_of:g}" + ("" if run == "ok" else f"  ({run})"))
+    print(f"grade sheet written to {summary['output']}\n"
+          f"gradebook (one total per student) written to {summary['gradebook']}")
     return 0
 
 
@@ -185,14 +222,49 @@ def _parser(prog: str) -> argparse.ArgumentParser:
     p.add_argument("what", choices=["equations", "figures"])
     p.add_argument("--captions", action="store_true", help="with the figures' captions")
     p.set_defaults(run=_list)
-    p = sub.add_parser("problem-set", help="write a seeded problem set and its answer key",
+    p = sub.add_parser("problem-set", help="write a seeded problem set (and its answer key)",
                        description="Write a problem-set notebook for the exercises of a section "
-                                   "(numbers from the seed: one per student) and its answer key, "
-                                   "both checked by wecode.exercises.check with that seed.")
+                                   "(numbers from the seed: one per student) and, with "
+                                   "--key-dir, its answer key in a folder of its own, both "
+                                   "checked by wecode.exercises.check. With the environment "
+                                   "variable WECODE_SECRET set, the seeds are salted by it, so "
+                                   "that a student who knows a seed cannot write its key.",
+                       epilog=f"Example: WECODE_SECRET=... {prog} problem-set 3.12 --seed 17 "
+                              "-o sets/student-17 --key-dir keys --no-self-checks")
     p.add_argument("section", help="section, e.g. 3.12, 4.3.2.1 or 4")
-    p.add_argument("--seed", type=int, required=True, help="the student's seed (>= 0)")
-    p.add_argument("-o", "--output", required=True, help="directory to write to")
+    p.add_argument("--seed", type=int, required=True, nargs="+",
+                   help="the student's seed (>= 0); several seeds write several sets")
+    p.add_argument("-o", "--output", required=True, help="directory of the problem set(s)")
+    p.add_argument("--key-dir", help="directory of the answer key(s): a folder of its own, "
+                                     "not inside --output (without it no key is written)")
+    p.add_argument("--no-self-checks", action="store_true",
+                   help="no check cells (a graded problem set: a self-check is a key)")
     p.set_defaults(run=_problem_set)
+    p = sub.add_parser("grade", help="grade submitted notebooks into a CSV grade sheet",
+                       description="Run each submitted notebook in a process of its own (an "
+                                   "unprivileged user when run as root, a private copy of that "
+                                   "notebook only, a time limit), read its answers "
+                                   "(the variables answer_<label>) and grade them with the "
+                                   "checks in this process. Writes one row per student, "
+                                   "exercise and part, one total per student, and a gradebook "
+                                   "CSV (one line per student) for Moodle or Canvas. Problem "
+                                   "sets written with WECODE_SECRET need it set.",
+                       epilog=f"Example: {prog} grade submissions/ -o grades.csv")
+    p.add_argument("submissions", nargs="+",
+                   help="submitted notebooks, or folders of them (one per student)")
+    p.add_argument("-o", "--output", required=True, help="the grade sheet (.csv)")
+    p.add_argument("--gradebook", help="the totals for an LMS (default: <output>-gradebook.csv)")
+    p.add_argument("--timeout", type=float, default=120.0,
+                   help="seconds a notebook may run in all (default 120)")
+    p.add_argument("--cell-timeout", type=float, default=30.0,
+                   help="seconds one cell may run (default 30)")
+    p.add_argument("--jobs", type=int, default=2, help="notebooks run at once (default 2)")
+    p.add_argument("--section", help="grade the exercises of this section (default: the "
+                                     "problem set's, or the check cells found)")
+    p.add_argument("--hide", action="append", default=[], metavar="DIR",
+                   help="a folder the notebooks must not see (the submissions' folders and "
+                        "the grade sheet's are hidden already); may be repeated")
+    p.set_defaults(run=_grade)
     return parser
 
 

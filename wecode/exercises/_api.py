@@ -57,6 +57,9 @@ def params(label: str, seed: int | None = None) -> dict:
     return dict(ex.vary(seed_rng(base, seed)))
 
 
+_seeded = params
+
+
 def _key(p: dict) -> tuple:
     return tuple(sorted((k, tuple(v) if isinstance(v, (list, tuple)) else v)
                         for k, v in p.items()))
@@ -95,16 +98,29 @@ def _only(ex: Exercise, parts) -> Exercise:
     return dataclasses.replace(ex, parts=tuple(p for p in ex.parts if p.name in parts))
 
 
-def check(label: str, answer, seed: int | None = None, parts=None) -> Result:
+def _given_params(ex: Exercise, given) -> dict:
+    """The exercise's numbers as a problem set shows them (``params=`` of :func:`check`)."""
+    names = sorted(ex.book)
+    if not isinstance(given, dict) or sorted(given) != names:
+        raise ValueError(f"params must be a dict with the parameters of {ex.label} "
+                         f"({', '.join(names)}), got {given!r}")
+    return {k: tuple(v) if isinstance(v, list) else v for k, v in given.items()}
+
+
+def check(label: str, answer, seed: int | None = None, parts=None, params=None) -> Result:
     """Check an answer: ``Result.ok`` and a ``message`` with a hint per wrong part.
 
     ``answer`` is a dict of the parts (``template_for(label)`` shows them), a list in the
     order of the parts, or the value itself when the exercise has one part.  ``seed`` is the
     problem set's seed (None: the book's numbers); ``parts`` (names) checks only those parts,
-    for a notebook that asks for some of them.
+    for a notebook that asks for some of them.  ``params`` (instead of ``seed``) gives the
+    exercise's numbers themselves, as a problem set written with a lecturer's secret shows
+    them.
     """
     ex = _only(exercise(label), parts)
-    p = params(label, seed)
+    if params is not None and seed is not None:
+        raise ValueError(f"give seed or params, not both (got seed={seed!r})")
+    p = _seeded(label, seed) if params is None else _given_params(exercise(label), params)
     right = {} if ex.design is not None or _blank(answer) else _solve(label, _key(p))
     return compare(ex, answer, p, right)
 

@@ -1,15 +1,46 @@
-"""Seeded problem sets: one notebook per student and a separate answer key.
+"""Seeded problem sets: one notebook per student and, in a folder of its own, the answer key.
 
-The numbers of every exercise of the section come from the seed (``params(label, seed)``); the
-notebook's check cells call :func:`wecode.exercises.check` with the same seed, so the student's
-copy and the answer key are graded by the same checks.
+The numbers of every exercise of the section come from the seed (``params(label, seed)``).
+With a lecturer's secret (the environment variable ``WECODE_SECRET``, or ``secret=``) the
+seed is salted first (:func:`salted_seed`, an HMAC of the seed): the student's copy shows the
+seed and the numbers of its exercises, never the secret, so that a student who knows a seed
+cannot write its answer key (``python -m wecode problem-set`` without the secret draws other
+numbers).  The numbers shown and the secret determine the key; the grader
+(``python -m wecode grade``) draws them again from the seed and the secret.
+
+The check cells call :func:`wecode.exercises.check` with the seed (no secret) or with the
+exercise's numbers (``params=``, with a secret).  A self-check says right or wrong, so it is a
+key of sorts: a graded problem set is written without them (``self_checks=False``).
 """
 from __future__ import annotations
 
+import hashlib
+import hmac
 import json
+import os
 import pathlib
 
 from ._core import as_plain
+
+#: The environment variable that holds the lecturer's secret.
+SECRET_ENV = "WECODE_SECRET"
+
+
+def secret_from_env() -> str | None:
+    """The lecturer's secret from :data:`SECRET_ENV` (None when unset or empty)."""
+    return os.environ.get(SECRET_ENV) or None
+
+
+def salted_seed(seed: int, secret: str | None) -> int:
+    """The seed the numbers are drawn from: ``seed`` itself without a secret, otherwise a
+    64-bit HMAC-SHA256 of the seed keyed by the secret (not invertible without it)."""
+    from ._core import seed_rng
+    seed_rng("check", seed)                         # the seed's ValueError
+    if not secret:
+        return int(seed)
+    digest = hmac.new(secret.encode("utf-8"), f"wecode problem set {int(seed)}".encode(),
+                      hashlib.sha256).digest()
+    return int.from_bytes(digest[:8], "big")
 
 
 def _cell(kind, source, **meta):
@@ -30,61 +61,114 @@ def _literal(value) -> str:
     return repr(value)
 
 
-def _variable(label: str) -> str:
+def variable(label: str) -> str:
+    """The notebook variable that holds the answer to ``label`` (``answer_ex_3_12_1``)."""
     return "answer_" + label.replace("-", "_")
 
 
-def _notebook(section, seed, key: bool) -> dict:
-    from ._api import answer, exercise, labels, rubric, statement, template_for
+def _params_cell(names, drawn) -> str:
+    lines = ["# The numbers of your exercises (as in their statements), for the check cells.",
+             "PARAMS = {"]
+    for label in names:
+        inner = ", ".join(f"{k!r}: {_literal(v)}" for k, v in as_plain(drawn(label)).items())
+        lines.append(f"    {label!r}: {{{inner}}},")
+    lines.append("}")
+    return "\n".join(lines)
+
+
+def _notebook(section, seed, key: bool, *, salted: bool, drawn_seed: int,
+              self_checks: bool = True) -> dict:
+    from ._api import answer, exercise, labels, params, rubric, statement, template_for
     names = labels(section, designs=True)
     if not names:
         raise ValueError(f"section must be one with exercises (e.g. 3.12, 4.3.2.1, 4), got "
                          f"{section!r}")
     kind = "Answer key" if key else "Problem set"
+    checks = self_checks or key
+    how = ("then run the check cell: it says which parts are right and gives a hint for the "
+           "others, never the answer." if checks else
+           "and hand the notebook in: it is graded after the deadline (there are no check "
+           "cells), so keep the variable names.")
     cells = [
         _cell("markdown", f"# {kind}: Section {section}, seed {seed}\n\n"
               + ("The instructor's answers, computed by wecode for this seed, and the rubrics of "
-                 "the written parts. Every check cell below must say *right*.\n"
+                 "the written parts. Every check cell below must say *right*. Keep this "
+                 "notebook away from the students' folders.\n"
                  if key else
                  "Your numbers are your own (they come from your seed). For each exercise, fill "
                  "in the dict under it with your results (numbers in the units given, words "
-                 "where a choice is asked), then run the check cell: it says which parts are "
-                 "right and gives a hint for the others, never the answer. Explain the trends "
-                 "in a markdown cell of your own.\n")),
+                 f"where a choice is asked), {how} Explain the trends in a markdown cell of "
+                 "your own.\n")),
         _cell("code", "import numpy as np\n\nimport wecode\nfrom wecode import exercises\n\n"
               f"SEED = {seed}  # your numbers: keep it with your answers"),
     ]
+    if salted and checks:
+        cells.append(_cell("code", _params_cell(names, lambda lb: params(lb, drawn_seed))))
     for i, label in enumerate(names, 1):
         ex = exercise(label)
         cells.append(_cell("markdown", f"## {i}. {ex.title} ({ex.level}; `{label}`)\n\n"
-                           + statement(label, seed)
+                           + statement(label, drawn_seed)
                            + (f"\n\n**Rubric.** {rubric(label)}" if key else "")))
-        value = _literal(answer(label, seed)) if key else template_for(label)
-        cells.append(_cell("code", f"{_variable(label)} = {value}"))
-        cells.append(_cell("code", f'exercises.check("{label}", {_variable(label)}, seed=SEED)',
-                           tags=["check"]))
+        value = _literal(answer(label, drawn_seed)) if key else template_for(label)
+        cells.append(_cell("code", f"{variable(label)} = {value}"))
+        if checks:
+            how_seeded = f'params=PARAMS["{label}"]' if salted else "seed=SEED"
+            cells.append(_cell("code", f'exercises.check("{label}", {variable(label)}, '
+                                       f'{how_seeded})', tags=["check"]))
+    meta = {"section": str(section), "seed": int(seed), "salted": bool(salted),
+            "self_checks": bool(checks), "answer_key": bool(key)}
     return {"cells": cells, "metadata": {"kernelspec": {"display_name": "Python 3",
                                                         "language": "python", "name": "python3"},
-                                         "language_info": {"name": "python"}},
+                                         "language_info": {"name": "python"},
+                                         "wecode": {"problem_set": meta}},
             "nbformat": 4, "nbformat_minor": 5}
 
 
-def write_problem_set(section: str, seed: int, directory) -> tuple[pathlib.Path, pathlib.Path]:
-    """Write ``problem-set-<section>-seed<seed>.ipynb`` and ``answer-key-...ipynb``.
+def _inside(path: pathlib.Path, folder: pathlib.Path) -> bool:
+    path, folder = path.resolve(), folder.resolve()
+    return path == folder or folder in path.parents
 
-    Returns the two paths.  ``ValueError`` for a section without exercises or a bad seed.
+
+def _write(nb: dict, path: pathlib.Path, mode: int) -> None:
+    for n, cell in enumerate(nb["cells"]):
+        cell["id"] = f"c{n:03d}"
+        cell["source"] = cell["source"].splitlines(keepends=True)
+    text = json.dumps(nb, indent=1, ensure_ascii=False) + "\n"
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, mode)
+    with os.fdopen(fd, "w", encoding="utf-8") as f:
+        f.write(text)
+    os.chmod(path, mode)
+
+
+def write_problem_set(section: str, seed: int, directory, key_dir=None, *,
+                      secret: str | None = None, self_checks: bool = True
+                      ) -> tuple[pathlib.Path, pathlib.Path | None]:
+    """Write ``problem-set-<section>-seed<seed>.ipynb`` into ``directory`` and, when
+    ``key_dir`` is given, ``answer-key-...ipynb`` into ``key_dir`` (readable by its owner
+    only, mode 0600).
+
+    ``secret`` salts the seed (None: :data:`SECRET_ENV`; "" for none); ``self_checks=False``
+    writes the problem set without its check cells (for a graded set).  Returns the two paths
+    (the key's None without ``key_dir``).  ``ValueError`` for a section without exercises, a
+    bad seed, or a ``key_dir`` inside ``directory``.
     """
-    from ._core import seed_rng
-    seed_rng("check", seed)                         # the seed's ValueError, before any file
+    if secret is None:
+        secret = secret_from_env()
+    drawn = salted_seed(seed, secret)               # the seed's ValueError, before any file
     out = pathlib.Path(directory)
+    keys = None if key_dir is None else pathlib.Path(key_dir)
+    if keys is not None and _inside(keys, out):
+        raise ValueError(f"key_dir must be a folder of its own, outside the problem set's "
+                         f"folder {str(out)!r}, got {str(keys)!r}")
+    kw = dict(salted=bool(secret), drawn_seed=drawn)
+    student = _notebook(str(section), seed, False, self_checks=self_checks, **kw)
+    answer_key = _notebook(str(section), seed, True, **kw) if keys is not None else None
     out.mkdir(parents=True, exist_ok=True)
-    paths = []
-    for key, stem in ((False, "problem-set"), (True, "answer-key")):
-        nb = _notebook(str(section), seed, key)
-        for n, cell in enumerate(nb["cells"]):
-            cell["id"] = f"c{n:03d}"
-            cell["source"] = cell["source"].splitlines(keepends=True)
-        path = out / f"{stem}-{section}-seed{seed}.ipynb"
-        path.write_text(json.dumps(nb, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
-        paths.append(path)
-    return tuple(paths)
+    path = out / f"problem-set-{section}-seed{seed}.ipynb"
+    _write(student, path, 0o644)
+    key_path = None
+    if answer_key is not None:
+        keys.mkdir(parents=True, exist_ok=True, mode=0o700)
+        key_path = keys / f"answer-key-{section}-seed{seed}.ipynb"
+        _write(answer_key, key_path, 0o600)
+    return path, key_path
