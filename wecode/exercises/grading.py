@@ -268,7 +268,7 @@ class Sandbox:
                 "--mount", "--propagation", "private", "--", "sh", "-c", inner]
 
     def _run_probe(self) -> str:
-        cmd = self.command(None, [sys.executable, "-c", "import IPython, numpy, wecode"])
+        cmd = self.command(None, [sys.executable, "-c", "import IPython, wecode"])
         try:
             done = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
         except (OSError, subprocess.TimeoutExpired) as exc:
