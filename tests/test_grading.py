@@ -206,3 +206,36 @@ def test_a_salted_problem_set_needs_the_secret(tmp_path, monkeypatch, capsys):
     monkeypatch.delenv("WECODE_SECRET")
     assert main(["grade", str(tmp_path / "s"), "-o", str(tmp_path / "g.csv")]) == 2
     assert "set WECODE_SECRET to grade it" in capsys.readouterr().err
+
+
+def test_a_salted_set_is_graded_with_the_numbers_of_the_secret(tmp_path, monkeypatch):
+    """The grader draws the numbers from the seed and the secret (not from the notebook):
+    the lecturer's key gets full marks, a key written without the secret does not."""
+    from wecode.exercises.grading import grade_answers, task_for
+
+    section, seed = "4.4.2", 8
+    monkeypatch.setenv("WECODE_SECRET", "s3cret")
+    assert main(["problem-set", section, "--seed", str(seed), "-o", str(tmp_path / "s"),
+                 "--key-dir", str(tmp_path / "k")]) == 0
+    monkeypatch.delenv("WECODE_SECRET")
+    assert main(["problem-set", section, "--seed", str(seed), "-o", str(tmp_path / "s2"),
+                 "--key-dir", str(tmp_path / "k2")]) == 0
+
+    def answers(path):
+        namespace = {}
+        for cell in json.loads(path.read_text("utf-8"))["cells"]:
+            source = "".join(cell["source"])
+            if cell["cell_type"] == "code" and source.startswith("answer_"):
+                exec(source, namespace)
+        return {k: v for k, v in namespace.items() if k.startswith("answer_")}
+
+    nb = json.loads((tmp_path / "s" / f"problem-set-{section}-seed{seed}.ipynb").read_text())
+    task = task_for(nb, secret="s3cret")
+    name = f"answer-key-{section}-seed{seed}.ipynb"
+    real = grade_answers(task, answers(tmp_path / "k" / name))
+    plain = grade_answers(task, answers(tmp_path / "k2" / name))
+    assert sum(r["points"] for r in real) == sum(r["out_of"] for r in real) > 0
+    assert sum(r["points"] for r in plain) < sum(r["out_of"] for r in plain) / 2
+    other = task_for(nb, secret="another")
+    assert sum(r["points"] for r in grade_answers(other, answers(tmp_path / "k" / name))) < \
+        sum(r["out_of"] for r in real) / 2

@@ -1,8 +1,12 @@
-"""`python -m wecode problem-set SECTION --seed N -o DIR`: seeded notebooks and answer keys.
+"""`python -m wecode problem-set SECTION --seed N -o DIR --key-dir KEYS`: seeded notebooks and
+answer keys.
 
 Two seeds give different numbers; the key's answers pass the seeded check and wrong ones fail;
 the answer key executes (in a kernel, as a student would run it) with every check right, and
-the student's notebook executes with every check saying "no answer yet".
+the student's notebook executes with every check saying "no answer yet".  The key goes to a
+folder of its own (never into the problem set's), readable by its owner only; with a
+lecturer's secret the numbers change and a key written without the secret fails; a graded set
+has no check cells.
 """
 from __future__ import annotations
 
@@ -31,9 +35,13 @@ def _source(cell):
 
 @pytest.fixture(scope="module")
 def two_seeds(tmp_path_factory):
-    out = tmp_path_factory.mktemp("sets")
-    for seed in (1, 2):
-        assert main(["problem-set", "4.3.2.1", "--seed", str(seed), "-o", str(out)]) == 0
+    out, keys = tmp_path_factory.mktemp("sets"), tmp_path_factory.mktemp("keys")
+    with pytest.MonkeyPatch.context() as mp:
+        mp.delenv("WECODE_SECRET", raising=False)
+        assert main(["problem-set", "4.3.2.1", "--seed", "1", "2", "-o", str(out),
+                     "--key-dir", str(keys)]) == 0
+    for p in keys.iterdir():                  # (the tests below read both from one folder)
+        p.rename(out / p.name)
     return out
 
 
@@ -101,9 +109,115 @@ def test_the_notebooks_execute(two_seeds):
 
 def test_the_console_script_form(tmp_path):
     done = subprocess.run([sys.executable, "-m", "wecode", "problem-set", "4.4.2", "--seed", "3",
-                           "-o", str(tmp_path / "new")], capture_output=True, text=True,
+                           "-o", str(tmp_path / "new"), "--key-dir", str(tmp_path / "keys")],
+                          capture_output=True, text=True,
                           env=dict(os.environ, PYTHONPATH=str(ROOT)))
     assert done.returncode == 0, done.stderr
     assert "answer key written to" in done.stdout
     assert sorted(p.name for p in (tmp_path / "new").iterdir()) == [
-        "answer-key-4.4.2-seed3.ipynb", "problem-set-4.4.2-seed3.ipynb"]
+        "problem-set-4.4.2-seed3.ipynb"]
+    assert sorted(p.name for p in (tmp_path / "keys").iterdir()) == [
+        "answer-key-4.4.2-seed3.ipynb"]
+
+
+# ------------------------------------------------------------ answers kept for the lecturer
+def test_the_key_goes_to_a_folder_of_its_own(tmp_path, capsys, monkeypatch):
+    monkeypatch.delenv("WECODE_SECRET", raising=False)
+    sets = tmp_path / "problem-sets" / "student-17"
+    for inside in (sets, sets / "keys", sets / "a" / ".." / "b"):
+        assert main(["problem-set", "3.11", "--seed", "17", "-o", str(sets),
+                     "--key-dir", str(inside)]) == 2
+        assert "key_dir must be a folder of its own" in capsys.readouterr().err
+        assert not sets.exists()
+    assert main(["problem-set", "3.11", "--seed", "17", "-o", str(sets)]) == 0
+    out = capsys.readouterr().out
+    assert "no answer key written" in out
+    assert [p.name for p in sets.iterdir()] == ["problem-set-3.11-seed17.ipynb"]
+    keys = tmp_path / "keys"
+    assert main(["problem-set", "3.11", "--seed", "17", "-o", str(sets),
+                 "--key-dir", str(keys)]) == 0
+    assert "WECODE_SECRET is not set" in capsys.readouterr().err
+    key = keys / "answer-key-3.11-seed17.ipynb"
+    assert [p.name for p in sets.iterdir()] == ["problem-set-3.11-seed17.ipynb"]
+    assert key.stat().st_mode & 0o777 == 0o600
+    assert keys.stat().st_mode & 0o077 == 0
+
+
+def _answers(path):
+    """The answer cells of a notebook, evaluated (``answer_... = <value>``)."""
+    namespace = {}
+    for cell in _cells(path):
+        if cell["cell_type"] == "code" and _source(cell).startswith("answer_"):
+            exec(_source(cell), namespace)
+    return {k[len("answer_"):].replace("_", "-"): v for k, v in namespace.items()
+            if k.startswith("answer_")}
+
+
+def test_a_secret_salts_the_seed(tmp_path, monkeypatch):
+    """With WECODE_SECRET the numbers are not those of the bare seed: a key written without
+    the secret (all that a student who knows the seed can write) fails the salted check, the
+    lecturer's key passes it, and the student's copy never carries the secret."""
+    from wecode.exercises.problem_sets import salted_seed
+    section, seed, secret = "4.4.2", 5, "correct horse battery staple"
+    monkeypatch.delenv("WECODE_SECRET", raising=False)
+    assert main(["problem-set", section, "--seed", str(seed), "-o", str(tmp_path / "plain"),
+                 "--key-dir", str(tmp_path / "plain-key")]) == 0
+    monkeypatch.setenv("WECODE_SECRET", secret)
+    assert main(["problem-set", section, "--seed", str(seed), "-o", str(tmp_path / "set"),
+                 "--key-dir", str(tmp_path / "key")]) == 0
+    student = tmp_path / "set" / f"problem-set-{section}-seed{seed}.ipynb"
+    text = student.read_text("utf-8")
+    assert secret not in text and str(salted_seed(seed, secret)) not in text
+    assert f"SEED = {seed}" in text
+    meta = json.loads(text)["metadata"]["wecode"]["problem_set"]
+    assert meta == {"section": section, "seed": seed, "salted": True, "self_checks": True,
+                    "answer_key": False}
+    drawn = salted_seed(seed, secret)
+    assert drawn != seed and drawn == salted_seed(seed, secret)
+    assert salted_seed(seed, secret + "x") != drawn and salted_seed(seed, None) == seed
+    plain = _answers(tmp_path / "plain-key" / f"answer-key-{section}-seed{seed}.ipynb")
+    real = _answers(tmp_path / "key" / f"answer-key-{section}-seed{seed}.ipynb")
+    labels = exercises.labels(section)
+    assert sum(not exercises.check(lb, plain[lb], seed=drawn).ok for lb in labels) >= 3
+    assert all(exercises.check(lb, real[lb], seed=drawn).ok for lb in labels)
+    # The student's check cells, run here without the secret, check by the numbers shown.
+    monkeypatch.delenv("WECODE_SECRET")
+    namespace = {}
+    for cell in _cells(student):
+        if cell["cell_type"] != "code":
+            continue
+        if "check" in cell["metadata"].get("tags", []):
+            label = re.search(r'check\("([^"]+)"', _source(cell))[1]
+            if label in labels:
+                namespace[f"answer_{label.replace('-', '_')}"] = real[label]
+                assert eval(_source(cell), namespace).ok, label
+        else:
+            exec(_source(cell), namespace)
+    for label in labels:                  # the numbers shown are those the grader draws
+        assert namespace["PARAMS"][label] == json.loads(json.dumps(
+            exercises.params(label, drawn)))
+        assert exercises.params(label, drawn) != exercises.params(label, seed)
+
+
+def test_a_graded_set_has_no_self_checks(tmp_path, monkeypatch):
+    monkeypatch.delenv("WECODE_SECRET", raising=False)
+    assert main(["problem-set", "3.12", "--seed", "4", "-o", str(tmp_path),
+                 "--no-self-checks"]) == 0
+    cells = _cells(tmp_path / "problem-set-3.12-seed4.ipynb")
+    assert not any("check(" in _source(c) or "PARAMS" in _source(c) for c in cells)
+    assert not any("check" in c["metadata"].get("tags", []) for c in cells)
+    assert "there are no check cells" in _source(cells[0])
+    assert sum(_source(c).startswith("answer_") for c in cells) == len(
+        exercises.labels("3.12", designs=True))
+
+
+def test_check_by_params_validates_them():
+    label = "ex-4-4-2-1"
+    shown = exercises.params(label, 9)
+    right = exercises.answer(label, 9)
+    assert exercises.check(label, right, params=shown).ok
+    assert not exercises.check(label, right, params=exercises.params(label, 10)).ok
+    with pytest.raises(ValueError, match="^params must be a dict with the parameters"):
+        exercises.check(label, right, params={"x": 1.0})
+    with pytest.raises(ValueError, match="^give seed or params, not both"):
+        exercises.check(label, right, seed=9, params=shown)
