@@ -280,3 +280,76 @@ def test_figure_3_31_design_inputs_move_the_peak():
         assert f"designed for λ = {design_tsr:g}" in fig.axes[0].get_title()
         plt.close(fig)
     assert peaks[1] > peaks[0] + 2.0, peaks
+
+
+# ------------------------------------------------------------------ printed figure numbers
+
+def _printed_captions():
+    """{figure function name: printed number} from the book's pages: each "**Figure Wn.m.**"
+    caption and the `wecode.figures.figure_...()` call of the code cell above it."""
+    import re
+
+    found = {}
+    for page in (ROOT / "book").rglob("*.md"):
+        if "_build" in page.parts:
+            continue
+        text = page.read_text("utf-8")
+        for m in re.finditer(r"\*\*Figure (W\d+\.\d+)\.\*\*", text):
+            calls = re.findall(r"wecode\.figures\.(figure_\w+)\(", text[:m.start()])
+            found[calls[-1]] = m.group(1)
+    return found
+
+
+def test_printed_numbers_are_the_captions_of_the_pages():
+    from wecode.figures import PRINTED, figure_info
+
+    captions = _printed_captions()
+    assert len(captions) >= 10
+    assert {figure_info(n).function.__name__: w for n, w in PRINTED.items()} == captions
+    for name, printed in PRINTED.items():
+        assert figure_info(printed) is figure_info(name)
+        assert figure_info(printed.lower()) is figure_info(name)
+
+
+def test_the_figure_command_takes_the_printed_number(tmp_path, drawn, capsys):
+    assert main(["figure", "W4.1", "-o", str(tmp_path / "a.png")]) == 0
+    assert "Figure W4.1 written to" in capsys.readouterr().out
+    assert main(["figure", "4.3-fan-plot", "-o", str(tmp_path / "b.png")]) == 0
+    assert drawn[0] == drawn[1] and drawn[0]
+    assert main(["list", "figures"]) == 0
+    listed = [line.split(" (")[0] for line in capsys.readouterr().out.splitlines()]
+    assert "W4.1" in listed and "3.33" in listed and "4.3-fan-plot" not in listed
+    assert listed.index("3.38") < listed.index("W3.1") < listed.index("W3.5") < listed.index("4.1")
+    assert main(["figure", "W9.9", "-o", str(tmp_path / "c.png")]) == 2
+    assert "W4.1" in _one_line_error(capsys, "no figure 'W9.9'")
+
+
+def test_figures_writes_png_and_svg_for_slides(tmp_path, capsys):
+    out = tmp_path / "slides"
+    assert main(["figures", "3.33", "W4.1", "-o", str(out), "--dpi", "50"]) == 0
+    assert sorted(p.name for p in out.iterdir()) == [
+        "figure-3.33.png", "figure-3.33.svg", "figure-W4.1.png", "figure-W4.1.svg"]
+    for p in out.glob("*.png"):
+        assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 5_000
+    for p in out.glob("*.svg"):
+        assert "<svg" in p.read_text("utf-8")[:2000]
+    assert main(["figures", "9.99", "-o", str(out)]) == 2
+    _one_line_error(capsys, "no figure '9.99'")
+
+
+def test_figures_without_numbers_writes_every_figure(tmp_path, monkeypatch, capsys):
+    """Every registered figure, under its printed number (cheap stand-ins for the drawings)."""
+    import matplotlib.pyplot as plt
+
+    from wecode._figures import FigureInfo, registered_figures
+    from wecode.figures import available_figures, printed_number
+
+    for number, info in list(registered_figures().items()):
+        monkeypatch.setitem(registered_figures(), number, FigureInfo(
+            number, info.caption, lambda: plt.figure(figsize=(1, 1))))
+    assert main(["figures", "-o", str(tmp_path)]) == 0
+    names = sorted(p.name for p in tmp_path.iterdir())
+    expected = sorted(f"figure-{printed_number(n)}.{s}" for n in available_figures()
+                      for s in ("png", "svg"))
+    assert names == expected and len(names) == 2 * len(available_figures()) >= 50
+    assert "figure-W4.1.svg" in names and not any("fan-plot" in n for n in names)

@@ -4,6 +4,8 @@ Examples::
 
     wecode figure 3.33 -o fig.png                  # png, svg or pdf by suffix
     wecode figure 3.34 --lift-to-drag inf 100 50 25 -o fig.svg
+    wecode figure W4.1 -o fan.svg                  # a figure this book adds, as printed
+    wecode figures -o slides/                      # every figure, PNG and SVG
     wecode equation 3.145
     wecode list equations
     wecode problem-set 3.12 --seed 7 -o sets/ --key-dir keys/   # a problem set, its key apart
@@ -128,17 +130,68 @@ def _figure(args) -> int:
         raise UserError(f"cannot write {path}: {exc.strerror or exc}") from None
     finally:
         plt.close(fig)
-    print(f"Figure {info.number} written to {path}")
+    from .figures import printed_number
+    print(f"Figure {printed_number(info.number)} written to {path}")
+    return 0
+
+
+def _in_print_order(numbers) -> list[str]:
+    """Figure numbers by chapter, the textbook's first, then those this book adds (W)."""
+    from .figures import printed_number
+
+    def key(number):
+        printed = printed_number(number)
+        added = printed.startswith("W")
+        chapter, _, rest = printed.lstrip("W").partition(".")
+        return (int(chapter), added, int(rest) if rest.isdigit() else 0, printed)
+    return sorted(numbers, key=key)
+
+
+def _figures(args) -> int:
+    """Every figure (or those named) as PNG and SVG into a folder, for a lecturer's slides."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .figures import available_figures, figure_info, printed_number
+
+    out = pathlib.Path(args.output)
+    if args.dpi <= 0:
+        raise UserError(f"--dpi must be a positive number of dots per inch, got {args.dpi}")
+    try:
+        numbers = [figure_info(n).number for n in args.numbers] if args.numbers else \
+            _in_print_order(available_figures())
+    except KeyError as exc:
+        raise UserError(exc.args[0]) from None
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"cannot write to {out}: {exc.strerror or exc}") from None
+    for number in numbers:
+        fig = figure_info(number).function()
+        stem = out / f"figure-{printed_number(number)}"
+        try:
+            for suffix in ("png", "svg"):
+                fig.savefig(stem.with_name(f"{stem.name}.{suffix}"), dpi=args.dpi,
+                            bbox_inches="tight")
+        except OSError as exc:
+            raise UserError(f"cannot write {stem}: {exc.strerror or exc}") from None
+        finally:
+            plt.close(fig)
+        print(f"Figure {printed_number(number)}: {stem.name}.png, {stem.name}.svg")
+    print(f"{len(numbers)} figures written to {out}")
     return 0
 
 
 def _list(args) -> int:
-    from .figures import available_figures, figure_info
     from ._catalogue import catalogue
+    from .figures import available_figures, figure_info, printed_number
 
     if args.what == "figures":
-        for n in available_figures():
-            print(f"{n}\t{figure_info(n).caption}" if args.captions else n)
+        for n in _in_print_order(available_figures()):
+            name = printed_number(n) + (f" ({n})" if printed_number(n) != n else "")
+            print(f"{name}\t{figure_info(n).caption}" if args.captions else name)
     else:
         for eq in catalogue():
             status = eq.qualname if eq.implemented else "not implemented yet"
@@ -211,13 +264,23 @@ def _parser(prog: str) -> argparse.ArgumentParser:
                                    "The figure options change the inputs the textbook varies; "
                                    "without them the figure is the textbook's.",
                        epilog=f"Example: {prog} figure 3.33 --blades 1 2 3 -o fig.png")
-    p.add_argument("number", help="figure number, e.g. 3.33 (see 'list figures')")
+    p.add_argument("number", help="figure number as printed, e.g. 3.33 or W4.1 (see 'list "
+                                  "figures')")
     p.add_argument("-o", "--output", required=True, help="output file (.png, .svg or .pdf)")
     p.add_argument("--dpi", type=int, default=150, help="resolution of a png (default 150)")
     g = p.add_argument_group("figure options")
     for option, (keyword, kind, text) in _FIGURE_OPTIONS.items():
         g.add_argument(option, dest=keyword, type=kind, nargs="+", metavar="X", help=text)
     p.set_defaults(run=_figure)
+    p = sub.add_parser("figures", help="write every figure (PNG and SVG) into a folder",
+                       description="Draw every figure of the book (or those named) as PNG and "
+                                   "SVG into a folder, named by the numbers the book prints "
+                                   "(figure-3.33.png, figure-W4.1.svg), for a lecturer's slides.",
+                       epilog=f"Example: {prog} figures -o slides/figures")
+    p.add_argument("numbers", nargs="*", help="figure numbers (default: all)")
+    p.add_argument("-o", "--output", required=True, help="directory to write to")
+    p.add_argument("--dpi", type=int, default=200, help="resolution of the PNGs (default 200)")
+    p.set_defaults(run=_figures)
     p = sub.add_parser("list", help="list equations or figures")
     p.add_argument("what", choices=["equations", "figures"])
     p.add_argument("--captions", action="store_true", help="with the figures' captions")

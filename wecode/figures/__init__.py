@@ -35,12 +35,36 @@ __all__ = list(dict.fromkeys(
     + _loads_figures.__all__ + _hinge_spring_figures.__all__))
 
 
+#: The numbers printed in the book for the figures that it adds ("Figure W4.1"), by the name
+#: they are registered under (tests/test_cli.py checks them against the pages' captions).
+PRINTED = {
+    "3.13-s809-polars": "W3.1",
+    "3.14-closed-form-error": "W3.2",
+    "3.14-induction-azimuth": "W3.3",
+    "3.14-cp-tsr": "W3.4",
+    "3.14-sandia": "W3.5",
+    "4.3-fan-plot": "W4.1",
+    "4.4-ideal-rotor-loads": "W4.2",
+    "4.4-hinge-offset": "W4.3",
+    "4.4-frequency-vs-speed": "W4.4",
+    "4.4-flap-azimuth": "W4.5",
+}
+_BY_PRINTED = {v.lower(): k for k, v in PRINTED.items()}
+
+
+def printed_number(number: str) -> str:
+    """The number the book prints for figure ``number`` ("W4.1" for "4.3-fan-plot")."""
+    return PRINTED.get(number, number)
+
+
 def figure_info(number: str) -> FigureInfo:
-    """The :class:`FigureInfo` of figure ``number``; ``KeyError`` with the known numbers."""
+    """The :class:`FigureInfo` of figure ``number`` (as printed, "3.33" or "W4.1", or as
+    registered, "4.3-fan-plot"); ``KeyError`` with the known numbers."""
     number = str(number).strip()
+    number = _BY_PRINTED.get(number.lower().removeprefix("figure").strip(), number)
     figures = registered_figures()
     if number not in figures:
-        known = ", ".join(available_figures())
+        known = ", ".join(printed_number(n) for n in available_figures())
         raise KeyError(f"no figure {number!r}; implemented figures: {known}")
     return figures[number]
 
