@@ -2,6 +2,9 @@
 format: jb-book
 root: book/intro
 parts:
+  - caption: "Start here"
+    chapters:
+      - file: book/reference/get_started
   - caption: "Chapter 3: Aerodynamics of wind turbines"
     chapters:
       - file: book/hawt/index

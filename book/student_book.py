@@ -33,6 +33,24 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 BUILD = ROOT / "_build"
 WORK = BUILD / ".student"
 EXECUTED = BUILD / "jupyter_execute"
+#: Pages for the lecturer only, left out of the student edition (their docnames; the PDF's
+#: student edition leaves them out too: make_pdf.EDITIONS["student"].leave_out).
+INSTRUCTOR_ONLY = ("book/reference/instructors_guide",)
+
+
+def student_toc(root: pathlib.Path = ROOT) -> dict:
+    """``_toc.yml`` without the :data:`INSTRUCTOR_ONLY` pages."""
+    import yaml
+
+    toc = yaml.safe_load((root / "_toc.yml").read_text("utf-8"))
+
+    def keep(entries):
+        return [dict(e, **({"sections": keep(e["sections"])} if "sections" in e else {}))
+                for e in entries or [] if e.get("file") not in INSTRUCTOR_ONLY]
+
+    for part in toc.get("parts", []):
+        part["chapters"] = keep(part.get("chapters"))
+    return toc
 
 
 def student_config(cache: pathlib.Path) -> dict:
@@ -49,6 +67,8 @@ def student_config(cache: pathlib.Path) -> dict:
     local["wecode_editions"] = "book/_ext"
     sphinx["local_extensions"] = {name: str(ROOT / path) for name, path in local.items()}
     sphinx.setdefault("config", {})["hide_solutions"] = True
+    config["exclude_patterns"] = list(config.get("exclude_patterns", [])) + [
+        f"{page}.md" for page in INSTRUCTOR_ONLY]
     return config
 
 
@@ -136,9 +156,11 @@ def build(output: pathlib.Path = BUILD / "student-html", quiet: bool = False) ->
         raise SystemExit(3)
     config = WORK / "_config.yml"
     config.write_text(yaml.safe_dump(student_config(cache), sort_keys=False), "utf-8")
+    toc = WORK / "_toc.yml"
+    toc.write_text(yaml.safe_dump(student_toc(), sort_keys=False), "utf-8")
     shutil.rmtree(WORK / "_build", ignore_errors=True)
     cmd = [str(pathlib.Path(sys.executable).parent / "jupyter-book"), "build", str(ROOT),
-           "--config", str(config), "--path-output", str(WORK),
+           "--config", str(config), "--toc", str(toc), "--path-output", str(WORK),
            "--warningiserror", "--nitpick", "--keep-going"]
     if not quiet:
         print(" ".join(cmd), flush=True)

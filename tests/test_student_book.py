@@ -75,8 +75,25 @@ def _solutions(path: pathlib.Path):
     return _main(path).select("div.solution")
 
 
+#: Pages for the lecturer only (book/student_book.py's INSTRUCTOR_ONLY), as built.
+INSTRUCTOR_ONLY = {"book/reference/instructors_guide.html"}
+
+
 def test_the_same_pages(student):
-    assert _pages(student) == _pages(FULL)
+    assert INSTRUCTOR_ONLY <= _pages(FULL)
+    assert _pages(student) == _pages(FULL) - INSTRUCTOR_ONLY
+
+
+def test_no_instructors_guide(student):
+    """The guide (it shows how to print the answers) is neither a page nor linked, nor in the
+    search index of the student edition."""
+    for page in student.rglob("*.html"):
+        text = page.read_text("utf-8")
+        assert "instructors_guide" not in text, page
+        assert "exercises.answer(" not in text, page
+    for index in student.rglob("*.js"):
+        if "search" in index.name.lower():
+            assert "instructors_guide" not in index.read_text("utf-8", "replace"), index
 
 
 def test_every_exercise_and_no_solution(student):
