@@ -239,3 +239,39 @@ def test_a_salted_set_is_graded_with_the_numbers_of_the_secret(tmp_path, monkeyp
     other = task_for(nb, secret="another")
     assert sum(r["points"] for r in grade_answers(other, answers(tmp_path / "k" / name))) < \
         sum(r["out_of"] for r in real) / 2
+
+
+def test_the_build_it_yourself_functions_are_checked_here(tmp_path):
+    """A build notebook's function runs in the student's process, called by the grader's
+    check_implementation (on cases of the grader's seed): the model answer is right, the
+    student copy's stub is "not written yet", and a slip gets the check's hint."""
+    import sys
+
+    sys.path.insert(0, str(ROOT / "book"))
+    import editions
+
+    nb = json.loads((ROOT / "notebooks" / "build" / "3_11_build_simplified_method.ipynb")
+                    .read_text("utf-8"))
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    (subs / "model.ipynb").write_text(json.dumps(nb), "utf-8")
+    (subs / "stub.ipynb").write_text(json.dumps(editions.student_copy(nb)), "utf-8")
+    slip = copy.deepcopy(nb)
+    slip["cells"].insert(-1, {"cell_type": "code", "metadata": {}, "outputs": [],
+                              "execution_count": None, "id": "slip", "source": (
+                                  "_right = simplified_alpha\n"
+                                  "def simplified_alpha(*args, **kwargs):\n"
+                                  "    return np.degrees(_right(*args, **kwargs))\n")})
+    (subs / "slip.ipynb").write_text(json.dumps(slip), "utf-8")
+    out = tmp_path / "g.csv"
+    assert main(["grade", str(subs), "-o", str(out), "--timeout", "20",
+                 "--cell-timeout", "5"]) == 0
+    with open(out, newline="", encoding="utf-8") as f:
+        rows = {(r["student"], r["exercise"]): r for r in csv.DictReader(f)}
+    assert rows["model", "simplified_alpha"]["result"] == "right"
+    assert rows["model", "TOTAL"]["points"] == "1"
+    assert rows["stub", "simplified_alpha"]["result"] == "missing"
+    assert "not written yet" in rows["stub", "simplified_alpha"]["hint"]
+    assert rows["slip", "simplified_alpha"]["result"] == "wrong"
+    assert "degree" in rows["slip", "simplified_alpha"]["hint"].lower()
+    assert rows["slip", "TOTAL"]["points"] == "0"

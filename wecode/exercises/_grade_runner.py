@@ -13,6 +13,13 @@ Jupyter), each under a time limit (a cell that runs over it is stopped and the n
 and writes one JSON line to the standard output it was given: the value of each name that
 exists (numbers, strings, lists, dicts; anything else as ``{"unreadable": repr}``) and, per
 cell, what went wrong.  What the cells print goes to ``output.txt`` in the working folder.
+
+Then it answers calls of the notebook's functions (the build-it-yourself track), one JSON
+line each way, until the line ``{"done": true}``: ``{"call": name, "args": [...], "kwargs":
+{...}}`` -> ``{"result": value}`` or ``{"raised": [type name, text]}``.  The grader's
+``check_implementation`` makes these calls: the inputs and the comparison stay in the
+grader's process, only the student's function runs here.
+
 Nothing the notebook does here can change its grade except its answers: the grader grades
 them in its own process.
 """
@@ -49,6 +56,44 @@ def _plain(value, depth=0):
     raise TypeError(type(value).__name__)
 
 
+def _decode(value):
+    """Arrays and tuples back from their JSON form (``{"__ndarray__": [...]}``, ...)."""
+    if isinstance(value, dict):
+        if "__ndarray__" in value:
+            import numpy
+            return numpy.asarray(value["__ndarray__"], dtype=value.get("dtype", "float64"))
+        if "__tuple__" in value:
+            return tuple(_decode(v) for v in value["__tuple__"])
+        return {k: _decode(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_decode(v) for v in value]
+    return value
+
+
+def _serve(namespace, report, limit):
+    """Answer the grader's calls of the notebook's functions (see the module's docstring)."""
+    for line in sys.stdin:
+        order = json.loads(line)
+        if order.get("done"):
+            return
+        signal.setitimer(signal.ITIMER_REAL, limit)
+        try:
+            fn = namespace.get(order["call"])
+            if not callable(fn):
+                reply = {"raised": ["NameError", f"no function {order['call']} in the notebook"]}
+            else:
+                value = fn(*_decode(order.get("args", [])), **_decode(order.get("kwargs", {})))
+                reply = {"result": _plain(value)}
+        except CellTimeout:
+            reply = {"raised": ["TimeoutError", f"the call ran over {limit:g} s"]}
+        except BaseException as exc:                # noqa: BLE001 - the student's code
+            reply = {"raised": [type(exc).__name__, str(exc)[:300]]}
+        finally:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+        report.write(json.dumps(reply) + "\n")
+        report.flush()
+
+
 def _limit(kind, amount):
     if amount:
         try:
@@ -58,8 +103,9 @@ def _limit(kind, amount):
 
 
 def main() -> int:
-    orders = json.loads(sys.stdin.read())
+    orders = json.loads(sys.stdin.readline())
     report_fd = os.dup(1)                           # the grader's pipe: only the report goes there
+    stdin_fd = os.dup(0)                            # the grader's calls come this way
     out = os.open("output.txt", os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
     os.dup2(out, 1)
     os.dup2(out, 2)
@@ -115,8 +161,14 @@ def main() -> int:
                 except Exception:                   # noqa: BLE001
                     text = "?"
                 answers[name] = {"unreadable": text}
-    os.write(report_fd, (json.dumps({"answers": answers, "errors": errors}) + "\n").encode())
-    os.close(report_fd)
+    report = os.fdopen(report_fd, "w", encoding="utf-8")
+    report.write(json.dumps({"answers": answers, "errors": errors}) + "\n")
+    report.flush()
+    if orders.get("serve"):
+        sys.stdin = os.fdopen(stdin_fd, encoding="utf-8")
+        signal.signal(signal.SIGALRM, on_alarm)
+        _serve(namespace, report, limit)
+    report.close()
     os._exit(0)                                     # no atexit hooks of the notebook's
 
 

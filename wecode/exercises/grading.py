@@ -64,6 +64,7 @@ class Task:
     seed: int | None = None              #: the problem set's seed (shown to the student)
     drawn_seed: int | None = None        #: the seed the numbers are drawn from
     note: str = ""
+    implementations: dict = dataclasses.field(default_factory=dict)  #: name -> function name
 
 
 # ------------------------------------------------------------------ submissions
@@ -96,8 +97,9 @@ def find_submissions(paths) -> list[Submission]:
     return found
 
 
-def _check_calls(nb: dict) -> list[tuple[str, str, tuple | None]]:
-    """(label, variable, parts) of each ``exercises.check("label", variable, ...)`` cell."""
+def _check_calls(nb: dict, function: str = "check") -> list[tuple[str, str, tuple | None]]:
+    """(label, variable, parts) of each ``exercises.check("label", variable, ...)`` cell (or
+    of each call of ``function``, e.g. ``check_implementation("name", fn)``)."""
     calls = []
     for cell in nb.get("cells", []):
         if cell.get("cell_type") != "code":
@@ -114,7 +116,7 @@ def _check_calls(nb: dict) -> list[tuple[str, str, tuple | None]]:
             name = node.func.attr if isinstance(node.func, ast.Attribute) else \
                 getattr(node.func, "id", "")
             label, var = node.args[0], node.args[1]
-            if name != "check" or not (isinstance(label, ast.Constant)
+            if name != function or not (isinstance(label, ast.Constant)
                                        and isinstance(label.value, str)
                                        and isinstance(var, ast.Name)):
                 continue
@@ -157,11 +159,16 @@ def task_for(nb: dict, section: str | None = None, secret: str | None = None) ->
         return Task(names, {lb: calls.get(lb, (variable(lb), None))[0] for lb in names},
                     {lb: calls.get(lb, (None, None))[1] for lb in names})
     known = [lb for lb in calls if _known(lb, exercise)]
-    if not known:
+    from .build import implementations
+    built = {name: var for name, var, _ in _check_calls(nb, "check_implementation")
+             if name in implementations()}
+    if not known and not built:
         raise ValueError("no exercise to grade: the notebook is no problem set and has no "
-                         "exercises.check(\"label\", answer_...) cell (give --section)")
+                         "exercises.check(\"label\", answer_...) or "
+                         "exercises.check_implementation(\"name\", function) cell "
+                         "(give --section)")
     return Task(known, {lb: calls[lb][0] for lb in known}, {lb: calls[lb][1] for lb in known},
-                note="exercises from its check cells")
+                note="exercises from its check cells", implementations=built)
 
 
 def _known(label, exercise) -> bool:
@@ -285,41 +292,138 @@ def _q(text) -> str:
 class Run:
     answers: dict
     status: str                          #: "ok", or what went wrong, for the sheet
+    built: dict = dataclasses.field(default_factory=dict)   #: implementation -> Result
+
+
+#: The seed of the random cases on which a submitted implementation is checked (not the
+#: notebooks' default 0, so that outputs learnt by heart for those cases do not pass).
+GRADER_CASES_SEED = 20260
+
+
+class _Channel:
+    """Lines of JSON to and from the student's process, each read within a deadline."""
+
+    def __init__(self, proc: subprocess.Popen, deadline: float):
+        self.proc, self.deadline, self.buffer = proc, deadline, b""
+
+    def send(self, obj) -> None:
+        self.proc.stdin.write((json.dumps(obj) + "\n").encode())
+        self.proc.stdin.flush()
+
+    def receive(self):
+        import select
+        fd = self.proc.stdout.fileno()
+        while b"\n" not in self.buffer:
+            left = self.deadline - time.monotonic()
+            if left <= 0:
+                raise TimeoutError
+            ready, _, _ = select.select([fd], [], [], left)
+            if ready:
+                chunk = os.read(fd, 1 << 16)
+                if not chunk:
+                    raise EOFError
+                self.buffer += chunk
+        line, self.buffer = self.buffer.split(b"\n", 1)
+        return json.loads(line.decode("utf-8", "replace"))
+
+
+def _encode(value):
+    """A case's inputs as JSON (arrays and tuples marked, for the student's process)."""
+    import numpy as np
+    if isinstance(value, np.ndarray):
+        return {"__ndarray__": value.tolist(), "dtype": str(value.dtype)}
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, tuple):
+        return {"__tuple__": [_encode(v) for v in value]}
+    if isinstance(value, list):
+        return [_encode(v) for v in value]
+    if isinstance(value, dict):
+        return {str(k): _encode(v) for k, v in value.items()}
+    return value
+
+
+def _student_error(kind: str, text: str) -> Exception:
+    """The exception the student's function raised in its process, by its name."""
+    name = kind if kind.isidentifier() else "Exception"
+    return type(name, (Exception,), {"__module__": "submission"})(text)
+
+
+def _remote(channel: _Channel, var: str):
+    """A stand-in for the student's function ``var``: each call runs in the student's process."""
+    def call(*args, **kwargs):
+        channel.send({"call": var, "args": _encode(list(args)), "kwargs": _encode(kwargs)})
+        reply = channel.receive()
+        if "raised" in reply:
+            kind, text = (list(reply["raised"]) + ["", ""])[:2]
+            if kind == "NotImplementedError":
+                raise NotImplementedError(text)
+            raise _student_error(kind, text)
+        return reply["result"]
+    call.__name__ = var
+    return call
+
+
+def _check_built(task: Task, channel: _Channel) -> dict:
+    """check_implementation, here, on the student's functions run in the student's process."""
+    from ._core import Result
+    from .build import check_implementation
+
+    out = {}
+    for name, var in task.implementations.items():
+        try:
+            out[name] = check_implementation(name, _remote(channel, var),
+                                             seed=GRADER_CASES_SEED)
+        except (TimeoutError, EOFError, ValueError):
+            out[name] = Result(name, False, f"{name}: the notebook stopped answering")
+            break
+    return out
 
 
 def run_notebook(sub: Submission, names: list[str], sandbox: Sandbox, batch: pathlib.Path,
-                 timeout: float, cell_timeout: float) -> Run:
-    """Run one submission in its own process and folder; return its answers and status."""
+                 timeout: float, cell_timeout: float, task: Task | None = None) -> Run:
+    """Run one submission in its own process and folder; return its answers and status (and
+    the checks of its functions, for the build-it-yourself track, made here)."""
     work = pathlib.Path(tempfile.mkdtemp(prefix="s-", dir=batch))
+    serve = bool(task is not None and task.implementations)
     try:
         shutil.copyfile(sub.path, work / "submission.ipynb")
         if sandbox.mode == "nobody":
             for p in (work, work / "submission.ipynb"):
                 os.chown(p, 65534, 65534)
         os.chmod(work, 0o700)
-        orders = json.dumps({"notebook": "submission.ipynb", "names": names,
-                             "cell_timeout": min(cell_timeout, timeout),
-                             "memory_bytes": MEMORY_BYTES, "file_bytes": FILE_BYTES})
+        orders = {"notebook": "submission.ipynb", "names": names, "serve": serve,
+                  "cell_timeout": min(cell_timeout, timeout),
+                  "memory_bytes": MEMORY_BYTES, "file_bytes": FILE_BYTES}
         cmd = sandbox.command(work, [sys.executable, str(RUNNER)])
-        proc = subprocess.Popen(cmd, cwd=work, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                stderr=subprocess.PIPE, start_new_session=True)
-        try:
-            out, err = proc.communicate(orders.encode(), timeout=timeout)
-        except subprocess.TimeoutExpired:
-            _kill(proc)
-            return Run({}, f"stopped: the notebook ran over its time limit of {timeout:g} s; "
-                           "no answers read")
-        try:
-            report = json.loads(out.decode("utf-8", "replace").strip().splitlines()[-1])
-            answers, errors = dict(report["answers"]), list(report["errors"])
-        except (ValueError, IndexError, KeyError, TypeError):
-            tail = err.decode("utf-8", "replace").strip().splitlines()[-1:] or [
-                f"exit status {proc.returncode}"]
-            return Run({}, f"the notebook's process ended without answers ({tail[0][:200]})")
+        with tempfile.TemporaryFile(dir=batch) as err:
+            proc = subprocess.Popen(cmd, cwd=work, stdin=subprocess.PIPE,
+                                    stdout=subprocess.PIPE, stderr=err, start_new_session=True)
+            channel = _Channel(proc, time.monotonic() + timeout)
+            try:
+                channel.send(orders)
+                report = channel.receive()
+                answers, errors = dict(report["answers"]), list(report["errors"])
+                built = _check_built(task, channel) if serve else {}
+                if serve:
+                    channel.send({"done": True})
+                proc.stdin.close()
+                proc.wait(max(0.1, channel.deadline - time.monotonic()))
+            except (TimeoutError, subprocess.TimeoutExpired):
+                _kill(proc)
+                return Run({}, f"stopped: the notebook ran over its time limit of {timeout:g} "
+                               "s; no answers read")
+            except (EOFError, BrokenPipeError, ValueError, KeyError, TypeError):
+                _kill(proc)
+                err.seek(0)
+                tail = err.read().decode("utf-8", "replace").strip().splitlines()[-1:] or [
+                    f"exit status {proc.returncode}"]
+                return Run({}, f"the notebook's process ended without answers "
+                               f"({tail[0][:200]})")
         status = "; ".join(f"cell {e['cell']} {e['error']}" for e in errors[:3]) or "ok"
         if len(errors) > 3:
             status += f"; and {len(errors) - 3} more cells failed"
-        return Run(answers, status)
+        return Run(answers, status, built)
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
@@ -333,18 +437,31 @@ def _kill(proc: subprocess.Popen) -> None:
     except (ProcessLookupError, PermissionError):
         pass
     proc.kill()
-    proc.communicate()
+    proc.wait()
+    for pipe in (proc.stdin, proc.stdout):
+        try:
+            pipe.close()
+        except OSError:
+            pass
 
 
 # ------------------------------------------------------------------ grading
 _HINT = re.compile(r"^\s+- (?P<part>[^:]+): (?P<hint>.*)$")
 
 
-def grade_answers(task: Task, answers: dict) -> list[dict]:
-    """Rows (exercise, part, points, out_of, result, hint) for the answers read, graded here."""
+def grade_answers(task: Task, answers: dict, built: dict | None = None) -> list[dict]:
+    """Rows (exercise, part, points, out_of, result, hint) for the answers read, graded here
+    (and for the checks of the notebook's functions, ``built``: name -> Result)."""
     from ._api import check, exercise
 
     rows = []
+    for name in task.implementations:
+        result = (built or {}).get(name)
+        message = result.message if result is not None else f"{name}: not checked"
+        rows.append(dict(exercise=name, part="function", points=int(bool(result)), out_of=1,
+                         result="right" if result else (
+                             "missing" if "not written yet" in message else "wrong"),
+                         hint="" if result else " ".join(message.split(": ", 1)[-1].split())))
     for label in task.labels:
         ex = exercise(label)
         if ex.free_text:
@@ -426,7 +543,7 @@ def grade(submissions, output, *, timeout: float = 120.0, cell_timeout: float = 
                     raise
                 return sub, None, Run({}, f"not graded: {exc}")
             run = run_notebook(sub, sorted(set(task.variables.values())), sandbox, batch,
-                               timeout, cell_timeout)
+                               timeout, cell_timeout, task)
             return sub, task, run
 
         with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
@@ -435,7 +552,7 @@ def grade(submissions, output, *, timeout: float = 120.0, cell_timeout: float = 
         shutil.rmtree(batch, ignore_errors=True)
     rows, students = [], {}
     for sub, task, run in results:
-        graded = grade_answers(task, run.answers) if task is not None else []
+        graded = grade_answers(task, run.answers, run.built) if task is not None else []
         seed = "" if task is None or task.seed is None else task.seed
         for r in graded:
             rows.append(dict(student=sub.student, notebook=sub.path.name, seed=seed,
