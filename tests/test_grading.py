@@ -103,6 +103,22 @@ def batch(tmp_path_factory):
                            "source": f"os.remove({str(subs / 'full.ipynb')!r})\n"
                                      f"shutil.rmtree({str(keys)!r})"})
     write("thief", thief)
+    # The build-it-yourself track: the model answer, the student copy's stub, and a slip
+    # (degrees returned for radians).
+    import sys
+    sys.path.insert(0, str(ROOT / "book"))
+    import editions
+    built = json.loads((ROOT / "notebooks" / "build" / "3_11_build_simplified_method.ipynb")
+                       .read_text("utf-8"))
+    write("build-model", built)
+    write("build-stub", editions.student_copy(built))
+    slip = copy.deepcopy(built)
+    slip["cells"].insert(-1, {"cell_type": "code", "metadata": {}, "outputs": [],
+                              "execution_count": None, "id": "slip", "source": (
+                                  "_right = simplified_alpha\n"
+                                  "def simplified_alpha(*args, **kwargs):\n"
+                                  "    return np.degrees(_right(*args, **kwargs))\n")})
+    write("build-slip", slip)
     out = base / "grades.csv"
     t0 = time.perf_counter()
     status = main(["grade", str(subs), "-o", str(out), "--timeout", str(TIMEOUT),
@@ -133,9 +149,13 @@ def test_full_marks_for_the_key_zero_for_the_blank(batch):
     assert all("no answer yet" in r["hint"] for r in blank)
 
 
+PROBLEM_SETS = {"full", "blank", "partly", "raises", "endless", "stubborn", "thief"}
+
+
 def test_one_row_per_student_exercise_and_part(batch):
-    students = {r["student"] for r in batch["rows"]}
-    assert students == {"full", "blank", "partly", "raises", "endless", "stubborn", "thief"}
+    students = {r["student"] for r in batch["rows"]} - {"build-model", "build-stub",
+                                                         "build-slip"}
+    assert students == PROBLEM_SETS
     for student in students:
         mine = [r for r in batch["rows"] if r["student"] == student]
         assert sum(r["exercise"] == "TOTAL" for r in mine) == 1
@@ -144,7 +164,7 @@ def test_one_row_per_student_exercise_and_part(batch):
             names = [p.name for p in ex.parts] if ex.design is None else ["design"]
             assert [r["part"] for r in mine if r["exercise"] == label] == names
         assert {r["seed"] for r in mine} == {str(SEED)}
-    assert set(batch["book"]) == students
+    assert set(batch["book"]) >= students
 
 
 def test_partly_right_gets_the_parts_it_earned(batch):
@@ -171,7 +191,7 @@ def test_an_endless_cell_is_stopped_and_the_batch_goes_on(batch):
     points, _, run = _total(batch, "stubborn")
     assert points == 0
     assert run.startswith(f"stopped: the notebook ran over its time limit of {TIMEOUT:g} s")
-    # Seven notebooks, two at a time: the stubborn one costs its limit, the rest a few
+    # Ten notebooks, two at a time: the stubborn one costs its limit, the rest a few
     # seconds each (startup and imports).
     assert batch["seconds"] < TIMEOUT + 40, batch["seconds"]
 
@@ -241,37 +261,17 @@ def test_a_salted_set_is_graded_with_the_numbers_of_the_secret(tmp_path, monkeyp
         sum(r["out_of"] for r in real) / 2
 
 
-def test_the_build_it_yourself_functions_are_checked_here(tmp_path):
+
+def test_the_build_it_yourself_functions_are_checked_here(batch):
     """A build notebook's function runs in the student's process, called by the grader's
     check_implementation (on cases of the grader's seed): the model answer is right, the
     student copy's stub is "not written yet", and a slip gets the check's hint."""
-    import sys
-
-    sys.path.insert(0, str(ROOT / "book"))
-    import editions
-
-    nb = json.loads((ROOT / "notebooks" / "build" / "3_11_build_simplified_method.ipynb")
-                    .read_text("utf-8"))
-    subs = tmp_path / "subs"
-    subs.mkdir()
-    (subs / "model.ipynb").write_text(json.dumps(nb), "utf-8")
-    (subs / "stub.ipynb").write_text(json.dumps(editions.student_copy(nb)), "utf-8")
-    slip = copy.deepcopy(nb)
-    slip["cells"].insert(-1, {"cell_type": "code", "metadata": {}, "outputs": [],
-                              "execution_count": None, "id": "slip", "source": (
-                                  "_right = simplified_alpha\n"
-                                  "def simplified_alpha(*args, **kwargs):\n"
-                                  "    return np.degrees(_right(*args, **kwargs))\n")})
-    (subs / "slip.ipynb").write_text(json.dumps(slip), "utf-8")
-    out = tmp_path / "g.csv"
-    assert main(["grade", str(subs), "-o", str(out), "--timeout", "20",
-                 "--cell-timeout", "5"]) == 0
-    with open(out, newline="", encoding="utf-8") as f:
-        rows = {(r["student"], r["exercise"]): r for r in csv.DictReader(f)}
-    assert rows["model", "simplified_alpha"]["result"] == "right"
-    assert rows["model", "TOTAL"]["points"] == "1"
-    assert rows["stub", "simplified_alpha"]["result"] == "missing"
-    assert "not written yet" in rows["stub", "simplified_alpha"]["hint"]
-    assert rows["slip", "simplified_alpha"]["result"] == "wrong"
-    assert "degree" in rows["slip", "simplified_alpha"]["hint"].lower()
-    assert rows["slip", "TOTAL"]["points"] == "0"
+    rows = {(r["student"], r["exercise"]): r for r in batch["rows"]
+            if r["student"].startswith("build-")}
+    assert rows["build-model", "simplified_alpha"]["result"] == "right"
+    assert rows["build-model", "TOTAL"]["points"] == "1"
+    assert rows["build-stub", "simplified_alpha"]["result"] == "missing"
+    assert "not written yet" in rows["build-stub", "simplified_alpha"]["hint"]
+    assert rows["build-slip", "simplified_alpha"]["result"] == "wrong"
+    assert "degree" in rows["build-slip", "simplified_alpha"]["hint"].lower()
+    assert rows["build-slip", "TOTAL"]["points"] == "0"
