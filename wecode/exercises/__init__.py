@@ -41,7 +41,7 @@ def problem_set(section: str, seed: int, directory, key_dir=None, *, secret=None
     """Write a seeded problem-set notebook into ``directory`` and its answer key into
     ``key_dir`` (a folder of its own; none without it); return their paths.  ``secret`` (None:
     the environment variable ``WECODE_SECRET``) salts the seed; ``self_checks=False`` leaves
-    the check cells out (a graded set).  See :mod:`wecode.exercises.problem_sets`."""
+    the check cells out (a graded set).  See ``wecode.exercises.problem_sets``."""
     from .problem_sets import write_problem_set
     return write_problem_set(section, seed, directory, key_dir, secret=secret,
                              self_checks=self_checks)

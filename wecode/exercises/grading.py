@@ -380,6 +380,18 @@ def _check_built(task: Task, channel: _Channel) -> dict:
     return out
 
 
+def _copy_font_cache(target: pathlib.Path) -> None:
+    """matplotlib's font list of the grader's, so that no notebook builds its own (seconds)."""
+    try:
+        import matplotlib
+        found = sorted(pathlib.Path(matplotlib.get_cachedir()).glob("fontlist-*.json"))
+    except Exception:                               # noqa: BLE001 - only a speed-up
+        return
+    if found:
+        target.mkdir(exist_ok=True)
+        shutil.copy2(found[-1], target / found[-1].name)
+
+
 def run_notebook(sub: Submission, names: list[str], sandbox: Sandbox, batch: pathlib.Path,
                  timeout: float, cell_timeout: float, task: Task | None = None) -> Run:
     """Run one submission in its own process and folder; return its answers and status (and
@@ -388,8 +400,9 @@ def run_notebook(sub: Submission, names: list[str], sandbox: Sandbox, batch: pat
     serve = bool(task is not None and task.implementations)
     try:
         shutil.copyfile(sub.path, work / "submission.ipynb")
+        _copy_font_cache(work / ".matplotlib")
         if sandbox.mode == "nobody":
-            for p in (work, work / "submission.ipynb"):
+            for p in (work, *work.rglob("*")):
                 os.chown(p, 65534, 65534)
         os.chmod(work, 0o700)
         orders = {"notebook": "submission.ipynb", "names": names, "serve": serve,
