@@ -275,3 +275,18 @@ def test_the_build_it_yourself_functions_are_checked_here(batch):
     assert rows["build-slip", "simplified_alpha"]["result"] == "wrong"
     assert "degree" in rows["build-slip", "simplified_alpha"]["hint"].lower()
     assert rows["build-slip", "TOTAL"]["points"] == "0"
+
+
+@pytest.mark.skipif(not AS_ROOT, reason="the fallbacks of the sandbox as root")
+def test_as_root_without_a_sandbox_the_grader_stops(tmp_path, monkeypatch, capsys):
+    """A student's code never runs as root: without setpriv and unshare the grader refuses."""
+    import shutil
+
+    monkeypatch.delenv("WECODE_SECRET", raising=False)
+    assert main(["problem-set", SECTION, "--seed", "1", "-o", str(tmp_path / "s")]) == 0
+    capsys.readouterr()
+    monkeypatch.setattr(shutil, "which", lambda name: None)
+    assert main(["grade", str(tmp_path / "s"), "-o", str(tmp_path / "g.csv")]) == 2
+    err = capsys.readouterr().err
+    assert "no sandbox: run as root" in err and "run the grader as an ordinary user" in err
+    assert not (tmp_path / "g.csv").exists()

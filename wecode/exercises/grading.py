@@ -204,8 +204,10 @@ def _needed_folders() -> list[pathlib.Path]:
 
 
 class Sandbox:
-    """How a student's process is started: ``mode`` is "nobody" (root: setpriv and
-    unshare), or "none" (the grader's user, time limits only); ``note`` says why."""
+    """How a student's process is started: ``mode`` is "nobody" (root: setpriv and unshare),
+    "setpriv" (root: user nobody without namespaces, where unshare fails), "none" (not root:
+    the grader's user, time limits only) or "refused" (root, and nobody cannot run the
+    interpreter: the grader stops); ``note`` says which and why."""
 
     def __init__(self, hide=(), batch: pathlib.Path | None = None):
         self.hide = [pathlib.Path(h).resolve() for h in hide]
@@ -220,17 +222,32 @@ class Sandbox:
             self.note = ("not run as root: each notebook runs as this user (it can read what "
                          "you can read); only the time limits hold")
             return
-        if not (shutil.which("setpriv") and shutil.which("unshare")):
-            self.note = "setpriv or unshare is missing: the notebooks run as root"
-            return
-        self.mode = "nobody"
-        probe = self._run_probe()
-        if probe:
-            self.mode = "none"
-            self.note = f"the unprivileged sandbox failed ({probe}): the notebooks run as root"
+        # Root: never run a student's code as root.  First choice: nobody in namespaces of
+        # its own; second: nobody alone (setpriv), where nobody can reach the interpreter;
+        # otherwise stop and say why.
+        failed = []
+        for mode, needs in (("nobody", ("setpriv", "unshare")), ("setpriv", ("setpriv",))):
+            missing = [n for n in needs if not shutil.which(n)]
+            if missing:
+                failed.append(f"{mode}: {', '.join(missing)} not installed")
+                continue
+            self.mode = mode
+            probe = self._run_probe()
+            if not probe:
+                break
+            failed.append(f"{mode}: {probe}")
         else:
+            self.mode = "refused"
+            self.note = ("run as root, and the notebooks cannot be run as the unprivileged user "
+                         "nobody (" + "; ".join(failed) + "); run the grader as an ordinary "
+                         "user instead (then only the time limits hold)")
+            return
+        if self.mode == "nobody":
             self.note = ("user nobody, no network, its own /proc, a copy of its notebook only; "
                          "the other submissions and the grade sheet's folder are hidden")
+        else:
+            self.note = ("user nobody (setpriv) without namespaces (" + "; ".join(failed)
+                         + "): files that others may read are readable by the notebooks")
 
     # the shell script run as root inside the new mount namespace, before setpriv
     def _script(self, work: pathlib.Path | None) -> str:
@@ -268,6 +285,9 @@ class Sandbox:
         env_args = ["env", "-i", *(f"{k}={v}" for k, v in env.items())]
         if self.mode == "none":
             return env_args + argv
+        if self.mode == "setpriv":
+            return ["setpriv", "--reuid=nobody", "--regid=nogroup", "--clear-groups",
+                    "--no-new-privs", "--inh-caps=-all", "--", *env_args, *argv]
         inner = self._script(work) + "\nexec setpriv --reuid=nobody --regid=nogroup " \
             "--clear-groups --no-new-privs --inh-caps=-all -- " + \
             " ".join(_q(a) for a in env_args + argv)
@@ -401,7 +421,7 @@ def run_notebook(sub: Submission, names: list[str], sandbox: Sandbox, batch: pat
     try:
         shutil.copyfile(sub.path, work / "submission.ipynb")
         _copy_font_cache(work / ".matplotlib")
-        if sandbox.mode == "nobody":
+        if sandbox.mode in ("nobody", "setpriv"):
             for p in (work, *work.rglob("*")):
                 os.chown(p, 65534, 65534)
         os.chmod(work, 0o700)
@@ -545,7 +565,9 @@ def grade(submissions, output, *, timeout: float = 120.0, cell_timeout: float = 
     os.chmod(batch, 0o711)
     try:
         sandbox = Sandbox(sorted(hidden), batch)
-        warnings = [] if sandbox.mode == "nobody" else [f"no sandbox: {sandbox.note}"]
+        if sandbox.mode == "refused":
+            raise ValueError(f"no sandbox: {sandbox.note}")
+        warnings = [] if sandbox.mode == "nobody" else [f"weaker sandbox: {sandbox.note}"]
 
         def one(sub):
             try:
