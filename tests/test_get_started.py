@@ -74,7 +74,7 @@ def test_the_built_book_ships_a_wheel_that_works(tmp_path):
     assert not any("__pycache__" in n or n.endswith(".pyc") for n in names)
     # It imports from its own files (not the checkout's), as an installed copy would.
     done = subprocess.run([sys.executable, "-c", "import wecode, sys; print(wecode.__file__); "
-                           "print(wecode.equation('3.145').number)"],
+                           "print(wecode.equation_info('3.145').number)"],
                           capture_output=True, text=True, cwd=tmp_path,
                           env=dict(os.environ, PYTHONPATH=str(tmp_path / "site")))
     assert done.returncode == 0, done.stderr
