@@ -290,3 +290,13 @@ def test_as_root_without_a_sandbox_the_grader_stops(tmp_path, monkeypatch, capsy
     err = capsys.readouterr().err
     assert "no sandbox: run as root" in err and "run the grader as an ordinary user" in err
     assert not (tmp_path / "g.csv").exists()
+
+
+def test_the_sheet_quotes_what_a_spreadsheet_would_run():
+    """A student's file name or error text that starts like a formula is quoted, so that the
+    sheet opened in a spreadsheet runs nothing."""
+    from wecode.exercises.grading import _cell
+
+    assert _cell("=HYPERLINK(\"x\")") == "'=HYPERLINK(\"x\")"
+    assert [_cell(t) for t in ("+1", "-2", "@SUM(A1)")] == ["'+1", "'-2", "'@SUM(A1)"]
+    assert _cell("cell 2 raised ValueError") == "cell 2 raised ValueError" and _cell(3) == 3

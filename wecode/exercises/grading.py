@@ -212,6 +212,8 @@ class Sandbox:
     def __init__(self, hide=(), batch: pathlib.Path | None = None):
         self.hide = [pathlib.Path(h).resolve() for h in hide]
         self.batch = batch
+        # Where the namespace keeps the folders it mounts back (root's, emptied at the end).
+        self.keep = pathlib.Path(tempfile.mkdtemp(prefix="wecode-grade-keep-"))
         self.mode, self.note = "none", ""
         self.env = {"PATH": "/usr/local/bin:/usr/bin:/bin", "LANG": "C.UTF-8",
                     "MPLBACKEND": "Agg", "PYDEVD_DISABLE_FILE_VALIDATION": "1",
@@ -252,16 +254,14 @@ class Sandbox:
     # the shell script run as root inside the new mount namespace, before setpriv
     def _script(self, work: pathlib.Path | None) -> str:
         lines = ["set -e"]
-        keep = "/run/wecode-keep" if pathlib.Path("/run").is_dir() else "/mnt"
-        lines.append(f"mkdir -p {keep} && mount -t tmpfs -o mode=0700 tmpfs {keep}")
+        keep = _q(self.keep)
+        lines.append(f"mount -t tmpfs -o mode=0700 tmpfs {keep}")
         blocked: dict[pathlib.Path, set] = {}
         needed = _needed_folders() + ([work] if work else [])
         for folder in needed:
             b = _reachable_by_others(folder)
-            if b is not None and b != folder:
+            if b is not None and b != folder:       # (a closed folder itself: the probe fails)
                 blocked.setdefault(b, set()).add(folder.relative_to(b).parts[0])
-            elif b == folder and folder != work:
-                blocked.setdefault(folder.parent, set()).add(folder.name)
         if self.batch is not None and work is not None:
             blocked.setdefault(self.batch, set()).add(work.relative_to(self.batch).parts[0])
         for n, (folder, children) in enumerate(sorted(blocked.items())):
@@ -278,6 +278,9 @@ class Sandbox:
                          f"{_q(folder)}; fi")
         lines.append(f"umount -l {keep}")
         return "\n".join(lines)
+
+    def close(self) -> None:
+        shutil.rmtree(self.keep, ignore_errors=True)
 
     def command(self, work: pathlib.Path | None, argv: list[str]) -> list[str]:
         env = dict(self.env, HOME=str(work) if work else "/tmp",
@@ -563,8 +566,10 @@ def grade(submissions, output, *, timeout: float = 120.0, cell_timeout: float = 
     hidden |= {pathlib.Path(h).resolve() for h in hide}
     batch = pathlib.Path(tempfile.mkdtemp(prefix="wecode-grade-"))
     os.chmod(batch, 0o711)
+    cleanup = []
     try:
         sandbox = Sandbox(sorted(hidden), batch)
+        cleanup.append(sandbox.close)
         if sandbox.mode == "refused":
             raise ValueError(f"no sandbox: {sandbox.note}")
         warnings = [] if sandbox.mode == "nobody" else [f"weaker sandbox: {sandbox.note}"]
@@ -584,6 +589,8 @@ def grade(submissions, output, *, timeout: float = 120.0, cell_timeout: float = 
         with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
             results = list(pool.map(one, subs))
     finally:
+        for close in cleanup:
+            close()
         shutil.rmtree(batch, ignore_errors=True)
     rows, students = [], {}
     for sub, task, run in results:
@@ -608,8 +615,16 @@ def grade(submissions, output, *, timeout: float = 120.0, cell_timeout: float = 
             "seconds": time.perf_counter() - t0}
 
 
+def _cell(value):
+    """A value for a spreadsheet: text that a spreadsheet would run as a formula (a file name
+    or an error message of a student's starting with =, +, - or @) is quoted with '."""
+    if isinstance(value, str) and value[:1] in ("=", "+", "-", "@", "\t", "\r"):
+        return "'" + value
+    return value
+
+
 def _write_csv(path: pathlib.Path, columns, rows) -> None:
     with open(path, "w", newline="", encoding="utf-8") as f:
         writer = csv.DictWriter(f, fieldnames=columns)
         writer.writeheader()
-        writer.writerows(rows)
+        writer.writerows({k: _cell(v) for k, v in row.items()} for row in rows)
