@@ -4,16 +4,26 @@ Each notebook runs in a process of its own (``_grade_runner.py``), in a fresh fo
 holds a copy of that notebook only, under a time limit per cell and per notebook.  Run as
 root, that process is the user ``nobody`` (``setpriv``) in namespaces of its own (``unshare``:
 no network, a ``/proc`` showing only its own processes, and a mount namespace in which the
-folders of the submissions, of the grade sheet and any ``hide`` folder are empty); where the
-interpreter lies in a folder that ``nobody`` cannot enter (a Python in root's home), only that
-interpreter's folder is mounted back.  Without root (or without ``unshare``) the notebook runs
-as the grader's user, with the time limits only, and the grader says so.
+folders of the submissions, of the grade sheet and any ``hide`` folder are empty).  Without
+root the notebook runs as the grader's user, with the time limits only, and the grader says
+so.
 
 The notebook's answers (the variables ``answer_<label>`` that the problem sets and the
 classroom notebooks use) come back as plain data, and the checks grade them here, in the
 grader's process: no answer, key or secret enters the student's process.  A problem set
 written with a lecturer's secret (``WECODE_SECRET``) is graded with the numbers drawn from its
-seed and that secret, not with numbers the notebook carries.
+seed and that secret, not with numbers the notebook carries.  A build-it-yourself notebook
+(``exercises.check_implementation("name", function)``) is graded by ``check_implementation``
+here, on random cases of the grader's seed (:data:`GRADER_CASES_SEED`): each call of the
+student's function is sent to the student's process, which runs it and sends back its value.
+
+Sandbox, as root: the interpreter of a virtual environment may live in root's home (a pyenv
+Python, as on the course's machines: ``/root`` is closed to others), where ``nobody`` cannot run
+it; the mount namespace then mounts an empty folder over ``/root`` with only the interpreter's
+folder (``/root/.pyenv``) mounted back, and the same for any closed folder on the way to the
+interpreter, the virtual environment or wecode (a clean clone in root's home, for CI).  If
+``unshare`` fails, ``setpriv`` alone is tried (user nobody, no namespaces); if nobody cannot
+run the interpreter either, the grader stops: a student's code never runs as root.
 
 Why not nbgrader or otter-grader: both run their hidden tests inside the student's kernel
 (the tests, and so the key, enter the student's process, where the notebook can read or
