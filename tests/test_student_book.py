@@ -98,7 +98,7 @@ def test_no_instructors_guide(student):
 
 def test_every_exercise_and_no_solution(student):
     n_exercises = n_solutions = 0
-    for page in sorted(_pages(FULL)):
+    for page in sorted(_pages(FULL) - INSTRUCTOR_ONLY):
         full, mine = FULL / page, student / page
         if not re.search(r'class="[^"]*(exercise|solution)', full.read_text("utf-8") +
                          mine.read_text("utf-8")):
@@ -124,7 +124,7 @@ def test_every_exercise_and_no_solution(student):
 
 
 def test_the_figures_outside_the_solutions(student):
-    for page in sorted(_pages(FULL)):
+    for page in sorted(_pages(FULL) - INSTRUCTOR_ONLY):
         if "<img" not in (FULL / page).read_text("utf-8") + (student / page).read_text("utf-8"):
             continue
         full_images = [i.get("src") for i in _main(FULL / page).select("img")
