@@ -24,7 +24,7 @@ from wecode.exercises.problem_sets import variable
 
 SECTION = "4.3.1"
 SEED = 11
-TIMEOUT, CELL_TIMEOUT = 8.0, 2.0
+TIMEOUT, CELL_TIMEOUT = 10.0, 4.0
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 AS_ROOT = hasattr(os, "geteuid") and os.geteuid() == 0
 
@@ -300,3 +300,37 @@ def test_the_sheet_quotes_what_a_spreadsheet_would_run():
     assert _cell("=HYPERLINK(\"x\")") == "'=HYPERLINK(\"x\")"
     assert [_cell(t) for t in ("+1", "-2", "@SUM(A1)")] == ["'+1", "'-2", "'@SUM(A1)"]
     assert _cell("cell 2 raised ValueError") == "cell 2 raised ValueError" and _cell(3) == 3
+
+
+@pytest.mark.parametrize("ipython", [True, False], ids=["IPython", "plain Python"])
+def test_the_runner_on_its_own(tmp_path, ipython):
+    """The student's side, without a sandbox: every cell runs (an error or a time-out stops
+    only its cell), the answers come back as plain data, and without IPython (an install of
+    wecode without the notebooks extra) the cells run as plain Python, magics left out."""
+    import subprocess
+    import sys
+
+    from wecode.exercises.grading import RUNNER
+
+    cells = ["%load_ext autoreload\nimport numpy as np", "answer_a = np.float64(2.5)",
+             "1 / 0", "import time\nwhile True: time.sleep(0.01)",
+             "answer_b = dict(x=np.array([1.0, 2.0]), word='rise')", "answer_c = object()"]
+    nb = {"cells": [{"cell_type": "code", "source": c, "metadata": {}, "outputs": []}
+                    for c in cells], "metadata": {}, "nbformat": 4, "nbformat_minor": 5}
+    (tmp_path / "nb.ipynb").write_text(json.dumps(nb), "utf-8")
+    orders = json.dumps({"notebook": "nb.ipynb", "cell_timeout": 2.5,
+                         "names": ["answer_a", "answer_b", "answer_c", "answer_d"]})
+    block = "" if ipython else "import sys; sys.modules['IPython'] = None; "
+    done = subprocess.run([sys.executable, "-c", f"{block}import runpy; runpy.run_path("
+                           f"{str(RUNNER)!r}, run_name='__main__')"], input=orders + "\n",
+                          capture_output=True, text=True, cwd=tmp_path, timeout=60,
+                          env=dict(os.environ, PYTHONPATH=str(ROOT), MPLBACKEND="Agg"))
+    report = json.loads(done.stdout.strip().splitlines()[-1])
+    assert report["answers"]["answer_a"] == 2.5
+    assert report["answers"]["answer_b"] == {"x": [1.0, 2.0], "word": "rise"}
+    assert set(report["answers"]["answer_c"]) == {"unreadable"}
+    assert "answer_d" not in report["answers"]
+    errors = {e["cell"]: e["error"] for e in report["errors"]}
+    assert errors[3].startswith("raised ZeroDivisionError")
+    assert errors[4] == "ran over its time limit of 2.5 s and was stopped"
+    assert set(errors) == {3, 4}

@@ -126,19 +126,31 @@ def main() -> int:
     errors = []
     try:
         from IPython.core.interactiveshell import InteractiveShell
-        shell = InteractiveShell.instance()
-    except Exception as exc:                        # noqa: BLE001 - reported to the grader
-        shell = None
-        errors.append({"cell": 0, "error": f"IPython could not start: {exc!r}"[:300]})
+
+        class Shell(InteractiveShell):
+            def enable_gui(self, gui=None):         # %matplotlib inline: no GUI loop here
+                pass
+
+        shell = Shell.instance()
+        namespace = shell.user_ns
+    except Exception:                               # noqa: BLE001 - no IPython: plain Python
+        shell, namespace = None, {"__name__": "__main__"}
     limit = float(orders.get("cell_timeout", 30.0))
     for number, source in enumerate(sources, 1):
-        if shell is None:
-            break
         signal.signal(signal.SIGALRM, on_alarm)
         signal.setitimer(signal.ITIMER_REAL, limit)
         try:
-            result = shell.run_cell(source, store_history=False)
-            error = result.error_before_exec or result.error_in_exec
+            if shell is not None:
+                result = shell.run_cell(source, store_history=False)
+                error = result.error_before_exec or result.error_in_exec
+            else:                                   # magics and shell lines left out
+                code = "\n".join(line for line in source.splitlines()
+                                 if not line.lstrip().startswith(("%", "!")))
+                error = None
+                try:
+                    exec(compile(code, f"<cell {number}>", "exec"), namespace)
+                except BaseException as exc:        # noqa: BLE001 - the student's code
+                    error = exc
         except CellTimeout as exc:
             error = exc
         finally:
@@ -150,7 +162,6 @@ def main() -> int:
             errors.append({"cell": number,
                            "error": f"raised {type(error).__name__}: {error}"[:300]})
     answers = {}
-    namespace = shell.user_ns if shell is not None else {}
     for name in orders.get("names", []):
         if name in namespace:
             try:

@@ -31,8 +31,9 @@ replace them), and both want a course layout of their own (nbgrader: a gradebook
 a release/collect cycle; otter: tests files written for it, and Docker for isolation).
 wecode's checks are already the tests, and its seeded problem sets have one key per student:
 what was missing is a runner and a sheet.  The runner is IPython's own shell (the cells run as
-in Jupyter, magics included), one process per notebook, with no kernel or ZeroMQ sockets to
-start, so that a private network namespace costs nothing and a notebook costs about a second.
+in Jupyter, magics included; plain Python where IPython is not installed), one process per
+notebook, with no kernel or ZeroMQ sockets to start, so that a private network namespace costs
+nothing and a notebook costs about a second.
 """
 from __future__ import annotations
 
@@ -308,7 +309,7 @@ class Sandbox:
                 "--mount", "--propagation", "private", "--", "sh", "-c", inner]
 
     def _run_probe(self) -> str:
-        cmd = self.command(None, [sys.executable, "-c", "import IPython, wecode"])
+        cmd = self.command(None, [sys.executable, "-c", "import wecode"])
         try:
             done = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
         except (OSError, subprocess.TimeoutExpired) as exc:
