@@ -209,8 +209,9 @@ def _needed_folders() -> list[pathlib.Path]:
     folders = {pathlib.Path(sys.base_prefix), pathlib.Path(sys.prefix),
                pathlib.Path(os.path.realpath(sys.executable)).parent,
                pathlib.Path(wecode.__file__).resolve().parents[1]}
+    prefixes = (sys.prefix, sys.base_prefix)       # (not root's user site-packages)
     folders |= {pathlib.Path(p) for p in sys.path if p and pathlib.Path(p).is_dir()
-                and "site-packages" in p}
+                and "site-packages" in p and p.startswith(prefixes)}
     return sorted(folders)
 
 
@@ -225,7 +226,7 @@ class Sandbox:
         self.batch = batch
         # Where the namespace keeps the folders it mounts back (root's, emptied at the end).
         self.keep = pathlib.Path(tempfile.mkdtemp(prefix="wecode-grade-keep-"))
-        self.mode, self.note = "none", ""
+        self.mode, self.note, self.unhidden = "none", "", []
         self.env = {"PATH": "/usr/local/bin:/usr/bin:/bin", "LANG": "C.UTF-8",
                     "MPLBACKEND": "Agg", "PYDEVD_DISABLE_FILE_VALIDATION": "1",
                     "PYTHONDONTWRITEBYTECODE": "1", "PYTHONNOUSERSITE": "1",
@@ -258,6 +259,9 @@ class Sandbox:
         if self.mode == "nobody":
             self.note = ("user nobody, no network, its own /proc, a copy of its notebook only; "
                          "the other submissions and the grade sheet's folder are hidden")
+            needed = _needed_folders()
+            self.unhidden = [h for h in self.hide
+                             if any(h == n or h in n.parents for n in needed)]
         else:
             self.note = ("user nobody (setpriv) without namespaces (" + "; ".join(failed)
                          + "): files that others may read are readable by the notebooks")
@@ -584,6 +588,9 @@ def grade(submissions, output, *, timeout: float = 120.0, cell_timeout: float = 
         if sandbox.mode == "refused":
             raise ValueError(f"no sandbox: {sandbox.note}")
         warnings = [] if sandbox.mode == "nobody" else [f"weaker sandbox: {sandbox.note}"]
+        warnings += [f"{folder} holds Python or wecode, so the notebooks can see it: keep "
+                     "submissions, keys and the grade sheet in folders of their own"
+                     for folder in sandbox.unhidden]
 
         def one(sub):
             try:
