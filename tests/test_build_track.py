@@ -20,14 +20,24 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 BUILD_NOTEBOOKS = sorted((ROOT / "notebooks" / "build").glob("*.ipynb"))
 
 
+def typed_by_a_student(name):
+    """The model answer's source, run in a namespace of its own (as a notebook cell does)."""
+    namespace = {"np": np, "__name__": "__main__"}
+    exec(inspect.getsource(exercises.reference(name)), namespace)
+    return namespace[name]
+
+
 def test_five_implementations_and_their_model_answers_pass():
     names = exercises.implementations()
     assert {"bem_element", "simplified_alpha", "streamtube", "myklestad_determinant",
             "flap_rhs"} <= set(names)
     for name in names:
-        result = exercises.check_implementation(name, exercises.reference(name))
+        result = exercises.check_implementation(name, typed_by_a_student(name))
         assert result.ok, result.message
         assert "right" in result.message
+        # wecode's own function is refused: the point is to write one
+        own = exercises.check_implementation(name, exercises.reference(name))
+        assert not own.ok and "write your own" in own.message
     with pytest.raises(KeyError, match="unknown implementation"):
         exercises.reference("nope")
 

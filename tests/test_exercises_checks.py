@@ -148,11 +148,13 @@ def test_hints_name_the_slip():
     a = exercises.answer("ex-4-3-1-1")
     r = exercises.check("ex-4-3-1-1", dict(moment=a["moment"] / 1e3, stress=a["stress"]))
     assert "kilo-units" in r.message and r.parts == {"moment": False, "stress": True}
-    # direction, and "close" when within five tolerances
+    # direction, and "close" only within three tolerances (rtol 0.003 here)
     r = exercises.check("ex-4-3-2-2-3", exercises.answer("ex-4-3-2-2-3") * 1.3)
     assert "too high" in r.message and "close" not in r.message
-    r = exercises.check("ex-4-3-2-2-3", exercises.answer("ex-4-3-2-2-3") * 0.99)
+    r = exercises.check("ex-4-3-2-2-3", exercises.answer("ex-4-3-2-2-3") * 0.992)
     assert "a little too low" in r.message and "close" in r.message
+    r = exercises.check("ex-4-3-2-2-3", exercises.answer("ex-4-3-2-2-3") * 0.99)
+    assert "too low" in r.message and "close" not in r.message and "little" not in r.message
     # exercise-specific: the arm of the ideal thrust, per cent of the wrong base
     r = _hint("ex-4-4-1-1", flap_moment=exercises.answer("ex-4-4-1-1")["flap_moment"] * 0.75)
     assert "2R/3" in r.message

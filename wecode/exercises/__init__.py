@@ -13,8 +13,9 @@ analyse or design) and named parts::
 
 :func:`check` says right or wrong, part by part, with a hint (the direction, or the slip the
 value matches: degrees for radians, Hz for rad/s, the root a > 1/2, F left out, a printed
-erratum), and never the answer.  :func:`answer` is the instructor's answer, computed by wecode
-at the time of the call; :func:`rubric` says what a full explanation contains.  With ``seed``
+erratum), and never the answer.  A printed misprint followed faithfully is accepted with a note,
+or refused with the erratum's explanation: the lecturer's switch :func:`set_printed_errata`.
+:func:`answer` is the instructor's answer, computed by wecode at the time of the call; :func:`rubric` says what a full explanation contains.  With ``seed``
 the numbers of the exercise change (one problem set per student, see :func:`problem_set`), and
 the same seed checks it.  Open design problems (``design-3-10``, ``design-4-3-2-1``) accept any
 design that meets their constraints.
@@ -27,6 +28,7 @@ from __future__ import annotations
 from ._api import (_ALL, _BOOK, _DESIGNS, _EXTRAS, answer, auto_checked_fraction,  # noqa: F401
                    check, exercise, labels, level, params, rubric, statement, template_for)
 from ._core import LEVELS as _LEVELS, Exercise, Part, Result, Slip  # noqa: F401
+from ._core import printed_errata_policy, set_printed_errata  # noqa: F401
 from .build import check_implementation, implementations, reference  # noqa: F401
 
 #: The level of an exercise, from recall to open design: ``("apply", "analyse", "design")``.
@@ -34,6 +36,7 @@ LEVELS = _LEVELS
 
 __all__ = ["labels", "check", "answer", "rubric", "level", "exercise", "statement", "template_for",
            "params", "problem_set", "implementations", "reference", "check_implementation",
+           "set_printed_errata", "printed_errata_policy",
            "Result", "Exercise", "Part", "Slip", "LEVELS"]
 
 def problem_set(section: str, seed: int, directory):

@@ -4,8 +4,8 @@ from __future__ import annotations
 import dataclasses
 import functools
 
-from ._core import (LEVELS, Exercise, Part, Result, Slip, _blank, as_plain, compare, seed_rng,
-                    template)
+from ._core import (LEVELS, Exercise, Part, Result, Slip, _blank, as_plain, compare,  # noqa: F401
+                    printed_errata_policy, seed_rng, set_printed_errata, template)
 from .chapter3 import EXERCISES as _CHAPTER3
 from .chapter4 import EXERCISES as _CHAPTER4
 from .design import DESIGNS as _DESIGN_PROBLEMS
@@ -95,18 +95,22 @@ def _only(ex: Exercise, parts) -> Exercise:
     return dataclasses.replace(ex, parts=tuple(p for p in ex.parts if p.name in parts))
 
 
-def check(label: str, answer, seed: int | None = None, parts=None) -> Result:
+def check(label: str, answer, seed: int | None = None, parts=None,
+          printed_errata: str | None = None) -> Result:
     """Check an answer: ``Result.ok`` and a ``message`` with a hint per wrong part.
 
     ``answer`` is a dict of the parts (``template_for(label)`` shows them), a list in the
     order of the parts, or the value itself when the exercise has one part.  ``seed`` is the
     problem set's seed (None: the book's numbers); ``parts`` (names) checks only those parts,
-    for a notebook that asks for some of them.
+    for a notebook that asks for some of them.  ``printed_errata`` ("accept" or "refuse";
+    None: the course's setting, :func:`set_printed_errata`) is the lecturer's switch for an
+    answer that follows a printed misprint, such as (4.59) with (1 - e)^3.
     """
     ex = _only(exercise(label), parts)
+    policy = printed_errata_policy(printed_errata)
     p = params(label, seed)
     right = {} if ex.design is not None or _blank(answer) else _solve(label, _key(p))
-    return compare(ex, answer, p, right)
+    return compare(ex, answer, p, right, policy)
 
 
 def rubric(label: str) -> str:

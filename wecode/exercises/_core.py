@@ -48,12 +48,14 @@ class Slip:
     """A known slip: ``value(params, answer)`` gives the parts (a dict) it would produce.
 
     ``accept`` marks a form that is right from the printed textbook (an erratum): the check
-    accepts it and says so.
+    accepts it and says so, unless the lecturer refuses printed errata
+    (:func:`printed_errata_policy`); then ``refused`` is the hint (the erratum's explanation).
     """
 
     hint: str
     value: Callable[[dict, dict], dict]
     accept: bool = False
+    refused: str = ""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -96,6 +98,37 @@ class Result:
         return self.message
 
     __repr__ = __str__
+
+
+_POLICIES = ("accept", "refuse")
+_POLICY = {"printed_errata": None}
+
+
+def printed_errata_policy(policy: str | None = None) -> str:
+    """What a check does with an answer that follows a printed misprint (e.g. (4.59)).
+
+    ``policy`` "accept" (the default: right, with a note naming the erratum) or "refuse"
+    (wrong, with the erratum's explanation) is returned as given; None returns the course's
+    setting: :func:`set_printed_errata`, else the environment variable
+    ``WECODE_PRINTED_ERRATA``, else "accept".
+    """
+    import os
+    if policy is None:
+        policy = _POLICY["printed_errata"] or os.environ.get("WECODE_PRINTED_ERRATA", "accept")
+        where = "WECODE_PRINTED_ERRATA" if _POLICY["printed_errata"] is None else "the setting"
+    else:
+        where = "printed_errata"
+    if policy not in _POLICIES:
+        raise ValueError(f"{where} must be 'accept' or 'refuse', got {policy!r}")
+    return policy
+
+
+def set_printed_errata(policy: str | None) -> None:
+    """The lecturer's switch: "accept" or "refuse" answers that follow a printed misprint
+    (None: back to ``WECODE_PRINTED_ERRATA``, else "accept")."""
+    if policy is not None and policy not in _POLICIES:
+        raise ValueError(f"policy must be 'accept', 'refuse' or None, got {policy!r}")
+    _POLICY["printed_errata"] = policy
 
 
 def seed_rng(label: str, seed: int) -> np.random.Generator:
@@ -144,42 +177,109 @@ def _read_choice(value, part: Part):
 
 
 # ------------------------------------------------------------------------------ hints
-# Generic slips: (factor applied to the right value, hint).  Tried after the exercise's own.
+# Generic slips: (factor on the right value, hint), most specific first: a value is matched by
+# its ratio to the right one, within a relative tolerance (``_RATIO_RTOL``), so that a per cent
+# given as a fraction (0.01) is never taken for radians given as degrees (pi/180 = 0.01745).
+# Tried after the exercise's own slips and a swapped part.
+_SI = ("N", "Pa", "J", "kg")
 _GENERIC = (
-    (180.0 / math.pi, "this is the value in degrees: radians are expected"),
-    (math.pi / 180.0, "this is the value in radians: degrees are expected"),
-    (1.0 / (2.0 * math.pi), "this looks like Hz: rad/s are expected (omega = 2 pi f)"),
-    (2.0 * math.pi, "this looks like rad/s: Hz are expected (f = omega / 2 pi)"),
-    (100.0, "this looks like a per cent: a fraction is expected"),
-    (0.01, "this looks like a fraction: a per cent is expected"),
-    (1e-3, "this looks like kilo-units (kN, kN m): give SI units (N, N m)"),
-    (1e-6, "this looks like mega-units (MN m, MPa): give SI units (N m, Pa)"),
-    (-1.0, "the sign is wrong"),
-    (2.0, "a factor of 2 too large: check a 1/2 (or 2) in the formula"),
-    (0.5, "a factor of 2 too small: check a 1/2 (or 2) in the formula"),
-    (60.0 / (2.0 * math.pi), "this looks like rpm: rad/s are expected (rpm x 2 pi / 60)"),
-    (2.0 * math.pi / 60.0, "this looks like rad/s: rpm are expected"),
+    # (factor, hint, units of the parts it applies to: substrings of the part's [unit]; ()
+    # for every part)
+    (0.01, "this looks like a fraction: a per cent is expected (x 100)", ("%",)),
+    (100.0, "this looks like a per cent: a fraction is expected", ("-",)),
+    (math.pi / 180.0, "this is the value in radians: degrees are expected", ("deg",)),
+    (180.0 / math.pi, "this is the value in degrees: radians are expected", ("rad",)),
+    (1.0 / (2.0 * math.pi), "this looks like Hz: rad/s are expected (omega = 2 pi f)",
+     ("rad/s",)),
+    (2.0 * math.pi, "this looks like rad/s: Hz are expected (f = omega / 2 pi)", ("Hz",)),
+    (60.0 / (2.0 * math.pi), "this looks like rpm: rad/s are expected (rpm x 2 pi / 60)",
+     ("rad/s",)),
+    (2.0 * math.pi / 60.0, "this looks like rad/s: rpm are expected", ("rpm",)),
+    (1e-3, "this looks like kilo-units (kN, kN m): give SI units (N, N m)", _SI),
+    (1e-6, "this looks like mega-units (MN m, MPa): give SI units (N m, Pa)", _SI),
+    (-1.0, "the sign is wrong", ()),
+    (2.0, "a factor of 2 too large: check a 1/2 (or 2) in the formula", ()),
+    (0.5, "a factor of 2 too small: check a 1/2 (or 2) in the formula", ()),
 )
 
 
-def _direction(part: Part, got, ref) -> str:
+def _unit(part: Part) -> str | None:
+    """The unit in the part's text, "[N m]" -> "N m" (None: the text names none)."""
+    import re
+    m = re.search(r"\[([^\]]*)\]\s*$", part.text)
+    return m.group(1).strip() if m else None
+
+
+def _applies(part: Part, units) -> bool:
+    unit = _unit(part)
+    return not units or unit is None or any(u == unit if u == "-" else u in unit
+                                            for u in units)
+
+
+#: The relative tolerance of a ratio match: the part's own relative tolerance at the right
+#: value, at least 0.5 % (three printed digits) and at most 10 % (the closest two factors,
+#: 0.01 and pi/180, or 1/(2 pi) and 2 pi/60, differ by 50 % or more).
+_RATIO_RTOL = (0.005, 0.10)
+#: "Close" (a little too high, keep more digits) within this many tolerances of the right value.
+_CLOSE = 3.0
+
+
+def _tolerance(part: Part, ref):
+    return part.atol + part.rtol * np.abs(ref)
+
+
+def _ratio_match(part: Part, got, ref, factor) -> bool:
+    """``got`` is ``factor`` times ``ref``, entry by entry, within a relative tolerance."""
     got, ref = np.atleast_1d(got), np.atleast_1d(ref)
-    bad = ~(np.abs(got - ref) <= part.atol + part.rtol * np.abs(ref))
+    nonzero = ref != 0
+    if not np.any(nonzero):
+        return False
+    rel = np.clip(_tolerance(part, ref[nonzero]) / np.abs(ref[nonzero]), *_RATIO_RTOL)
+    ratio_ok = np.abs(got[nonzero] / (factor * ref[nonzero]) - 1) <= rel
+    zero_ok = np.abs(got[~nonzero]) <= _tolerance(part, 0.0)
+    return bool(np.all(ratio_ok) and np.all(zero_ok))
+
+
+def _direction(part: Part, got, ref, explained=()) -> str:
+    """Which values are too high or too low; "close" only within ``_CLOSE`` tolerances, and
+    never when a known slip's value (``explained``) is nearer than the right one."""
+    got, ref = np.atleast_1d(got), np.atleast_1d(ref)
+    tol = np.atleast_1d(_tolerance(part, ref))
+    bad = ~(np.abs(got - ref) <= tol)
+    near = np.abs(got - ref) <= _CLOSE * tol
+    for alt in explained:
+        alt = np.atleast_1d(alt).reshape(ref.shape)
+        near &= ~(np.abs(got - alt) < np.abs(got - ref))
     words = []
     for i in np.flatnonzero(bad):
-        scale = part.atol + part.rtol * abs(ref[i])
-        near = abs(got[i] - ref[i]) <= 5 * scale
         where = f"value {i + 1}" if got.size > 1 else "it"
-        words.append(f"{where} is {'a little ' if near else ''}"
+        words.append(f"{where} is {'a little ' if near[i] else ''}"
                      f"{'too high' if got[i] > ref[i] else 'too low'}")
     text = "; ".join(words)
-    if all(abs(g - r) <= 5 * (part.atol + part.rtol * abs(r))
-           for g, r in zip(got[bad], ref[bad])):
+    if np.all(near[bad]):
         text += " (close: keep more digits, or check the grid or the rounding)"
     return text
 
 
-def _grade_number(ex: Exercise, part: Part, got, ref, params, right) -> tuple[bool, str]:
+def _slip_values(ex: Exercise, part: Part, ref, params, right):
+    """(slip, value of this part) for every slip of the exercise that gives this part."""
+    out = []
+    for slip in ex.slips:
+        try:
+            alt = slip.value(params, right)
+        except (ValueError, ArithmeticError):
+            continue
+        if part.name in alt:
+            try:
+                value = np.broadcast_to(np.asarray(alt[part.name], float), np.shape(ref))
+            except ValueError:
+                continue
+            out.append((slip, value))
+    return out
+
+
+def _grade_number(ex: Exercise, part: Part, got, ref, params, right,
+                  printed_errata="accept") -> tuple[bool, str]:
     """(accepted, message) for one number or vector part."""
     ref = np.asarray(ref, float)
     if got.shape != ref.shape and got.size != ref.size:
@@ -187,24 +287,23 @@ def _grade_number(ex: Exercise, part: Part, got, ref, params, right) -> tuple[bo
     got = got.reshape(ref.shape)
     if part.close(got, ref):
         return True, "right"
-    for slip in ex.slips:
-        try:
-            alt = slip.value(params, right)
-        except (ValueError, ArithmeticError):
-            continue
-        if part.name in alt and part.close(got, np.asarray(alt[part.name], float)):
+    slips = _slip_values(ex, part, ref, params, right)
+    for slip, alt in slips:
+        if part.close(got, alt):
+            if slip.accept and printed_errata == "refuse":
+                return False, slip.refused or slip.hint
             return slip.accept, slip.hint
     for other in ex.parts:
         if other is not part and other.kind != "choice" and other.name in right:
             oref = np.asarray(right[other.name], float)
             if oref.shape == ref.shape and part.close(got, oref) and not part.close(oref, ref):
                 return False, f"this looks like the value of '{other.name}': swapped parts?"
-    for factor, hint in _GENERIC:
-        if np.any(ref != 0) and part.close(got, ref * factor):
+    for factor, hint, units in _GENERIC:
+        if _applies(part, units) and _ratio_match(part, got, ref, factor):
             return False, hint
     if ref.size > 1 and part.close(got[::-1], ref) and not part.close(ref[::-1], ref):
         return False, "the values are in the reverse order"
-    return False, _direction(part, got, ref)
+    return False, _direction(part, got, ref, [alt for _, alt in slips])
 
 
 def _blank(answer) -> bool:
@@ -213,8 +312,15 @@ def _blank(answer) -> bool:
                               and all(v is None for v in answer.values()))
 
 
-def compare(ex: Exercise, answer, params: dict, right: dict) -> Result:
-    """Grade ``answer`` against the parts ``right`` computed for ``params``."""
+def compare(ex: Exercise, answer, params: dict, right: dict,
+            printed_errata: str | None = None) -> Result:
+    """Grade ``answer`` against the parts ``right`` computed for ``params``.
+
+    ``printed_errata`` is the lecturer's switch for a printed misprint (a slip with
+    ``accept``): "accept" (with a note) or "refuse" (with the erratum's explanation); None
+    takes :func:`printed_errata_policy`.
+    """
+    policy = printed_errata_policy(printed_errata)
     if _blank(answer):
         answer = None
     if ex.design is not None:
@@ -242,10 +348,14 @@ def compare(ex: Exercise, answer, params: dict, right: dict) -> Result:
             if isinstance(value, str):
                 ok, msg = False, value
             else:
-                ok, msg = _grade_number(ex, part, value, right[part.name], params, right)
+                ok, msg = _grade_number(ex, part, value, right[part.name], params, right,
+                                        policy)
                 if ok and msg != "right":
                     notes.append(msg)
                     msg = "accepted (see the note)"
+                elif not ok and any(msg == slip.refused for slip in ex.slips):
+                    notes.append(msg)
+                    msg = "the printed misprint, refused in this course (see the note)"
         flags[part.name] = ok
         lines.append(f"{part.name}: {msg}")
     n_ok = sum(flags.values())

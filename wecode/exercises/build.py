@@ -371,7 +371,7 @@ IMPLEMENTATIONS = {
             ("3.149", "3.156", "3.164"), _streamtube_cases, _streamtube_expected, streamtube,
             slips=(("that is the closed-form estimate (3.170); solve the balance (3.156) "
                     "itself", _streamtube_closed_form),),
-            rtol=2e-4, atol=2e-5,
+            rtol=1e-5, atol=1e-7,
             advice="Return (a, cp) with a < 1/2; average over the revolution with the periodic "
                    "trapezoidal rule (144 azimuths)."),
         Implementation(
@@ -438,46 +438,119 @@ def _close(impl, got, want) -> bool:
     return bool(np.all(ok))
 
 
+#: A near miss: every output within this many times the tolerance (a loose stopping rule, a
+#: rounded constant), not a slip of the formula.
+NEAR_MISS = 100.0
+
+
+def _near_miss(impl, got, want) -> bool:
+    got, want = np.asarray(got, float), np.asarray(want, float)
+    if got.shape != want.shape or not np.all(np.isfinite(got) == np.isfinite(want)):
+        return False
+    fin = np.isfinite(want)
+    return bool(np.all(np.abs(got[fin] - want[fin])
+                       <= NEAR_MISS * (impl.atol + impl.rtol * np.abs(want[fin]))))
+
+
+def _is_wecodes(fn) -> bool:
+    """``fn`` is one of wecode's own functions (its model answers, its topic functions)."""
+    import functools
+    while isinstance(fn, functools.partial):
+        fn = fn.func
+    module = getattr(fn, "__module__", None) or ""
+    return module == "wecode" or module.startswith("wecode.")
+
+
+def _slip_hint(impl, case, got) -> str | None:
+    for text, slip in impl.slips:
+        try:
+            alt = np.asarray(slip(case), float)
+        except (ValueError, ArithmeticError):
+            continue
+        if _close(impl, got, alt) or (alt.shape == got.shape and np.all(np.isnan(alt) |
+                                      np.isclose(got, alt, rtol=impl.rtol, atol=impl.atol))):
+            return text
+    return None
+
+
+def _outcome(impl, run, fn, case):
+    """(wecode's output, the student's output or the exception raised)."""
+    want = np.asarray(impl.expected(case), float)
+    try:
+        got = np.asarray(run(fn, case), float)
+    except Exception as exc:   # the student's code: reported, never raised
+        return want, exc
+    if got.shape != want.shape and got.size == want.size:
+        got = got.reshape(want.shape)
+    return want, got
+
+
+def _unknown_slip(impl, cases, outcomes, first) -> str:
+    """The hint for a difference that no known slip explains: which cases and outputs differ."""
+    bad = [i for i, (w, g) in enumerate(outcomes)
+           if not isinstance(g, Exception) and not _close(impl, g, w)]
+    want, got = outcomes[first]
+    which = ""
+    if want.size > 1 and got.shape == want.shape:
+        off = ~np.isclose(got, want, rtol=impl.rtol, atol=impl.atol)
+        which = (f"; output{'s' if off.sum() > 1 else ''} "
+                 f"{', '.join(str(j + 1) for j in np.flatnonzero(off.ravel()))} of {want.size} "
+                 "differ")
+    agree = [i for i in range(len(cases)) if i not in bad
+             and not isinstance(outcomes[i][1], Exception)]
+    text = (f"no known slip matches: case {first + 1} ({_show(cases[first])}) differs{which}; "
+            f"{len(bad)} of {len(cases)} cases differ "
+            f"({', '.join(str(i + 1) for i in bad)})")
+    if agree:
+        text += (f", {len(agree)} agree ({', '.join(str(i + 1) for i in agree)}): what sets the "
+                 "differing cases apart?")
+    return text + (" " + impl.advice if impl.advice else "")
+
+
 def check_implementation(name: str, fn: Callable, seed: int = 0) -> Result:
     """Run the student's ``fn`` on random cases and compare with wecode.
 
     Returns a :class:`~wecode.exercises.Result`: ``ok``, and a message that names the first
-    failing case (its inputs, what wecode gives, what ``fn`` gave) and, when the output matches
-    a known slip, the slip.
+    failing case (its inputs, what wecode gives, what ``fn`` gave) and a hint: the known slip
+    the output matches; "close" for a near miss (within 100 tolerances: a loose convergence
+    tolerance, a rounded constant); otherwise which cases and outputs differ.  wecode's own
+    functions (:func:`reference` included) are refused: the point is to write your own.
     """
     impl = _impl(name)
+    if not callable(fn):
+        raise ValueError(f"fn must be a function, got {type(fn).__name__}")
+    if _is_wecodes(fn):
+        return Result(name, False, f"{name}: this is wecode's own function "
+                      f"({getattr(fn, '__module__', '')}.{getattr(fn, '__name__', '')}): "
+                      "write your own, the check compares it with wecode.")
     cases = impl.cases(np.random.default_rng([seed, 21]))
     run = impl.run or (lambda f, c: f(**c))
+    outcomes = []
     for i, case in enumerate(cases):
-        want = np.asarray(impl.expected(case), float)
-        try:
-            got = np.asarray(run(fn, case), float)
-        except NotImplementedError:
+        want, got = _outcome(impl, run, fn, case)
+        if isinstance(got, NotImplementedError):
             return Result(name, False, f"{name}: not written yet (the function raises "
                           "NotImplementedError).")
-        except Exception as exc:   # the student's code: report any error on one line
+        if isinstance(got, Exception):
             return Result(name, False, f"{name}: case {i + 1} raised "
-                          f"{type(exc).__name__}: {exc}\n  inputs: {_show(case)}")
-        if got.shape != want.shape and got.size == want.size:
-            got = got.reshape(want.shape)
-        if _close(impl, got, want):
-            continue
-        hint = "no known slip matches; " + impl.advice if impl.advice else ""
-        for text, slip in impl.slips:
-            try:
-                alt = np.asarray(slip(case), float)
-            except (ValueError, ArithmeticError):
-                continue
-            if _close(impl, got, alt) or (alt.shape == got.shape and np.all(np.isnan(alt) |
-                                          np.isclose(got, alt, rtol=impl.rtol, atol=impl.atol))):
-                hint = text
-                break
-        with np.printoptions(precision=6):
-            return Result(name, False, f"{name}: case {i + 1} of {len(cases)} differs from wecode."
-                          f"\n  inputs: {_show(case)}\n  wecode: {want}\n  yours:  {got}"
-                          f"\n  hint: {hint}")
-    return Result(name, True, f"{name}: right: {len(cases)} random cases agree with wecode "
-                  f"(rtol {impl.rtol:g}).")
+                          f"{type(got).__name__}: {got}\n  inputs: {_show(case)}")
+        outcomes.append((want, got))
+    bad = [i for i, (w, g) in enumerate(outcomes) if not _close(impl, g, w)]
+    if not bad:
+        return Result(name, True, f"{name}: right: {len(cases)} random cases agree with "
+                      f"wecode (rtol {impl.rtol:g}).")
+    first = bad[0]
+    want, got = outcomes[first]
+    hint = _slip_hint(impl, cases[first], got)
+    if hint is None and all(_near_miss(impl, outcomes[i][1], outcomes[i][0]) for i in bad):
+        hint = (f"close: tighten your convergence tolerance (or iterate longer), and keep "
+                f"full precision: the outputs must agree to rtol {impl.rtol:g}")
+    if hint is None:
+        hint = _unknown_slip(impl, cases, outcomes, first)
+    with np.printoptions(precision=6):
+        return Result(name, False, f"{name}: case {first + 1} of {len(cases)} differs from "
+                      f"wecode.\n  inputs: {_show(cases[first])}\n  wecode: {want}\n  yours:  "
+                      f"{got}\n  hint: {hint}")
 
 
 def source(name: str) -> str:

@@ -105,6 +105,39 @@ def _wilson(tsr, blades, ld):
     return hawt.wilson_max_power_coefficient(tsr, blades, ld)
 
 
+def _wilson_dropped(tsr, blades, ld):
+    """(3.145) with the 1/(2B) of its drag term dropped: the slip a student may make."""
+    tsr = np.asarray(tsr, float)
+    return _wilson(tsr, blades, ld) + 0.57 * tsr**2 / (ld * (tsr + 1 / (2 * blades))) \
+        - 0.57 * tsr / ld
+
+
+DROPPED_HALF_B = ("you dropped the 1/(2B) of the drag term of (3.145): it is 0.57 lambda^2 / "
+                  "((C_l/C_d)(lambda + 1/(2B)))")
+
+
+def _dropped_3_12_1(p, right):
+    cp2 = float(_wilson_dropped(p["tsr_two"], 2, p["lift_to_drag"]))
+    cp3 = float(_wilson_dropped(p["tsr_three"], 3, p["lift_to_drag"]))
+    lo, hi = sorted((cp2, cp3))
+    return dict(cp_two=cp2, cp_three=cp3, percent=100 * (hi - lo) / lo)
+
+
+def _dropped_3_12_2(p, right):
+    tsr = np.linspace(4.0, 20.0, 1601)
+    cps = [_wilson_dropped(tsr, p["blades"], ld) for ld in (p["lift_to_drag"],
+                                                           p["lift_to_drag"] / 2)]
+    return dict(best_tsr=np.array([tsr[c.argmax()] for c in cps]),
+                cp_max=np.array([c.max() for c in cps]))
+
+
+def _dropped_3_12_3(p, right):
+    from scipy.optimize import brentq
+    cp3 = _wilson_dropped(p["tsr_three"], 3, p["lift_to_drag"])
+    return dict(lift_to_drag=float(brentq(lambda ld: _wilson_dropped(p["tsr_two"], 2, ld) - cp3,
+                                          25.0, 1e7)))
+
+
 def _solve_3_12_1(p):
     cp2 = float(_wilson(p["tsr_two"], 2, p["lift_to_drag"]))
     cp3 = float(_wilson(p["tsr_three"], 3, p["lift_to_drag"]))
@@ -319,7 +352,8 @@ EXERCISES = [
          Part("percent", "difference relative to the lower one [%]", atol=0.1, rtol=0)),
         dict(tsr_two=10.0, tsr_three=7.0, lift_to_drag=85), _solve_3_12_1, vary=_vary_3_12_1,
         slips=(Slip("per cent of which? take the difference relative to the lower C_P",
-                    _slips_3_12_1),),
+                    _slips_3_12_1),
+               Slip(DROPPED_HALF_B, _dropped_3_12_1)),
         rubric="The higher tip speed ratio recovers the extra tip loss of two blades but pays "
                "in drag, which grows with lambda."),
     Exercise(
@@ -331,6 +365,7 @@ EXERCISES = [
          Part("best_tsr", "best lambda, both [-]", V, atol=0.02, rtol=0),
          Part("cp_max", "C_P,max, both [-]", V, atol=0.001, rtol=0)),
         dict(blades=3, lift_to_drag=100), _solve_3_12_2,
+        slips=(Slip(DROPPED_HALF_B, _dropped_3_12_2),),
         vary=lambda rng: dict(blades=int(rng.choice([2, 3])),
                               lift_to_drag=int(rng.choice([60, 80, 100, 120, 150]))),
         rubric="The drag term of (3.145) grows about as lambda, the tip-loss term approaches one "
@@ -343,6 +378,7 @@ EXERCISES = [
         (Part("lift_to_drag", "C_l/C_d needed [-]", rtol=0.01),),
         dict(tsr_two=10.0, tsr_three=7.0, lift_to_drag=85), _solve_3_12_3,
         vary=_vary_3_12_1, params_from="ex-3-12-1",
+        slips=(Slip(DROPPED_HALF_B, _dropped_3_12_3),),
         rubric="A third better airfoil closes the gap: the choice of B is made on loads, noise, "
                "appearance."),
     Exercise(

@@ -251,6 +251,11 @@ BLADE_4_4_2 = dict(mass=9000.0, radius=40.0, omega_r=3.0, omega_nr=2.5, rotor_sp
 ERRATUM_4_59 = ("you used (4.59) as printed, with (1 - e)^3: that form is accepted from the "
                 "textbook, but the derivation gives (1 - e)^2 (see the Errata page), which "
                 "wecode and the worked solution use (an I_b about e larger)")
+REFUSED_4_59 = ("you used (4.59) as printed, I_b = m_B R^2 (1 - e)^3 / 3: that is a misprint (see "
+                "the Errata page), not accepted in this course. Integrating r^2 dm over the "
+                "flapping part of a uniform blade (mass m_B, hinged at eR) gives I_b = m_B R^2 "
+                "(1 - e)^2 / 3, the form with which (4.74) and G = g m_B r_g / I_b hold as "
+                "printed")
 HIGHER_LOWER = dict(higher="higher", lower="lower", up="higher", down="lower",
                     rises="higher", falls="lower")
 
@@ -454,7 +459,7 @@ EXERCISES = [
          Part("I_b", "flap inertia [kg m^2]", rtol=0.005),
          Part("K_beta", "hinge spring [N m/rad]", rtol=0.005)),
         BLADE_4_4_2, _solve_4_4_2_1, vary=_vary_4_4_2_1,
-        slips=(Slip(ERRATUM_4_59, _printed_4_59, accept=True),),
+        slips=(Slip(ERRATUM_4_59, _printed_4_59, accept=True, refused=REFUSED_4_59),),
         erratum="(4.59) prints I_b = m_B R^2 (1 - e)^3 / 3; the derivation gives (1 - e)^2.",
         rubric="Z from the two frequencies; e from Z; I_b of a uniform blade about the hinge."),
     Exercise(
@@ -474,7 +479,7 @@ EXERCISES = [
         "1, turning at {rotor_speed} rad/s, reach an amplitude of {moment} N m? In deg/s.",
         (Part("yaw_rate_deg", "yaw rate [deg/s]", rtol=0.005),),
         BLADE_4_4_2, _solve_4_4_2_3, vary=_vary_4_4_2_1, params_from="ex-4-4-2-1",
-        slips=(Slip(ERRATUM_4_59, _printed_yaw, accept=True),),
+        slips=(Slip(ERRATUM_4_59, _printed_yaw, accept=True, refused=REFUSED_4_59),),
         erratum="Depends on I_b of (4.59): see ex-4-4-2-1."),
     Exercise(
         "ex-4-4-2-4", "4.4.2", "design", "A spring for 2P",

@@ -13,7 +13,7 @@ import numpy as np
 
 from ._core import Exercise, Part, Slip, _choice, _design
 from .chapter3 import RISE_FALL
-from .chapter4 import ERRATUM_4_59
+from .chapter4 import ERRATUM_4_59, REFUSED_4_59
 
 V = "vector"
 RPM = 2 * np.pi / 60
@@ -295,5 +295,5 @@ EXTRAS = [
         Part("rotor_speed_factor", "rotor speed [-]", rtol=0.002)), _solve_4_4_1_a),
     _x("extra-4-4-2-b", "4.4.2", "apply", "Yawing the blade of Section 2",
        (Part("yaw_rate_deg", "yaw rate [deg/s]", rtol=0.005),), _solve_4_4_2_b,
-       slips=(Slip(ERRATUM_4_59, _printed_4_4_2_b, accept=True),)),
+       slips=(Slip(ERRATUM_4_59, _printed_4_4_2_b, accept=True, refused=REFUSED_4_59),)),
 ]
