@@ -440,7 +440,7 @@ def _close(impl, got, want) -> bool:
 
 #: A near miss: every output within this many times the tolerance (a loose stopping rule, a
 #: rounded constant), not a slip of the formula.
-NEAR_MISS = 100.0
+NEAR_MISS = 30.0
 
 
 def _near_miss(impl, got, want) -> bool:
@@ -461,16 +461,28 @@ def _is_wecodes(fn) -> bool:
     return module == "wecode" or module.startswith("wecode.")
 
 
-def _slip_hint(impl, case, got) -> str | None:
-    for text, slip in impl.slips:
-        try:
-            alt = np.asarray(slip(case), float)
-        except (ValueError, ArithmeticError):
-            continue
-        if _close(impl, got, alt) or (alt.shape == got.shape and np.all(np.isnan(alt) |
-                                      np.isclose(got, alt, rtol=impl.rtol, atol=impl.atol))):
-            return text
-    return None
+def _matches(impl, slip, case, got) -> bool:
+    try:
+        alt = np.asarray(slip(case), float)
+    except (ValueError, ArithmeticError):
+        return False
+    return _close(impl, got, alt) or (alt.shape == got.shape and bool(np.all(
+        np.isnan(alt) | np.isclose(got, alt, rtol=impl.rtol, atol=impl.atol))))
+
+
+#: A known slip is named when it explains at least this share of the differing cases (one
+#: case may fit two slips, e.g. F close to 1 inboard; a degenerate case may fit none).
+SLIP_SHARE = 0.75
+
+
+def _slip_hint(impl, cases, outcomes, bad) -> str | None:
+    """The known slip that explains the most differing cases, if it explains enough."""
+    best, text = 0, None
+    for hint, slip in impl.slips:
+        n = sum(_matches(impl, slip, cases[i], outcomes[i][1]) for i in bad)
+        if n > best:
+            best, text = n, hint
+    return text if best >= SLIP_SHARE * len(bad) else None
 
 
 def _outcome(impl, run, fn, case):
@@ -512,7 +524,7 @@ def check_implementation(name: str, fn: Callable, seed: int = 0) -> Result:
 
     Returns a :class:`~wecode.exercises.Result`: ``ok``, and a message that names the first
     failing case (its inputs, what wecode gives, what ``fn`` gave) and a hint: the known slip
-    the output matches; "close" for a near miss (within 100 tolerances: a loose convergence
+    the output matches; "close" for a near miss (within 30 tolerances: a loose convergence
     tolerance, a rounded constant); otherwise which cases and outputs differ.  wecode's own
     functions (:func:`reference` included) are refused: the point is to write your own.
     """
@@ -541,7 +553,7 @@ def check_implementation(name: str, fn: Callable, seed: int = 0) -> Result:
                       f"wecode (rtol {impl.rtol:g}).")
     first = bad[0]
     want, got = outcomes[first]
-    hint = _slip_hint(impl, cases[first], got)
+    hint = _slip_hint(impl, cases, outcomes, bad)
     if hint is None and all(_near_miss(impl, outcomes[i][1], outcomes[i][0]) for i in bad):
         hint = (f"close: tighten your convergence tolerance (or iterate longer), and keep "
                 f"full precision: the outputs must agree to rtol {impl.rtol:g}")
