@@ -184,7 +184,11 @@ def test_the_printed_erratum_is_recognised_and_flagged():
 
 def test_answers_are_computed_by_wecode():
     """The registered equations run when an answer is computed (nothing is stored)."""
-    exercises._api._solve.cache_clear()
+    from wecode.exercises import _api, _core, chapter3, chapter4, extras
+    for module in (_api, _core, chapter3, chapter4, extras):   # nothing computed before counts
+        for obj in vars(module).values():
+            if hasattr(obj, "cache_clear"):
+                obj.cache_clear()
     with executed_equations() as seen:
         exercises.answer("ex-3-12-1")
         exercises.answer("ex-4-4-2-1", seed=11)
