@@ -495,3 +495,19 @@ def test_cantilever_roots():
     roots = [brentq(lambda x: 1 + math.cos(x) * math.cosh(x), lo, lo + 2)
              for lo in (1.0, 4.0, 7.0)]
     np.testing.assert_allclose(np.square(roots), BETA_L_SQUARED, atol=5e-4)
+
+
+@pytest.mark.parametrize("seed", [0, 2])
+def test_ex_3_10_1_seeded_word_follows_the_numbers(seed):
+    """With a seed the worded part changes: 'yes' for a design more than 0.005 worse."""
+    tsr = exercises.params("ex-3-10-1", seed)["tsr"]
+    s809 = wecode.hawt.s809_airfoil()
+
+    def cp(lam):
+        d = wecode.hawt.design_rotor(lam, 3, 5.0, s809, n_elements=20, hub_radius=0.5)
+        return d.rotor.solve(lam, d.pitch_deg).cp
+    mine = cp(tsr)
+    got = exercises.answer("ex-3-10-1", seed=seed)
+    assert got["cp"] == pytest.approx(mine, abs=1e-6)
+    assert got["worse"] == ("yes" if mine < cp(7.0) - 0.005 else "no")
+    assert {exercises.answer("ex-3-10-1", seed=s)["worse"] for s in (0, 2)} == {"yes", "no"}

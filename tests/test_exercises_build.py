@@ -100,3 +100,16 @@ def test_a_loose_convergence_tolerance_is_a_near_miss():
     exec(src, namespace)
     r = exercises.check_implementation("bem_element", namespace["bem_element"])
     assert not r.ok and "close: tighten your convergence tolerance" in r.message, r.message
+
+
+@pytest.mark.parametrize("name", ["bem_element", "streamtube", "flap_rhs"])
+def test_one_wrong_output_fails(name):
+    """Every output is compared (np.all): a function right in all but its last output fails."""
+    fn = typed_by_a_student(name)
+
+    def last_off(*a, **k):
+        out = np.array(fn(*a, **k), float)
+        out[-1] = out[-1] * (1 + 3 * RTOL[name]) + 3e-6
+        return out
+    r = exercises.check_implementation(name, last_off)
+    assert not r.ok, r.message

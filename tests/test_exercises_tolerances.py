@@ -241,6 +241,16 @@ def test_generic_slips_are_named_by_ratio():
         shown = float(f"{float(value):.3g}")
         r = _grade(label, dict(right, **{name: shown}))
         assert words in r.message, (label, name, r.message)
+    # a slip of units is named only for a part of that unit
+    right = _right("ex-3-11-1")
+    r = _grade("ex-3-11-1", dict(right, cl=right["cl"] * math.pi / 180))          # [-]
+    assert "radians" not in r.message and "cl: it is too low" in r.message
+    right = _right("ex-4-4-2-2")
+    r = _grade("ex-4-4-2-2", dict(right, with_offset=right["with_offset"] * 0.01))  # [rad/s]
+    assert "per cent" not in r.message and "with_offset: it is too low" in r.message
+    right = _right("ex-3-13-1")
+    r = _grade("ex-3-13-1", dict(right, percent=right["percent"] * 2 * math.pi))    # [%]
+    assert "Hz" not in r.message and "percent: it is too high" in r.message
     # a ratio far from every factor names no slip
     right = _right("ex-4-3-1-1")
     r = _grade("ex-4-3-1-1", dict(right, moment=right["moment"] * 0.3))

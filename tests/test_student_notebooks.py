@@ -5,8 +5,8 @@ notebooks and from the build-it-yourself track (``notebooks/build``). This test 
 into a temporary directory, checks that the solutions are gone and nothing else is, that every
 exercise has an answer cell (tagged ``answer``) and a self-check (tagged ``check``, a call of
 ``wecode.exercises.check``), and executes every student copy with the reference answers put into
-its answer cells (``wecode.exercises.answer``; the model implementations in the build track's
-stubs) (nbclient, one kernel per notebook, as many kernels at a time as cores): no remaining cell
+its answer cells (``wecode.exercises.answer``; the model implementations' source in the build
+track's stubs) (nbclient, one kernel per notebook, as many kernels at a time as cores): no remaining cell
 depends on a removed one, and every check says right.  nbval checks the classroom copies
 themselves (their stored checks say right for the worked solutions).
 """
@@ -163,7 +163,11 @@ def _with_reference_answers(path, target):
         text = "".join(c["source"])
         if c["cell_type"] == "code" and "raise NotImplementedError" in text:
             name = re.search(r"def (\w+)\(", text).group(1)
-            c["source"] = f'from wecode import exercises\n{name} = exercises.reference("{name}")'
+            # the model answer as a student types it (wecode's own function is refused)
+            import inspect
+
+            from wecode import exercises
+            c["source"] = "import numpy as np\n\n" + inspect.getsource(exercises.reference(name))
     target.write_text(json.dumps(nb), encoding="utf-8")
     return target
 

@@ -56,20 +56,28 @@ class Mutant:
 
 M = Mutant
 HAND = [
-    # --- worded reference answers reversed
-    M("3-10-1 worse reversed", "chapter3.py", 'worse = "yes" if cp <', 'worse = "no" if cp <'),
-    M("3-11-2 falls_by reversed", "chapter3.py", '"less" if drop <', '"more" if drop <'),
-    M("3-12-1 better reversed", "chapter3.py", 'better="three" if cp3 > cp2', 'better="two" if cp3 > cp2'),
-    M("3-12-2 direction reversed", "chapter3.py", 'direction="fall" if best[1] < best[0]',
-      'direction="rise" if best[1] < best[0]'),
-    M("3-13-1 closer reversed", "chapter3.py", 'closer = "with" if', 'closer = "without" if'),
-    M("3-14-2 direction reversed", "chapter3.py", 'direction="fall" if opts[1]', 'direction="rise" if opts[1]'),
+    # --- worded reference answers reversed (both words swapped)
+    M("3-10-1 worse reversed", "chapter3.py", 'worse = "yes" if cp < _design_cp(7.0, 3) - 0.005 else "no"',
+      'worse = "no" if cp < _design_cp(7.0, 3) - 0.005 else "yes"'),
+    M("3-11-2 falls_by reversed", "chapter3.py", '"less" if drop < p["pitch_deg"] else "more"',
+      '"more" if drop < p["pitch_deg"] else "less"'),
+    M("3-12-1 better reversed", "chapter3.py", 'better="three" if cp3 > cp2 else "two"',
+      'better="two" if cp3 > cp2 else "three"'),
+    M("3-12-2 direction reversed", "chapter3.py", 'direction="fall" if best[1] < best[0] else "rise"',
+      'direction="rise" if best[1] < best[0] else "fall"'),
+    M("3-13-1 closer reversed", "chapter3.py", '"with" if abs(q - at7) < abs(q0 - at7) else "without"',
+      '"without" if abs(q - at7) < abs(q0 - at7) else "with"'),
+    M("3-14-2 direction reversed", "chapter3.py", 'direction="fall" if opts[1].tsr < opts[0].tsr else "rise"',
+      'direction="rise" if opts[1].tsr < opts[0].tsr else "fall"'),
     M("3-14-3 holds reversed", "chapter3.py", 'holds = "yes" if', 'holds = "no" if'),
-    M("4-3-1-3 direction reversed", "chapter4.py", 'direction="rise" if out["new"]', 'direction="fall" if out["new"]'),
-    M("4-4-2-2 direction reversed", "chapter4.py", 'direction="higher" if', 'direction="lower" if'),
+    M("4-3-1-3 direction reversed", "chapter4.py", 'direction="rise" if out["new"][2] > out["old"][2] else "fall"',
+      'direction="fall" if out["new"][2] > out["old"][2] else "rise"'),
+    M("4-4-2-2 direction reversed", "chapter4.py", 'direction="higher" if with_offset > on_axis else "lower"',
+      'direction="lower" if with_offset > on_axis else "higher"'),
     M("extra-3-13-a affected", "extras.py", 'affected="20"', 'affected="7"'),
     M("extra-4-3-2-1-b direction", "extras.py", 'direction="fall", f_n=', 'direction="rise", f_n='),
-    M("extra-4-3-2-2-c direction", "extras.py", 'direction="fall" if f_heavy', 'direction="rise" if f_heavy'),
+    M("extra-4-3-2-2-c direction", "extras.py", 'direction="fall" if f_heavy < f_rest else "rise"',
+      'direction="rise" if f_heavy < f_rest else "fall"'),
     # --- constants
     M("4-3-2-1-1 f_n = omega_n / pi", "chapter4.py", "f_n=float(wn / (2 * np.pi))", "f_n=float(wn / np.pi)"),
     M("4-3-2-2-1 f = omega / pi", "chapter4.py", "f=np.asarray(w) / (2 * np.pi)", "f=np.asarray(w) / np.pi"),
@@ -160,6 +168,15 @@ def tolerance_mutants(n_loose=20, n_tight=6, seed=2025) -> list[Mutant]:
     return out
 
 
+RUNNING: set = set()          #: the test runs under way (killed on SIGTERM)
+
+
+def _stop(*_):
+    for proc in list(RUNNING):
+        proc.kill()
+    os._exit(3)
+
+
 def run(mutant: Mutant, timeout: float) -> tuple[str, float, str]:
     """('killed' | 'survived' | 'timeout', seconds, the first failing test)."""
     with tempfile.TemporaryDirectory(prefix="mutant-") as tmp:
@@ -179,19 +196,28 @@ def run(mutant: Mutant, timeout: float) -> tuple[str, float, str]:
         env.pop("WECODE_PRINTED_ERRATA", None)
         cmd = [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *TESTS]
         start = time.perf_counter()
+        proc = subprocess.Popen(cmd, cwd=tmp, env=env, stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, text=True)
+        RUNNING.add(proc)
         try:
-            proc = subprocess.run(cmd, cwd=tmp, env=env, capture_output=True, text=True,
-                                  timeout=timeout)
+            stdout, _ = proc.communicate(timeout=timeout)
         except subprocess.TimeoutExpired:
             return "timeout", time.perf_counter() - start, ""
+        finally:                       # interrupted or timed out: no orphan keeps running
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
+            RUNNING.discard(proc)
         took = time.perf_counter() - start
-        failed = re.findall(r"^(?:FAILED|ERROR) (\S+)", proc.stdout, re.M)
+        failed = re.findall(r"^(?:FAILED|ERROR) (\S+)", stdout, re.M)
         if proc.returncode == 0:
             return "survived", took, ""
-        return "killed", took, failed[0] if failed else proc.stdout.strip().splitlines()[-1]
+        return "killed", took, failed[0] if failed else stdout.strip().splitlines()[-1]
 
 
 def main(argv=None) -> int:
+    import signal
+    signal.signal(signal.SIGTERM, _stop)       # kill -TERM: the test runs stop with it
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("-k", default="", help="only mutants whose name contains this")
     ap.add_argument("-j", type=int, default=1, help="mutants run at once")
