@@ -5,7 +5,8 @@ words), parameters (the book's numbers, or seeded variants for a problem set) an
 function that computes every part with wecode.  ``compare`` grades an answer part by part:
 right or wrong, and for a wrong number the direction and, where the value matches a known slip
 (an exercise's own, or a generic one: degrees for radians, Hz for rad/s, a per cent for a
-fraction, kN for N), what the slip probably was.  It never prints the reference value.
+fraction, kN for N, matched by ratio and only for a part of that unit), what the slip probably
+was.  It never prints the reference value.
 """
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ import functools
 
 import dataclasses
 import math
+import re
 import zlib
 from typing import Any, Callable
 
@@ -205,7 +207,6 @@ _GENERIC = (
 
 def _unit(part: Part) -> str | None:
     """The unit in the part's text, "[N m]" -> "N m" (None: the text names none)."""
-    import re
     m = re.search(r"\[([^\]]*)\]\s*$", part.text)
     return m.group(1).strip() if m else None
 
