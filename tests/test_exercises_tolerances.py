@@ -274,8 +274,9 @@ def test_a_dropped_term_is_named_not_called_close():
     right = _right("ex-3-12-1")
     cp2, cp3 = _wilson_dropped(10.0, 2, 85), _wilson_dropped(7.0, 3, 85)
     assert 1 < abs(cp2 - right["cp_two"]) / 0.001 < 3          # within three tolerances
-    r = _grade("ex-3-12-1", dict(right, cp_two=cp2, cp_three=cp3))
-    assert "close" not in r.message and r.message.count("you dropped the 1/(2B)") == 2, r.message
+    lo, hi = sorted((cp2, cp3))
+    r = _grade("ex-3-12-1", dict(right, cp_two=cp2, cp_three=cp3, percent=100 * (hi - lo) / lo))
+    assert "close" not in r.message and r.message.count("you dropped the 1/(2B)") == 3, r.message
     # a value between the slip and the right one, nearer the slip, is not "close" either
     mid = right["cp_two"] + 0.8 * (cp2 - right["cp_two"])
     r = _grade("ex-3-12-1", dict(right, cp_two=mid))

@@ -103,6 +103,8 @@ HAND = [
     M("3-13-1 percent base", "chapter3.py",
       "percent=float(100 * (q0 / q - 1))", "percent=float(100 * (1 - q / q0))"),
     M("3-12-1 percent of the higher", "chapter3.py",
+      "percent=100 * (hi - lo) / lo)", "percent=100 * (hi - lo) / hi)", 1),
+    M("3-12-1 dropped-term slip: percent of the higher", "chapter3.py",
       "percent=100 * (hi - lo) / lo)", "percent=100 * (hi - lo) / hi)"),
     M("extra-4-3-2-1-a 20 % margin", "extras.py",
       "low, high = 1.1 * 18.0", "low, high = 1.2 * 18.0"),
