@@ -283,6 +283,14 @@ def test_a_dropped_term_is_named_not_called_close():
     assert not r.parts["cp_two"] and "close" not in r.message
 
 
+def test_a_dropped_term_is_named_for_the_optimum_too():
+    right = _right("ex-3-12-2")
+    tsr = np.linspace(4.0, 20.0, 1601)
+    dropped = [_wilson_dropped(tsr, 3, ld).max() for ld in (100, 50)]
+    r = _grade("ex-3-12-2", dict(right, cp_max=dropped))
+    assert not r.parts["cp_max"] and "you dropped the 1/(2B)" in r.message, r.message
+
+
 def _printed(a):
     e = a["e"]
     return dict(a, I_b=a["I_b"] * (1 - e), K_beta=a["K_beta"] * (1 - e))

@@ -117,6 +117,8 @@ HAND = [
     M("3-14-1 phi over 0..pi", "chapter3.py",
       "phi = np.linspace(0.0, 2 * np.pi, 3601)", "phi = np.linspace(0.0, np.pi, 3601)"),
     M("3-12-2 lambda from 6", "chapter3.py",
+      "tsr = np.linspace(4.0, 20.0, 1601)", "tsr = np.linspace(6.0, 20.0, 1601)", 1),
+    M("3-12-2 dropped-term slip: lambda from 6", "chapter3.py",
       "tsr = np.linspace(4.0, 20.0, 1601)", "tsr = np.linspace(6.0, 20.0, 1601)"),
     M("3-10-3 lambda to 7", "chapter3.py",
       "tsr = np.linspace(2.0, 14.0, 241)", "tsr = np.linspace(2.0, 7.0, 241)"),
