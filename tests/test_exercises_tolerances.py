@@ -110,7 +110,7 @@ def test_the_specification_covers_every_numeric_part():
 EDGES = [(label, name) for label in LABELS for name in _numeric(label)]
 
 
-@pytest.mark.parametrize("label, name", EDGES, ids=[f"{l}:{n}" for l, n in EDGES])
+@pytest.mark.parametrize("label, name", EDGES, ids=[f"{lab}:{n}" for lab, n in EDGES])
 def test_just_inside_passes_and_just_outside_fails(label, name):
     right = _right(label)
     ref = np.asarray(right[name], float)
@@ -131,7 +131,7 @@ VECTORS = [(label, name) for label, name in EDGES
            if np.size(_right(label)[name]) > 1]
 
 
-@pytest.mark.parametrize("label, name", VECTORS, ids=[f"{l}:{n}" for l, n in VECTORS])
+@pytest.mark.parametrize("label, name", VECTORS, ids=[f"{lab}:{n}" for lab, n in VECTORS])
 def test_a_vector_with_one_wrong_entry_fails(label, name):
     right = _right(label)
     ref = np.asarray(right[name], float)
@@ -205,7 +205,7 @@ PERCENT = [(label, name) for label, name in EDGES
                                               .index(name)].text.endswith("[%]")]
 
 
-@pytest.mark.parametrize("label, name", PERCENT, ids=[f"{l}:{n}" for l, n in PERCENT])
+@pytest.mark.parametrize("label, name", PERCENT, ids=[f"{lab}:{n}" for lab, n in PERCENT])
 def test_a_per_cent_given_as_a_fraction_gets_the_per_cent_hint(label, name):
     assert len(PERCENT) >= 6
     right = _right(label)
