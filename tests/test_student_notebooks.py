@@ -7,8 +7,8 @@ exercise has an answer cell (tagged ``answer``) and a self-check (tagged ``check
 ``wecode.exercises.check``), and executes every student copy with the reference answers put into
 its answer cells (``wecode.exercises.answer``; the model implementations' source in the build
 track's stubs) (nbclient, one kernel per notebook, as many kernels at a time as cores): no
-remaining cell depends on a removed one, and every check says right.  nbval checks the classroom copies
-themselves (their stored checks say right for the worked solutions).
+remaining cell depends on a removed one, and every check says right.  nbval checks the
+classroom copies themselves (their stored checks say right for the worked solutions).
 """
 import json
 import os
