@@ -251,6 +251,15 @@ def test_generic_slips_are_named_by_ratio():
     right = _right("ex-3-13-1")
     r = _grade("ex-3-13-1", dict(right, percent=right["percent"] * 2 * math.pi))    # [%]
     assert "Hz" not in r.message and "percent: it is too high" in r.message
+    # the ratio's tolerance is at most 10 %: 2.3 times the right value is not "a factor of 2"
+    # even for a part whose own tolerance is 20 % of the value (0.01 deg of 0.047 deg)
+    right = _right("ex-3-11-3")
+    ref = np.asarray(right["largest_difference_deg"])
+    assert _tol("ex-3-11-3", "largest_difference_deg", ref[0]) / ref[0] > 0.15
+    r = _grade("ex-3-11-3", dict(right, largest_difference_deg=(ref * [2.3, 2, 2]).tolist()))
+    assert "factor of 2" not in r.message and "value 1 is too high" in r.message, r.message
+    r = _grade("ex-3-11-3", dict(right, largest_difference_deg=(ref * [2.08, 2, 2]).tolist()))
+    assert "factor of 2 too large" in r.message, r.message
     # a ratio far from every factor names no slip
     right = _right("ex-4-3-1-1")
     r = _grade("ex-4-3-1-1", dict(right, moment=right["moment"] * 0.3))
@@ -277,10 +286,13 @@ def test_a_dropped_term_is_named_not_called_close():
     lo, hi = sorted((cp2, cp3))
     r = _grade("ex-3-12-1", dict(right, cp_two=cp2, cp_three=cp3, percent=100 * (hi - lo) / lo))
     assert "close" not in r.message and r.message.count("you dropped the 1/(2B)") == 3, r.message
-    # a value between the slip and the right one, nearer the slip, is not "close" either
-    mid = right["cp_two"] + 0.8 * (cp2 - right["cp_two"])
-    r = _grade("ex-3-12-1", dict(right, cp_two=mid))
-    assert not r.parts["cp_two"] and "close" not in r.message
+    # a value within three tolerances of the right one but nearer the slip (and outside the
+    # slip's own tolerance) is not "close" either
+    beyond = right["cp_two"] + 2.8 * 0.001 * np.sign(cp2 - right["cp_two"])
+    assert 0.001 < abs(beyond - cp2) < abs(beyond - right["cp_two"]) < 0.003
+    r = _grade("ex-3-12-1", dict(right, cp_two=beyond))
+    assert not r.parts["cp_two"] and "close" not in r.message and "little" not in r.message
+    assert "you dropped" not in r.message, r.message
 
 
 def test_a_dropped_term_is_named_for_the_optimum_too():
