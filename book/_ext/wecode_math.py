@@ -18,7 +18,7 @@ for screen readers and for copying.
   carrying the page, the line and KaTeX's message.  When the build finishes, the written pages
   are searched for such elements and the build fails with an :class:`EquationError` naming
   every page, line and message, also without ``-W``.
-* **Equation numbers.** The book numbers equations with the textbook's numbers, ``\\tag{3.131}``
+* **Equation numbers.** The book numbers equations with the textbook's numbers, ``\\tag{...}``
   (KaTeX prints the tag at the right); the label written before the equation, ``(eq-3-131)=``,
   becomes the ``id`` of the equation's ``div.math``, so ``#eq-3-131`` links to it.
 * **Without the local KaTeX** (a plain ``jupyter-book build .`` before ``make book``) the build
@@ -84,7 +84,7 @@ _WATCH_PARENT = "process.stdin.on('end', () => process.exit(0)); process.stdin.r
 
 
 def _server_class():
-    katex = _katex()
+    katex = _katex()  # noqa: F841  (raises if KaTeX is not installed)
 
     class Server(katex.KaTeXServer):
         @classmethod
@@ -227,7 +227,7 @@ def render(tex: str, display: bool) -> str:
     if where:
         raise EquationError(f"\\tag inside {where}: put \\tag{{...}} after \\end{{{where}}} "
                             "(MathJax cannot show a tag inside it)")
-    katex = _katex()
+    katex = _katex()  # noqa: F841  (raises if KaTeX is not installed)
     request = {"latex": tex, "katex_options": dict(KATEX_OPTIONS, displayMode=display)}
     try:
         response = _server().render(request, RENDER_TIMEOUT)

@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._deprecation import deprecated_alias
 from .._registry import implements
 from ..constants import AIR_DENSITY
 from .._validation import as_float_array, check_nonnegative, check_positive, check_range
@@ -54,12 +53,13 @@ def _kinematic_inputs(azimuth, tsr, a):
 
 # --------------------------------------------------------------------------- kinematics
 @implements("3.146", "Velocity relative to the blade of a straight-blade VAWT",
-            r"U_{rel}^2 = \{\Omega R + (1-a)U\sin\varphi\}^2 + \{(1-a)U\cos\varphi\}^2",
+            r"\begin{aligned} "
+            r"U_{rel}^2 = {} & \{\Omega R + (1-a)U\sin\varphi\}^2 \\ "
+            r"& + \{(1-a)U\cos\varphi\}^2 "
+            r"\end{aligned}",
             kernel=_k.relative_velocity)
 def relative_velocity(azimuth, blade_speed, wind_speed, a):
     r"""Speed of the air relative to the blade, Eq. (3.146).
-
-    .. math:: U_{rel}^2 = \{\Omega R + (1-a)U\sin\varphi\}^2 + \{(1-a)U\cos\varphi\}^2
 
     Parameters
     ----------
@@ -89,8 +89,6 @@ def relative_velocity(azimuth, blade_speed, wind_speed, a):
             kernel=_k.relative_velocity_ratio)
 def relative_velocity_ratio(azimuth, tsr, a):
     r"""Relative velocity over wind speed, Eq. (3.147).
-
-    .. math:: \frac{U_{rel}}{U} = \sqrt{\{\lambda + (1-a)\sin\varphi\}^2 + \{(1-a)\cos\varphi\}^2}
 
     Parameters
     ----------
@@ -130,8 +128,6 @@ def relative_velocity_ratio_high_tsr(azimuth, tsr, a):
 def angle_of_attack(azimuth, tsr, a):
     r"""Angle of attack around the circle, Eq. (3.149).
 
-    .. math:: \alpha = \tan^{-1}\left[\frac{(1-a)\cos\varphi}{\lambda + (1-a)\sin\varphi}\right]
-
     Evaluated with the two-argument arctangent, which equals the printed form wherever
     λ + (1−a) sin φ > 0 (always when λ > 1 − a) and stays correct beyond ±90° where the blade
     moves downwind slower than the wind (λ < 1 − a).
@@ -155,8 +151,6 @@ def angle_of_attack(azimuth, tsr, a):
             kernel=_k.angle_of_attack_high_tsr)
 def angle_of_attack_high_tsr(azimuth, tsr, a):
     r"""High-λ, small-angle approximation of the angle of attack, Eq. (3.150).
-
-    .. math:: \alpha \approx \frac{(1-a)\cos\varphi}{\lambda}
 
     Same parameters as :func:`angle_of_attack`; returns α [rad].
     """
@@ -214,10 +208,8 @@ def streamwise_force_from_momentum(mass_flow, velocity_change):
 @implements("3.153", "Mass flow rate per unit height through the rotor",
             r"\dot{\tilde m} = \rho\,2R\,U(1-a)",
             kernel=_k.mass_flow_per_height)
-def mass_flow_per_height(radius, wind_speed, a, air_density=AIR_DENSITY, **deprecated):
+def mass_flow_per_height(radius, wind_speed, a, air_density=AIR_DENSITY):
     r"""Mass flow per unit height through the rotor's width 2R, Eq. (3.153).
-
-    .. math:: \dot{\tilde m} = \rho\,2R\,U(1-a)
 
     Parameters
     ----------
@@ -238,24 +230,22 @@ def mass_flow_per_height(radius, wind_speed, a, air_density=AIR_DENSITY, **depre
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = _common.air_density(deprecated, "mass_flow_per_height", air_density)
+    rho = _common.air_density(air_density)
     return _ret(_k.mass_flow_per_height(r, u, a, rho))
 
 
 @implements("3.154", "Streamwise force per unit height from momentum theory",
             r"\tilde F_D = 4R\rho\,a(1-a)U^2",
             kernel=_k.momentum_streamwise_force)
-def momentum_streamwise_force(radius, wind_speed, a, air_density=AIR_DENSITY, **deprecated):
+def momentum_streamwise_force(radius, wind_speed, a, air_density=AIR_DENSITY):
     r"""Momentum-theory force per unit height on the rotor, Eq. (3.154).
-
-    .. math:: \tilde F_D = 4R\rho\,a(1-a)U^2
 
     Parameters as in :func:`mass_flow_per_height`; returns [N/m].
     """
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = _common.air_density(deprecated, "momentum_streamwise_force", air_density)
+    rho = _common.air_density(air_density)
     return _ret(_k.momentum_streamwise_force(r, u, a, rho))
 
 
@@ -270,16 +260,12 @@ def _prepare(tsr, a, airfoil, n_azimuth):
 
 @implements("3.155", "Streamwise force per unit height from blade element theory, averaged "
             "over a revolution",
-            r"\tilde F_D = \frac{B}{2\pi}\int_0^{2\pi}\frac{1}{2}\rho U_{rel}^2 c\,C_l"
-            r"\cos(\alpha+\varphi)\,d\varphi",
+            r"\tilde F_D = \frac{B}{2\pi}\int_0^{2\pi}\tfrac{1}{2}\rho U_{rel}^2 c\, "
+            r"C_l\cos(\alpha+\varphi)\,\mathrm{d}\varphi",
             kernel=_k.blade_element_streamwise_force)
 def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
-                                   air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH,
-                                   **deprecated):
+                                   air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Blade-element force per unit height in the wind direction, Eq. (3.155).
-
-    .. math:: \tilde F_D = \frac{B}{2\pi}\int_0^{2\pi}\frac12\rho U_{rel}^2 c\,C_l
-              \cos(\alpha + \varphi)\,\mathrm{d}\varphi
 
     Only lift is counted, as in the book (the drag's share, C_d sin(α+φ), is left out).  The
     integral is the periodic trapezoidal rule on ``n_azimuth`` nodes.
@@ -309,20 +295,21 @@ def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
     u = check_positive("wind_speed", wind_speed)
     b = check_positive("blades", blades)
     c = check_positive("chord", chord)
-    rho = _common.air_density(deprecated, "blade_element_streamwise_force", air_density)
+    rho = _common.air_density(air_density)
     lam, a, phi = _prepare(tsr, a, airfoil, n_azimuth)
     return _ret(_k.blade_element_streamwise_force(u, lam, a, b, c, airfoil, rho, phi))
 
 
 @implements("3.156", "Momentum balance of the single stream tube",
-            r"a(1-a) = \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}"
-            r"\left(\frac{U_{rel}}{U}\right)^2 C_l\cos(\alpha+\varphi)\,d\varphi",
+            r"\begin{aligned} "
+            r"a(1-a) = {} & \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi} \\ "
+            r"& \times \int_0^{2\pi} \left(\frac{U_{rel}}{U}\right)^2 "
+            r"C_l\cos(\alpha+\varphi)\, "
+            r"\mathrm{d}\varphi "
+            r"\end{aligned}",
             kernel=_k.blade_element_induction_term)
 def blade_element_induction_term(tsr, a, solidity, airfoil, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Right side of the single stream tube balance (3.156); equals a(1−a) at a solution.
-
-    .. math:: a(1-a) = \frac18\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}
-              \left(\frac{U_{rel}}{U}\right)^2 C_l\cos(\alpha + \varphi)\,\mathrm{d}\varphi
 
     Parameters
     ----------
@@ -346,17 +333,15 @@ def blade_element_induction_term(tsr, a, solidity, airfoil, n_azimuth=DEFAULT_N_
 
 
 @implements("3.157", "Induction factor from y = λ/(1-a) (the book's iteration variable)",
-            r"\frac{1}{1-a} = 1 + \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}"
-            r"\left\{(y+\sin\varphi)^2+\cos^2\varphi\right\}C_l\cos\left\{\varphi+"
-            r"\tan^{-1}\left[\frac{\cos\varphi}{y+\sin\varphi}\right]\right\}d\varphi",
+            r"\begin{aligned} "
+            r"\frac{1}{1-a} = {} & 1 + \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi} \\ "
+            r"& \times \int_0^{2\pi} \left\{(y+\sin\varphi)^2+\cos^2\varphi\right\} \\ "
+            r"& \times C_l\cos\left\{\varphi+\tan^{-1}\left[\frac{\cos\varphi}{y+\sin\varphi} "
+            r"\right]\right\} \mathrm{d}\varphi "
+            r"\end{aligned}",
             kernel=_k.induction_from_y)
 def induction_from_y(y, solidity, airfoil, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Induction factor a for a given y = λ/(1−a), Eq. (3.157).
-
-    .. math:: \frac{1}{1-a} = 1 + \frac18\frac{Bc}{R}\frac{1}{2\pi}\int_0^{2\pi}
-              \left\{(y+\sin\varphi)^2 + \cos^2\varphi\right\} C_l
-              \cos\left\{\varphi + \tan^{-1}\frac{\cos\varphi}{y + \sin\varphi}\right\}
-              \mathrm{d}\varphi
 
     with C_l taken at α = tan⁻¹[cos φ/(y + sin φ)] (the two-argument arctangent).  Together with
     (3.158), λ = y(1 − a), this is the book's scheme: pick y, get a, then λ.
@@ -406,7 +391,7 @@ def tsr_from_y(y, a):
 
 # --------------------------------------------------------------------------- power
 @implements("3.159", "Power as rotor speed times the torque averaged over a revolution",
-            r"P = \Omega\frac{1}{2\pi}\int_0^{2\pi} Q\,d\varphi",
+            r"P = \Omega\frac{1}{2\pi}\int_0^{2\pi} Q\,\mathrm{d}\varphi",
             kernel=_k.mean_power)
 def mean_power(rotor_speed, torque):
     r"""Mean power over a revolution, Eq. (3.159): :math:`P = \Omega\frac{1}{2\pi}\int_0^{2\pi}Q\,\mathrm{d}\varphi`.
@@ -434,11 +419,8 @@ def mean_power(rotor_speed, torque):
 @implements("3.160", "Tangential (chordwise) force per unit length of blade",
             r"\tilde F_T = \frac{1}{2}\rho U_{rel}^2 c\,(C_l\sin\alpha - C_d\cos\alpha)",
             kernel=_k.tangential_force_per_length)
-def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_density=AIR_DENSITY,
-                                **deprecated):
+def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_density=AIR_DENSITY):
     r"""Driving force per unit blade length, Eq. (3.160).
-
-    .. math:: \tilde F_T = \frac12\rho U_{rel}^2 c\,(C_l\sin\alpha - C_d\cos\alpha)
 
     Parameters
     ----------
@@ -463,7 +445,7 @@ def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_densit
     al = as_float_array("alpha", alpha)
     cl = as_float_array("cl", cl)
     cd = as_float_array("cd", cd)
-    rho = _common.air_density(deprecated, "tangential_force_per_length", air_density)
+    rho = _common.air_density(air_density)
     return _ret(_k.tangential_force_per_length(w, c, al, cl, cd, rho))
 
 
@@ -473,8 +455,6 @@ def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_densit
             kernel=_k.torque_from_tangential_force)
 def torque_from_tangential_force(tangential_force, radius, height, blades):
     r"""Torque of B straight blades of height H at radius R, Eq. (3.161) corrected.
-
-    .. math:: Q = B\,R\,H\,\tilde F_T
 
     The print reads Q = BHF̃_T, which is a force, not a torque; the text before it ("the product
     of the radius and the tangential force") and (3.162) have the radius.  See
@@ -504,15 +484,14 @@ def torque_from_tangential_force(tangential_force, radius, height, blades):
 
 
 @implements("3.162", "Rotor power averaged over one revolution",
-            r"P = \Omega R H\frac{Bc}{2\pi}\int_0^{2\pi}\frac{1}{2}\rho U_{rel}^2"
-            r"(C_l\sin\alpha - C_d\cos\alpha)\,d\varphi",
+            r"\begin{aligned} "
+            r"P = \Omega R H\frac{Bc}{2\pi}\int_0^{2\pi} & \tfrac{1}{2}\rho U_{rel}^2 \\ "
+            r"& \times (C_l\sin\alpha - C_d\cos\alpha)\,\mathrm{d}\varphi "
+            r"\end{aligned}",
             kernel=_k.straight_blade_power)
 def straight_blade_power(rotor_speed, radius, height, blades, chord, wind_speed, a, airfoil,
-                         air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH, **deprecated):
+                         air_density=AIR_DENSITY, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Power of a straight-blade rotor with a uniform induction factor, Eq. (3.162).
-
-    .. math:: P = \Omega R H\frac{Bc}{2\pi}\int_0^{2\pi}\frac12\rho U_{rel}^2
-              (C_l\sin\alpha - C_d\cos\alpha)\,\mathrm{d}\varphi
 
     Parameters
     ----------
@@ -543,7 +522,7 @@ def straight_blade_power(rotor_speed, radius, height, blades, chord, wind_speed,
     b = check_positive("blades", blades)
     c = check_positive("chord", chord)
     u = check_positive("wind_speed", wind_speed)
-    rho = _common.air_density(deprecated, "straight_blade_power", air_density)
+    rho = _common.air_density(air_density)
     _, a, phi = _prepare(omega * r / u, a, airfoil, n_azimuth)
     return _ret(_k.straight_blade_power(omega, r, h, b, c, u, a[..., 0], airfoil, rho, phi))
 
@@ -551,11 +530,8 @@ def straight_blade_power(rotor_speed, radius, height, blades, chord, wind_speed,
 @implements("3.163", "Power coefficient on the projected area 2RH",
             r"C_P = \frac{P}{\frac{1}{2}\rho\,2RH\,U^3}",
             kernel=_k.power_coefficient_from_power)
-def power_coefficient_from_power(power, radius, height, wind_speed, air_density=AIR_DENSITY,
-                                 **deprecated):
+def power_coefficient_from_power(power, radius, height, wind_speed, air_density=AIR_DENSITY):
     r"""Power coefficient on the projected (frontal) area 2RH, Eq. (3.163).
-
-    .. math:: C_P = \frac{P}{\frac12\rho\,2RH\,U^3}
 
     Parameters
     ----------
@@ -576,20 +552,20 @@ def power_coefficient_from_power(power, radius, height, wind_speed, air_density=
     r = check_positive("radius", radius)
     h = check_positive("height", height)
     u = check_positive("wind_speed", wind_speed)
-    rho = _common.air_density(deprecated, "power_coefficient_from_power", air_density)
+    rho = _common.air_density(air_density)
     return _ret(_k.power_coefficient_from_power(p, r, h, u, rho))
 
 
 @implements("3.164", "Power coefficient of the single stream tube",
-            r"C_P = \frac{\lambda}{4\pi}\frac{Bc}{R}\int_0^{2\pi}\left(\frac{U_{rel}}{U}\right)^2"
-            r"C_l\sin\alpha\left(1 - \frac{C_d}{C_l\tan\alpha}\right)d\varphi",
+            r"\begin{aligned} "
+            r"C_P = \frac{\lambda}{4\pi}\frac{Bc}{R}\int_0^{2\pi} & "
+            r"\left(\frac{U_{rel}}{U}\right)^2 "
+            r"C_l\sin\alpha \\ "
+            r"& \times \left(1 - \frac{C_d}{C_l\tan\alpha}\right)\mathrm{d}\varphi "
+            r"\end{aligned}",
             kernel=_k.single_streamtube_power_coefficient)
 def single_streamtube_power_coefficient(tsr, a, solidity, airfoil, n_azimuth=DEFAULT_N_AZIMUTH):
     r"""Power coefficient for a uniform induction factor, Eq. (3.164).
-
-    .. math:: C_P = \frac{\lambda}{4\pi}\frac{Bc}{R}\int_0^{2\pi}
-              \left(\frac{U_{rel}}{U}\right)^2 C_l\sin\alpha
-              \left(1 - \frac{C_d}{C_l\tan\alpha}\right)\mathrm{d}\varphi
 
     evaluated in the equivalent form (U_rel/U)²(C_l sin α − C_d cos α), which has no 0/0 where
     C_l or α vanish.
@@ -686,7 +662,4 @@ def single_streamtube(tsr, solidity, airfoil, *, n_azimuth=DEFAULT_N_AZIMUTH, er
     return _common.report_unconverged(result, errors, "exists")
 
 
-__deprecated__ = ["rotor_torque", "rotor_power"]
 # Deprecated names (one release): they collided with the HAWT rotor's torque and power.
-rotor_torque = deprecated_alias(torque_from_tangential_force, "rotor_torque")
-rotor_power = deprecated_alias(straight_blade_power, "rotor_power")
