@@ -262,13 +262,15 @@ def main(argv=None) -> int:
     import signal
     signal.signal(signal.SIGTERM, _stop)       # kill -TERM: the test runs stop with it
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("-k", default="", help="only mutants whose name contains this")
+    ap.add_argument("-k", action="append", default=[],
+                    help="only mutants whose name contains this (repeat for several)")
     ap.add_argument("-j", type=int, default=1, help="mutants run at once")
     ap.add_argument("--list", action="store_true")
     ap.add_argument("--timeout", type=float, default=600.0)
     ap.add_argument("--goal", type=float, default=0.90)
     args = ap.parse_args(argv)
-    mutants = [m for m in HAND + tolerance_mutants() if args.k in m.name]
+    mutants = [m for m in HAND + tolerance_mutants()
+               if not args.k or any(k in m.name for k in args.k)]
     if args.list:
         for m in mutants:
             print(f"{m.name:45s} {m.path}: {m.old!r} -> {m.new!r}")
