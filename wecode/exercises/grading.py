@@ -399,6 +399,7 @@ def _remote(channel: _Channel, var: str):
             raise _student_error(kind, text)
         return reply["result"]
     call.__name__ = var
+    call.__module__ = "__main__"     # the student's (check_implementation refuses wecode's own)
     return call
 
 
