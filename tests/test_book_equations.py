@@ -169,7 +169,7 @@ def test_the_built_page_shows_the_registry_text(source):
         if tex != f"{e.latex} \\tag{{{number}}}":
             problems.append((number, tex))
         line = re.search(r'<p class="wecode-eq-source">(.*?)</p>', after, re.S)
-        if not line or f'../api/' not in line.group(1) or f'#{_public(e)}"' not in line.group(1):
+        if not line or '../api/' not in line.group(1) or f'#{_public(e)}"' not in line.group(1):
             problems.append((number, "no link to the API entry"))
         elif e.number in _tests() and "test_sources.html#test-" not in line.group(1):
             problems.append((number, "no link to its tests"))

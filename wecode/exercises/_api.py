@@ -4,8 +4,8 @@ from __future__ import annotations
 import dataclasses
 import functools
 
-from ._core import (Exercise, Result, _blank, as_plain, compare, seed_rng,
-                    template)
+from ._core import (Exercise, Result, _blank, as_plain, compare, printed_errata_policy,
+                    seed_rng, template)
 from .chapter3 import EXERCISES as _CHAPTER3
 from .chapter4 import EXERCISES as _CHAPTER4
 from .design import DESIGNS as _DESIGN_PROBLEMS
@@ -106,7 +106,8 @@ def _given_params(ex: Exercise, given) -> dict:
     return {k: tuple(v) if isinstance(v, list) else v for k, v in given.items()}
 
 
-def check(label: str, answer, seed: int | None = None, parts=None, params=None) -> Result:
+def check(label: str, answer, seed: int | None = None, parts=None, params=None,
+          printed_errata: str | None = None) -> Result:
     """Check an answer: ``Result.ok`` and a ``message`` with a hint per wrong part.
 
     ``answer`` is a dict of the parts (``template_for(label)`` shows them), a list in the
@@ -114,14 +115,17 @@ def check(label: str, answer, seed: int | None = None, parts=None, params=None) 
     problem set's seed (None: the book's numbers); ``parts`` (names) checks only those parts,
     for a notebook that asks for some of them.  ``params`` (instead of ``seed``) gives the
     exercise's numbers themselves, as a problem set written with a lecturer's secret shows
-    them.
+    them.  ``printed_errata`` ("accept" or "refuse"; None: the course's setting,
+    :func:`set_printed_errata`) is the lecturer's switch for an answer that follows a printed
+    misprint, such as (4.59) with (1 - e)^3.
     """
     ex = _only(exercise(label), parts)
+    policy = printed_errata_policy(printed_errata)
     if params is not None and seed is not None:
         raise ValueError(f"give seed or params, not both (got seed={seed!r})")
     p = _seeded(label, seed) if params is None else _given_params(exercise(label), params)
     right = {} if ex.design is not None or _blank(answer) else _solve(label, _key(p))
-    return compare(ex, answer, p, right)
+    return compare(ex, answer, p, right, policy)
 
 
 def rubric(label: str) -> str:

@@ -4,7 +4,6 @@ Every check raises ``ValueError`` naming the parameter and its allowed range.
 """
 from __future__ import annotations
 
-import numpy as np
 
 from .._validation import check_range, check_whole_numbers
 

@@ -22,7 +22,7 @@ from .._lazy import lazy_module
 from .._registry import implements
 from ..constants import AIR_DENSITY, BETZ_LIMIT
 from .._validation import (as_float_array, check_count, check_whole_numbers, check_nonnegative, check_positive,
-                           check_positive_because, check_range, check_samples,
+                           check_positive_because, check_samples,
                            scalar_or_array)
 
 integrate = lazy_module("scipy.integrate")   # loaded on first use (light import)
