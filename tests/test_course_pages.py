@@ -147,7 +147,7 @@ def test_student_copy_drops_exactly_the_solution_cells_and_the_checks_outputs():
                 assert old == new, path.name
         assert student["metadata"]["wecode_edition"] == "student"
         assert nb.get("metadata", {}).get("wecode_edition") is None     # the source untouched
-    assert cleared >= 30          # the stored "right" of the classroom exercises, build track
+    assert cleared >= 55          # the stored "right" of the 34 book and 16 extra exercises, 5 builds
 
 
 def test_instructor_copy_is_labelled_and_keeps_the_solutions():

@@ -19,6 +19,8 @@ import sys
 
 import pytest
 
+from helpers import load_script
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 BUILD = sorted((ROOT / "notebooks" / "build").glob("*.ipynb"))
@@ -86,12 +88,47 @@ def test_solutions_come_after_every_kept_code_cell():
             "follows a solution cell")
 
 
-_HEADING = re.compile(r"^#{2,3} (?:Extra exercise (\d[\d.]*-[A-Z])|Exercise (ex-[\d-]+))", re.M)
+def _statements(cells):
+    """(index, label) of the exercise statement cells (metadata ``wecode_exercise``)."""
+    return [(i, c["metadata"]["wecode_exercise"]) for i, c in enumerate(cells)
+            if c["cell_type"] == "markdown" and "wecode_exercise" in c.get("metadata", {})]
 
 
-def _label_of_heading(match):
-    extra, book = match.groups()
-    return book or "extra-" + extra.replace(".", "-").lower()
+def test_every_book_exercise_has_its_cells_in_the_notebook_of_its_section():
+    from wecode import exercises
+
+    found = {}
+    for path in CLASSROOM:
+        cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+        for i, label in _statements(cells):
+            assert label not in found, (label, path.name, found.get(label))
+            found[label] = path.name
+            section = exercises.exercise(label).section
+            prefix = re.match(r"[\d_]+", path.stem).group(0).strip("_").replace("_", ".")
+            assert (section + ".").startswith(prefix + "."), (label, path.name)
+    assert set(exercises.labels()) <= set(found), set(exercises.labels()) - set(found)
+    assert set(exercises.labels(extras=True)) == set(found)
+
+
+def test_notebook_statements_are_the_exercises_statements():
+    """Each statement cell shows the statement of wecode.exercises with the book's numbers
+    (``exercises.statement``), under a heading with the page's number and the check's label,
+    as notebooks/sync_exercises.py writes it (run it after changing a statement)."""
+    from wecode import exercises
+
+    sync = load_script("notebooks/sync_exercises.py")
+    for path in CLASSROOM:
+        cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+        for i, label in _statements(cells):
+            source = "".join(cells[i]["source"])
+            number = label.split("-", 1)[1].replace("-", ".")[::-1].replace(".", "-", 1)[::-1]
+            heading = source.splitlines()[0]
+            assert re.fullmatch(r"#{2,3} (Extra e|E)xercise " + re.escape(number.upper())
+                                + r"\b.*", heading), (path.name, heading)
+            assert "\n\n" + exercises.statement(label) + "\n\n" in source, (path.name, label)
+            assert f'exercises.check("{label}"' in source
+            assert source == sync.markdown(label, heading.split()[0]), (
+                f"{path.name}: {label} is out of date: python notebooks/sync_exercises.py")
 
 
 def test_every_exercise_has_an_answer_cell_and_a_self_check():
@@ -100,11 +137,9 @@ def test_every_exercise_has_an_answer_cell_and_a_self_check():
     known = set(exercises.labels(extras=True))
     for path in CLASSROOM:
         cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
-        headings = [(i, m) for i, c in enumerate(cells) if c["cell_type"] == "markdown"
-                    for m in [_HEADING.search("".join(c["source"]))] if m]
+        headings = _statements(cells)
         assert len(headings) >= 3, path.name
-        for i, m in headings:
-            label = _label_of_heading(m)
+        for i, label in headings:
             assert label in known, (path.name, label)
             answer = cells[i + 1]
             assert "answer" in _tags(answer) and f"to {label}:" in "".join(answer["source"]), (
@@ -117,6 +152,23 @@ def test_every_exercise_has_an_answer_cell_and_a_self_check():
                 out = "".join("".join(o.get("data", {}).get("text/plain", ""))
                               for o in c.get("outputs", []))
                 assert ": right" in out, (path.name, "".join(c["source"]), out)
+
+
+_REVEALS = re.compile(r"\b(check|check_implementation|answer|reference)\(")
+
+
+def test_student_copies_carry_no_stored_check(student_dir):
+    """No cell of a student copy that checks or computes an answer keeps an output: the
+    classroom notebook ran it on the worked solution ("right, all 4 parts")."""
+    seen = 0
+    for path in sorted(student_dir.glob("*.ipynb")) + sorted((student_dir / "build").glob(
+            "*.ipynb")):
+        for c in json.loads(path.read_text(encoding="utf-8"))["cells"]:
+            source = "".join(c["source"])
+            if c["cell_type"] == "code" and ("check" in _tags(c) or _REVEALS.search(source)):
+                seen += 1
+                assert not c["outputs"] and c["execution_count"] is None, (path.name, source)
+    assert seen >= 55       # 34 book exercises, 16 extras, 5 implementations
 
 
 def _answer_cells(cells):
@@ -168,8 +220,21 @@ def _with_reference_answers(path, target):
     return target
 
 
-async def _execute_all(paths, workers):
-    """Execute the notebooks, ``workers`` kernels at a time; (name, error or None) for each."""
+def _right(out: str) -> bool:
+    return ": right" in out
+
+
+def _not_answered(out: str) -> bool:
+    """What a check says before any work: no answer yet, or a stub not written yet."""
+    return ("no answer yet" in out or "not written yet" in out) and "right" not in out
+
+
+async def _execute_all(paths, workers, judges=None):
+    """Execute the notebooks, ``workers`` kernels at a time; (name, error or None) for each.
+
+    ``judges`` (one per path; default: :func:`_right`) says whether a check's output is the
+    one expected."""
+    judges = judges or [_right] * len(paths)
     import asyncio
 
     import nbformat
@@ -178,7 +243,7 @@ async def _execute_all(paths, workers):
 
     slots = asyncio.Semaphore(workers)
 
-    async def one(path):
+    async def one(path, judge):
         nb = nbformat.read(path, as_version=4)
         client = NotebookClient(nb, timeout=600, startup_timeout=300, kernel_name="python3",
                                 resources={"metadata": {"path": str(path.parent)}})
@@ -187,12 +252,14 @@ async def _execute_all(paths, workers):
                 await client.async_execute()
             except CellExecutionError as e:
                 return path.name, str(e)[-3000:]
-        wrong = [out for c in nb.cells if "check" in c.metadata.get("tags", [])
-                 for out in ["".join(o.get("data", {}).get("text/plain", ""))
-                             for o in c.get("outputs", [])] if ": right" not in out]
-        return path.name, ("checks not right:\n" + "\n".join(wrong)) if wrong else None
+        said = [("".join("".join(o.get("data", {}).get("text/plain", ""))
+                         for o in c.get("outputs", [])), c.source) for c in nb.cells
+                if "check" in c.metadata.get("tags", [])]
+        wrong = [f"{src}\n  -> {out!r}" for out, src in said if not judge(out)]
+        return path.name, (f"checks not as expected ({judge.__name__}):\n"
+                           + "\n".join(wrong)) if wrong or not (said or judge is _right) else None
 
-    return await asyncio.gather(*(one(p) for p in paths))
+    return await asyncio.gather(*(one(p, j) for p, j in zip(paths, judges)))
 
 
 def _matplotlib_cannot_run_in_this_ipython():
@@ -223,6 +290,12 @@ def test_student_copies_run_and_pass_their_checks_with_the_reference_answers(stu
     filled = student_dir / "with-answers"
     filled.mkdir(exist_ok=True)
     paths = [_with_reference_answers(p, filled / p.name) for p in copies]
-    results = asyncio.run(_execute_all(paths, workers=os.cpu_count() or 2))
+    # and as a student opens them, before any work (the build track's, and one classroom
+    # notebook's): every check says "no answer yet" / "not written yet", never "right"
+    shipped = sorted((student_dir / "build").glob("*.ipynb")) + [
+        student_dir / "3_12_drag_and_blade_number.ipynb"]
+    judges = [_right] * len(paths) + [_not_answered] * len(shipped)
+    results = asyncio.run(_execute_all(paths + shipped, workers=os.cpu_count() or 2,
+                                       judges=judges))
     failed = [f"{name}:\n{err}" for name, err in results if err is not None]
     assert not failed, "\n\n".join(failed)

@@ -221,11 +221,11 @@ YES_NO = dict(y="yes", true="yes", n="no", false="no")
 EXERCISES = [
     Exercise(
         "ex-3-10-1", "3.10", "design", "A lower design tip speed ratio",
-        r"**Change a design parameter.** Design the same rotor (three blades, $R = 5$ m, S809, 20 "
-        r"elements, hub 0.5 m) for $\lambda = {tsr}$ instead of 7. Compute its power coefficient "
-        r"at its design point, with and without tip loss, and compare with the $\lambda = 7$ "
-        r"design. Is the lower design tip speed ratio worse (by more than 0.005 in $C_P$), as the "
-        r"ideal rotor with wake rotation would suggest?",
+        r"**Change a design parameter.** Design the rotor of Section 3.10 (three blades, $R = 5$ "
+        r"m, S809, 20 elements, hub 0.5 m) for $\lambda = {tsr}$ instead of 7. Compute its power "
+        r"coefficient at its design point, with and without tip loss, and compare with the "
+        r"$\lambda = 7$ design. Is the lower design tip speed ratio worse (by more than 0.005 in "
+        r"$C_P$), as the ideal rotor with wake rotation would suggest?",
         (Part("cp", "C_P at the design point, with tip loss [-]", atol=0.002, rtol=0),
          Part("cp_no_tip_loss", "C_P at the design point, without tip loss [-]", atol=0.002,
               rtol=0),
@@ -258,10 +258,10 @@ EXERCISES = [
                "solidity enters, so C_P is the same; F depends on B."),
     Exercise(
         "ex-3-10-3", "3.10", "design", "Where to fit the linear blade",
-        r"**Change a design parameter.** Step 7 fitted the straight blade over $r = 2.5$ to 4.5 "
-        r"m. Fit it over $r = {r_start}$ to 4.5 m instead. Find the maximum power coefficient of "
-        r"the new blade over $2 \le \lambda \le 14$ (241 points), the tip speed ratio where it "
-        r"occurs, and the chord slope $a_1$ of the fit. Why does it change?",
+        r"**Change a design parameter.** Step 7 of Section 3.10 fitted the straight blade over $r "
+        r"= 2.5$ to 4.5 m. Fit it over $r = {r_start}$ to 4.5 m instead. Find the maximum power "
+        r"coefficient of the new blade over $2 \le \lambda \le 14$ (241 points), the tip speed "
+        r"ratio where it occurs, and the chord slope $a_1$ of the fit. Why does it change?",
         (Part("cp_max", "largest C_P over 2 <= lambda <= 14 [-]", atol=0.002, rtol=0),
          Part("tsr_at_max", "lambda of the largest C_P [-]", atol=0.11, rtol=0),
          Part("chord_slope", "chord slope a1 of (3.115) [-]", atol=0.002, rtol=0)),
@@ -287,7 +287,7 @@ EXERCISES = [
         rubric="F = 1 needs slightly more lift for the same momentum balance: alpha up, a down."),
     Exercise(
         "ex-3-11-2", "3.11", "analyse", "More section pitch",
-        r"**Predict, then check.** Pitch the same element further towards feather (leading edge "
+        r"**Predict, then check.** Pitch the WF-1 element further towards feather (leading edge "
         r"into the wind): set the section pitch to $\theta_p = {pitch_deg}°$ (tip loss included). "
         r"Before computing: does the angle of attack fall by {pitch_deg}°, by more, or by less? "
         r"Then compute $\alpha$, $\varphi$ and $a$.",
@@ -305,11 +305,11 @@ EXERCISES = [
                "back part of the pitch."),
     Exercise(
         "ex-3-11-3", "3.11", "analyse", "Where the simplified method drifts",
-        r"**Explain a trend.** For the ten-element WF-1 rotor above, compute the largest "
-        r"difference in $\alpha$ between the simplified method and Method 1 (on the elements that "
-        r"Method 1 solves) at $\lambda = {tsr:and}$, together with the largest angle of attack of "
-        r"Method 1. Why does the difference grow as $\lambda$ falls, and at which $\lambda$ does "
-        r"the comparison stop meaning anything for the real rotor?",
+        r"**Explain a trend.** For the ten-element WF-1 rotor of Section 3.11, compute the "
+        r"largest difference in $\alpha$ between the simplified method and Method 1 (on the "
+        r"elements that Method 1 solves) at $\lambda$ = {tsr:and}, together with the largest "
+        r"angle of attack of Method 1. Why does the difference grow as $\lambda$ falls, and at "
+        r"which $\lambda$ does the comparison stop meaning anything for the real rotor?",
         (Part("largest_difference_deg", "three differences [deg]", V, atol=0.01, rtol=0),
          Part("largest_alpha_deg", "three largest angles of attack [deg]", V, atol=0.05,
               rtol=0)),
@@ -394,7 +394,7 @@ EXERCISES = [
     Exercise(
         "ex-3-14-1", "3.14", "apply", "The swing of the angle of attack",
         r"**Compute.** For $a = {a}$, find the largest angle of attack over a revolution at "
-        r"$\lambda = {tsr:and}$, in degrees, from the exact relation (3.149), and compare it with "
+        r"$\lambda$ = {tsr:and}, in degrees, from the exact relation (3.149), and compare it with "
         r"the high-$\lambda$ estimate $(1-a)/\lambda$ of (3.150). Which airfoils would stall?",
         (Part("alpha_exact_deg", "largest alpha by (3.149), both lambda [deg]", V, atol=0.05,
               rtol=0),

@@ -280,12 +280,12 @@ EXERCISES = [
         rubric="M = w L^2/2 = W L/2: L^2 with w fixed, L with W fixed."),
     Exercise(
         "ex-4-3-1-3", "4.3.1", "design", "A different gearbox",
-        r"**Change a design parameter.** The gearbox of the drive train above (rotor {rotor_rpm} "
-        r"rpm, $J_1 = 4\times10^6$ kg m², $K_1 = 2\times10^8$ N m/rad, generator $J_2 = 60$ kg m² "
-        r"on $K_2 = 1.5\times10^5$ N m/rad) is replaced by one for a generator that runs at "
-        r"{generator_rpm} rpm instead of {generator_rpm_old} rpm. What is the new ratio $n$, what "
-        r"is the generator inertia referred to the rotor shaft, and what is the new torsional "
-        r"natural frequency (rad/s): does it rise or fall? Explain why.",
+        r"**Change a design parameter.** The gearbox of the drive train of Section 4.3.1 (rotor "
+        r"{rotor_rpm} rpm, $J_1 = 4\times10^6$ kg m², $K_1 = 2\times10^8$ N m/rad, generator $J_2 "
+        r"= 60$ kg m² on $K_2 = 1.5\times10^5$ N m/rad) is replaced by one for a generator that "
+        r"runs at {generator_rpm} rpm instead of {generator_rpm_old} rpm. What is the new ratio "
+        r"$n$, what is the generator inertia referred to the rotor shaft, and what is the new "
+        r"torsional natural frequency (rad/s): does it rise or fall? Explain why.",
         (Part("ratio", "gear ratio n [-]", rtol=0.002),
          Part("referred_inertia", "n^2 J2 [kg m^2]", rtol=0.005),
          Part("frequency", "torsional natural frequency [rad/s]", rtol=0.005),
@@ -299,7 +299,7 @@ EXERCISES = [
                "over the softer referred shaft."),
     Exercise(
         "ex-4-3-1-4", "4.3.1", "apply", "The fastest yaw rate",
-        r"**Compute a limit.** The gyroscopic moment on the rotor of this page ($J = "
+        r"**Compute a limit.** The gyroscopic moment on the rotor of Section 4.3.1 ($J = "
         r"{inertia:tex}$ kg m², {rpm} rpm) must not exceed {moment/1000} kN m. What is the "
         r"fastest allowed yaw rate, in degrees per second?",
         (Part("yaw_rate_deg", "yaw rate [deg/s]", rtol=0.005),),
@@ -372,9 +372,9 @@ EXERCISES = [
                               length=float(rng.integers(15, 41)))),
     Exercise(
         "ex-4-3-2-2-2", "4.3.2.2", "analyse", "A taller tower",
-        r"**Predict, then check.** The 30 m tower of this page is made {height} m tall with the "
-        r"same tube (same $EI = 2\times10^{10}$ N m² and $\tilde\rho = 1500$ kg/m). Predict the "
-        r"factor by which each natural frequency changes, then check with `wecode`.",
+        r"**Predict, then check.** The 30 m tower of Section 4.3.2.2 is made {height} m tall with "
+        r"the same tube (same $EI = 2\times10^{10}$ N m² and $\tilde\rho = 1500$ kg/m). Predict "
+        r"the factor by which each natural frequency changes, then check with `wecode`.",
         (Part("factor", "new / old frequency [-]", rtol=0.002),),
         dict(height=40.0), _solve_4_3_2_2_2,
         vary=lambda rng: dict(height=float(rng.choice([35.0, 40.0, 45.0, 50.0, 60.0]))),
@@ -384,9 +384,9 @@ EXERCISES = [
         rubric="(4.31): omega_i proportional to 1/L^2 for the same section."),
     Exercise(
         "ex-4-3-2-2-3", "4.3.2.2", "design", "How tall for 1 Hz",
-        r"**Change a design parameter.** Keeping the tube of this page ($EI = 2\times10^{10}$ N "
-        r"m², 1500 kg/m), how tall may the tower be for its first natural frequency to stay at or "
-        r"above {f_min} Hz?",
+        r"**Change a design parameter.** Keeping the tube of Section 4.3.2.2 ($EI = "
+        r"2\times10^{10}$ N m², 1500 kg/m), how tall may the tower be for its first natural "
+        r"frequency to stay at or above {f_min} Hz?",
         (Part("height", "largest height [m]", rtol=0.003),),
         dict(f_min=1.0), _solve_4_3_2_2_3,
         vary=lambda rng: dict(f_min=_r(rng, 0.8, 1.6, 1)),

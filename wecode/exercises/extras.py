@@ -20,7 +20,7 @@ RPM = 2 * np.pi / 60
 
 
 def _x(label, section, level, title, parts, solve, **kw):
-    return Exercise(label, section, level, title, kw.pop("statement", title), parts, {}, solve,
+    return Exercise(label, section, level, title, STATEMENTS[label].strip(), parts, {}, solve,
                     **kw)
 
 
@@ -223,6 +223,104 @@ def _printed_4_4_2_b(p, right):
 
 
 TWENTY = {"20 m/s": "20", "7": "7", "7 m/s": "7", "twenty": "20", "seven": "7"}
+
+#: The statements (Markdown), shown by the notebooks (notebooks/sync_exercises.py writes them).
+STATEMENTS = {
+    "extra-3-10-a": r"""
+Pitching the blades changes the curve. Using the **linear blade**, find the blade pitch
+(between −4° and +4°, in steps of 0.5°) that gives the largest maximum $C_P$, and that
+maximum. *Hint:* `built.cp(tsr, p)` for each pitch `p`.""",
+    "extra-3-12-a": r"""
+At λ = 8 and without drag, how much does each added blade gain, from one to two and from two
+to three blades? Why does the gain shrink?""",
+    "extra-3-13-a": r"""
+The Viterna–Corrigan extension needs an aspect ratio, which sets the drag of the blade at
+90° ($C_{d,\max} = 1.11 + 0.018\,AR$). FAST used AR = 11. Build a rotor whose S809 elements
+use the measured OSU table extended with **AR = 5** instead (hint:
+`wecode.hawt.nrel_phase_vi_polar("osu")`, `wecode.hawt.extend_polar_viterna`, `wecode.Airfoil`, and
+`wecode.hawt.nrel_phase_vi(polars=<an airfoil>)`), and compare its torque at 7 m/s and 20 m/s with
+the AR = 11 version. Which wind speed is affected, and why?""",
+    "extra-3-14-a": r"""
+A straight-blade rotor has two blades of chord 0.2 m on a radius of 2 m, with the linear
+airfoil above (C_l,α = 2π, C_d,0 = 0.012, no stall).
+
+1. Use the closed forms to find its best tip speed ratio and its maximum power coefficient.
+2. Solve the single stream tube model at that tip speed ratio. How far is the closed-form C_P
+   from it?
+
+Work it out before you run the next cells.""",
+    "extra-4-3-1-a": r"""
+The blade of Section 1 tapers, so its section properties fall towards the tip. Suppose
+$I(x) = 3\times10^{-3}\,(1 - 0.8\,x/L)^3$ m⁴ and $c(x) = 0.4\,(1 - 0.8\,x/L)$ m. **Predict**
+whether the largest stress is still at the root, then compute the stress along the blade and
+find where it is largest.""",
+    "extra-4-3-1-b": r"""
+The rotor of Section 2 runs at 18 rpm. A mechanical brake must stop it within 10 s. What
+constant braking torque is needed, and how much energy does the brake absorb?""",
+    "extra-4-3-1-c": r"""
+With a ratio of 1:80 instead of 1:100, at what speed does the generator of Section 3 run, and
+by what factor does its inertia referred to the rotor shaft change? **Predict** the factor first
+from Eq. (4.11).""",
+    "extra-4-3-2-1-a": r"""
+Designers usually keep the natural frequency at least 10 % away from the forcing frequencies over
+the whole operating range. For this rotor (10–18 rpm, three blades) a soft-stiff tower therefore
+needs $1.1 \times 18\ \text{rpm} \le f_n \le 3 \times 10\ \text{rpm} / 1.1$.
+
+**(a)** Is this window open at all? **(b)** Keeping the diameter of 3.5 m and the height, which
+wall thickness puts $f_n$ in the middle of the window (geometric mean of its ends)? **(c)** What
+is then the largest 3P amplification in the operating range with $\xi = 0.02$?
+
+Work it out before you run the next cells.""",
+    "extra-4-3-2-1-b": r"""
+The model above ignores the tower's own mass. A common first estimate adds about a quarter of
+it to the top mass. The original tube (3.5 m diameter, 20 mm wall, 80 m) is steel of density
+7850 kg/m³. **Predict** whether the natural frequency rises or falls and by roughly how much,
+then compute it.""",
+    "extra-4-3-2-1-c": r"""
+With the rotor parked, the aerodynamic damping is gone and the damping ratio may be as low as
+$\xi = 0.005$. A gust excites the original tower at its natural frequency. **Predict** the
+amplification $xk/F_0$ at resonance, and how many cycles it takes for a free vibration to decay
+to a tenth of its amplitude; then check with `wecode`.""",
+    "extra-4-3-2-2-a": r"""
+A three-bladed rotor with the example blades is to run at a fixed speed of **27 rpm**.
+
+1. At what rotor speed (rpm) does the first flapwise mode cross 3P, and at what speed 2P?
+   Is 27 rpm at least 10 % away from each crossing?
+2. The designer stiffens the blade (EI at root and tip multiplied by the same factor, the mass
+   unchanged). By what factor must EI grow to put the 2P crossing 25 % above the operating
+   speed, at 33.75 rpm?
+3. Check the answer to 2 with a scaling argument: multiplying EI by k and every frequency —
+   natural frequencies and the rotor speed alike — by √k leaves the rotating beam equation
+   $(EI\,y'')'' - (F y')' = \tilde\rho\,\omega^2 y$ (with $F \propto \Omega^2$) unchanged.""",
+    "extra-4-3-2-2-b": r"""
+The error of the Myklestad method for a beam at rest falls with the square of the station
+spacing (Section 2). With 10 stations the first frequency of the uniform beam is off by the
+amount printed there. **Predict** the error with 40 stations, then check. How many stations are
+needed to get mode 3 within 0.1 %?""",
+    "extra-4-3-2-2-c": r"""
+A tip brake adds mass near the tip. Increase the tip mass per length of the example blade from
+30 to 45 kg/m, keeping everything else. **Predict** whether the first flap frequency at rest
+rises or falls, then check, and say what happens to the 3P crossing speed.""",
+    "extra-4-4-1-a": r"""
+The rotor of Section 1 (35 m, 12 m/s, λ = 7, three blades) is scaled up to 70 m at the same wind
+speed and tip speed ratio. **Predict** the factors by which the thrust, the root flapwise moment
+and the rotor speed change, then check with `wecode.loads.ideal_rotor_loads`.""",
+    "extra-4-4-2-a": r"""
+A two-bladed rotor has blades of 20 m and 1500 kg. Their first flap frequency is 4.0 rad/s at
+rest and 5.1 rad/s at 3.0 rad/s.
+
+1. What are $Z$ and the hinge offset $e$?
+2. What does the model predict for the rotating flap frequency at 4.0 rad/s?
+3. Is the blade's flap frequency above 1P at that speed, and by how much?
+
+*Work it out before you run the next cells.*""",
+    "extra-4-4-2-b": r"""
+For the 35 m blade of Section 2 at 2.4 rad/s, what steady yaw rate makes the amplitude of the
+gyroscopic flap moment (4.76) equal to 10 % of the steady root flapwise moment of Section 1?
+
+The answer depends on $I_b$: use the $(1-e)^2$ of (4.59) (with the textbook's printed
+$(1-e)^3$ the yaw rate comes out larger by $1/(1-e)$).""",
+}
 
 EXTRAS = [
     _x("extra-3-10-a", "3.10", "design", "The best blade pitch of the linear blade",
