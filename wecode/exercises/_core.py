@@ -87,13 +87,15 @@ class Exercise:
         it.  A placeholder ``{name}`` takes the parameter ``name`` (``%g``; a tuple as "7, 6,
         5"), ``{name/1000}`` divides it first, ``{name:tex}`` writes a large or small number
         as ``1.5\\times10^{7}`` (inside ``$...$``), ``{name:and}`` a tuple as "7, 6 and 5".
-        Other braces (LaTeX's) are left alone.
+        Other braces are left alone: TeX groups (``\\omega_{NR}``, ``\\frac{a}{b}``) and names
+        that are not parameters.
         """
         params = self.book if params is None else params
         return _PLACEHOLDER.sub(lambda m: _fill(m, params), self.statement)
 
 
-_PLACEHOLDER = re.compile(r"\{([A-Za-z_]\w*)(?:/([0-9.e+-]+))?(?::(tex|and))?\}")
+#: ``{name}``, ``{name/scale}``, ``{name:style}``; not a TeX group (``_{NR}``, ``\frac{a}{b}``).
+_PLACEHOLDER = re.compile(r"(?<![\w\\_^}])\{([A-Za-z_]\w*)(?:/([0-9.e+-]+))?(?::(tex|and))?\}")
 
 
 def _fill(m: re.Match, params: dict) -> str:

@@ -224,8 +224,8 @@ EXERCISES = [
         r"**Change a design parameter.** Design the rotor of Section 3.10 (three blades, $R = 5$ "
         r"m, S809, 20 elements, hub 0.5 m) for $\lambda = {tsr}$ instead of 7. Compute its power "
         r"coefficient at its design point, with and without tip loss, and compare with the "
-        r"$\lambda = 7$ design. Is the lower design tip speed ratio worse (by more than 0.005 in "
-        r"$C_P$), as the ideal rotor with wake rotation would suggest?",
+        r"$\lambda = 7$ design. Is the new design worse, by more than 0.005 in $C_P$? (The ideal "
+        r"rotor with wake rotation would suggest that a lower $\lambda$ is.)",
         (Part("cp", "C_P at the design point, with tip loss [-]", atol=0.002, rtol=0),
          Part("cp_no_tip_loss", "C_P at the design point, without tip loss [-]", atol=0.002,
               rtol=0),
@@ -274,7 +274,7 @@ EXERCISES = [
         r"**Compute.** Solve the WF-1 element of Figure 3.32 (section pitch {pitch_deg}°) by the "
         r"simplified method *without* tip loss ($F = 1$, no iteration at all). Give $\alpha$, "
         r"$C_l$ and the axial induction factor $a$, and compare with the values with tip loss "
-        r"($\alpha = 6.70°$, $a = 0.38$).",
+        r"at 0° ($\alpha = 6.70°$, $a = 0.38$).",
         (Part("alpha_deg", "angle of attack [deg]", atol=0.02, rtol=0),
          Part("cl", "lift coefficient [-]", atol=0.003, rtol=0),
          Part("a", "axial induction factor [-]", atol=0.002, rtol=0)),
