@@ -26,17 +26,13 @@ from wecode import exercises
 KEY = "wecode_exercise"
 
 
-def number(label: str) -> str:
-    """``ex-4-3-2-2-1`` -> ``4.3.2.2-1``; ``extra-3-10-a`` -> ``3.10-A`` (as on the pages)."""
-    fields = label.split("-")[1:]
-    return ".".join(fields[:-1]) + "-" + fields[-1].upper()
-
-
 def heading(label: str) -> str:
+    """"Exercise 3.10-2: its title" (the page's number), "Extra exercise 3.10-A (not in ...".
+    """
     ex = exercises.exercise(label)
     if label.startswith("extra-"):
-        return f"Extra exercise {number(label)} (not in the book): {ex.title}"
-    return f"Exercise {number(label)}: {ex.title}"
+        return f"Extra exercise {ex.number} (not in the book): {ex.title}"
+    return f"Exercise {ex.number}: {ex.title}"
 
 
 def markdown(label: str, hashes: str = "##") -> str:

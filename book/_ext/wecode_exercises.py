@@ -23,12 +23,6 @@ from sphinx_exercise.directive import ExerciseDirective
 from sphinx_exercise.nodes import exercise_title
 
 
-def number(label: str) -> str:
-    """The printed number of an exercise label: ``ex-4-3-2-2-1`` -> ``4.3.2.2-1``."""
-    fields = label.split("-")[1:]
-    return ".".join(fields[:-1]) + "-" + fields[-1]
-
-
 #: Cross-references written as plain text in the statement (which a notebook shows as is).
 _LINKS = (
     (re.compile(r"\((\d)\.(\d+)\)"), r"[(\1.\2)](eq-\1-\2)"),
@@ -80,7 +74,7 @@ class WecodeExercise(ExerciseDirective):
         self.options = {**self.options, "label": label, "nonumber": True}
         self.name = "exercise"
         result = ExerciseDirective.run(self)
-        title = f"Exercise {number(label)}"
+        title = f"Exercise {ex.number}"
         registered = self.env.sphinx_exercise_registry[label]["node"]
         for node in result[:1] + [registered]:
             first = node.children[0]

@@ -80,6 +80,12 @@ class Exercise:
     def free_text(self) -> bool:
         return not self.parts and self.design is None
 
+    @property
+    def number(self) -> str:
+        """The printed number: ``ex-4-3-2-2-1`` is Exercise 4.3.2.2-1, ``extra-3-10-a`` 3.10-A."""
+        fields = self.label.split("-")[1:]
+        return ".".join(fields[:-1]) + "-" + fields[-1].upper()
+
     def text(self, params: dict | None = None) -> str:
         """The statement (Markdown with ``$math$``) with the numbers of ``params`` (the book's).
 
