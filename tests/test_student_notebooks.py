@@ -290,10 +290,10 @@ def test_student_copies_run_and_pass_their_checks_with_the_reference_answers(stu
     filled = student_dir / "with-answers"
     filled.mkdir(exist_ok=True)
     paths = [_with_reference_answers(p, filled / p.name) for p in copies]
-    # and as a student opens them, before any work (the build track's, and one classroom
-    # notebook's): every check says "no answer yet" / "not written yet", never "right"
-    shipped = sorted((student_dir / "build").glob("*.ipynb")) + [
-        student_dir / "3_12_drag_and_blade_number.ipynb"]
+    # and the build track's as a student opens them, before any work: every check says "not
+    # written yet", never "right" (the classroom copies' checks, as shipped, are run by
+    # test_blank_answers_are_reported_as_not_given)
+    shipped = sorted((student_dir / "build").glob("*.ipynb"))
     judges = [_right] * len(paths) + [_not_answered] * len(shipped)
     results = asyncio.run(_execute_all(paths + shipped, workers=os.cpu_count() or 2,
                                        judges=judges))

@@ -8,7 +8,8 @@ student edition and the references work as before), titled "Exercise 3.10-2 (its
 the numbering that the notebooks, ``exercises.check`` and the problem sets share, with
 
 * the statement, :meth:`wecode.exercises.Exercise.text` with the book's parameters (the
-  checker's numbers), its "(4.2)", "Figure 3.32" and "Exercise 3.12-1" made links;
+  checker's numbers), its "(4.2)", "Figure 3.32", "Exercise 3.12-1" and "the Errata" made
+  links;
 * its level and the one line that checks it, with the parts of the answer.
 
 The directive takes no content: the statement is written once, in ``wecode/exercises``.
@@ -29,6 +30,7 @@ _LINKS = (
     (re.compile(r"\bFigure (\d)\.(\d+)\b"), r"[Figure \1.\2](fig-\1-\2)"),
     (re.compile(r"\bExercise (\d(?:\.\d+)+)-(\d+)\b"),
      lambda m: f"[Exercise {m[1]}-{m[2]}](ex-{m[1].replace('.', '-')}-{m[2]})"),
+    (re.compile(r"\bthe Errata\b"), "the {doc}`Errata </book/errata>`"),
 )
 
 

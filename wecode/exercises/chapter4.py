@@ -465,8 +465,8 @@ EXERCISES = [
         r"offset term $\varepsilon$ (4.74), the flap inertia $I_b$ (4.59) and the hinge spring "
         r"$K_\beta$ (4.60) of the matching hinge–spring model." "\n\n"
         r"*Which (4.59)?* Use it with $(1-e)^2$, as this book gives it. The textbook prints "
-        r"$(1-e)^3$ (an erratum); with the printed form $I_b$ and $K_\beta$ come out smaller by "
-        r"the factor $1-e$, and $Z$, $e$ and $\varepsilon$ are the same.",
+        r"$(1-e)^3$ (an erratum, see the Errata); with the printed form $I_b$ and $K_\beta$ come "
+        r"out smaller by the factor $1-e$, and $Z$, $e$ and $\varepsilon$ are the same.",
         (Part("Z", "stiffening ratio [-]", rtol=0.002),
          Part("e", "hinge offset e [-]", rtol=0.01),
          Part("epsilon", "offset term [-]", rtol=0.01),
