@@ -75,13 +75,30 @@ def _solutions(path: pathlib.Path):
     return _main(path).select("div.solution")
 
 
+#: Pages for the lecturer only (book/student_book.py's INSTRUCTOR_ONLY), as built.
+INSTRUCTOR_ONLY = {"book/reference/instructors_guide.html"}
+
+
 def test_the_same_pages(student):
-    assert _pages(student) == _pages(FULL)
+    assert INSTRUCTOR_ONLY <= _pages(FULL)
+    assert _pages(student) == _pages(FULL) - INSTRUCTOR_ONLY
+
+
+def test_no_instructors_guide(student):
+    """The guide (it shows how to print the answers) is neither a page nor linked, nor in the
+    search index of the student edition."""
+    for page in student.rglob("*.html"):
+        text = page.read_text("utf-8")
+        assert "instructors_guide" not in text, page
+        assert "exercises.answer(" not in text, page
+    for index in student.rglob("*.js"):
+        if "search" in index.name.lower():
+            assert "instructors_guide" not in index.read_text("utf-8", "replace"), index
 
 
 def test_every_exercise_and_no_solution(student):
     n_exercises = n_solutions = 0
-    for page in sorted(_pages(FULL)):
+    for page in sorted(_pages(FULL) - INSTRUCTOR_ONLY):
         full, mine = FULL / page, student / page
         if not re.search(r'class="[^"]*(exercise|solution)', full.read_text("utf-8") +
                          mine.read_text("utf-8")):
@@ -107,7 +124,7 @@ def test_every_exercise_and_no_solution(student):
 
 
 def test_the_figures_outside_the_solutions(student):
-    for page in sorted(_pages(FULL)):
+    for page in sorted(_pages(FULL) - INSTRUCTOR_ONLY):
         if "<img" not in (FULL / page).read_text("utf-8") + (student / page).read_text("utf-8"):
             continue
         full_images = [i.get("src") for i in _main(FULL / page).select("img")
