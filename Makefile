@@ -1,7 +1,7 @@
 # wecode: `make book` builds the executed HTML book, `make test` runs every test.
-# Both create .venv and install what is missing on a fresh machine.
-# Only `make book` (and so `make test`) needs npm (and Node.js): KaTeX, which typesets the
-# book's math when it is built, and axe-core, with which the browser test checks accessibility.
+# Both create .venv and install what is missing on a fresh machine, all from PyPI (KaTeX, which
+# typesets the book's math when it is built, and axe-core, the browser test's accessibility
+# rules, included: no Node.js).
 PYTHON ?= python3
 VENV ?= .venv
 PY := $(VENV)/bin/python
@@ -13,10 +13,6 @@ MIN_STAMP := $(MIN_VENV)/.wecode-installed
 WHEEL_VENV ?= .venv-wheel
 WHEEL_STAMP := $(WHEEL_VENV)/.wecode-deps-installed
 DIST := _build/dist
-KATEX_VERSION := 0.16.47
-AXE_VERSION := 4.14.1
-NPM_DIR := .cache/npm
-NPM_STAMP := $(NPM_DIR)/.wecode-katex-$(KATEX_VERSION)-axe-$(AXE_VERSION)
 # Tests run in one process per core (pytest-xdist); the tests of one file or class (and the
 # cells of one notebook, for nbval) stay together in one process.  TEST_JOBS=0 runs them in
 # this process.
@@ -30,7 +26,7 @@ export PYTHONPATH := $(CURDIR)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .PHONY: all book test install unit notebooks chromium benchmarks pages clean refresh-notebooks \
-	test-min test-wheel wheel student-notebooks lab pdf student-book npm
+	test-min test-wheel wheel student-notebooks lab pdf student-book
 
 all: test
 
@@ -43,27 +39,11 @@ $(STAMP): pyproject.toml requirements/constraints.txt
 # INSTALL=no skips the pip step (for a checkout that borrows another's VENV).
 install: $(if $(filter no,$(INSTALL)),,$(STAMP))
 
-# KaTeX typesets the math when the book is built (book/_ext/wecode_math.py, in Node.js); its
-# style sheet and fonts are served from the build (book/_static/katex, not tracked), never from
-# a CDN.  axe-core (the accessibility rules) stays in .cache/npm, npm's scratch folder (not
-# tracked), for tests/test_book_browser.py.  Without this, `jupyter-book build .` stops and says
-# how to install KaTeX.
-$(NPM_STAMP):
-	@command -v npm >/dev/null && command -v node >/dev/null || { echo "wecode: make book needs Node.js and npm to install KaTeX $(KATEX_VERSION) (math typeset at build time) and axe-core $(AXE_VERSION); install Node.js and npm" >&2; exit 1; }
-	rm -rf $(NPM_DIR) book/_static/katex book/_static/mathjax
-	mkdir -p $(NPM_DIR) book/_static/katex
-	npm install --silent --no-audit --no-fund --prefix $(NPM_DIR) katex@$(KATEX_VERSION) axe-core@$(AXE_VERSION)
-	cp -r $(NPM_DIR)/node_modules/katex/dist/katex.min.js $(NPM_DIR)/node_modules/katex/dist/katex.min.css \
-	  $(NPM_DIR)/node_modules/katex/dist/fonts $(NPM_DIR)/node_modules/katex/LICENSE book/_static/katex/
-	touch $@
-
-npm: $(NPM_STAMP)
-
 # The Equation index and Errata pages (the book's build also writes them, from book/_ext).
 pages: install
 	$(PY) book/generate_pages.py
 
-book: install $(NPM_STAMP)
+book: install
 	rm -rf _build/html _build/jupyter_execute _build/.doctrees
 	$(VENV)/bin/jupyter-book build . --warningiserror --nitpick --keep-going --quiet
 
@@ -188,5 +168,5 @@ lab: $(if $(filter no,$(INSTALL)),,$(STAMP))
 	$(VENV)/bin/jupyter lab --notebook-dir=$(if $(filter instructor,$(EDITION)),notebooks,$(STUDENT_DIR))
 
 clean:
-	rm -rf _build .pytest_cache book/_static/katex book/_static/mathjax book/equation_index.md book/errata.md \
-	  book/reference/test_sources.md .cache/npm $(MIN_VENV) $(WHEEL_VENV)
+	rm -rf _build .pytest_cache book/equation_index.md book/errata.md \
+	  book/reference/test_sources.md $(MIN_VENV) $(WHEEL_VENV)

@@ -66,11 +66,10 @@ sphinx:
     # wecode.css.  Cross-reference figures by label with explicit text: [Figure 3.33](fig-3-33).
     numfig_format:
       figure: "%.0s"
-    # Math is typeset when the book is built (book/_ext/wecode_math.py): KaTeX from npm
-    # (`make book` copies it to book/_static/katex), run by sphinxcontrib-katex's server with
-    # options that fail the build on a TeX error; the pages carry HTML + MathML, no math script.
+    # Math is typeset when the book is built (book/_ext/wecode_math.py): KaTeX from PyPI, run
+    # in QuickJS with options that fail the build on a TeX error; the pages carry HTML + MathML,
+    # no math script.
     html_math_renderer: wecode_katex
-    katex_prerender: true
     html_context:
       default_mode: light
     html_show_sourcelink: false

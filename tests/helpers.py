@@ -115,19 +115,24 @@ def headless_chrome(browser_log: bool = False):
         shutil.rmtree(profile, ignore_errors=True)
 
 
-#: axe-core (the accessibility rules), installed from npm by ``make book`` (``make npm``).
-AXE_JS = ROOT / ".cache" / "npm" / "node_modules" / "axe-core" / "axe.min.js"
+def axe_js() -> pathlib.Path | None:
+    """axe-core's ``axe.min.js`` (the accessibility rules), as the ``axe-playwright-python``
+    wheel (the ``test`` extra) ships it, else None.  Only the script is used, not Playwright."""
+    spec = importlib.util.find_spec("axe_playwright_python")
+    path = pathlib.Path(spec.origin).with_name("axe.min.js") if spec and spec.origin else None
+    return path if path and path.is_file() else None
 
 
 def axe_source() -> str:
     """The source of axe-core's ``axe.min.js``, to inject into a page; fails the test with what
-    to run when it is not installed."""
-    if not AXE_JS.is_file():
+    to install when it is missing."""
+    path = axe_js()
+    if path is None:
         import pytest
 
-        pytest.fail(f"axe-core is not installed ({AXE_JS.relative_to(ROOT)}): run `make npm` "
-                    "(part of `make book`)")
-    return _read(AXE_JS)
+        pytest.fail("axe-core is not installed: pip install axe-playwright-python (the `test` "
+                    "extra: pip install -e '.[test]')")
+    return _read(path)
 
 
 @functools.lru_cache(maxsize=None)

@@ -520,6 +520,17 @@ axe.run({exclude: [['.katex'], ['.wecode-test-source .highlight']]},
 """
 
 
+def test_axe_core_from_pypi_is_4_10_or_newer():
+    """The rules come from PyPI (axe-playwright-python's ``axe.min.js``), axe-core 4.10 or newer
+    (older releases, e.g. the 3.x of other wrappers, lack rules of WCAG 2.1 AA)."""
+    import re
+
+    from helpers import axe_source
+
+    m = re.match(r"/\*! axe v(\d+)\.(\d+)\.(\d+)\b", axe_source())
+    assert m and tuple(int(n) for n in m.groups()) >= (4, 10, 0), axe_source()[:40]
+
+
 def _axe(browser) -> list[dict]:
     """axe-core's violations of the WCAG 2.1 A and AA rules on the loaded page."""
     from helpers import axe_source

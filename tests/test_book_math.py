@@ -4,11 +4,12 @@ the build naming the page, the line and the macro.
 The build test copies one chapter page into a temporary Jupyter Book that reuses the book's
 ``_config.yml`` (its math, MyST and theme settings; only ``wecode_math`` of ``book/_ext``,
 without execution) and puts an undefined macro and a ``\\tag`` inside ``aligned`` into it: the
-build must fail, naming those two equations only (not the page's other equations).  It needs the
-local KaTeX (``make book`` installs it from npm) and Node.js.
+build must fail, naming those two equations only, and typeset every other equation of the page.
+It runs with no ``node`` on PATH: KaTeX comes from PyPI (the ``book`` extra) and runs in QuickJS.
 """
 from __future__ import annotations
 
+import os
 import pathlib
 import re
 import shutil
@@ -25,7 +26,8 @@ PAGE = ROOT / "book" / "hawt" / "3_12_drag_and_blade_number.md"
 
 @pytest.fixture(scope="module")
 def math_ext():
-    pytest.importorskip("sphinxcontrib.katex")
+    for module in ("sphinx", "quickjs", "djangocms_katex"):     # the `book` extra
+        pytest.importorskip(module)
     return load_script("book/_ext/wecode_math.py")
 
 
@@ -40,15 +42,19 @@ def test_tag_inside_a_multiline_block_is_found(math_ext, tex, where):
     assert math_ext.tag_inside_block(tex) == where
 
 
-def _need_katex(math_ext):
-    if math_ext.find_katex(ROOT, ["book/_static"]) is None or shutil.which("node") is None:
-        pytest.skip("no local KaTeX or no Node.js (make book installs KaTeX)")
+def test_katex_from_pypi_is_0_16_or_newer_with_its_style_sheet_and_fonts(math_ext):
+    """The script that renders and the style sheet that lays the HTML out are of one KaTeX
+    release, 0.16 or newer, and every font the style sheet names is there to be served."""
+    version = math_ext.katex_version()
+    css = (math_ext.KATEX / "katex.min.css").read_text("utf-8")
+    assert re.search(r'\.katex-version:after\{content:"([^"]+)"', css).group(1) == version
+    assert tuple(int(n) for n in version.split(".")[:2]) >= (0, 16), version
+    fonts = set(re.findall(r"url\((fonts/[^)]+)\)", css))
+    assert len({f for f in fonts if f.endswith(".woff2")}) == 20
+    assert all((math_ext.KATEX / f).is_file() for f in fonts)
 
 
 def test_katex_renders_html_and_mathml_with_the_tex(math_ext):
-    _need_katex(math_ext)
-    math_ext._katex().KaTeXServer.katex_path = str(math_ext.find_katex(ROOT, ["book/_static"])
-                                                   / "katex.min.js")
     out = math_ext.render(r"C_P = \frac{16}{27} \tag{3.131}", True)
     assert 'class="katex-display"' in out and 'class="katex-html"' in out
     assert '<math xmlns="http://www.w3.org/1998/Math/MathML" display="block">' in out
@@ -79,7 +85,6 @@ def _tiny_book(tmp: pathlib.Path) -> pathlib.Path:
 
 
 def test_an_undefined_macro_fails_the_build_naming_page_line_and_macro(math_ext, tmp_path):
-    _need_katex(math_ext)
     book = _tiny_book(tmp_path / "book")
     text = PAGE.read_text("utf-8")
     lines = text.splitlines()
@@ -90,9 +95,11 @@ def test_an_undefined_macro_fails_the_build_naming_page_line_and_macro(math_ext,
                            ] + lines[at:]
     (book / "broken.md").write_text("\n".join(broken) + "\n", "utf-8")
     jb = pathlib.Path(sys.executable).with_name("jupyter-book")
+    path = str(jb.parent)           # the virtual environment's commands, no node
+    assert shutil.which("node", path=path) is None
     # No -W: the extension itself fails the build (make book adds -W for every other warning).
     done = subprocess.run([str(jb), "build", str(book), "--quiet"], capture_output=True,
-                          text=True, timeout=600)
+                          text=True, timeout=600, env=dict(os.environ, PATH=path))
     out = done.stdout + done.stderr
     assert done.returncode != 0, out[-3000:]
     failed = re.search(r"KaTeX could not typeset (\d+) equation\(s\):\n((?:  .*\n?)+)", out)
@@ -104,6 +111,18 @@ def test_an_undefined_macro_fails_the_build_naming_page_line_and_macro(math_ext,
     assert re.search(rf"broken\.md:{at + 6}: \\tag inside aligned", listed[1]), listed
     # ... and the build also warns at the equations (for an editor's problem list)
     assert re.search(r"broken\.md:\d+: WARNING: KaTeX could not typeset an equation", out)
+    # Every other equation of the page is typeset (HTML, MathML and TeX), with KaTeX's style
+    # sheet and fonts in the build's _static.
+    page = (book / "_build" / "html" / "broken.html").read_text("utf-8")
+    blocks, inline = page.count('<div class="math notranslate'), page.count('<span class="math ')
+    assert blocks > 2 and inline > 10
+    assert page.count('<span class="katex-display">') == blocks - 2
+    assert page.count('<annotation encoding="application/x-tex">') == blocks - 2 + inline
+    assert page.count(f'class="{math_ext.ERROR_CLASS}"') == 2
+    static = book / "_build" / "html" / "_static" / "katex"
+    assert re.search(r'<link [^>]*href="_static/katex/katex\.min\.css', page)
+    assert (static / "katex.min.css").is_file()
+    assert (static / "fonts" / "KaTeX_Main-Regular.woff2").is_file()
 
 
 @pytest.mark.parametrize("tex, wrapped", [

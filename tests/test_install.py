@@ -156,14 +156,11 @@ def _make_n(target: str) -> str:
     return done.stdout
 
 
-@pytest.mark.parametrize("target", ["unit", "notebooks", "install"])
-def test_targets_that_do_not_need_npm(target):
-    assert "npm" not in _make_n(target)
-
-
-def test_the_book_target_installs_katex_and_axe_from_npm():
-    commands = _make_n("book")
-    assert "npm install" in commands and "katex@" in commands and "axe-core@" in commands
+@pytest.mark.parametrize("target", ["unit", "notebooks", "install", "book"])
+def test_no_target_needs_node_or_npm(target):
+    # KaTeX and axe-core come from PyPI (the book and test extras): nothing runs npm or node
+    assert not re.search(r"\b(npm|node|npx)\b", _make_n(target))
+    assert not re.search(r"\b(npm|node|npx)\b", (ROOT / "Makefile").read_text("utf-8"))
 
 
 def test_no_rule_deletes_a_tracked_file():
@@ -268,19 +265,12 @@ def test_book_without_static_folder_drops_it(tmp_path):
     assert config.html_static_path == []
 
 
-def test_book_without_local_katex_stops_and_says_how_to_install_it(tmp_path):
-    pytest.importorskip("sphinxcontrib.katex")
-    math = load_script("book/_ext/wecode_math.py")
-    app, config = _fake_app(tmp_path)
-    with pytest.raises(math.ExtensionError, match=r"make book.*npm install.*katex"):
-        math._config_inited(app, config)
-    katex = tmp_path / math.KATEX_DIR
-    katex.mkdir(parents=True)
-    (katex / "katex.min.js").write_text("//")
-    (katex / "katex.min.css").write_text("")
-    math._config_inited(app, config)
-    assert config.katex_js_path == str(katex / "katex.min.js")
-    assert config.katex_css_path == "katex/katex.min.css" and config.katex_prerender
+def test_book_without_katex_from_pypi_says_how_to_install_it(monkeypatch):
+    errors = pytest.importorskip("sphinx.errors")
+    monkeypatch.setitem(sys.modules, "quickjs", None)         # `import quickjs` fails
+    monkeypatch.setitem(sys.modules, "wecode_math", None)     # put back afterwards
+    with pytest.raises(errors.ExtensionError, match=r"KaTeX from PyPI .*pip install '\.\[book\]'"):
+        load_script("book/_ext/wecode_math.py")
 
 
 def test_the_generated_pages_come_from_the_builder_hook(monkeypatch):

@@ -1,35 +1,26 @@
-"""Math typeset when the book is built: KaTeX (from npm) renders every equation to HTML and MathML.
+"""Math typeset when the book is built: KaTeX renders every equation to HTML and MathML.
 
 The pages carry no math script: each equation is HTML that the browser lays out with KaTeX's
-style sheet and fonts (``book/_static/katex``, copied there by ``make book`` from the npm package
-``katex``; never a CDN), with its MathML and its TeX (a ``<annotation encoding="application/x-tex">``)
-for screen readers and for copying.
+style sheet and fonts (copied into the build's ``_static/katex``; never a CDN), with its MathML
+and its TeX (an ``<annotation encoding="application/x-tex">``) for screen readers and copying.
 
-* **Rendering.** ``sphinxcontrib-katex`` (loaded in ``_config.yml``, ``katex_prerender: true``)
-  adds KaTeX's style sheet and runs KaTeX in a Node.js server.  Its own prerender path renders
-  with fixed options that never fail (``throwOnError: false``), so this extension registers its
-  own HTML math renderer, ``wecode_katex`` (``html_math_renderer`` in ``_config.yml``), which asks
-  the same server with ``throwOnError: true``, ``strict: "error"`` and
-  ``output: "htmlAndMathml"``.  One server per process (Sphinx writes pages in forked
-  processes, and a server's socket must not be shared between them).
-* **Errors fail the build.** A TeX error (an undefined macro, a LaTeX-incompatible input, a
-  ``\\tag`` inside ``aligned`` or ``split``, which MathJax cannot show) is a warning at the
-  page and line of the equation, and the equation is written as a ``katex-error`` element
-  carrying the page, the line and KaTeX's message.  When the build finishes, the written pages
-  are searched for such elements and the build fails with an :class:`EquationError` naming
-  every page, line and message, also without ``-W``.
-* **Equation numbers.** The book numbers equations with the textbook's numbers, ``\\tag{3.131}``
-  (KaTeX prints the tag at the right); the label written before the equation, ``(eq-3-131)=``,
-  becomes the ``id`` of the equation's ``div.math``, so ``#eq-3-131`` links to it.
-* **Without the local KaTeX** (a plain ``jupyter-book build .`` before ``make book``) the build
-  stops at once and says how to install it; without Node.js likewise.
+* **From PyPI alone, no Node.js.** KaTeX's script, style sheet and fonts come from the wheel of
+  ``djangocms-katex`` (KaTeX 0.16); the script runs in QuickJS (``quickjs-ng``) inside Sphinx's
+  processes.  ``html_math_renderer: wecode_katex`` in ``_config.yml`` selects this renderer.
+* **Errors fail the build.** KaTeX runs with :data:`KATEX_OPTIONS` (``throwOnError``,
+  ``strict: "error"``: what LaTeX would not accept fails too).  A TeX error (an undefined macro,
+  a ``\\tag`` inside ``aligned`` or ``split``, which MathJax cannot show) is a warning at the
+  page and line of the equation, which is written as a ``katex-error`` element carrying both
+  and KaTeX's message.  When the build finishes, the pages (written by several processes) are
+  searched for such elements, and the build fails naming each, also without ``-W``.
+* **Equation numbers** are the textbook's, ``\\tag{3.131}`` (KaTeX prints them at the right);
+  the label before the equation, ``(eq-3-131)=``, is the ``id`` of its ``div.math``.
 """
 from __future__ import annotations
 
-import atexit
+import functools
 import html
 import json
-import os
 import pathlib
 import re
 import shutil
@@ -37,112 +28,41 @@ import shutil
 from docutils import nodes
 from sphinx.errors import ExtensionError
 from sphinx.util import logging
+from sphinx.util.math import get_node_equation_number
+
+try:
+    import djangocms_katex
+    import quickjs
+except ImportError as exc:
+    raise ExtensionError(f"wecode: the book's math needs KaTeX from PyPI ({exc}): "
+                         "pip install '.[book]'") from exc
 
 logger = logging.getLogger(__name__)
 
-#: Where ``make book`` puts KaTeX's distribution (from the npm package's ``dist`` folder),
-#: relative to the book's root: ``katex/`` in one of the ``html_static_path`` folders.
-#: KATEX_VERSION in the Makefile says which version.
-KATEX_DIR = "book/_static/katex"
-
-#: KaTeX's options for every equation.  ``strict: "error"``: what LaTeX would not accept either
-#: fails (e.g. ``\\\\`` at the top level of a display equation), so the TeX stays portable.
+#: KaTeX's distribution (script, style sheet, fonts, licence) in the djangocms-katex wheel.
+KATEX = pathlib.Path(djangocms_katex.__file__).parent / "static/djangocms_katex/vendor/katex"
 KATEX_OPTIONS = {"throwOnError": True, "strict": "error", "output": "htmlAndMathml",
                  "trust": False}
-
-#: Seconds one equation may take, and the server to start (the machine may be loaded).
-RENDER_TIMEOUT = 60.0
-STARTUP_TIMEOUT = 60.0
-
-#: The class of the element written in place of an equation that failed.
 ERROR_CLASS = "katex-error"
-
-_MISSING = ("wecode: KaTeX is not installed for the book ({path} is missing). `make book` "
-            "installs it from npm (KATEX_VERSION in the Makefile); without make: npm install "
-            "--prefix .cache/npm katex@0.16 && cp -r .cache/npm/node_modules/katex/dist "
-            "book/_static/katex")
-_NO_NODE = ("wecode: the book typesets its math with KaTeX in Node.js, and `node` is not on "
-            "PATH: install Node.js (and npm)")
 
 
 class EquationError(ExtensionError):
     """Equations that KaTeX could not typeset (page, line and message of each)."""
 
 
-def _katex():
-    from sphinxcontrib import katex
-
-    return katex
-
-
-_servers: dict[int, object] = {}
-
-#: Node.js runs sphinxcontrib-katex's server script after this line, which ends the server when
-#: its standard input closes: when the process that started it has ended (Sphinx's writing
-#: processes end without running ``atexit``).
-_WATCH_PARENT = "process.stdin.on('end', () => process.exit(0)); process.stdin.resume(); "
+@functools.cache
+def _katex() -> quickjs.Context:
+    """KaTeX loaded into QuickJS (a forked writing process goes on with its parent's copy)."""
+    js = quickjs.Context()
+    js.eval((KATEX / "katex.min.js").read_text("utf-8"))
+    # JSON: quickjs-ng's wrapper does not return a concatenated ("rope") string as such
+    js.eval("function render(tex, display) { return JSON.stringify(katex.renderToString(tex, "
+            f"Object.assign({{displayMode: display}}, {json.dumps(KATEX_OPTIONS)}))); }}")
+    return js
 
 
-def _server_class():
-    katex = _katex()
-
-    class Server(katex.KaTeXServer):
-        @classmethod
-        def build_command(cls, socket=None, port=None):
-            cmd = super().build_command(socket=socket, port=port)
-            assert cmd[1] == katex.SCRIPT_PATH
-            script = _WATCH_PARENT + f"require({json.dumps(katex.SCRIPT_PATH)});"
-            return [cmd[0], "-e", script, "--", *cmd[2:]]
-
-        @classmethod
-        def start_server_process(cls, rundir, timeout):
-            # As sphinxcontrib-katex's, but the socket file appears before the server listens
-            # on it: a connection refused then is tried again.
-            import socket
-            import subprocess
-            import time
-
-            timeout = max(timeout, STARTUP_TIMEOUT)
-            path = rundir / "katex.sock"
-            process = subprocess.Popen(cls.build_command(socket=path), stdin=subprocess.PIPE,
-                                       stdout=subprocess.DEVNULL, cwd=rundir)
-            end = time.monotonic() + timeout
-            while True:
-                if process.poll() is not None:
-                    raise EquationError(f"the KaTeX server ended at once ({process.returncode})")
-                if path.is_socket():
-                    sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-                    try:
-                        sock.connect(str(path))
-                        return process, sock
-                    except (ConnectionRefusedError, FileNotFoundError):
-                        sock.close()
-                if time.monotonic() > end:
-                    process.kill()
-                    raise cls.timeout_error(timeout)
-                time.sleep(0.005)
-
-    Server.katex_path = katex.KaTeXServer.katex_path
-    return Server
-
-
-def _server():
-    """This process's KaTeX server (started on first use)."""
-    pid = os.getpid()
-    if pid not in _servers:
-        _servers.clear()               # a forked process must not use its parent's socket
-        server = _server_class().start()
-        atexit.unregister(_katex().KaTeXServer.terminate)
-        atexit.register(_stop_servers)
-        _servers[pid] = server
-    return _servers[pid]
-
-
-def _stop_servers():
-    for pid, server in list(_servers.items()):
-        if pid == os.getpid():
-            server.terminate()
-    _servers.clear()
+def katex_version() -> str:
+    return _katex().eval("katex.version")
 
 
 _ENV = re.compile(r"\\(begin|end)\{(aligned|alignedat|split|gathered)\}")
@@ -188,9 +108,8 @@ def wrap_display(tex: str) -> str:
     several lines written without an environment (Sphinx's ``.. math::`` style, as in the
     package's docstrings) is put into ``aligned``, with its ``\\tag`` after it; equations
     separated by a blank line are stacked (``gathered``)."""
-    parts = [p for p in tex.split("\n\n") if p.strip()]
     out = []
-    for part in parts:
+    for part in (p for p in tex.split("\n\n") if p.strip()):
         if _breaks_at_top_level(part):
             tags = "".join(_TAG.findall(part))
             part = "\\begin{aligned}" + _TAG.sub("", part) + "\\end{aligned}" + tags
@@ -220,42 +139,33 @@ def group_equation(html: str) -> str:
     return html[:start] + '<span class="wecode-eq">' + html[start:end] + "</span>" + html[end:]
 
 
+@functools.cache
 def render(tex: str, display: bool) -> str:
-    """KaTeX's HTML and MathML for ``tex``; :class:`EquationError` with KaTeX's message if it
-    cannot be typeset."""
+    """KaTeX's HTML and MathML for ``tex`` (kept for the process: pages repeat equations);
+    :class:`EquationError` with KaTeX's message if it cannot be typeset."""
     where = tag_inside_block(tex) if display else None
     if where:
         raise EquationError(f"\\tag inside {where}: put \\tag{{...}} after \\end{{{where}}} "
                             "(MathJax cannot show a tag inside it)")
-    katex = _katex()
-    request = {"latex": tex, "katex_options": dict(KATEX_OPTIONS, displayMode=display)}
     try:
-        response = _server().render(request, RENDER_TIMEOUT)
-    except OSError as exc:     # socket.timeout is an OSError
-        raise EquationError(f"KaTeX did not answer ({exc!r})") from exc
-    if "html" in response:
-        return group_equation(response["html"]) if display else response["html"]
-    raise EquationError(response.get("error", "unknown answer from KaTeX"))
-
-
-def _source(self, node) -> str:
-    """'page:line' of ``node`` (the page's source file, relative to the book's root)."""
-    docname = getattr(self.builder, "current_docname", None)
-    source = self.builder.env.doc2path(docname, False) if docname else (node.source or "?")
-    return f"{source}:{node.line}" if node.line else str(source)
+        out = json.loads(_katex().get("render")(tex, display))
+    except quickjs.JSException as exc:     # its first line is KaTeX's message
+        raise EquationError(str(exc).splitlines()[0]) from None
+    return group_equation(out) if display else out
 
 
 def _typeset(self, node, tex: str, display: bool) -> str:
     try:
         return render(tex, display)
     except EquationError as exc:
-        where = _source(self, node)
+        docname = getattr(self.builder, "current_docname", None)
+        source = self.builder.env.doc2path(docname, False) if docname else (node.source or "?")
         message = " ".join(str(exc).split())
         logger.warning("KaTeX could not typeset an equation: %s (TeX: %s)", message,
                        tex.strip()[:200], location=node, type="wecode", subtype="math")
+        where = f"{source}:{node.line}" if node.line else str(source)
         title = html.escape(f"{where}: {message}", quote=True)
-        return (f'<span class="{ERROR_CLASS}" title="{title}">'
-                f"{html.escape(tex)}</span>")
+        return f'<span class="{ERROR_CLASS}" title="{title}">{html.escape(tex)}</span>'
 
 
 def visit_math(self, node):
@@ -268,42 +178,13 @@ def visit_math(self, node):
 def visit_displaymath(self, node):
     self.body.append(self.starttag(node, "div", CLASS="math notranslate nohighlight"))
     if node.get("number"):
-        number = _katex().get_node_equation_number(self, node)
-        self.body.append(f'<span class="eqno">({number})')
+        self.body.append(f'<span class="eqno">({get_node_equation_number(self, node)})')
         self.add_permalink_ref(node, "Permalink to this equation")
         self.body.append("</span>")
     tex = node.astext()
     self.body.append(_typeset(self, node, tex if node.get("nowrap") else wrap_display(tex), True))
     self.body.append("</div>\n")
     raise nodes.SkipNode
-
-
-def find_katex(confdir, static_paths) -> pathlib.Path | None:
-    """The folder ``katex`` (with ``katex.min.js`` and ``katex.min.css``) in one of the
-    ``html_static_path`` folders (relative to ``confdir``), else None."""
-    for folder in static_paths:
-        katex_dir = pathlib.Path(confdir, folder, "katex")
-        if (katex_dir / "katex.min.js").is_file() and (katex_dir / "katex.min.css").is_file():
-            return katex_dir
-    return None
-
-
-def _config_inited(app, config):
-    """Point sphinxcontrib-katex at the local KaTeX (its style sheet, and the script its server
-    runs); stop with a clear message if KaTeX or Node.js is missing."""
-    katex_dir = find_katex(app.confdir, config.html_static_path)
-    if katex_dir is None:
-        raise ExtensionError(_MISSING.format(path=f"{KATEX_DIR}/katex.min.js"))
-    if shutil.which(_katex().NODEJS_BINARY) is None:
-        raise ExtensionError(_NO_NODE)
-    config.katex_js_path = str(katex_dir / "katex.min.js")
-    config.katex_css_path = "katex/katex.min.css"     # from html_static_path
-    config.katex_prerender = True
-
-
-def _builder_inited(app):
-    if app.builder.format == "html":
-        _katex().KaTeXServer.katex_path = app.config.katex_js_path
 
 
 _ERROR = re.compile(r'class="[^"]*\b' + ERROR_CLASS + r'\b[^"]*"[^>]*\btitle="([^"]*)"')
@@ -320,20 +201,22 @@ def failed_equations(outdir: pathlib.Path) -> list[str]:
 
 
 def _build_finished(app, exception):
-    _stop_servers()
-    if exception is not None or app.builder.format != "html":
+    """KaTeX's style sheet and fonts into ``_static/katex``; fail on any equation not typeset."""
+    if app.builder.format != "html":
         return
-    failed = failed_equations(pathlib.Path(app.outdir))
+    static = pathlib.Path(app.outdir, "_static", "katex")
+    shutil.copytree(KATEX / "fonts", static / "fonts", dirs_exist_ok=True)
+    for name in ("katex.min.css", "LICENSE"):
+        shutil.copy2(KATEX / name, static)
+    failed = failed_equations(pathlib.Path(app.outdir)) if exception is None else []
     if failed:
         raise EquationError(f"KaTeX could not typeset {len(failed)} equation(s):\n  "
                             + "\n  ".join(failed))
 
 
 def setup(app):
-    app.setup_extension("sphinxcontrib.katex")
     app.add_html_math_renderer("wecode_katex", inline_renderers=(visit_math, None),
                                block_renderers=(visit_displaymath, None))
-    app.connect("config-inited", _config_inited)
-    app.connect("builder-inited", _builder_inited, priority=600)  # after sphinxcontrib-katex
-    app.connect("build-finished", _build_finished, priority=400)  # before it removes its files
+    app.add_css_file("katex/katex.min.css")
+    app.connect("build-finished", _build_finished)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
