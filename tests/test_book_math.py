@@ -54,6 +54,20 @@ def test_katex_from_pypi_is_0_16_or_newer_with_its_style_sheet_and_fonts(math_ex
     assert all((math_ext.KATEX / f).is_file() for f in fonts)
 
 
+def test_jot_between_the_lines_of_aligned_not_below_the_last(math_ext):
+    """As in LaTeX, ``\\jot`` (3 pt, 0.3 em) is added between the lines of ``aligned``, not
+    below the last one: one line is as tall as in ``array`` (which adds no jot), two lines one
+    jot taller (KaTeX 0.16.40 adds it below the last line too; wecode_math applies the fix)."""
+    def extent(tex):     # KaTeX's strut: height plus depth of the whole equation, in em
+        return float(re.search(r'class="strut" style="height:([\d.]+)em',
+                               math_ext.render(tex, True)).group(1))
+    one, two = "a", r"a \\ b"
+    assert extent(rf"\begin{{aligned}}{one}\end{{aligned}}") == pytest.approx(
+        extent(rf"\begin{{array}}{{l}}{one}\end{{array}}"), abs=1e-3)
+    assert extent(rf"\begin{{aligned}}{two}\end{{aligned}}") == pytest.approx(
+        extent(rf"\begin{{array}}{{l}}{two}\end{{array}}") + 0.3, abs=1e-3)
+
+
 def test_katex_renders_html_and_mathml_with_the_tex(math_ext):
     out = math_ext.render(r"C_P = \frac{16}{27} \tag{3.131}", True)
     assert 'class="katex-display"' in out and 'class="katex-html"' in out

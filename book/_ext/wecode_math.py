@@ -50,11 +50,16 @@ class EquationError(ExtensionError):
     """Equations that KaTeX could not typeset (page, line and message of each)."""
 
 
+#: KaTeX's fix #4050 (0.16.41) in KaTeX 0.16.40's script: no ``\\jot`` below the last line of
+#: ``aligned`` or ``gathered`` (as in LaTeX; 0.16.40 adds 0.3 em under every such equation).
+_LAST_JOT = ("e.addJot&&(c+=d)", "e.addJot&&r<e.body.length-1&&(c+=d)")
+
+
 @functools.cache
 def _katex() -> quickjs.Context:
     """KaTeX loaded into QuickJS (a forked writing process goes on with its parent's copy)."""
     js = quickjs.Context()
-    js.eval((KATEX / "katex.min.js").read_text("utf-8"))
+    js.eval((KATEX / "katex.min.js").read_text("utf-8").replace(*_LAST_JOT))
     # JSON: quickjs-ng's wrapper does not return a concatenated ("rope") string as such
     js.eval("function render(tex, display) { return JSON.stringify(katex.renderToString(tex, "
             f"Object.assign({{displayMode: display}}, {json.dumps(KATEX_OPTIONS)}))); }}")
@@ -200,15 +205,19 @@ def failed_equations(outdir: pathlib.Path) -> list[str]:
     return found
 
 
+def _builder_inited(app):
+    """KaTeX's style sheet (linked from every page) and fonts into the build's _static/katex."""
+    if app.builder.format == "html":
+        static = pathlib.Path(app.outdir, "_static", "katex")
+        shutil.copytree(KATEX / "fonts", static / "fonts", dirs_exist_ok=True)
+        for name in ("katex.min.css", "LICENSE"):
+            shutil.copy2(KATEX / name, static)
+        app.add_css_file("katex/katex.min.css")
+
+
 def _build_finished(app, exception):
-    """KaTeX's style sheet and fonts into ``_static/katex``; fail on any equation not typeset."""
-    if app.builder.format != "html":
-        return
-    static = pathlib.Path(app.outdir, "_static", "katex")
-    shutil.copytree(KATEX / "fonts", static / "fonts", dirs_exist_ok=True)
-    for name in ("katex.min.css", "LICENSE"):
-        shutil.copy2(KATEX / name, static)
-    failed = failed_equations(pathlib.Path(app.outdir)) if exception is None else []
+    html_ok = exception is None and app.builder.format == "html"
+    failed = failed_equations(app.outdir) if html_ok else []
     if failed:
         raise EquationError(f"KaTeX could not typeset {len(failed)} equation(s):\n  "
                             + "\n  ".join(failed))
@@ -217,6 +226,6 @@ def _build_finished(app, exception):
 def setup(app):
     app.add_html_math_renderer("wecode_katex", inline_renderers=(visit_math, None),
                                block_renderers=(visit_displaymath, None))
-    app.add_css_file("katex/katex.min.css")
+    app.connect("builder-inited", _builder_inited)
     app.connect("build-finished", _build_finished)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
