@@ -4,13 +4,12 @@ from __future__ import annotations
 import dataclasses
 import functools
 
-from ._core import (LEVELS, Exercise, Part, Result, Slip, _blank, as_plain, compare, seed_rng,
+from ._core import (Exercise, Result, _blank, as_plain, compare, seed_rng,
                     template)
 from .chapter3 import EXERCISES as _CHAPTER3
 from .chapter4 import EXERCISES as _CHAPTER4
 from .design import DESIGNS as _DESIGN_PROBLEMS
 from .extras import EXTRAS as _EXTRA_EXERCISES
-from .build import check_implementation, implementations, reference
 
 
 _BOOK = {ex.label: ex for ex in _CHAPTER3 + _CHAPTER4}
@@ -117,11 +116,8 @@ def rubric(label: str) -> str:
 
 
 def statement(label: str, seed: int | None = None) -> str:
-    """The exercise's text with its (book or seeded) numbers."""
-    ex = exercise(label)
-    p = {k: (", ".join(f"{x:g}" for x in v) if isinstance(v, (tuple, list)) else
-             (f"{v:g}" if isinstance(v, float) else v)) for k, v in params(label, seed).items()}
-    return ex.statement.format(**p)
+    """The exercise's text (Markdown) with its (book or seeded) numbers (``Exercise.text``)."""
+    return exercise(label).text(params(label, seed))
 
 
 def template_for(label: str, parts=None) -> str:
