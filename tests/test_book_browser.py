@@ -6,7 +6,8 @@ and MathML with its TeX, no math script, nothing from a CDN), no renderer error 
 page, every numbered equation can be linked to.  In the browser, each page fails if it shows raw
 TeX or a renderer error, if an image does not load, if an internal link points at a missing
 page or anchor, if the page logs an error to the console, if a display equation is clipped or
-its number misplaced at 1280 px or 390 px, if code is wider than its column, if the page is
+its number misplaced at 1280 px or 390 px, if a display equation needs a sideways swipe at
+390 px, if code is wider than its column, if the page is
 wider than a 390 px phone, if a figure cannot be opened full size or its text is smaller than
 8 CSS px on the phone, if axe-core (WCAG 2.1 A and AA rules) finds a serious or critical
 violation, or if a worked solution is not hidden until opened.  The same page loads also print the book (with
@@ -375,6 +376,26 @@ for (const c of document.querySelectorAll('.katex-display')) {
 return out;
 """
 
+# At 390 px: no display equation needs a sideways swipe (its box does not scroll).  Every
+# equation of a chapter page counts, and on the other pages every equation that comes from the
+# registry (a numbered one, or one of the API reference's: book/_ext/wecode_equations.py).
+_SWIPE = """
+const registry = new Set(arguments[0]);
+const out = [];
+for (const c of document.querySelectorAll('.katex-display')) {
+  if (!c.getClientRects().length) continue;
+  const over = c.scrollWidth - c.clientWidth;
+  if (over <= 0) continue;
+  const ann = c.querySelector('annotation');
+  const tex = ann ? ann.textContent.trim() : '';
+  const block = c.closest('div.math');
+  out.push({id: block && block.id, over: over, tex: tex.slice(0, 60),
+            registry: registry.has(tex) || tex.includes(String.fromCharCode(92) + 'tag{')});
+}
+return out;
+"""
+
+
 # At 390 px: the page is no wider than the screen, and nothing in the article sticks out of it
 # unless it is inside a box that scrolls and itself fits (a display equation, a code block, a
 # table); content cut by a box that does not scroll counts too.
@@ -532,6 +553,14 @@ def _axe(browser) -> list[dict]:
         browser.set_script_timeout(60)
 
 
+@functools.lru_cache(maxsize=1)
+def _registry_tex() -> list[str]:
+    """The registry's LaTeX of every implemented equation (as the API reference shows it)."""
+    import wecode
+
+    return [e.latex for e in wecode.catalogue() if e.implemented]
+
+
 def _report(browser, page: pathlib.Path) -> dict:
     """Load ``page`` once and measure everything the tests of this file check.
 
@@ -567,6 +596,7 @@ def _report(browser, page: pathlib.Path) -> dict:
         browser.execute_script("return document.body.offsetWidth")  # force a layout
         got["clipped_390"] = browser.execute_script(_CLIPPED_MATH)
         got["wide_390"] = browser.execute_script(_TOO_WIDE)
+        got["swipe_390"] = browser.execute_script(_SWIPE, _registry_tex())
         got["figures_390"] = browser.execute_script(_FIGURES)
         if _docname(page) in _printed_names():
             browser.execute_script(_RESTORE_HIDDEN)
@@ -658,6 +688,15 @@ def _page_checks(pages, numbers=(), parts=(), nested=1, images=0):
             out (except inside a box that scrolls and fits: an equation, code, a table)."""
             wide = _report(browser, page)["wide_390"]
             assert wide["width"] <= 390 and not wide["out"], wide
+
+        @pytest.mark.parametrize("page", pages, ids=_ids(pages))
+        def test_no_display_equation_needs_a_swipe(self, browser, page):
+            """At 390 px no display equation is wider than its box (scrollWidth > clientWidth):
+            every one on a chapter page, the registry's (numbered, or in the API) on any page."""
+            swipe = _report(browser, page)["swipe_390"]
+            if page not in CHAPTER_PAGES:
+                swipe = [s for s in swipe if s["registry"]]
+            assert not swipe, f"display equations wider than a 390 px phone: {swipe[:5]}"
 
         @pytest.mark.parametrize("page", pages, ids=_ids(pages))
         def test_no_serious_accessibility_violation(self, browser, page):

@@ -28,7 +28,8 @@ HTML = pathlib.Path(os.environ.get("WECODE_BOOK_HTML", ROOT / "_build" / "html")
 #: the errata's own printed and correct forms).
 GENERATED = {"equation_index.md", "errata.md", "test_sources.md"}
 PAGES = sorted(p for p in BOOK.rglob("*.md") if p.name not in GENERATED)
-DIRECTIVE = re.compile(r"^[ \t>]*(`{3,}|:{3,})\{equation\}[ \t]+(\S+)[ \t]*\n[ \t>]*\1[ \t]*$", re.M)
+DIRECTIVE = re.compile(r"^[ \t>]*(`{3,}|:{3,})\{equation\}[ \t]+(\S+)[ \t]*\n[ \t>]*\1[ \t]*$",
+                       re.M)
 REGISTERED = {e.number: e for e in wecode.catalogue() if e.implemented}
 
 #: Docstring math of registered functions that is not their formula: what it shows instead.
@@ -45,6 +46,7 @@ def _squeeze(tex: str) -> str:
     return re.sub(r"[.,]$", "", tex)
 
 
+@functools.lru_cache(maxsize=1)
 def _shown() -> list[tuple[str, str]]:
     return [(p.relative_to(ROOT).as_posix(), m.group(2))
             for p in PAGES for m in DIRECTIVE.finditer(p.read_text("utf-8"))]
@@ -141,11 +143,12 @@ _ANNOTATION = re.compile(r'<annotation encoding="application/x-tex">(.*?)</annot
 
 
 def _numbered(text: str) -> dict[str, tuple[str, str]]:
-    """id -> (the TeX of the equation's annotation, the HTML after it up to the next block)."""
+    """id -> (the TeX of the equation's annotation, the HTML after it up to the next equation)."""
     found = {}
     for m in re.finditer(r'<div class="math notranslate nohighlight" id="(eq-[^"]+)">', text):
         tex = _ANNOTATION.search(text, m.end())
-        found[m.group(1)] = (html.unescape(tex.group(1)), text[tex.end():tex.end() + 3000])
+        end = text.find('<div class="math', tex.end())
+        found[m.group(1)] = (html.unescape(tex.group(1)), text[tex.end():end if end > 0 else None])
     return found
 
 
@@ -169,7 +172,8 @@ def test_the_built_page_shows_the_registry_text(source):
         if tex != f"{e.latex} \\tag{{{number}}}":
             problems.append((number, tex))
         line = re.search(r'<p class="wecode-eq-source">(.*?)</p>', after, re.S)
-        if not line or f'../api/' not in line.group(1) or f'#{_public(e)}"' not in line.group(1):
+        if not line or not re.search(rf'href="\.\./api/\w+\.html#wecode\.[\w.]*\b'
+                                     rf'{e.function.__name__}"', line.group(1)):
             problems.append((number, "no link to the API entry"))
         elif e.number in _tests() and "test_sources.html#test-" not in line.group(1):
             problems.append((number, "no link to its tests"))
@@ -177,18 +181,11 @@ def test_the_built_page_shows_the_registry_text(source):
 
 
 @functools.lru_cache(maxsize=1)
-def _pages_module():
+def _tests() -> dict:
+    """Equation number -> its marked tests (book/generate_pages.py, as the pages link them)."""
     from helpers import load_script
 
-    return load_script("book/generate_pages.py")
-
-
-def _public(e) -> str:
-    return _pages_module().public_name(e)
-
-
-def _tests() -> dict:
-    return _pages_module().equation_tests()
+    return load_script("book/generate_pages.py").equation_tests()
 
 
 def test_the_api_reference_shows_the_registry_text():

@@ -9,9 +9,9 @@ through a small normaliser, :func:`signature`: the set of the numbers and the se
   ``\\frac12`` as ``\\frac{1}{2}``; ``\\text{...}``, environments, spacing and every other command
   (``\\frac``, ``\\left``, ``\\cos`` ...) dropped; accents (``\\dot``, ``\\tilde``) dropped;
 * the transcription: its comments (after two spaces, in parentheses), its notes
-  (``*[reconstructed]*``, "as extracted:", "if C_T... :", ", with ...", "; then ..."), Unicode super- and
-  subscripts read as digits, ½ as 1/2, accents dropped; the function names (cos, tan ...) are
-  dropped on both sides.
+  (``*[reconstructed]*``, "as extracted:", "if C_T... :", ", with ...", "; then ..."),
+  Unicode super- and subscripts read as digits, ½ as 1/2, accents dropped; the function names
+  (cos, tan ...) are dropped on both sides.
 
 The printed errors the package corrects (``wecode.errata``) are applied to the transcription's
 signature first: what the erratum's printed form has and its correct form lacks is removed, what
@@ -140,7 +140,8 @@ def test_the_transcription_has_every_registered_equation():
 def test_the_normaliser_reads_both_spellings_alike():
     """The same equation, typed as TeX and as the transcription's text, has one signature;
     one wrong constant or symbol changes it."""
-    tex = r"a_{i,j+1} = \frac{1}{F_{i,j}}\left[0.143 + \sqrt{0.0203 - 0.6427\,(0.889 - C_{T_r,i,j})}\right]"
+    tex = (r"a_{i,j+1} = \frac{1}{F_{i,j}}\left[0.143 + "
+           r"\sqrt{0.0203 - 0.6427\,(0.889 - C_{T_r,i,j})}\right]")
     text = "a_{i,j+1} = (1/F_{i,j}) [0.143 + √(0.0203 − 0.6427 (0.889 − C_{T r,i,j}))]"
     assert tex_signature(tex) == spec_signature(text)
     assert tex_signature(tex.replace("0.6427", "0.6247")) != spec_signature(text)
