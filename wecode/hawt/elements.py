@@ -19,17 +19,15 @@ Section 3.10.1.3.
 """
 from __future__ import annotations
 
-import warnings
 
 import numpy as np
 
-from .._deprecation import deprecated_alias
 from .._registry import implements
 from .._validation import as_float_array, check_positive, check_range, scalar_or_array
 from ._checks import check_angle_deg, check_blades
 from ._element_kernels import (_local_solidity, _required_lift_coefficient,
                               _relative_wind_angle_deg, _angle_of_attack_deg, _tip_loss_factor,
-                              optimum_relative_wind_angle_kernel, _initial_axial_induction,
+                              _initial_axial_induction,
                               _initial_angular_induction, _relative_wind_angle_from_induction,
                               _local_thrust_coefficient, _axial_induction,
                               _axial_induction_high_thrust, _angular_induction,
@@ -43,18 +41,6 @@ __all__ = ["local_solidity", "required_lift_coefficient", "relative_wind_angle_d
            "angle_of_attack_deg", "local_thrust_coefficient", "axial_induction",
            "axial_induction_high_thrust", "angular_induction", "power_coefficient",
            "equal_element_local_speed_ratio_step", "power_coefficient_equal_elements"]
-
-
-def _tip_loss_keyword(func, value, deprecated):
-    """``tip_loss_factor``, or the deprecated keyword ``tip_loss`` (one release)."""
-    if not deprecated:
-        return value
-    unknown = set(deprecated) - {"tip_loss"}
-    if unknown:
-        raise TypeError(f"{func}() got an unexpected keyword argument {sorted(unknown)[0]!r}")
-    warnings.warn(f"{func}(): keyword 'tip_loss' is deprecated; use 'tip_loss_factor'",
-                  DeprecationWarning, stacklevel=3)
-    return deprecated["tip_loss"]
 
 
 # ------------------------------------------------------------------ public functions
@@ -82,7 +68,7 @@ def local_solidity(blades, chord, r):
             r"C_{l,i} = \frac{4F_i\sin\varphi_i}{\sigma'_i}\, "
             r"\frac{\cos\varphi_i - \lambda_{r,i}\sin\varphi_i} "
             r"{\sin\varphi_i + \lambda_{r,i}\cos\varphi_i}", kernel=_required_lift_coefficient)
-def required_lift_coefficient(phi, local_tsr, solidity, tip_loss_factor=1.0, **deprecated):
+def required_lift_coefficient(phi, local_tsr, solidity, tip_loss_factor=1.0):
     r"""Lift coefficient that satisfies momentum and blade element theory at φ, Eq. (3.117).
 
     (drag neglected in the induction, as in the book).  Where it meets the airfoil's
@@ -99,7 +85,7 @@ def required_lift_coefficient(phi, local_tsr, solidity, tip_loss_factor=1.0, **d
     tip_loss_factor : array_like, default 1
         Tip loss factor F [-].
     """
-    F = _tip_loss_keyword("required_lift_coefficient", tip_loss_factor, deprecated)
+    F = tip_loss_factor
     ph = as_float_array("phi", phi)
     return _required_lift_coefficient(np.sin(ph), np.cos(ph),
                                       as_float_array("local_tsr", local_tsr),
@@ -132,9 +118,6 @@ def angle_of_attack_deg(phi_deg, twist_deg, pitch_deg=0.0):
                                 + check_angle_deg("pitch_deg", pitch_deg))
 
 
-relative_wind_angle = deprecated_alias(relative_wind_angle_deg, "relative_wind_angle")
-angle_of_attack = deprecated_alias(angle_of_attack_deg, "angle_of_attack")
-__deprecated__ = ["relative_wind_angle", "angle_of_attack"]
 
 
 @implements("3.120", "Prandtl tip loss factor",
@@ -234,13 +217,13 @@ def local_thrust_coefficient(solidity, a, phi, cl, cd):
 @implements("3.131", "Axial induction factor from momentum with tip loss (C_T < 0.96)",
             r"a_{i,j+1} = \frac{1}{1 + 4F_{i,j}\sin^2\varphi_{i,j}\,/\, "
             r"(\sigma'_i C_{l,i,j}\cos\varphi_{i,j})}", kernel=_axial_induction)
-def axial_induction(phi, solidity, cl, tip_loss_factor=1.0, **deprecated):
+def axial_induction(phi, solidity, cl, tip_loss_factor=1.0):
     r"""Axial induction factor from momentum and blade element theory, Eq. (3.131).
 
     written as :math:`\sigma'C_l\cos\varphi/(\sigma'C_l\cos\varphi + 4F\sin^2\varphi)`, which
     is finite for C_l = 0.  The same form (with F) ends Method 1; see the errata.
     """
-    F = _tip_loss_keyword("axial_induction", tip_loss_factor, deprecated)
+    F = tip_loss_factor
     ph = as_float_array("phi", phi)
     return _axial_induction(np.sin(ph), np.cos(ph), check_positive("solidity", solidity),
                             as_float_array("cl", cl), check_range("tip_loss_factor", F, 0.0, 1.0))
@@ -255,7 +238,7 @@ axial_induction_final = axial_induction
             r"a_{i,j+1} &= \frac{1}{F_{i,j}}\left[0.143 + \sqrt{s_{i,j}}\right], \\ "
             r"s_{i,j} &= 0.0203 - 0.6427\,(0.889 - C_{T_r,i,j}) "
             r"\end{aligned}", kernel=_axial_induction_high_thrust)
-def axial_induction_high_thrust(ct_local, tip_loss_factor=1.0, **deprecated):
+def axial_induction_high_thrust(ct_local, tip_loss_factor=1.0):
     r"""Axial induction from Glauert's empirical thrust relation with tip loss, Eq. (3.132).
 
     Used where :math:`C_{T_r} > 0.96`.  At F = 1 and C_T = 0.96 it gives a = 0.3998, where
@@ -268,7 +251,7 @@ def axial_induction_high_thrust(ct_local, tip_loss_factor=1.0, **deprecated):
     tip_loss_factor : array_like, default 1
         F [-], in (0, 1].
     """
-    F = _tip_loss_keyword("axial_induction_high_thrust", tip_loss_factor, deprecated)
+    F = tip_loss_factor
     ct = as_float_array("ct_local", ct_local)
     if np.any(0.0203 - 0.6427 * (0.889 - ct) < 0):
         raise ValueError("ct_local must be >= 0.8574 for (3.132) to be real")
@@ -279,9 +262,9 @@ def axial_induction_high_thrust(ct_local, tip_loss_factor=1.0, **deprecated):
 @implements("3.133", "Angular induction factor",
             r"a'_{i,j+1} = \left[\frac{4F_{i,j}\cos\varphi_{i,j}}{\sigma'_i C_{l,i,j}} - 1"
             r"\right]^{-1}", kernel=_angular_induction)
-def angular_induction(phi, solidity, cl, tip_loss_factor=1.0, **deprecated):
+def angular_induction(phi, solidity, cl, tip_loss_factor=1.0):
     r"""Angular induction factor, Eq. (3.133)."""
-    F = _tip_loss_keyword("angular_induction", tip_loss_factor, deprecated)
+    F = tip_loss_factor
     ph = as_float_array("phi", phi)
     return _angular_induction(np.sin(ph), np.cos(ph), check_positive("solidity", solidity),
                               as_float_array("cl", cl), check_range("tip_loss_factor", F, 0.0, 1.0))
@@ -295,8 +278,7 @@ def angular_induction(phi, solidity, cl, tip_loss_factor=1.0, **deprecated):
             r"& \times (\sin\varphi_i + \lambda_{r,i}\cos\varphi_i) \\ "
             r"& \times \left[1 - \frac{C_d}{C_l}\cot\varphi_i\right]\lambda_{r,i}^2 "
             r"\end{aligned}", kernel=_power_coefficient)
-def power_coefficient(tsr, local_tsr, phi, cl, cd, tip_loss_factor=1.0, d_local_tsr=None,
-                      **deprecated):
+def power_coefficient(tsr, local_tsr, phi, cl, cd, tip_loss_factor=1.0, d_local_tsr=None):
     r"""Power coefficient from the element solution, Eq. (3.134).
 
     a midpoint sum of :math:`C_P = (8/\lambda^2)\int F a'(1-a)\lambda_r^3[1-(C_d/C_l)\cot
@@ -317,7 +299,7 @@ def power_coefficient(tsr, local_tsr, phi, cl, cd, tip_loss_factor=1.0, d_local_
         C_P [-].  An element with C_l = 0 carries no lift, and (3.117) makes its first factors
         zero with it; its drag term is taken as zero instead of 0/0.
     """
-    F = _tip_loss_keyword("power_coefficient", tip_loss_factor, deprecated)
+    F = tip_loss_factor
     lam = check_positive("tsr", tsr)
     lr = as_float_array("local_tsr", local_tsr)
     n = lr.shape[-1]
@@ -345,14 +327,14 @@ def equal_element_local_speed_ratio_step(tsr, n_elements):
             r"& \times \left[1 - \frac{C_d}{C_l}\cot\varphi_i\right]\lambda_{r,i}^2 "
             r"\end{aligned}", kernel=_power_coefficient_equal_elements)
 def power_coefficient_equal_elements(tsr, local_tsr, phi, cl, cd, tip_loss_factor=1.0,
-                                     n_elements=None, **deprecated):
+                                     n_elements=None):
     r"""Power coefficient with hub plus blade in N equal elements, Eq. (3.136).
 
     The arrays hold the blade elements k…N only (those with an airfoil); ``n_elements`` is N,
     the count including the hub elements (default: the number of elements given, k = 1).
     It is (3.134) with Δλ_r = λ/N from (3.135).
     """
-    F = _tip_loss_keyword("power_coefficient_equal_elements", tip_loss_factor, deprecated)
+    F = tip_loss_factor
     lr = as_float_array("local_tsr", local_tsr)
     n = lr.shape[-1] if n_elements is None else n_elements
     ph = as_float_array("phi", phi)
