@@ -486,9 +486,9 @@ class Rotor:
                         induction_drag=False, high_induction_model="buhl") -> "OperatingPoint":
         r"""Torque, power and thrust at wind speeds and rotor speeds: the rotor's outputs.
 
-        .. math:: \lambda = \frac{\Omega R}{U},\quad
-                  P = C_P\,\tfrac12\rho\pi R^2U^3,\quad Q = \frac{P}{\Omega},\quad
-                  T = C_T\,\tfrac12\rho\pi R^2U^2
+        .. math:: \lambda &= \frac{\Omega R}{U}, \quad Q = \frac{P}{\Omega}, \\
+                  P &= C_P\,\tfrac12\rho\pi R^2U^3, \\
+                  T &= C_T\,\tfrac12\rho\pi R^2U^2
 
         with C_P from the blade element torque,
         :math:`Q = B\sum_i \tfrac12\rho W_i^2 c_i (C_l\sin\varphi - C_d\cos\varphi)_i r_i

@@ -563,8 +563,8 @@ def flap_acceleration_nonlinear(beta, azimuth, rotor_speed, spring_term, offset_
                                 gravity_term=0.0):
     r"""Flap acceleration without the small-angle approximation, Eq. (4.72) divided by I_b.
 
-    .. math:: \ddot\beta = -\left[\Omega^2\sin\beta\,(\cos\beta + \varepsilon)
-              + G\cos\psi\,\sin\beta + (K_\beta/I_b)\,\beta\right]
+    .. math:: \ddot\beta = -\bigl[&\Omega^2\sin\beta\,(\cos\beta + \varepsilon) \\
+              &+ G\cos\psi\,\sin\beta + (K_\beta/I_b)\,\beta\bigr]
 
     With ε = 0 this is (4.72) divided by I_b (G = m_B r_g g/I_b).  The offset term enters as
     the exact centrifugal moment of a blade hinged at eR,
@@ -1010,8 +1010,9 @@ def simulate_flapping(beta0, rotor_speed, spring_term, offset_term=0.0, gravity_
                       nonlinear=False, rtol=1e-9, atol=1e-12):
     r"""Integrate the free flapping equation (4.75), or (4.72) with ``nonlinear=True``, in time.
 
-    .. math:: \ddot\beta = -[\Omega^2(1+\varepsilon) + G\cos\psi + K_\beta/I_b]\beta
-              - 2q\Omega\cos\psi, \qquad \psi = \psi_0 + \Omega t
+    .. math:: \ddot\beta &= -[\Omega^2(1+\varepsilon) + G\cos\psi + K_\beta/I_b]\beta \\
+              &\quad - 2q\Omega\cos\psi, \\
+              \psi &= \psi_0 + \Omega t
 
     (the last term is the yaw moment (4.76) over I_b, zero unless ``yaw_rate`` is given).
     Several initial flap angles (an array ``beta0``) are integrated together as one system.

@@ -88,8 +88,8 @@ def gear_output_speed(speed_1, teeth_1, teeth_2):
 def refer_to_shaft(value, speed_ratio):
     r"""Refer a stiffness or an inertia on a geared shaft to the reference shaft (Figure 4.2).
 
-    .. math:: K_{\mathrm{eq}} = n^2 K, \qquad J_{\mathrm{eq}} = n^2 J, \qquad
-              n = \frac{\Omega_{\text{geared shaft}}}{\Omega_{\text{reference shaft}}}
+    .. math:: K_{\mathrm{eq}} &= n^2 K, \qquad J_{\mathrm{eq}} = n^2 J, \\
+              n &= \frac{\Omega_{\text{geared shaft}}}{\Omega_{\text{reference shaft}}}
 
     The equivalent value stores the same energy at the reference shaft's speed (or twist):
     ½J(nΩ)² = ½(n²J)Ω², ½K(nθ)² = ½(n²K)θ².  Shafts are taken as massless and the gears as
@@ -123,8 +123,8 @@ def geared_system_natural_frequency(inertia_1, stiffness_1, stiffness_2, inertia
     is J₁ and n²J₂ joined by K₁ and n²K₂ in series, a free-free two-inertia system with one
     rigid-body mode (ω = 0) and one vibration mode at
 
-    .. math:: \omega^2 = K_{\mathrm{eq}}\left(\frac{1}{J_1} + \frac{1}{n^2 J_2}\right), \qquad
-              K_{\mathrm{eq}} = \frac{K_1\,n^2K_2}{K_1 + n^2K_2}
+    .. math:: \omega^2 &= K_{\mathrm{eq}}\left(\frac{1}{J_1} + \frac{1}{n^2 J_2}\right), \\
+              K_{\mathrm{eq}} &= \frac{K_1\,n^2K_2}{K_1 + n^2K_2}
 
     Parameters
     ----------

@@ -125,7 +125,8 @@ def _closed_form_optimum(sigma, cla, cd0):
             r"\begin{aligned} "
             r"\frac{1}{1-a} = {} & 1 + \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi} \\ "
             r"& \times \int_0^{2\pi} \left\{(y+\sin\varphi)^2+\cos^2\varphi\right\} \\ "
-            r"& \times C_{l,\alpha}\,\alpha\cos\varphi\,\mathrm{d}\varphi, \quad \alpha = \cos\varphi/y "
+            r"& \times C_{l,\alpha}\,\alpha\cos\varphi\,\mathrm{d}\varphi, \\ "
+            r"& \alpha = \cos\varphi/y "
             r"\end{aligned}",
             kernel=_small_angle_induction_integral)
 def small_angle_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):
@@ -174,8 +175,8 @@ def expanded_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):
 @implements("3.168", "The bracket of (3.167) reduced with sin² + cos² = 1",
             r"\begin{aligned} "
             r"\frac{1}{1-a} = {} & 1 + \frac{1}{16}\frac{Bc}{R}\frac{1}{\pi} \\ "
-            r"& \times \int_0^{2\pi} \left\{y + 2\sin\varphi + \frac{1}{y}\right\} "
-            r"C_{l,\alpha}\cos^2\varphi\,\mathrm{d}\varphi "
+            r"& \times \int_0^{2\pi} \left\{y + 2\sin\varphi + \frac{1}{y}\right\} \\ "
+            r"& \times C_{l,\alpha}\cos^2\varphi\,\mathrm{d}\varphi "
             r"\end{aligned}",
             kernel=_reduced_induction_integral)
 def reduced_induction_integral(y, solidity, cl_alpha_per_rad, n_azimuth=64):

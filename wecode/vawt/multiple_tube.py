@@ -218,7 +218,8 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
     The tubes are centred at φ_i in (−π/2, π/2) with equal azimuth width Δφ = π/n_tubes.  In each
     tube a_i is the first root in [0, 1/2] of
 
-    .. math:: r(a) = a(1-a) - \tfrac12\left[T(\varphi_i, a) + T(\pi - \varphi_i, a)\right],
+    .. math:: r(a) = {} &a(1-a) \\
+              &- \tfrac12\left[T(\varphi_i, a) + T(\pi - \varphi_i, a)\right],
 
     where T is the right side of (3.178) at each of the two crossings (equal for a symmetric
     airfoil), found by a scan and bisection on all tubes and λ at once (where stall gives more
@@ -226,9 +227,9 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
     azimuths, so the power coefficient on 2RH is (3.164) on those nodes, each crossing at its
     tube's induction factor:
 
-    .. math:: C_P = \frac{\lambda}{4\pi}\frac{Bc}{R}\sum_i \Delta\varphi
-              \left[g(\varphi_i, a_i) + g(\pi - \varphi_i, a_i)\right],\qquad
-              g = \left(\frac{U_{rel}}{U}\right)^2 (C_l\sin\alpha - C_d\cos\alpha).
+    .. math:: C_P &= \frac{\lambda}{4\pi}\frac{Bc}{R}\sum_i \Delta\varphi
+              \left[g(\varphi_i, a_i) + g(\pi - \varphi_i, a_i)\right], \\
+              g &= \left(\frac{U_{rel}}{U}\right)^2 (C_l\sin\alpha - C_d\cos\alpha).
 
     The thrust coefficient on 2RH is the momentum force (3.175) summed over the tubes, over
     ½ρ(2RH)U².

@@ -85,7 +85,10 @@ def relative_velocity(azimuth, blade_speed, wind_speed, a):
 
 
 @implements("3.147", "Relative velocity ratio U_rel/U around the circle",
-            r"\frac{U_{rel}}{U} = \sqrt{\{\lambda + (1-a)\sin\varphi\}^2 + \{(1-a)\cos\varphi\}^2}",
+            r"\begin{aligned} "
+            r"\left(\frac{U_{rel}}{U}\right)^2 = {} & \{\lambda + (1-a)\sin\varphi\}^2 \\ "
+            r"& + \{(1-a)\cos\varphi\}^2 "
+            r"\end{aligned}",
             kernel=_k.relative_velocity_ratio)
 def relative_velocity_ratio(azimuth, tsr, a):
     r"""Relative velocity over wind speed, Eq. (3.147).

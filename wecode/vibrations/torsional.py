@@ -68,8 +68,9 @@ def torsional_natural_frequency(polar_inertia, torsional_stiffness):
 def torsional_free_response(t, polar_inertia, torsional_stiffness, angle0, rate0=0.0):
     r"""Free response θ(t) of a disc on a torsional spring, the analogue of Eq. (4.17).
 
-    .. math:: \theta(t) = \theta_0\cos(\omega_n t) + \frac{\dot\theta_0}{\omega_n}
-              \sin(\omega_n t), \qquad \omega_n = \sqrt{k_\theta/J}
+    .. math:: \theta(t) &= \theta_0\cos(\omega_n t) + \frac{\dot\theta_0}{\omega_n}
+              \sin(\omega_n t), \\
+              \omega_n &= \sqrt{k_\theta/J}
 
     Parameters
     ----------
