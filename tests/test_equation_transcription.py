@@ -108,6 +108,8 @@ ACCEPTED = {
     "3.128": ({"+symbols": "f"}, "f_{i,j} names the exponent so that the equation fits a phone"),
     "3.132": ({"+symbols": "s"}, "s_{i,j} names the root's argument so that (3.132) fits a "
                                  "phone (it overflowed its box by 17 px)"),
+    "3.157": ({"+symbols": "α"}, "α names the angle of attack, tan⁻¹[cos φ/(y + sin φ)], so "
+                                 "that the equation fits a phone"),
     "3.174": ({"+numbers": "0 1 3", "+symbols": "a d"},
               "the registry states the conditions, C_{d,0} = 0 and a = 1/3, that the "
               "transcription gives in its comment"),

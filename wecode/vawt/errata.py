@@ -14,10 +14,12 @@ ERRATA = [
              "right as printed."),
     Erratum(
         number="3.172",
-        printed=(r"C_P = \frac{1}{4\pi}\frac{Bc}{R}\frac{C_{l,\alpha}}{\lambda}(1-a)^4(y^2+1)"
-                 r" - \frac{1}{2}\frac{Bc}{R}C_{d,0}\lambda(1-a)^2(y^2+1)"),
-        correct=(r"C_P = \frac{1}{4}\frac{Bc}{R}\frac{C_{l,\alpha}}{\lambda}(1-a)^4(y^2+1)"
-                 r" - \frac{1}{2}\frac{Bc}{R}C_{d,0}\lambda(1-a)^2(y^2+1)"),
+        printed=(r"\begin{aligned} C_P = {} & \frac{1}{4\pi}\frac{Bc}{R}\frac{C_{l,\alpha}}"
+                 r"{\lambda}(1-a)^4(y^2+1) \\ & - \frac{1}{2}\frac{Bc}{R}C_{d,0}\lambda(1-a)^2"
+                 r"(y^2+1) \end{aligned}"),
+        correct=(r"\begin{aligned} C_P = {} & \frac{1}{4}\frac{Bc}{R}\frac{C_{l,\alpha}}"
+                 r"{\lambda}(1-a)^4(y^2+1) \\ & - \frac{1}{2}\frac{Bc}{R}C_{d,0}\lambda(1-a)^2"
+                 r"(y^2+1) \end{aligned}"),
         shown_by=("sympy: integrating (3.164) with C_l = C_l,α α, α = cos φ/y, C_d = C_d,0 "
                   "(wecode.derivations.vawt_power_derivation) gives 1/4, because "
                   "∫₀^{2π} cos²φ dφ = π cancels the π of (3.164); quadrature of (3.164) agrees "

@@ -229,7 +229,8 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
 
     .. math:: C_P &= \frac{\lambda}{4\pi}\frac{Bc}{R}\sum_i \Delta\varphi
               \left[g(\varphi_i, a_i) + g(\pi - \varphi_i, a_i)\right], \\
-              g &= \left(\frac{U_{rel}}{U}\right)^2 (C_l\sin\alpha - C_d\cos\alpha).
+              g &= \left(\frac{U_{rel}}{U}\right)^2 \\
+              &\quad \times (C_l\sin\alpha - C_d\cos\alpha).
 
     The thrust coefficient on 2RH is the momentum force (3.175) summed over the tubes, over
     ½ρ(2RH)U².

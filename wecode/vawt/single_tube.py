@@ -339,8 +339,8 @@ def blade_element_induction_term(tsr, a, solidity, airfoil, n_azimuth=DEFAULT_N_
             r"\begin{aligned} "
             r"\frac{1}{1-a} = {} & 1 + \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi} \\ "
             r"& \times \int_0^{2\pi} \left\{(y+\sin\varphi)^2+\cos^2\varphi\right\} \\ "
-            r"& \times C_l\cos\left\{\varphi+\tan^{-1}\left[\frac{\cos\varphi}{y+\sin\varphi} "
-            r"\right]\right\} \mathrm{d}\varphi "
+            r"& \times C_l\cos(\varphi+\alpha)\,\mathrm{d}\varphi, \\ "
+            r"\alpha = {} & \tan^{-1}\left[\frac{\cos\varphi}{y+\sin\varphi}\right] "
             r"\end{aligned}",
             kernel=_k.induction_from_y)
 def induction_from_y(y, solidity, airfoil, n_azimuth=DEFAULT_N_AZIMUTH):
