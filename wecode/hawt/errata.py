@@ -30,10 +30,10 @@ ERRATA = [
     ),
     Erratum(
         number="3.132",
-        printed=r"\begin{aligned} a_{i,j} = \frac{1}{F_{i,j}}\Big[ & 0.143 \\ & + "
-                r"\sqrt{0.0203 - 0.6427(0.889 - C_{T_r,i,j})}\,\Big] \end{aligned}",
-        correct=r"\begin{aligned} a_{i,j+1} = \frac{1}{F_{i,j}}\Big[ & 0.143 \\ & + "
-                r"\sqrt{0.0203 - 0.6427(0.889 - C_{T_r,i,j})}\,\Big] \end{aligned}",
+        printed=r"\begin{aligned} a_{i,j} &= \frac{1}{F_{i,j}}\left[0.143 + \sqrt{s_{i,j}}"
+                r"\right], \\ s_{i,j} &= 0.0203 - 0.6427(0.889 - C_{T_r,i,j}) \end{aligned}",
+        correct=r"\begin{aligned} a_{i,j+1} &= \frac{1}{F_{i,j}}\left[0.143 + \sqrt{s_{i,j}}"
+                r"\right], \\ s_{i,j} &= 0.0203 - 0.6427(0.889 - C_{T_r,i,j}) \end{aligned}",
         shown_by="the iteration of Method 2: (3.132) is the update of a for iteration j+1, "
                  "like (3.131) beside it",
         note="Index only. Independently of the index, the switch at C_T,r = 0.96 joins the "

@@ -227,8 +227,8 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
     azimuths, so the power coefficient on 2RH is (3.164) on those nodes, each crossing at its
     tube's induction factor:
 
-    .. math:: C_P &= \frac{\lambda}{4\pi}\frac{Bc}{R}\sum_i \Delta\varphi
-              \left[g(\varphi_i, a_i) + g(\pi - \varphi_i, a_i)\right], \\
+    .. math:: C_P &= \frac{\lambda}{4\pi}\frac{Bc}{R}\sum_i \Delta\varphi \\
+              &\quad \times \left[g(\varphi_i, a_i) + g(\pi - \varphi_i, a_i)\right], \\
               g &= \left(\frac{U_{rel}}{U}\right)^2 \\
               &\quad \times (C_l\sin\alpha - C_d\cos\alpha).
 
