@@ -376,11 +376,8 @@ for (const c of document.querySelectorAll('.katex-display')) {
 return out;
 """
 
-# At 390 px: no display equation needs a sideways swipe (its box does not scroll).  Every
-# equation of a chapter page counts, and on the other pages every equation that comes from the
-# registry (a numbered one, or one of the API reference's: book/_ext/wecode_equations.py).
+# At 390 px: no display equation needs a sideways swipe (its box does not scroll).
 _SWIPE = """
-const registry = new Set(arguments[0]);
 const out = [];
 for (const c of document.querySelectorAll('.katex-display')) {
   if (!c.getClientRects().length) continue;
@@ -389,8 +386,7 @@ for (const c of document.querySelectorAll('.katex-display')) {
   const ann = c.querySelector('annotation');
   const tex = ann ? ann.textContent.trim() : '';
   const block = c.closest('div.math');
-  out.push({id: block && block.id, over: over, tex: tex.slice(0, 60),
-            registry: registry.has(tex) || tex.includes(String.fromCharCode(92) + 'tag{')});
+  out.push({id: block && block.id, over: over, tex: tex.slice(0, 60)});
 }
 return out;
 """
@@ -553,14 +549,6 @@ def _axe(browser) -> list[dict]:
         browser.set_script_timeout(60)
 
 
-@functools.lru_cache(maxsize=1)
-def _registry_tex() -> list[str]:
-    """The registry's LaTeX of every implemented equation (as the API reference shows it)."""
-    import wecode
-
-    return [e.latex for e in wecode.catalogue() if e.implemented]
-
-
 def _report(browser, page: pathlib.Path) -> dict:
     """Load ``page`` once and measure everything the tests of this file check.
 
@@ -596,7 +584,7 @@ def _report(browser, page: pathlib.Path) -> dict:
         browser.execute_script("return document.body.offsetWidth")  # force a layout
         got["clipped_390"] = browser.execute_script(_CLIPPED_MATH)
         got["wide_390"] = browser.execute_script(_TOO_WIDE)
-        got["swipe_390"] = browser.execute_script(_SWIPE, _registry_tex())
+        got["swipe_390"] = browser.execute_script(_SWIPE)
         got["figures_390"] = browser.execute_script(_FIGURES)
         if _docname(page) in _printed_names():
             browser.execute_script(_RESTORE_HIDDEN)
@@ -691,11 +679,9 @@ def _page_checks(pages, numbers=(), parts=(), nested=1, images=0):
 
         @pytest.mark.parametrize("page", pages, ids=_ids(pages))
         def test_no_display_equation_needs_a_swipe(self, browser, page):
-            """At 390 px no display equation is wider than its box (scrollWidth > clientWidth):
-            every one on a chapter page, the registry's (numbered, or in the API) on any page."""
+            """At 390 px no display equation is wider than its box (scrollWidth > clientWidth),
+            so none needs a sideways swipe (the registry's text is written to fit)."""
             swipe = _report(browser, page)["swipe_390"]
-            if page not in CHAPTER_PAGES:
-                swipe = [s for s in swipe if s["registry"]]
             assert not swipe, f"display equations wider than a 390 px phone: {swipe[:5]}"
 
         @pytest.mark.parametrize("page", pages, ids=_ids(pages))
