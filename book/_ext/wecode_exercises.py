@@ -8,7 +8,8 @@ student edition and the references work as before), titled "Exercise 3.10-2 (its
 the numbering that the notebooks, ``exercises.check`` and the problem sets share, with
 
 * the statement, :meth:`wecode.exercises.Exercise.text` with the book's parameters (the
-  checker's numbers), its "(4.2)", "Figure 3.32" and "Exercise 3.12-1" made links;
+  checker's numbers), its "(4.2)", "Figure 3.32", "Exercise 3.12-1" and "the Errata" made
+  links;
 * its level and the one line that checks it, with the parts of the answer.
 
 The directive takes no content: the statement is written once, in ``wecode/exercises``.
@@ -23,18 +24,13 @@ from sphinx_exercise.directive import ExerciseDirective
 from sphinx_exercise.nodes import exercise_title
 
 
-def number(label: str) -> str:
-    """The printed number of an exercise label: ``ex-4-3-2-2-1`` -> ``4.3.2.2-1``."""
-    fields = label.split("-")[1:]
-    return ".".join(fields[:-1]) + "-" + fields[-1]
-
-
 #: Cross-references written as plain text in the statement (which a notebook shows as is).
 _LINKS = (
     (re.compile(r"\((\d)\.(\d+)\)"), r"[(\1.\2)](eq-\1-\2)"),
     (re.compile(r"\bFigure (\d)\.(\d+)\b"), r"[Figure \1.\2](fig-\1-\2)"),
     (re.compile(r"\bExercise (\d(?:\.\d+)+)-(\d+)\b"),
      lambda m: f"[Exercise {m[1]}-{m[2]}](ex-{m[1].replace('.', '-')}-{m[2]})"),
+    (re.compile(r"\bthe Errata\b"), "the {doc}`Errata </book/errata>`"),
 )
 
 
@@ -80,7 +76,7 @@ class WecodeExercise(ExerciseDirective):
         self.options = {**self.options, "label": label, "nonumber": True}
         self.name = "exercise"
         result = ExerciseDirective.run(self)
-        title = f"Exercise {number(label)}"
+        title = f"Exercise {ex.number}"
         registered = self.env.sphinx_exercise_registry[label]["node"]
         for node in result[:1] + [registered]:
             first = node.children[0]

@@ -251,6 +251,11 @@ BLADE_4_4_2 = dict(mass=9000.0, radius=40.0, omega_r=3.0, omega_nr=2.5, rotor_sp
 ERRATUM_4_59 = ("you used (4.59) as printed, with (1 - e)^3: that form is accepted from the "
                 "textbook, but the derivation gives (1 - e)^2 (see the Errata page), which "
                 "wecode and the worked solution use (an I_b about e larger)")
+REFUSED_4_59 = ("you used (4.59) as printed, I_b = m_B R^2 (1 - e)^3 / 3: that is a misprint (see "
+                "the Errata page), not accepted in this course. Integrating r^2 dm over the "
+                "flapping part of a uniform blade (mass m_B, hinged at eR) gives I_b = m_B R^2 "
+                "(1 - e)^2 / 3, the form with which (4.74) and G = g m_B r_g / I_b hold as "
+                "printed")
 HIGHER_LOWER = dict(higher="higher", lower="lower", up="higher", down="lower",
                     rises="higher", falls="lower")
 
@@ -280,12 +285,12 @@ EXERCISES = [
         rubric="M = w L^2/2 = W L/2: L^2 with w fixed, L with W fixed."),
     Exercise(
         "ex-4-3-1-3", "4.3.1", "design", "A different gearbox",
-        r"**Change a design parameter.** The gearbox of the drive train above (rotor {rotor_rpm} "
-        r"rpm, $J_1 = 4\times10^6$ kg m², $K_1 = 2\times10^8$ N m/rad, generator $J_2 = 60$ kg m² "
-        r"on $K_2 = 1.5\times10^5$ N m/rad) is replaced by one for a generator that runs at "
-        r"{generator_rpm} rpm instead of {generator_rpm_old} rpm. What is the new ratio $n$, what "
-        r"is the generator inertia referred to the rotor shaft, and what is the new torsional "
-        r"natural frequency (rad/s): does it rise or fall? Explain why.",
+        r"**Change a design parameter.** The gearbox of the drive train of Section 4.3.1 (rotor "
+        r"{rotor_rpm} rpm, $J_1 = 4\times10^6$ kg m², $K_1 = 2\times10^8$ N m/rad, generator $J_2 "
+        r"= 60$ kg m² on $K_2 = 1.5\times10^5$ N m/rad) is replaced by one for a generator that "
+        r"runs at {generator_rpm} rpm instead of {generator_rpm_old} rpm. What is the new ratio "
+        r"$n$, what is the generator inertia referred to the rotor shaft, and what is the new "
+        r"torsional natural frequency (rad/s): does it rise or fall? Explain why.",
         (Part("ratio", "gear ratio n [-]", rtol=0.002),
          Part("referred_inertia", "n^2 J2 [kg m^2]", rtol=0.005),
          Part("frequency", "torsional natural frequency [rad/s]", rtol=0.005),
@@ -299,7 +304,7 @@ EXERCISES = [
                "over the softer referred shaft."),
     Exercise(
         "ex-4-3-1-4", "4.3.1", "apply", "The fastest yaw rate",
-        r"**Compute a limit.** The gyroscopic moment on the rotor of this page ($J = "
+        r"**Compute a limit.** The gyroscopic moment on the rotor of Section 4.3.1 ($J = "
         r"{inertia:tex}$ kg m², {rpm} rpm) must not exceed {moment/1000} kN m. What is the "
         r"fastest allowed yaw rate, in degrees per second?",
         (Part("yaw_rate_deg", "yaw rate [deg/s]", rtol=0.005),),
@@ -372,9 +377,9 @@ EXERCISES = [
                               length=float(rng.integers(15, 41)))),
     Exercise(
         "ex-4-3-2-2-2", "4.3.2.2", "analyse", "A taller tower",
-        r"**Predict, then check.** The 30 m tower of this page is made {height} m tall with the "
-        r"same tube (same $EI = 2\times10^{10}$ N m² and $\tilde\rho = 1500$ kg/m). Predict the "
-        r"factor by which each natural frequency changes, then check with `wecode`.",
+        r"**Predict, then check.** The 30 m tower of Section 4.3.2.2 is made {height} m tall with "
+        r"the same tube (same $EI = 2\times10^{10}$ N m² and $\tilde\rho = 1500$ kg/m). Predict "
+        r"the factor by which each natural frequency changes, then check with `wecode`.",
         (Part("factor", "new / old frequency [-]", rtol=0.002),),
         dict(height=40.0), _solve_4_3_2_2_2,
         vary=lambda rng: dict(height=float(rng.choice([35.0, 40.0, 45.0, 50.0, 60.0]))),
@@ -384,9 +389,9 @@ EXERCISES = [
         rubric="(4.31): omega_i proportional to 1/L^2 for the same section."),
     Exercise(
         "ex-4-3-2-2-3", "4.3.2.2", "design", "How tall for 1 Hz",
-        r"**Change a design parameter.** Keeping the tube of this page ($EI = 2\times10^{10}$ N "
-        r"m², 1500 kg/m), how tall may the tower be for its first natural frequency to stay at or "
-        r"above {f_min} Hz?",
+        r"**Change a design parameter.** Keeping the tube of Section 4.3.2.2 ($EI = "
+        r"2\times10^{10}$ N m², 1500 kg/m), how tall may the tower be for its first natural "
+        r"frequency to stay at or above {f_min} Hz?",
         (Part("height", "largest height [m]", rtol=0.003),),
         dict(f_min=1.0), _solve_4_3_2_2_3,
         vary=lambda rng: dict(f_min=_r(rng, 0.8, 1.6, 1)),
@@ -465,15 +470,15 @@ EXERCISES = [
         r"offset term $\varepsilon$ (4.74), the flap inertia $I_b$ (4.59) and the hinge spring "
         r"$K_\beta$ (4.60) of the matching hinge–spring model." "\n\n"
         r"*Which (4.59)?* Use it with $(1-e)^2$, as this book gives it. The textbook prints "
-        r"$(1-e)^3$ (an erratum); with the printed form $I_b$ and $K_\beta$ come out smaller by "
-        r"the factor $1-e$, and $Z$, $e$ and $\varepsilon$ are the same.",
+        r"$(1-e)^3$ (an erratum, see the Errata); with the printed form $I_b$ and $K_\beta$ come "
+        r"out smaller by the factor $1-e$, and $Z$, $e$ and $\varepsilon$ are the same.",
         (Part("Z", "stiffening ratio [-]", rtol=0.002),
          Part("e", "hinge offset e [-]", rtol=0.01),
          Part("epsilon", "offset term [-]", rtol=0.01),
          Part("I_b", "flap inertia [kg m^2]", rtol=0.005),
          Part("K_beta", "hinge spring [N m/rad]", rtol=0.005)),
         BLADE_4_4_2, _solve_4_4_2_1, vary=_vary_4_4_2_1,
-        slips=(Slip(ERRATUM_4_59, _printed_4_59, accept=True),),
+        slips=(Slip(ERRATUM_4_59, _printed_4_59, accept=True, refused=REFUSED_4_59),),
         erratum="(4.59) prints I_b = m_B R^2 (1 - e)^3 / 3; the derivation gives (1 - e)^2.",
         rubric="Z from the two frequencies; e from Z; I_b of a uniform blade about the hinge."),
     Exercise(
@@ -495,7 +500,7 @@ EXERCISES = [
         r"{moment/1e6} MN m? Give the answer in degrees per second.",
         (Part("yaw_rate_deg", "yaw rate [deg/s]", rtol=0.005),),
         BLADE_4_4_2, _solve_4_4_2_3, vary=_vary_4_4_2_1, params_from="ex-4-4-2-1",
-        slips=(Slip(ERRATUM_4_59, _printed_yaw, accept=True),),
+        slips=(Slip(ERRATUM_4_59, _printed_yaw, accept=True, refused=REFUSED_4_59),),
         erratum="Depends on I_b of (4.59): see ex-4-4-2-1."),
     Exercise(
         "ex-4-4-2-4", "4.4.2", "design", "A spring for 2P",
