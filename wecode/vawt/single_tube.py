@@ -85,7 +85,10 @@ def relative_velocity(azimuth, blade_speed, wind_speed, a):
 
 
 @implements("3.147", "Relative velocity ratio U_rel/U around the circle",
-            r"\frac{U_{rel}}{U} = \sqrt{\{\lambda + (1-a)\sin\varphi\}^2 + \{(1-a)\cos\varphi\}^2}",
+            r"\begin{aligned} "
+            r"\left(\frac{U_{rel}}{U}\right)^2 = {} & \{\lambda + (1-a)\sin\varphi\}^2 \\ "
+            r"& + \{(1-a)\cos\varphi\}^2 "
+            r"\end{aligned}",
             kernel=_k.relative_velocity_ratio)
 def relative_velocity_ratio(azimuth, tsr, a):
     r"""Relative velocity over wind speed, Eq. (3.147).
@@ -336,8 +339,8 @@ def blade_element_induction_term(tsr, a, solidity, airfoil, n_azimuth=DEFAULT_N_
             r"\begin{aligned} "
             r"\frac{1}{1-a} = {} & 1 + \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi} \\ "
             r"& \times \int_0^{2\pi} \left\{(y+\sin\varphi)^2+\cos^2\varphi\right\} \\ "
-            r"& \times C_l\cos\left\{\varphi+\tan^{-1}\left[\frac{\cos\varphi}{y+\sin\varphi} "
-            r"\right]\right\} \mathrm{d}\varphi "
+            r"& \times C_l\cos(\varphi+\alpha)\,\mathrm{d}\varphi, \\ "
+            r"\alpha = {} & \tan^{-1}\left[\frac{\cos\varphi}{y+\sin\varphi}\right] "
             r"\end{aligned}",
             kernel=_k.induction_from_y)
 def induction_from_y(y, solidity, airfoil, n_azimuth=DEFAULT_N_AZIMUTH):
