@@ -61,7 +61,14 @@ def test_solution_equals_the_snapshot(key, rotor, tsr, pitch, kw):
         assert np.all(new["phi_deg"][moved] > old["phi_deg"][moved])
         assert moved.sum() <= max(2, 0.002 * same.sum())
     else:
-        assert moved.sum() <= max(2, 0.01 * same.sum())
+        # the other methods moved only where the snapshot held another root than the
+        # bracketed one (issue 27: Method 2's adaptive relaxation reaches the documented root
+        # where the plain iteration settled elsewhere), and now hold the bracketed root
+        ref_kw = {k: v for k, v in kw.items() if k not in ("method", "max_iter", "relaxation")}
+        ref = cases.solve(rotor, tsr, pitch, ref_kw)
+        off_before = np.abs(old["phi_deg"] - ref["phi_deg"]) > 1e-6
+        on_now = np.abs(new["phi_deg"] - ref["phi_deg"]) <= 1e-9
+        assert np.all((off_before & on_now)[moved])
     keep = same & ~moved
     for f in ("a", "a_prime", "phi_deg"):
         np.testing.assert_allclose(new[f][keep], old[f][keep], rtol=0, atol=1e-9, err_msg=f)

@@ -14,7 +14,7 @@ import numpy as np
 
 from .._errors import NoSolutionError
 from .._roots import illinois, scan_refine, sign_changes
-from ._bem_kernel import (HIGH_THRUST_SWITCH, _values, base_terms, Branch, Method, Options,
+from ._bem_kernel import (HIGH_THRUST_SWITCH, _EPS, _values, base_terms, Branch, Method, Options,
                           Points, buhl_a_from_ct, consistent_triangle, element_residual,
                           element_state, element_terms, phi_grid)
 from ._element_kernels import (_angle_of_attack_deg, _angular_induction, _axial_induction,
@@ -325,8 +325,11 @@ def bracketed(rotor, lam, pitch, opts, need=None):
     top = _last_valid_cell(tab_h, P, rows)
     hi_rows = np.flatnonzero((top >= 0) & (~ok_m | (top >= cell_m)))
     if hi_rows.size:
-        phi_h, ok_h, _, _ = _branch_roots(rotor, P, rows[hi_rows], tab_h, Branch.HIGH_THRUST,
-                                          opts)
+        hr = rows[hi_rows]
+        phi_h, ok_h, cell_h, _, dips_h = _branch_roots(rotor, P, hr, tab_h, Branch.HIGH_THRUST,
+                                                       opts, pairs=True)
+        phi_h, ok_h, cell_h = _hidden_pairs(rotor, P, hr, Branch.HIGH_THRUST, opts, phi_h, ok_h,
+                                            cell_h, dips_h)
         take = ok_h & (~ok_m[hi_rows] | (phi_h > phi_m[hi_rows]))
         phi[rows[hi_rows[take]]] = phi_h[take]
         branch[rows[hi_rows[take]]] = Branch.HIGH_THRUST
@@ -406,37 +409,82 @@ def _least_residual(R):
     return _WINDMILL[np.argmin(absR, axis=1)]
 
 
-def fixed_point(rotor, lam, pitch, opts, max_iter=2000, tol=1e-10, relaxation=1.0):
+#: The default relaxation of the fixed point: the stages (starting ω, adaptive) that an element
+#: still without a solution is restarted from its start values with, and, for the adaptive
+#: stage, the factor applied to ω when an update reverses the direction of the previous one
+#: without having shrunk to half of it, and its floor.
+_RELAX_STAGES = ((1.0, False), (0.5, False), (0.25, False), (0.125, False), (0.5, True))
+_RELAX_CUT, _RELAX_MIN = 0.5, 1.0 / 64.0
+
+
+def fixed_point(rotor, lam, pitch, opts, max_iter=2000, tol=1e-10, relaxation=None):
     """The book's Method 2 iteration (3.124)-(3.133), every element at once (the reference).
 
     Every step is the registered kernels: φ from (3.127), α (3.129), the airfoil, F (3.128),
     C_T,r (3.130) with the current a, then a from (3.131) or, above the switch, (3.132)
-    (Buhl's relation by default), and a′ (3.133); ``relaxation`` under-relaxes both updates.
+    (Buhl's relation by default), and a′ (3.133); ``relaxation`` under-relaxes both updates,
+    x ← x + ω (G(x) − x).
+
+    ``relaxation=None`` (the default) adapts ω.  Every element first runs the book's plain
+    iteration (ω = 1).  An element that has not converged after ``max_iter`` steps (it
+    oscillates, diverges, or is thrown by a long first step to the spurious a → 1, φ → 0 of
+    momentum theory, as at the tip of the Section 3.10 rotor) is restarted from its start
+    values with ω = 1/2, then 1/4, then 1/8, and last with an adaptive ω from 1/2 that is
+    halved, down to 1/64, whenever an update reverses the direction of the previous one
+    without having shrunk to half of it.  A fixed point with G′ < 1 (G the update) is reached
+    by a fixed ω < 2/(1 − G′): the stages cover G′ > −15, the adaptive one G′ > −127.  A
+    float fixes ω for every element and step, without restarts (``relaxation=1`` is the
+    book's iteration as printed).
 
     The start is (3.124)-(3.126).  (3.126), a′₁ = (1 − 3a₁)/(4a₁ − 1), is the optimum-rotor
     relation of Section 3.5 and holds only for 1/4 < a₁ ≤ 1/3; it is singular at a₁ = 1/4
-    (a′₁ = 20.7 at a₁ = 0.2529, so that the first φ is 0.7° and a → 1, the spurious fixed
-    point).  Where it gives a′₁ outside (−1, 1] the iteration starts from a′₁ = 0 instead.
+    (a′₁ = 20.7 at a₁ = 0.2529, so that the first step lands at φ = 0.7° and a → 1, the
+    spurious fixed point).  Where it gives a′₁ outside (−1, 1] the iteration starts from
+    a′₁ = 0 instead.
 
-    An element has converged where the step is below ``tol`` **and** the fixed point is the
-    root the bracketed solver documents (the largest-φ physical root; the iteration can also
-    settle on another root of the same equations, e.g. the turbulent-wake root near a = 1):
-    elsewhere it is flagged.
+    An element has converged where the iteration's own update, max(|G_a − a|, |G_a′ − a′|)
+    (unrelaxed, so that a small ω cannot fake it), is below ``tol``, with a finite and
+    physical velocity triangle: measured, not compared with another solver.  An element that
+    converged on another root of the equations than the documented one is then flagged by
+    :func:`_same_root`.
     """
-    P = points(rotor, lam, pitch)
-    lr, sig = P.lr, P.sig
-    cl_des = rotor.airfoils.design_lift_coefficients()
-    has_design = np.isfinite(cl_des)[None, :]
-    phi = optimum_relative_wind_angle_kernel(lr)                        # (3.124)
+    P = _flat(points(rotor, lam, pitch))
+    cl_des = rotor.airfoils.design_lift_coefficients()[P.el]
+    phi0 = optimum_relative_wind_angle_kernel(P.lr)                     # (3.124)
     # (3.125) with the design C_l; a section without a design point starts from a = 1/3
-    a = np.where(has_design, _initial_axial_induction(np.sin(phi), np.cos(phi), sig,
-                                                      np.nan_to_num(cl_des)[None, :]), 1.0 / 3.0)
+    a0 = np.where(np.isfinite(cl_des), _initial_axial_induction(
+        np.sin(phi0), np.cos(phi0), P.sig, np.nan_to_num(cl_des)), 1.0 / 3.0)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        ap = _initial_angular_induction(a)                              # (3.126)
+        ap0 = _initial_angular_induction(a0)                            # (3.126)
     # (3.126) blows up at a₁ = 1/4: outside −1 < a′₁ ≤ 1 start without wake rotation
-    ap = np.where(np.isfinite(ap) & (ap > -1.0) & (ap <= 1.0), ap, 0.0)
+    ap0 = np.where(np.isfinite(ap0) & (ap0 > -1.0) & (ap0 <= 1.0), ap0, 0.0)
+    a, ap = a0.copy(), ap0.copy()
+    conv = np.zeros(a.shape, bool)
+    stages = _RELAX_STAGES if relaxation is None else ((float(relaxation), False),)
+    for w0, adaptive in stages:
+        left = np.flatnonzero(~conv)
+        if left.size == 0:
+            break
+        pts = Points(*(v.take(left) for v in _values(P)))
+        a[left], ap[left], conv[left] = _iterate(rotor, pts, opts, a0[left], ap0[left], w0,
+                                                 adaptive, max_iter, tol)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        phi = _relative_wind_angle_from_induction(a, ap, P.lr)
+    phi = np.where(np.isfinite(phi), phi, np.arctan2(1.0, P.lr))
+    shape = (lam.size, rotor.n_elements)
+    raw = Raw(*(v.reshape(shape) for v in (phi, conv)), np.full(shape, Branch.AUTO),
+              np.full(shape, Method.METHOD2), a.reshape(shape), ap.reshape(shape))
+    return _same_root(rotor, lam, pitch, opts, raw)
+
+
+def _iterate(rotor, P, opts, a, ap, omega, adaptive, max_iter, tol):
+    """The iteration of :func:`fixed_point` from (a, a′) on the flat points ``P`` with the
+    relaxation ``omega`` (halved on oscillation if ``adaptive``): (a, a′, converged)."""
+    lr, sig = P.lr, P.sig
     conv = np.zeros(lr.shape, bool)
     cd_i = opts.induction_drag
+    omega = np.full(lr.shape, omega)
+    prev_da = prev_dap = np.zeros(lr.shape)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         for _ in range(max_iter):
             phi = _relative_wind_angle_from_induction(a, ap, lr)       # (3.127)
@@ -455,23 +503,36 @@ def fixed_point(rotor, lam, pitch, opts, max_iter=2000, tol=1e-10, relaxation=1.
                 a_new = np.where(ct_loc > HIGH_THRUST_SWITCH * F, buhl_a_from_ct(ct_loc, F),
                                  a_low)
             ap_new = _angular_induction(s, c, sig, cl, F, cd if cd_i else 0.0)  # (3.133)
-            a_new = a + relaxation * (a_new - a)
-            ap_new = ap + relaxation * (ap_new - ap)
-            dif = np.maximum(np.abs(a_new - a), np.abs(ap_new - ap))
-            a, ap = a_new, ap_new
+            da, dap = a_new - a, ap_new - ap
+            dif = np.maximum(np.abs(da), np.abs(dap))          # the unrelaxed update
             conv = np.isfinite(dif) & (dif < tol)
             if conv.all():
                 break
+            if adaptive:
+                # an update that reverses the last one and has not halved: an oscillation
+                flip = (((da * prev_da < 0) & (np.abs(da) > 0.5 * np.abs(prev_da)))
+                        | ((dap * prev_dap < 0) & (np.abs(dap) > 0.5 * np.abs(prev_dap))))
+                omega = np.where(flip, np.maximum(_RELAX_CUT * omega, _RELAX_MIN), omega)
+                prev_da, prev_dap = da, dap
+            a, ap = a + omega * da, ap + omega * dap
         phi = _relative_wind_angle_from_induction(a, ap, lr)
-    conv &= np.isfinite(phi) & consistent_triangle(np.sin(phi), np.cos(phi), a, ap)
-    phi = np.where(np.isfinite(phi), phi, np.arctan2(1.0, lr))
-    shape = lr.shape
-    raw = Raw(phi, conv, np.full(shape, Branch.AUTO), np.full(shape, Method.METHOD2), a, ap)
-    return _same_root(rotor, lam, pitch, opts, raw)
+    # φ → 0 with a → 1 is the spurious limit of momentum theory (the residual is singular at
+    # φ = 0, as in CCBlade): not a root, however small the update there
+    conv &= (np.isfinite(phi) & (np.abs(phi) > _EPS)
+             & consistent_triangle(np.sin(phi), np.cos(phi), a, ap))
+    return a, ap, conv
 
 
-def _same_root(rotor, lam, pitch, opts, raw, tol=1e-7):
-    """``raw`` with ``converged`` False where its φ is not the bracketed (documented) root."""
+#: φ difference [rad] above which a converged element of another method is on another root
+#: than the bracketed one (far above the methods' own convergence, ~1e-10 rad: this tells
+#: roots apart, it does not decide convergence).
+ROOT_IDENTITY = 1e-5
+
+
+def _same_root(rotor, lam, pitch, opts, raw, tol=ROOT_IDENTITY):
+    """``raw`` with ``converged`` False where the method converged (by its own criterion) on
+    another root of the same equations than the documented largest-φ one: every method
+    returns the same root or none."""
     if not raw.converged.any():
         return raw
     ref = bracketed(rotor, lam, pitch, opts, need=raw.converged)
