@@ -453,9 +453,14 @@ class Rotor:
             elements may have no windmill-state solution; the solver then falls back to the
             propeller brake state (``propeller_brake``) or flags the element.
         max_iter : int, optional
-            Iterations of ``method="fixed_point"`` (default 2000); only for that method.
+            Iterations of ``method="fixed_point"`` per relaxation stage (default 2000); only for
+            that method.
         relaxation : float, optional
-            Under-relaxation of ``method="fixed_point"`` in (0, 1] (default 1); only for it.
+            Under-relaxation ω of ``method="fixed_point"`` in (0, 1], fixed for every step;
+            only for that method.  By default (None) an element the plain iteration (ω = 1)
+            cannot settle is restarted with ω = 1/2, 1/4, 1/8 and then an adaptive ω (halved
+            when the iteration oscillates); ``relaxation=1`` is the book's iteration as
+            printed.  Convergence is the iteration's own: its unrelaxed update below 1e-10.
 
         Returns
         -------
@@ -519,7 +524,8 @@ class Rotor:
     @renamed_keyword("high_induction", "high_induction_model")
     def operating_point(self, wind_speed, rotor_speed_rpm, pitch_deg=0.0,
                         air_density=AIR_DENSITY, *, method="bracketed", tip_loss=True,
-                        induction_drag=False, high_induction_model="buhl") -> "OperatingPoint":
+                        induction_drag=False, high_induction_model="buhl", max_iter=None,
+                        relaxation=None) -> "OperatingPoint":
         r"""Torque, power and thrust at wind speeds and rotor speeds: the rotor's outputs.
 
         .. math:: \lambda = \frac{\Omega R}{U},\quad
@@ -540,7 +546,7 @@ class Rotor:
             Blade pitch θ_p,0 [deg] (broadcast too).
         air_density : array_like, default ``wecode.constants.AIR_DENSITY``
             ρ [kg/m³], > 0 (broadcast too).
-        method, tip_loss, high_induction_model
+        method, tip_loss, high_induction_model, max_iter, relaxation
             As for :meth:`solve`.
         induction_drag : bool, default False
             Drag left out of the induction, as in the book and in FAST/AeroDyn's Phase VI
@@ -564,7 +570,7 @@ class Rotor:
         lam = omega * self.radius / u
         check_tsr("tip speed ratio ΩR/U", lam)
         name, extra = _bem_solve.check_options(self, method, induction_drag,
-                                               high_induction_model, None, None)
+                                               high_induction_model, max_iter, relaxation)
         opts = Options(bool(tip_loss), bool(induction_drag), high_induction_model)
         out = _bem_solve.solve(self, lam.ravel(), p.ravel().astype(float), name, opts,
                                fields=("cp", "cp_3_134", "ct", "unconverged_elements"), **extra)

@@ -439,7 +439,10 @@ PHASE_VI_MODELS = {
 BOOK_SPREAD_7MS_PERCENT = (25.0, 175.0)
 
 
-_SOLVER_METHODS = {"robust": "bracketed", "fixed-point": "fixed_point"}
+#: The book's fixed point as printed: the plain iteration (relaxation 1), without the restarts
+#: of the default.
+_SOLVER_METHODS = {"robust": dict(method="bracketed"),
+                   "fixed-point": dict(method="fixed_point", relaxation=1.0)}
 
 
 def phase_vi_predictions(wind_speed=None, rotor_speed_rpm=71.9, air_density=1.246,
@@ -473,7 +476,7 @@ def phase_vi_predictions(wind_speed=None, rotor_speed_rpm=71.9, air_density=1.24
         label, polars, tip_loss, solver = PHASE_VI_MODELS[key]
         rotor = rotors.setdefault(polars, nrel_phase_vi(polars))
         f = rotor.operating_point(u, rotor_speed_rpm, 0.0, air_density,
-                                  method=_SOLVER_METHODS[solver], tip_loss=tip_loss).to_frame()
+                                  tip_loss=tip_loss, **_SOLVER_METHODS[solver]).to_frame()
         f.insert(0, "label", label)
         f.insert(0, "model", key)
         frames.append(f)
