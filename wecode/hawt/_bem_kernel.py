@@ -71,6 +71,7 @@ class Options:
     tip_loss: bool = True
     induction_drag: bool = False
     high_induction: str = "buhl"
+    propeller_brake: str = "flag"   #: "flag": brake-state elements NaN; "solve": returned
 
 
 @dataclasses.dataclass(frozen=True)

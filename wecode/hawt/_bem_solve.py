@@ -368,7 +368,7 @@ def method1(rotor, lam, pitch, opts, max_iter=50, tol=1e-11):
             break
     raw = Raw(phi.reshape(shape), conv.reshape(shape), np.full(shape, Branch.MOMENTUM),
               np.full(shape, Method.METHOD1))
-    return _same_root(rotor, lam, pitch, Options(opts.tip_loss, False, opts.high_induction), raw)
+    return _same_root(rotor, lam, pitch, dataclasses.replace(opts, induction_drag=False), raw)
 
 
 def _method1_step(rotor, P, rows, phi, cl_grid, opts):
@@ -565,7 +565,7 @@ def _element_outputs(rotor, lam, pitch, raw, opts, name):
         need = (a > 0.4) if name == "method1" else ((a > 0.4) | ~raw.converged)
         high = np.zeros(a.shape, bool)
         if need.any():
-            opts = Options(opts.tip_loss, False, opts.high_induction)
+            opts = dataclasses.replace(opts, induction_drag=False)
             r2 = bracketed(rotor, lam, pitch, opts, need=need)
             raw = Raw(np.where(need, r2.phi, raw.phi), np.where(need, r2.converged, raw.converged),
                       np.where(need, r2.branch, raw.branch),
@@ -598,16 +598,18 @@ def assemble(rotor, lam, pitch, raw, opts, name, fields=None):
     """The fields of :class:`~wecode.hawt.bem.BEMSolution` for one block, as a dict (only
     ``fields``, when given: a C_P sweep forms no element table).
 
-    An element that did not converge, or that is solved only by the propeller brake state
-    (φ < 0, a > 1: beyond momentum theory), is flagged (``converged`` False) and has NaN in
-    every field; the rotor sums of an operating point with such an element are NaN too.
+    An element that did not converge is flagged (``converged`` False) and has NaN in every
+    field; the rotor sums of an operating point with such an element are NaN too.  So is an
+    element that only the propeller brake state (φ < 0, a > 1: beyond momentum theory) solves,
+    with ``opts.propeller_brake == "flag"``; with ``"solve"`` that state is returned
+    (CCBlade's C_T = 4Fa(a − 1)), marked in ``propeller_brake``.
     """
     want = (lambda k: True) if fields is None else frozenset(fields).__contains__
     e = _element_outputs(rotor, lam, pitch, raw, opts, name)
     P, phi, a, ap, cl, cd, F, unloaded = (e[k] for k in ("P", "phi", "a", "ap", "cl", "cd", "F",
                                                         "unloaded"))
     brake = (e["branch"] == Branch.PROPELLER_BRAKE) & ~unloaded
-    conv = e["conv"] & ~brake
+    conv = e["conv"] & ~brake if opts.propeller_brake == "flag" else e["conv"]
     for arr in (a, ap, phi):
         conv = conv & np.isfinite(arr)        # never a silent NaN: flagged
     s, c = np.sin(phi), np.cos(phi)
@@ -682,6 +684,13 @@ def solve(rotor, lam, pitch, name, opts, fields=None, **extra):
 
 _METHOD_NAMES = {"bracketed": "bracketed", 2: "bracketed", "method1": "method1", 1: "method1",
                  "fixed_point": "fixed_point", "simplified": "simplified"}
+
+
+def check_propeller_brake(value):
+    """``propeller_brake`` of ``Rotor.solve``, checked: "flag" or "solve"."""
+    if not isinstance(value, str) or value not in ("flag", "solve"):
+        raise ValueError(f"propeller_brake must be 'flag' or 'solve', got {value!r}")
+    return value
 
 
 def check_options(rotor, method, induction_drag, high_induction, max_iter, relaxation):

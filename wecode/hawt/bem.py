@@ -199,8 +199,8 @@ class BEMSolution:
     Element arrays have shape (n_operating_points, n_elements), or (n_elements,) when a
     single tip speed ratio and pitch were given; ``cp``, ``cp_3_134``, ``ct`` and
     ``unconverged_elements`` have one value per operating point (Python numbers for a single
-    one).  An element that did not converge (or that only the propeller brake state solves)
-    has ``converged`` False and NaN in every field; the rotor sums of its operating point are
+    one).  An element that did not converge (or that only the propeller brake state solves,
+    unless ``propeller_brake="solve"``) has ``converged`` False and NaN in every field; the rotor sums of its operating point are
     NaN, and ``unconverged_elements`` counts such elements.
     """
 
@@ -219,7 +219,7 @@ class BEMSolution:
     ct_local: np.ndarray       #: local thrust coefficient (3.130) [-]
     converged: np.ndarray      #: True where the element equations are satisfied to tolerance
     high_induction: np.ndarray  #: True where the high-thrust relation is used ((3.132) or Buhl's)
-    propeller_brake: np.ndarray  #: True where only a propeller brake state (φ < 0, a > 1) solves the element (flagged)
+    propeller_brake: np.ndarray  #: True where only a propeller brake state (φ < 0, a > 1) solves the element (flagged unless ``propeller_brake="solve"``)
     element_method: np.ndarray  #: method that solved each element (1 or 2; 2 where Method 1 gave a > 0.4)
     c_normal: np.ndarray       #: force coefficient normal to the rotor plane, C_l cosφ + C_d sinφ (0 where F = 0)
     c_tangential: np.ndarray   #: force coefficient tangential (torque direction), C_l sinφ − C_d cosφ (0 where F = 0)
@@ -421,7 +421,7 @@ class Rotor:
     @renamed_keyword("high_induction", "high_induction_model")
     def solve(self, tsr, pitch_deg=0.0, *, method="bracketed", tip_loss=True,
               induction_drag=False, high_induction_model="buhl", max_iter=None,
-              relaxation=None) -> BEMSolution:
+              relaxation=None, propeller_brake="flag") -> BEMSolution:
         """Solve every element at every operating point.
 
         Parameters
@@ -461,6 +461,14 @@ class Rotor:
             cannot settle is restarted with ω = 1/2, 1/4, 1/8 and then an adaptive ω (halved
             when the iteration oscillates); ``relaxation=1`` is the book's iteration as
             printed.  Convergence is the iteration's own: its unrelaxed update below 1e-10.
+        propeller_brake : {"flag", "solve"}, default "flag"
+            An element that no windmill state (0 < φ ≤ 90°) solves may be solved by the
+            propeller brake state (φ < 0, a > 1, the rotor driven against the wind), which is
+            beyond the book's momentum theory.  "flag": such an element is flagged
+            (``converged`` False, NaN fields and NaN rotor sums); "solve": it is returned with
+            CCBlade's momentum relation C_T = 4Fa(a − 1) (Ning 2014) and finite rotor sums,
+            marked in ``propeller_brake``, so that a C_P(λ, pitch) table has no hole where
+            an element has a consistent root.
 
         Returns
         -------
@@ -475,13 +483,14 @@ class Rotor:
         name, extra = _bem_solve.check_options(self, method, induction_drag,
                                                high_induction_model, max_iter, relaxation)
         lam, pitch, scalar = self._operating_points(tsr, pitch_deg)
-        opts = Options(bool(tip_loss), bool(induction_drag), high_induction_model)
+        opts = Options(bool(tip_loss), bool(induction_drag), high_induction_model,
+                       _bem_solve.check_propeller_brake(propeller_brake))
         out = _bem_solve.solve(self, lam, pitch, name, opts, **extra)
         return BEMSolution.from_fields(out, self.r, scalar)
 
     @renamed_keyword("high_induction", "high_induction_model")
     def cp(self, tsr, pitch_deg=0.0, *, method="bracketed", tip_loss=True, induction_drag=False,
-           formula="torque", high_induction_model="buhl", errors="flag"):
+           formula="torque", high_induction_model="buhl", errors="flag", propeller_brake="flag"):
         """Power coefficient at each tip speed ratio (and pitch).
 
         Solved in blocks of operating points, keeping only C_P, so that memory stays flat
@@ -489,7 +498,7 @@ class Rotor:
 
         Parameters
         ----------
-        tsr, pitch_deg, method, tip_loss, induction_drag, high_induction_model
+        tsr, pitch_deg, method, tip_loss, induction_drag, high_induction_model, propeller_brake
             As for :meth:`solve`.
         formula : {"torque", "3.134"}
             The blade element torque (default, ``BEMSolution.cp``),
@@ -514,7 +523,8 @@ class Rotor:
         name, extra = _bem_solve.check_options(self, method, induction_drag,
                                                high_induction_model, None, None)
         lam, pitch, scalar = self._operating_points(tsr, pitch_deg)
-        opts = Options(bool(tip_loss), bool(induction_drag), high_induction_model)
+        opts = Options(bool(tip_loss), bool(induction_drag), high_induction_model,
+                       _bem_solve.check_propeller_brake(propeller_brake))
         out = _bem_solve.solve(self, lam, pitch, name, opts, fields=(field,), **extra)[field]
         _report_unconverged(out, errors)
         return float(out[0]) if scalar else out
@@ -525,7 +535,7 @@ class Rotor:
     def operating_point(self, wind_speed, rotor_speed_rpm, pitch_deg=0.0,
                         air_density=AIR_DENSITY, *, method="bracketed", tip_loss=True,
                         induction_drag=False, high_induction_model="buhl", max_iter=None,
-                        relaxation=None) -> "OperatingPoint":
+                        relaxation=None, propeller_brake="flag") -> "OperatingPoint":
         r"""Torque, power and thrust at wind speeds and rotor speeds: the rotor's outputs.
 
         .. math:: \lambda = \frac{\Omega R}{U},\quad
@@ -546,7 +556,7 @@ class Rotor:
             Blade pitch θ_p,0 [deg] (broadcast too).
         air_density : array_like, default ``wecode.constants.AIR_DENSITY``
             ρ [kg/m³], > 0 (broadcast too).
-        method, tip_loss, high_induction_model, max_iter, relaxation
+        method, tip_loss, high_induction_model, max_iter, relaxation, propeller_brake
             As for :meth:`solve`.
         induction_drag : bool, default False
             Drag left out of the induction, as in the book and in FAST/AeroDyn's Phase VI
@@ -571,7 +581,8 @@ class Rotor:
         check_tsr("tip speed ratio ΩR/U", lam)
         name, extra = _bem_solve.check_options(self, method, induction_drag,
                                                high_induction_model, max_iter, relaxation)
-        opts = Options(bool(tip_loss), bool(induction_drag), high_induction_model)
+        opts = Options(bool(tip_loss), bool(induction_drag), high_induction_model,
+                       _bem_solve.check_propeller_brake(propeller_brake))
         out = _bem_solve.solve(self, lam.ravel(), p.ravel().astype(float), name, opts,
                                fields=("cp", "cp_3_134", "ct", "unconverged_elements"), **extra)
         return OperatingPoint.from_solution(self, u, n, p, rho, lam, out)

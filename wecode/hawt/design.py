@@ -50,8 +50,8 @@ def __getattr__(name):
 def suggested_blade_number(tsr) -> tuple[int, int]:
     """Suggested range of blade number B for a design tip speed ratio, from Table 3.4.
 
-    The table gives rows for λ = 1, 2, 3, 4 and λ > 4; a λ between rows takes the row of the
-    nearest tabulated λ (rounded), λ > 4.5 the last row.
+    The table gives rows for λ = 1, 2, 3, 4 and λ > 4: every λ above 4 takes the last row
+    (as printed), a λ up to 4 the row of the nearest tabulated λ (rounded).
 
     Parameters
     ----------
@@ -64,7 +64,7 @@ def suggested_blade_number(tsr) -> tuple[int, int]:
         (B_min, B_max).
     """
     lam = float(check_range("tsr", tsr, 0.5))
-    key = ">4" if lam > 4.5 else str(int(np.clip(np.round(lam), 1, 4)))
+    key = ">4" if lam > 4.0 else str(int(np.clip(np.round(lam), 1, 4)))
     row = _table_3_4().loc[key]
     return int(row["blades_min"]), int(row["blades_max"])
 
