@@ -82,3 +82,97 @@ def test_simplified_flags_elements_without_a_real_root():
     assert not res["converged"] and np.isfinite(res["alpha_deg"])
     with pytest.raises(ValueError, match="LinearAirfoil"):
         wecode.hawt.simplified_element(wecode.hawt.s809_airfoil(), 6.0, 0.05, 0.0, tip_loss=False)
+
+
+# ----------------------------------------------------------------- within its validity (issue 27)
+from hypothesis import HealthCheck, given, settings, strategies as st  # noqa: E402
+
+from wecode.constants import BETZ_LIMIT  # noqa: E402
+from wecode.hawt.simplified import SIMPLIFIED_BOUNDS  # noqa: E402
+
+ISSUE_FOIL = wecode.LinearAirfoil(0.368, 0.0942, 0.00994, 0.000259, 0.0001055)
+
+
+def _issue_rotor():
+    r = np.linspace(0.75, 4.75, 9)
+    return wecode.hawt.Rotor(5.0, 3, r, 0.3, 10 * (1 - r / 5), ISSUE_FOIL)
+
+
+def test_simplified_flags_the_issue_case_outside_its_bounds():
+    # issue 27: C_P = 19.79 reported as converged, α up to 71°, a′ up to 75
+    rotor = _issue_rotor()
+    sm = rotor.solve(3.0, -9.0, method="simplified")
+    assert np.isnan(sm.cp) and np.isnan(sm.cp_3_134)
+    kept = sm.converged & (sm.element_method == 1)
+    assert (~sm.converged).sum() >= 7
+    b = SIMPLIFIED_BOUNDS
+    assert np.all(np.abs(sm.alpha_deg[kept]) <= b["alpha_deg"])
+    # the flagged elements are the ones outside: the same state by Method 1's equations
+    m1 = rotor.solve(3.0, -9.0, method="method1")
+    out = ~sm.converged & (m1.element_method == 1)
+    assert np.all((np.abs(m1.alpha_deg[out]) > 0.9 * b["alpha_deg"])
+                  | (np.abs(m1.a_prime[out]) > 0.9 * b["a_prime"]))
+    # the bracketed solver still answers (0.364): the flag is the simplified method's
+    assert rotor.solve(3.0, -9.0).cp == pytest.approx(0.364, abs=1e-3)
+
+
+def test_simplified_bounds_at_their_edges():
+    from wecode.hawt.simplified import simplified_outside_bounds as out
+    b = SIMPLIFIED_BOUNDS
+    A, P = b["alpha_deg"], b["a_prime"]
+    assert not out(A, 0.1, 30.0) and out(A * (1 + 1e-9), 0.1, 30.0)
+    assert not out(-A, 0.1, 30.0) and out(-A * (1 + 1e-9), 0.1, 30.0)
+    assert not out(5.0, P, 30.0) and out(5.0, P * (1 + 1e-9), 30.0)
+    assert out(5.0, 0.1, 0.0) and not out(5.0, 0.1, 1e-9)
+    assert out(5.0, 0.1, 90.0) and not out(5.0, 0.1, 90.0 - 1e-9)
+    assert out(np.nan, 0.1, 30.0)
+
+
+def test_betz_backstop_flags_a_point_the_bounds_would_let_through(monkeypatch):
+    # without the bounds the issue's case is 19.79; the backstop still flags it
+    import wecode.hawt.simplified as simp
+    monkeypatch.setitem(simp.SIMPLIFIED_BOUNDS, "alpha_deg", 1e9)
+    monkeypatch.setitem(simp.SIMPLIFIED_BOUNDS, "a_prime", 1e9)
+    monkeypatch.setitem(simp.SIMPLIFIED_BOUNDS, "phi_deg", (-1e9, 1e9))
+    sm = _issue_rotor().solve(3.0, -9.0, method="simplified")
+    own = sm.element_method == 1
+    assert np.isnan(sm.cp) and own.sum() >= 7 and not sm.converged[own].any()
+    # its elements pass the bounds now, so only the backstop can have flagged them
+    monkeypatch.undo()
+    assert _issue_rotor().solve(3.0, -9.0, method="simplified").converged.sum() == 1
+
+
+@st.composite
+def linear_rotors(draw):
+    foil = wecode.LinearAirfoil(draw(st.floats(-0.2, 0.6)), draw(st.floats(0.05, 0.12)),
+                                draw(st.floats(0.0, 0.02)), draw(st.floats(-1e-3, 1e-3)),
+                                draw(st.floats(0.0, 3e-4)))
+    R = draw(st.floats(1.0, 60.0))
+    n = draw(st.integers(3, 12))
+    hub = draw(st.floats(0.02, 0.25)) * R
+    r = np.linspace(hub + (R - hub) / (2 * n), R - (R - hub) / (2 * n), n)
+    chord = draw(st.floats(0.02, 0.15)) * R * (1 - draw(st.floats(0.0, 0.7)) * r / R)
+    twist = draw(st.floats(-5.0, 25.0)) * (1 - r / R)
+    return wecode.hawt.Rotor(R, draw(st.integers(1, 4)), r, chord, twist, foil, hub_radius=hub)
+
+
+@settings(max_examples=25, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(rotor=linear_rotors(), tsr=st.lists(st.floats(0.5, 20.0), min_size=4, max_size=4),
+       pitch=st.floats(-10.0, 30.0), tip_loss=st.booleans())
+def test_random_linear_airfoils_no_converged_simplified_point_above_betz(rotor, tsr, pitch,
+                                                                         tip_loss):
+    sm = rotor.solve(np.array(tsr), pitch, method="simplified", tip_loss=tip_loss)
+    ok = sm.unconverged_elements == 0
+    assert np.all(sm.cp[ok] <= BETZ_LIMIT) and np.all(sm.cp_3_134[ok] <= BETZ_LIMIT)
+    assert np.all(np.isnan(sm.cp[~ok]))
+    # every element it keeps is within its bounds, with a consistent velocity triangle
+    kept = sm.converged & (sm.element_method == 1)
+    b = SIMPLIFIED_BOUNDS
+    assert np.all(np.abs(sm.alpha_deg[kept]) <= b["alpha_deg"])
+    assert np.all(np.abs(sm.a_prime[kept]) <= b["a_prime"])
+    assert np.all((sm.phi_deg[kept] > 0) & (sm.phi_deg[kept] < 90))
+    phi = np.radians(sm.phi_deg[sm.converged])
+    assert np.all(np.sin(phi) * (1 - sm.a[sm.converged]) > 0)
+    # flagged elements have NaN fields
+    assert np.isnan(sm.a[~sm.converged]).all()

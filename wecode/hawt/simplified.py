@@ -23,6 +23,26 @@ from .airfoil import LinearAirfoil
 from ._element_kernels import _axial_induction
 from .elements import tip_loss_factor
 
+#: Where the simplified method is used (Section 3.11's two conditions, made numbers): the
+#: angle of attack within ±20° (small angles: there sin α/α = 0.980 and cos α = 0.940, and on
+#: the WF-1 rotor α departs from Method 1 by 0.8° at 18.6° but by 2.2° at 27°; and a lift
+#: line is linear only below stall, which no section delays much beyond 20°), the angular
+#: induction |a′| ≤ 1 (wake rotation at most the blade speed: beyond it (3.117)'s momentum
+#: balance is far outside the lightly loaded range the closed form is built on) and the
+#: relative wind in the windmill state, 0 < φ < 90°.  An element outside them is flagged.
+SIMPLIFIED_BOUNDS = {"alpha_deg": 20.0, "a_prime": 1.0, "phi_deg": (0.0, 90.0)}
+
+
+def simplified_outside_bounds(alpha_deg, a_prime, phi_deg):
+    """True where an element's simplified solution is outside :data:`SIMPLIFIED_BOUNDS`
+    (NaN counts as outside)."""
+    b = SIMPLIFIED_BOUNDS
+    with np.errstate(invalid="ignore"):
+        inside = ((np.abs(alpha_deg) <= b["alpha_deg"]) & (np.abs(a_prime) <= b["a_prime"])
+                  & (phi_deg > b["phi_deg"][0]) & (phi_deg < b["phi_deg"][1]))
+    return ~inside
+
+
 __all__ = ["small_angle_d1", "small_angle_d2", "simplified_q1", "simplified_q2",
            "simplified_q3", "simplified_angle_of_attack", "simplified_required_lift_coefficient",
            "simplified_element"]
