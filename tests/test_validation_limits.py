@@ -176,3 +176,51 @@ def test_wilson_row_says_the_fit_includes_wake_rotation(limits_text):
         warnings.simplefilter("ignore", UserWarning)
         many = wecode.hawt.wilson_max_power_coefficient(lam, 1e6, np.inf)
     assert np.all(many > ideal)          # the fit's B -> infinity limit is Betz, not Glauert
+
+
+# ------------------------------------------------------------------ BEM edges (issue 27)
+def test_propeller_brake_row_default_and_numbers(limits_text):
+    row = _row(limits_text, "BEM", "Propeller brake state")
+    assert row.action == "flags"
+    for f in (wecode.hawt.Rotor.solve, wecode.hawt.Rotor.cp, wecode.hawt.Rotor.operating_point):
+        assert inspect.signature(f).parameters["propeller_brake"].default == "flag"
+    n, pts, tot = L.bem_propeller_brake_sweep()
+    assert f"{n} such elements ({pts} of {tot} operating points" in row.behaviour
+    d = wecode.hawt.design_rotor(7.0, 3, 5.0, L.stalling_polar(), n_elements=20,
+                                 hub_radius=0.5)
+    lam, pitch = np.meshgrid(np.linspace(0.5, 20.0, 40), np.arange(-10.0, 30.1, 5.0))
+    flag = d.rotor.solve(lam.ravel(), pitch.ravel())
+    solve = d.rotor.solve(lam.ravel(), pitch.ravel(), propeller_brake="solve")
+    # the default leaves exactly the brake points without C_P; "solve" fills every one
+    assert int(np.isnan(flag.cp).sum()) == pts and np.isfinite(solve.cp).all()
+    assert int((~flag.converged).sum()) == n and 0 < pts < tot
+
+
+def test_fixed_point_row_against_the_solver(limits_text):
+    row = _row(limits_text, "BEM", "Method 2 iteration")
+    plain, cp = L.fixed_point_at_the_3_10_design()
+    assert plain == [18, 19] and "elements 18, 19 unconverged" in row.limit
+    d = wecode.hawt.design_rotor(7.0, 3, 5.0, wecode.hawt.s809_airfoil(), n_elements=20,
+                                 hub_radius=0.5)
+    assert cp == pytest.approx(d.rotor.solve(7.0, d.pitch_deg).cp, rel=1e-9)
+    assert f"C_P = {cp:.6f}" in row.behaviour
+
+
+def test_simplified_row_quotes_the_bounds_the_code_applies(limits_text):
+    from wecode.hawt.simplified import SIMPLIFIED_BOUNDS as b
+    row = _row(limits_text, "simplified", "Small angles")
+    assert f"|α| ≤ {b['alpha_deg']:g}°" in row.limit and f"|a′| ≤ {b['a_prime']:g}" in row.limit
+    assert f"{b['phi_deg'][0]:g}° < φ < {b['phi_deg'][1]:g}°" in row.limit
+    # an element just outside the α bound is flagged, one just inside is kept
+    foil = wecode.LinearAirfoil(0.368, 0.0942, 0.00994, 0.000259, 0.0001055)
+    rotor = wecode.hawt.Rotor(5.0, 3, [2.75], [0.2], [0.0], foil, hub_radius=0.5)
+    alpha = []
+    for tsr in np.linspace(2.0, 10.0, 41):
+        sm = rotor.solve(tsr, 0.0, method="simplified", tip_loss=False)
+        m1 = rotor.solve(tsr, 0.0, method="method1", tip_loss=False)
+        if m1.element_method[0] == 1:
+            alpha.append((float(m1.alpha_deg[0]), bool(sm.converged[0])))
+    # (Method 1's α: the simplified α differs from it by up to 2° near the bound)
+    inside = [c for a, c in alpha if a < b["alpha_deg"] - 3.0]
+    outside = [c for a, c in alpha if a > b["alpha_deg"] + 3.0]
+    assert inside and outside and all(inside) and not any(outside)

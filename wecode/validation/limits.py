@@ -76,6 +76,40 @@ def _simplified_low_tsr_error():
     return float(np.abs(sm.alpha_deg - m1.alpha_deg)[ok].max()), float(m1.alpha_deg[ok].max())
 
 
+def stalling_polar():
+    """A tabulated polar over −20…30° that stalls at 12° (linear lift below it): the polar of
+    the propeller-brake row (issue 27)."""
+    from ..hawt import Airfoil
+    al = np.arange(-20.0, 30.01, 1.0)
+    cl = np.where(al <= 12, 0.25 + 0.1 * al, np.maximum(1.45 - 0.06 * (al - 12), 0.95))
+    cl = np.where(al < -10, -0.75 + 0.02 * (al + 10), cl)
+    cd = 0.008 + 0.0002 * al**2 + np.where(np.abs(al) > 12, 0.02 * (np.abs(al) - 12), 0.0)
+    return Airfoil(al, cl, cd)
+
+
+@functools.lru_cache(maxsize=None)
+def bem_propeller_brake_sweep():
+    """(brake-state elements, operating points with one, operating points) of the 3.10 design
+    rotor with :func:`stalling_polar` over λ 0.5-20 and pitch −10…30°."""
+    import wecode.hawt as h
+    d = h.design_rotor(7.0, 3, 5.0, stalling_polar(), n_elements=20, hub_radius=0.5)
+    lam, pitch = np.meshgrid(np.linspace(0.5, 20.0, 40), np.arange(-10.0, 30.1, 5.0))
+    sol = d.rotor.solve(lam.ravel(), pitch.ravel(), propeller_brake="solve")
+    pb = sol.propeller_brake
+    return int(pb.sum()), int(pb.any(axis=1).sum()), int(lam.size)
+
+
+@functools.lru_cache(maxsize=None)
+def fixed_point_at_the_3_10_design():
+    """(elements the plain iteration leaves unconverged, C_P of the default fixed point) at
+    the 3.10 design point (S809, λ 7, 20 elements, hub 0.5 m)."""
+    import wecode.hawt as h
+    d = h.design_rotor(7.0, 3, 5.0, h.s809_airfoil(), n_elements=20, hub_radius=0.5)
+    plain = d.rotor.solve(7.0, d.pitch_deg, method="fixed_point", relaxation=1.0)
+    default = d.rotor.solve(7.0, d.pitch_deg, method="fixed_point")
+    return [int(i) for i in np.flatnonzero(~plain.converged)], float(default.cp)
+
+
 def flap_frequency_shift(amplitudes=(0.1, 0.2, 0.3, 0.8), rotor_speed=2.5, spring_term=9.0,
                          revolutions=20):
     """Relative change of the free flap frequency, nonlinear (4.72) against linear (4.75).
@@ -199,6 +233,9 @@ def limits_of_validity() -> list[Limit]:
     s_single, s_max = _sandia_converged_max("single")
     s_multi, _ = _sandia_converged_max("multiple")
     simp_err, simp_alpha = _simplified_low_tsr_error()
+    from ..hawt.simplified import SIMPLIFIED_BOUNDS as sb
+    brake_n, brake_pts, brake_tot = bem_propeller_brake_sweep()
+    fp_plain, fp_default = fixed_point_at_the_3_10_design()
     shift = flap_frequency_shift()
     myk = myklestad_station_error()
     w_r, e0, e_up, _ = hinge_offset_conditioning()
@@ -224,9 +261,31 @@ def limits_of_validity() -> list[Limit]:
               "a propeller-brake state solves in `propeller_brake`", "flags"),
         Limit(bem_model, "3.10",
               "Several roots of the residual in φ (stall, heavy loading), one of them the "
-              "spurious momentum root near a ≈ 1",
-              "returns the root of largest φ (least induction); an element without a bracketed "
-              "root is flagged in `converged`, never returned as a silent NaN", "flags"),
+              "spurious momentum root near a ≈ 1; two roots closer than the scan's grid step "
+              "leave no sign change on it",
+              "returns the root of largest φ (least induction), with a finer scan wherever "
+              "the residual dips towards zero between grid points, on every branch it takes "
+              "roots from (momentum (3.131), Buhl's relation, (3.132) as printed); every "
+              "method returns that root or flags the element; an element without a root is "
+              "flagged in `converged`, never returned as a silent NaN", "flags"),
+        Limit(bem_model, "3.10",
+              "Propeller brake state (φ < 0, a > 1: the far wake would flow upstream): beyond "
+              "the book's momentum theory; CCBlade continues momentum theory into it with "
+              "C_T = 4Fa(a − 1)",
+              f"flags by default (`propeller_brake=\"flag\"`): a C_P that rests on {brake_n} "
+              f"such elements ({brake_pts} of {brake_tot} operating points of the 3.10 design "
+              "rotor with a stalling polar, λ 0.5-20, pitch −10…30°) is not an answer of the "
+              "book's theory, so a design review sees the hole; `propeller_brake=\"solve\"` "
+              "returns that state, marked in `propeller_brake`, for a C_P(λ, pitch) table "
+              "without holes (a controller, a simulation)", "flags"),
+        Limit(bem_model + ", method=\"fixed_point\"", "3.10",
+              "The book's Method 2 iteration (relaxation 1) need not settle: at the 3.10 design "
+              f"point it leaves elements {', '.join(map(str, fp_plain))} unconverged (C_P NaN); "
+              "it can also settle on another root than the documented one",
+              "restarts an element the plain iteration cannot settle with ω = 1/2, 1/4, 1/8, "
+              f"then an adaptive ω (there: C_P = {fp_default:.6f}, the bracketed value); "
+              "converged means its own unrelaxed update is below 1e-10; an element on another "
+              "root is flagged", "flags"),
         Limit(bem_model, "3.13",
               "Stall: steady 2-D airfoil tables without stall delay under-predict a rotating "
               f"blade (NREL Phase VI at 15 m/s: {stall['fast-outboard']:.0f} % and "
@@ -239,10 +298,14 @@ def limits_of_validity() -> list[Limit]:
               "positions, λ, pitch)", "raises `ValueError` naming the parameter and the range",
               "raises"),
         Limit("simplified method", "3.11",
-              f"Small angles: at λ = 4 (α up to {simp_alpha:.0f}°) the angle of attack departs "
-              f"from Method 1 by up to {simp_err:.1f}°; linear lift only",
-              "flags an element whose quadratic (3.139) has no real root in `converged`; "
-              "raises `ValueError` for an airfoil that is not a `LinearAirfoil`", "flags"),
+              f"Small angles and a linear lift line: at λ = 4 (α up to {simp_alpha:.0f}°) the "
+              f"angle of attack departs from Method 1 by up to {simp_err:.1f}°; used only "
+              f"within |α| ≤ {sb['alpha_deg']:g}°, |a′| ≤ {sb['a_prime']:g} and "
+              f"{sb['phi_deg'][0]:g}° < φ < {sb['phi_deg'][1]:g}°",
+              "flags (NaN) an element outside those bounds, and an operating point above the "
+              "Betz limit; hands an element with a > 0.4, or whose quadratic (3.139) has no "
+              "real root, to Method 2 (as Method 1 does); raises `ValueError` for an airfoil "
+              "that is not a `LinearAirfoil`", "flags"),
         Limit("Wilson et al. fit (3.145)", "3.12",
               f"Fitted for {lo:g} ≤ λ ≤ {hi:g}, C_l/C_d ≥ {WILSON_VALIDITY['lift_to_drag'][0]:g}, "
               f"B = {bmin:g}-{bmax:g}. It is a fit to optimum rotors with wake rotation (a′) and "
