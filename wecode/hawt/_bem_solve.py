@@ -414,7 +414,8 @@ def _least_residual(R):
 #: still without a solution is restarted from its start values with, and, for the adaptive
 #: stage, the factor applied to ω when an update reverses the direction of the previous one
 #: without having shrunk to half of it, and its floor.
-_RELAX_STAGES = ((1.0, False), (0.5, False), (0.25, False), (0.125, False), (0.5, True))
+_RELAX_STAGES = (tuple((w, False) for w in (1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05))
+                 + ((0.5, True),))
 _RELAX_CUT, _RELAX_MIN = 0.5, 1.0 / 64.0
 
 
@@ -430,10 +431,11 @@ def fixed_point(rotor, lam, pitch, opts, max_iter=2000, tol=1e-10, relaxation=No
     iteration (ω = 1).  An element that has not converged after ``max_iter`` steps (it
     oscillates, diverges, or is thrown by a long first step to the spurious a → 1, φ → 0 of
     momentum theory, as at the tip of the Section 3.10 rotor) is restarted from its start
-    values with ω = 1/2, then 1/4, then 1/8, and last with an adaptive ω from 1/2 that is
-    halved, down to 1/64, whenever an update reverses the direction of the previous one
-    without having shrunk to half of it.  A fixed point with G′ < 1 (G the update) is reached
-    by a fixed ω < 2/(1 − G′): the stages cover G′ > −15, the adaptive one G′ > −127.  A
+    values with ω = 0.9, 0.8, … 0.1 and 0.05 in turn, and last with an
+    adaptive ω from 1/2 that is halved, down to 1/64, whenever an update reverses the
+    direction of the previous one without having shrunk to half of it.  A fixed point with
+    G′ < 1 (G the update) is reached by a fixed ω < 2/(1 − G′): the stages cover G′ > −39,
+    the adaptive one G′ > −127, and the several starting ω give the other basins a chance.  A
     float fixes ω for every element and step, without restarts (``relaxation=1`` is the
     book's iteration as printed).
 

@@ -458,7 +458,7 @@ class Rotor:
         relaxation : float, optional
             Under-relaxation ω of ``method="fixed_point"`` in (0, 1], fixed for every step;
             only for that method.  By default (None) an element the plain iteration (ω = 1)
-            cannot settle is restarted with ω = 1/2, 1/4, 1/8 and then an adaptive ω (halved
+            cannot settle is restarted with ω = 0.9, 0.8, ... 0.05 and then an adaptive ω (halved
             when the iteration oscillates); ``relaxation=1`` is the book's iteration as
             printed.  Convergence is the iteration's own: its unrelaxed update below 1e-10.
         propeller_brake : {"flag", "solve"}, default "flag"

@@ -282,7 +282,7 @@ def limits_of_validity() -> list[Limit]:
               "The book's Method 2 iteration (relaxation 1) need not settle: at the 3.10 design "
               f"point it leaves elements {', '.join(map(str, fp_plain))} unconverged (C_P NaN); "
               "it can also settle on another root than the documented one",
-              "restarts an element the plain iteration cannot settle with ω = 1/2, 1/4, 1/8, "
+              "restarts an element the plain iteration cannot settle with ω = 0.9, 0.8, … 0.05, "
               f"then an adaptive ω (there: C_P = {fp_default:.6f}, the bracketed value); "
               "converged means its own unrelaxed update is below 1e-10; an element on another "
               "root is flagged", "flags"),
