@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 
 import wecode
-from wecode.constants import BETZ_LIMIT
 
 H = wecode.hawt
 
