@@ -270,3 +270,23 @@ def test_suggested_blade_number_follows_table_3_4_rows(tsr, blades):
     # Table 3.4: rows λ = 1, 2, 3, 4 and "> 4": every λ above 4 is the last row; below it
     # the nearest tabulated λ
     assert H.suggested_blade_number(tsr) == blades
+
+
+def test_fixed_point_restart_ladder_settles_what_plain_and_adaptive_miss():
+    # a random rotor of the fuzz (WF-1 line, B = 4, R = 54.4 m): element 4 at λ 13.84, pitch
+    # 28.9° is settled neither by the plain iteration nor by the adaptive stage alone, but by
+    # a restart with a fixed ω of the ladder; it then is the bracketed root
+    R, hub, n = 54.425504679214605, 2.2799917725389127, 15
+    dr = (R - hub) / n
+    r = np.linspace(hub + dr / 2, R - dr / 2, n)
+    chord = 3.835915695642783 - (3.835915695642783 - 1.3274470986749776) * (r - r[0]) / (
+        r[-1] - r[0])
+    twist = 6.265317670002105 - (6.265317670002105 - 0.2160454368966246) * (r - r[0]) / (
+        r[-1] - r[0])
+    rot = H.Rotor(R, 4, r, chord, twist, H.naca4415_wf1_airfoil(), hub_radius=hub)
+    lam, pitch = 13.835141833560389, 28.93001823770706
+    ref = rot.solve(lam, pitch)
+    fp = rot.solve(lam, pitch, method="fixed_point")
+    plain = rot.solve(lam, pitch, method="fixed_point", relaxation=1.0)
+    assert not plain.converged[4] and fp.converged[4]
+    assert fp.phi_deg[4] == pytest.approx(ref.phi_deg[4], abs=1e-8)
