@@ -144,9 +144,10 @@ def test_betz_backstop_flags_a_point_the_bounds_would_let_through(monkeypatch):
 
 @st.composite
 def linear_rotors(draw):
+    cd0, cd2 = draw(st.floats(0.002, 0.02)), draw(st.floats(1e-5, 3e-4))
+    cd1 = draw(st.floats(-0.9, 0.9)) * 2.0 * np.sqrt(cd0 * cd2)    # drag > 0 at every α
     foil = wecode.LinearAirfoil(draw(st.floats(-0.2, 0.6)), draw(st.floats(0.05, 0.12)),
-                                draw(st.floats(0.0, 0.02)), draw(st.floats(-1e-3, 1e-3)),
-                                draw(st.floats(0.0, 3e-4)))
+                                cd0, cd1, cd2)
     R = draw(st.floats(1.0, 60.0))
     n = draw(st.integers(3, 12))
     hub = draw(st.floats(0.02, 0.25)) * R

@@ -23,12 +23,10 @@ Sections 3.10.1 (step 5) and 3.11.
 from __future__ import annotations
 
 import dataclasses
-import warnings
 from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from ._deprecation import deprecated_keyword, renamed_keyword
 from ._registry import implements
 from ._validation import as_float_array, check_same_length, scalar_or_array
 
@@ -125,7 +123,8 @@ class Airfoil:
     def __init__(self, alpha_deg, cl, cd, name: str = ""):
         alpha, cl, cd = check_polar(alpha_deg, cl, cd)
         if np.any(cd < 0):
-            raise ValueError("cd must be >= 0")
+            raise ValueError(f"cd must be >= 0, got {cd[cd < 0][0]:g} at alpha_deg = "
+                             f"{alpha[cd < 0][0]:g}")
         self.alpha_deg = alpha
         self._cl = cl
         self._cd = cd
@@ -164,6 +163,27 @@ class Airfoil:
         return self.design_point(alpha_range_deg).lift_to_drag
 
 
+def _check_drag_nonnegative(cd0, cd_alpha1, cd_alpha2):
+    """``ValueError`` unless C_d = C_d,0 + C_d,α1 α + C_d,α2 α² ≥ 0 for every α (as ``Airfoil``
+    refuses a negative C_d): C_d,0 ≥ 0, and with C_d,α2 > 0 the minimum C_d,0 − C_d,α1²/4C_d,α2
+    ≥ 0; with C_d,α2 = 0 the line must be flat (C_d,α1 = 0), or it turns negative at some α."""
+    if cd0 < 0:
+        raise ValueError(f"cd0 must be >= 0 (drag at alpha = 0), got {cd0:g}")
+    if cd_alpha2 == 0.0:
+        if cd_alpha1 != 0.0:
+            raise ValueError("cd_alpha1 must be 0 when cd_alpha2 = 0: a linear drag "
+                             f"{cd0:g} + {cd_alpha1:g} alpha is negative at "
+                             f"alpha = {-cd0 / cd_alpha1:g} deg and beyond")
+        return
+    least = cd0 - cd_alpha1**2 / (4.0 * cd_alpha2)
+    if least < 0:
+        raise ValueError(f"cd_alpha1 must be in [{-2 * np.sqrt(cd0 * cd_alpha2):g}, "
+                         f"{2 * np.sqrt(cd0 * cd_alpha2):g}] (|cd_alpha1| <= 2 sqrt(cd0 "
+                         f"cd_alpha2)) so that the drag is >= 0 at every angle; got "
+                         f"{cd_alpha1:g}, least drag {least:g} at alpha = "
+                         f"{-cd_alpha1 / (2 * cd_alpha2):g} deg")
+
+
 def _linear_lift(alpha_deg, cl0, cl_alpha_per_deg):
     # kernel of (3.137)
     return cl0 + cl_alpha_per_deg * alpha_deg
@@ -171,7 +191,7 @@ def _linear_lift(alpha_deg, cl0, cl_alpha_per_deg):
 
 @implements("3.137", "Linear lift curve of the simplified method",
             r"C_l = C_{l,0} + C_{l,\alpha}\,\alpha", kernel=_linear_lift)
-def linear_lift_coefficient(alpha_deg, cl0, cl_alpha_per_deg=None, **deprecated):
+def linear_lift_coefficient(alpha_deg, cl0, cl_alpha_per_deg):
     r"""Linear lift coefficient, Eq. (3.137): :math:`C_l = C_{l,0} + C_{l,\alpha}\alpha`.
 
     Parameters
@@ -181,8 +201,7 @@ def linear_lift_coefficient(alpha_deg, cl0, cl_alpha_per_deg=None, **deprecated)
     cl0 : float
         Lift coefficient at α = 0 [-].
     cl_alpha_per_deg : float
-        Lift curve slope [1/deg] (the book's coefficients are per degree); required
-        (``cl_alpha=`` is its deprecated spelling).
+        Lift curve slope [1/deg] (the book's coefficients are per degree).
 
     Returns
     -------
@@ -190,17 +209,13 @@ def linear_lift_coefficient(alpha_deg, cl0, cl_alpha_per_deg=None, **deprecated)
         C_l [-].
     """
     alpha = as_float_array("alpha_deg", alpha_deg)
-    slope = deprecated_keyword(deprecated, "linear_lift_coefficient", "cl_alpha",
-                               "cl_alpha_per_deg", cl_alpha_per_deg, None, required=True)
-    return scalar_or_array(_linear_lift(alpha, cl0, slope))
+    return scalar_or_array(_linear_lift(alpha, cl0, cl_alpha_per_deg))
 
 
 @implements("3.138", "Quadratic drag curve of the simplified method",
             r"C_d = C_{d,0} + C_{d,\alpha 1}\,\alpha + C_{d,\alpha 2}\,\alpha^2")
 def quadratic_drag_coefficient(alpha_deg, cd0, cd_alpha1, cd_alpha2):
     r"""Quadratic drag coefficient, Eq. (3.138).
-
-    .. math:: C_d = C_{d,0} + C_{d,\alpha 1}\alpha + C_{d,\alpha 2}\alpha^2
 
     Parameters
     ----------
@@ -249,7 +264,6 @@ class LinearAirfoil:
     meant for unstalled elements.
     """
 
-    @renamed_keyword("cl_alpha", "cl_alpha_per_deg")
     def __init__(self, cl0, cl_alpha_per_deg, cd0, cd_alpha1=0.0, cd_alpha2=0.0,
                  name: str = ""):
         vals = {k: float(as_float_array(k, v)) for k, v in
@@ -258,7 +272,8 @@ class LinearAirfoil:
         if vals["cl_alpha_per_deg"] <= 0:
             raise ValueError(f"cl_alpha_per_deg must be > 0, got {vals['cl_alpha_per_deg']:g}")
         if vals["cd_alpha2"] < 0:
-            raise ValueError("cd_alpha2 must be >= 0")
+            raise ValueError(f"cd_alpha2 must be >= 0, got {vals['cd_alpha2']:g}")
+        _check_drag_nonnegative(vals["cd0"], vals["cd_alpha1"], vals["cd_alpha2"])
         self.cl0 = vals["cl0"]
         self.cl_alpha_per_deg = vals["cl_alpha_per_deg"]
         self.cd0 = vals["cd0"]
@@ -274,13 +289,6 @@ class LinearAirfoil:
     def cl_alpha_per_rad(self) -> float:
         """Lift curve slope [1/rad]."""
         return self.cl_alpha_per_deg * 180.0 / np.pi
-
-    @property
-    def cl_alpha(self) -> float:
-        """Deprecated: the lift curve slope per degree, now ``cl_alpha_per_deg``."""
-        warnings.warn("LinearAirfoil.cl_alpha is deprecated; use cl_alpha_per_deg (or "
-                      "cl_alpha_per_rad)", DeprecationWarning, stacklevel=2)
-        return self.cl_alpha_per_deg
 
     @property
     def zero_lift_alpha_deg(self) -> float:

@@ -12,7 +12,6 @@ import functools
 
 import numpy as np
 
-from .._errors import NoSolutionError
 from ..constants import BETZ_LIMIT
 from .._roots import illinois, scan_refine, sign_changes
 from ._bem_kernel import (HIGH_THRUST_SWITCH, _EPS, _values, base_terms, Branch, Method, Options,

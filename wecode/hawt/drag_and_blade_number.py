@@ -19,7 +19,7 @@ import warnings
 import numpy as np
 from .._registry import implements
 from ..constants import BETZ_LIMIT
-from .._validation import check_positive, check_range, scalar_or_array
+from .._validation import check_positive, check_range, check_whole_numbers, scalar_or_array
 
 __all__ = ["wilson_max_power_coefficient", "ideal_max_power_coefficient",
            "ideal_rotor_induction", "WILSON_VALIDITY", "BETZ_LIMIT"]
@@ -31,17 +31,14 @@ WILSON_VALIDITY = {"tsr": (4.0, 20.0), "lift_to_drag": (25.0, np.inf), "blades":
 
 @implements("3.145", "Maximum power coefficient of an optimum rotor with B blades and drag "
             "(Wilson, Lissaman and Walker)",
-            r"C_{P,\max} = \frac{16}{27}\,\lambda\left[\lambda + \frac{1.32 + "
-            r"\left(\frac{\lambda-8}{20}\right)^2}{B^{2/3}}\right]^{-1} - "
-            r"\frac{0.57\,\lambda^2}{\frac{C_l}{C_d}\left(\lambda + \frac{1}{2B}\right)}")
+            r"\begin{aligned} "
+            r"C_{P,\max} = {} & \frac{16}{27}\,\lambda\left[\lambda + \frac{1.32 + "
+            r"\left(\frac{\lambda-8}{20}\right)^2}{B^{2/3}}\right]^{-1} \\ "
+            r"& - \frac{0.57\,\lambda^2}{\frac{C_l}{C_d}\left(\lambda + "
+            r"\frac{1}{2B}\right)} "
+            r"\end{aligned}")
 def wilson_max_power_coefficient(tsr, blades, lift_to_drag=np.inf):
     r"""Maximum achievable power coefficient with finite blade number and drag, Eq. (3.145).
-
-    .. math::
-
-        C_{P,\max} = \frac{16}{27}\lambda\left[\lambda + \frac{1.32 +
-        \left(\frac{\lambda - 8}{20}\right)^2}{B^{2/3}}\right]^{-1}
-        - \frac{0.57\lambda^2}{\frac{C_l}{C_d}\left(\lambda + \frac{1}{2B}\right)}
 
     Parameters
     ----------
@@ -74,7 +71,7 @@ def wilson_max_power_coefficient(tsr, blades, lift_to_drag=np.inf):
     Manwell et al. (2009), Eq. (3.145); Wilson, Lissaman and Walker (1976).
     """
     lam = check_positive("tsr", tsr)
-    b = check_range("blades", blades, 1.0)
+    b = check_whole_numbers("blades", blades, 1.0)
     ld = check_positive("lift_to_drag", lift_to_drag, allow_inf=True)
     outside = []
     lo, hi = WILSON_VALIDITY["tsr"]
