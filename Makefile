@@ -30,7 +30,7 @@ export PYTHONPATH := $(CURDIR)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .PHONY: all book test install lint unit notebooks chromium benchmarks pages clean refresh-notebooks \
-	test-min test-wheel wheel student-notebooks lab pdf student-book npm
+	test-min test-wheel wheel student-notebooks lab pdf student-book npm check
 
 all: test
 
@@ -59,23 +59,18 @@ $(NPM_STAMP):
 
 npm: $(NPM_STAMP)
 
-# The Equation index and Errata pages (the book's build also writes them, from book/_ext).
-pages: install
-	$(PY) book/generate_pages.py
-
+# The executed HTML book, _build/html/ (tools/book.py: `jupyter-book build .` with -W, --nitpick
+# and --keep-going, after removing the last build and its execution cache, so that every
+# chapter executes).
 book: install $(NPM_STAMP)
-	rm -rf _build/html _build/jupyter_execute _build/.doctrees
-	$(VENV)/bin/jupyter-book build . --warningiserror --nitpick --keep-going --quiet
+	$(PY) -m tools.book
 
 # The student edition of the HTML book, _build/student-html/: every page and exercise, no
-# solution (sphinx-exercise's hide_solutions), for a lecturer to publish.  Nothing is executed
-# again: the pages executed by `make book` (_build/jupyter_execute) are reused through a
-# jupyter-cache (book/student_book.py), so build the book first after a change.  If a page has
-# no executed notebook (an incremental `make book` did not read it), the book is built afresh.
+# solution (sphinx-exercise's hide_solutions), for a lecturer to publish.  Its outputs come from
+# the execution cache of `make book` (a page changed since is executed), so build the book first.
 student-book: install
-	@test -f _build/html/index.html -a -d _build/jupyter_execute || $(MAKE) book
-	@$(PY) book/student_book.py || { status=$$?; test $$status = 3 || exit $$status; \
-	  rm -rf _build/.doctrees && $(MAKE) book && $(PY) book/student_book.py; }
+	@test -f _build/html/index.html || $(MAKE) book
+	$(PY) -m tools.book student
 
 # The book as two PDFs in _build/pdf/: wecode-student.pdf (the student edition, no solutions)
 # and wecode-instructor.pdf (every solution worked): the chapters, Nomenclature, Validation and
@@ -85,7 +80,7 @@ student-book: install
 pdf: install chromium
 	@test -f _build/html/index.html || $(MAKE) book
 	@test _build/student-html/index.html -nt _build/html/index.html || $(MAKE) student-book
-	$(PY) book/make_pdf.py
+	$(PY) -m tools.make_pdf
 
 # Chromium (or Chrome) and ChromeDriver for the browser test: found wherever they are
 # (tests/helpers.py), installed with apt only as root on Debian, otherwise one line on what to
@@ -106,25 +101,14 @@ lint: install
 notebooks: install
 	$(PY) -m pytest -q $(XDIST) --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks
 
-# The wheel is built while the book builds (the book's serial stretches leave a core free),
-# and so are the notebook tests, which need neither: nbval on notebooks/ and the student
-# copies, in one more pytest at the lowest CPU priority (nice 19), so that they take only what
-# the book build and then the other tests leave idle.  Their report follows the others'.
-NOTEBOOK_TESTS := tests/test_student_notebooks.py --nbval --nbval-sanitize-with \
-	notebooks/sanitize.cfg notebooks
-test: install lint $(if $(filter no,$(INSTALL)),,$(WHEEL_STAMP)) chromium
-	@mkdir -p _build && rm -f _build/notebook-tests.log; \
-	echo "nice -n 19 $(PY) -m pytest -q $(NOTEBOOK_TESTS) $(PYTEST_ARGS) (report below)"; \
-	( nice -n 19 $(PY) -m pytest -q -p no:cacheprovider $(NOTEBOOK_TESTS) $(PYTEST_ARGS) \
-	  >_build/notebook-tests.log 2>&1 ) & notebooks=$$!; status=0; \
-	$(MAKE) --no-print-directory --output-sync=target -j2 book wheel || status=$$?; \
-	if [ $$status = 0 ]; then \
-	  echo "$(PY) -m pytest -q $(XDIST) tests --ignore=tests/test_student_notebooks.py $(PYTEST_ARGS)"; \
-	  WECODE_REQUIRE_BOOK=1 WECODE_REQUIRE_WHEEL=1 $(PY) -m pytest -q $(XDIST) tests \
-	    --ignore=tests/test_student_notebooks.py $(PYTEST_ARGS) || status=$$?; fi; \
-	wait $$notebooks || status=$$?; \
-	echo "--- the notebook tests (nbval on notebooks/, the student copies):"; \
-	cat _build/notebook-tests.log; exit $$status
+# Every test: the book, its student edition and the wheel are built beside the tests that do not
+# need them, and the notebook tests run throughout at the lowest CPU priority (tools/test.py).
+test: install lint $(if $(filter no,$(INSTALL)),,$(WHEEL_STAMP)) chromium $(NPM_STAMP)
+	@PYTEST_ARGS="$(PYTEST_ARGS)" $(PY) -m tools.test
+
+# The inner loop: the package tests and the notebooks, no book and no browser.
+check: install
+	@PYTEST_ARGS="$(PYTEST_ARGS)" $(PY) -m tools.test check
 
 # $(WHEEL_VENV) with the package's dependencies (pyproject.toml), installed once, as part of
 # the installation; the wheel itself is installed there at every `make wheel`.
@@ -174,14 +158,14 @@ refresh-notebooks: install
 	$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace notebooks/*.ipynb
 
 # Student copies of the classroom notebooks and of the build-it-yourself track (build/): the
-# cells tagged `solution` removed (outputs of the demonstrations kept), by book/editions.py, which
+# cells tagged `solution` removed (outputs of the demonstrations kept), by tools/editions.py, which
 # the book's build also uses to publish the student and instructor's editions.  STUDENT_DIR may
 # be overridden (tests/test_student_notebooks.py does).
 STUDENT_DIR ?= _build/student-notebooks
 student-notebooks: $(if $(filter no,$(INSTALL)),,$(STAMP))
 	rm -rf $(STUDENT_DIR) && mkdir -p $(STUDENT_DIR)
-	$(PY) book/editions.py student $(STUDENT_DIR) notebooks/*.ipynb
-	$(PY) book/editions.py student $(STUDENT_DIR)/build notebooks/build/*.ipynb
+	$(PY) -m tools.editions student $(STUDENT_DIR) notebooks/*.ipynb
+	$(PY) -m tools.editions student $(STUDENT_DIR)/build notebooks/build/*.ipynb
 
 # JupyterLab (the `notebooks` extra) on the student copies of the classroom notebooks (no
 # solutions; `make lab EDITION=instructor` opens notebooks/ itself, with the solutions).
@@ -192,5 +176,5 @@ lab: $(if $(filter no,$(INSTALL)),,$(STAMP))
 	$(VENV)/bin/jupyter lab --notebook-dir=$(if $(filter instructor,$(EDITION)),notebooks,$(STUDENT_DIR))
 
 clean:
-	rm -rf _build .pytest_cache book/_static/katex book/_static/mathjax book/equation_index.md book/errata.md \
-	  book/reference/test_sources.md .cache/npm $(MIN_VENV) $(WHEEL_VENV)
+	rm -rf _build .pytest_cache book/_static/katex book/_static/mathjax \
+	  .cache/npm $(MIN_VENV) $(WHEEL_VENV)

@@ -8,7 +8,10 @@ exclude_patterns: [".venv/*", ".venv-min/*", ".venv-wheel/*", "build/*", ".pytes
                    "README.md", "book/_ext/*", "node_modules/*", ".cache/*", "**.ipynb_checkpoints"]
 
 execute:
-  execute_notebooks: force   # every chapter is executed at every build
+  # Outputs come from a jupyter-cache (_build/.jupyter_cache), shared by the full book and its
+  # student edition (and so by the PDFs printed from them).  `make book` (tools/book.py) empties
+  # it first: every chapter executes at every `make book`.
+  execute_notebooks: cache
   timeout: 600
   allow_errors: false
   stderr_output: error       # anything written to stderr by a chapter fails the build
@@ -45,6 +48,7 @@ sphinx:
     - numpydoc
   local_extensions:
     wecode_book: book/_ext
+    wecode_editions: book/_ext
     wecode_math: book/_ext
     wecode_search: book/_ext
     wecode_api: book/_ext

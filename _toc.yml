@@ -47,6 +47,7 @@ parts:
           - file: book/api/hinge_spring
           - file: book/api/figures
           - file: book/api/derivations
+          - file: book/api/validation
           - file: book/api/package
       - file: book/equation_index
         sections:

@@ -8,6 +8,7 @@ and no element that converged then may fail now.
 """
 from __future__ import annotations
 
+import functools
 import pathlib
 import warnings
 
@@ -45,13 +46,22 @@ def _random_rotor(seed):
     return wecode.hawt.Rotor(R, int(rng.integers(1, 5)), r, chord, twist, foil, hub_radius=hub)
 
 
+#: The rotors of the snapshot: name -> whether its airfoils are linear (the simplified method
+#: is then a case too).
+ROTORS = {"s809_design": False, "naca4415_design": True, "phase_vi": False,
+          **{f"random_{seed}": seed % 2 == 0 for seed in range(5)}}
+
+
+@functools.lru_cache(maxsize=None)
 def rotors():
-    """name -> (rotor, linear airfoils?) for every rotor of the snapshot."""
+    """name -> (rotor, linear airfoils?) for every rotor of the snapshot (built once, when a
+    test first needs one)."""
     out = {"s809_design": (_design_rotor(wecode.hawt.s809_airfoil()), False),
            "naca4415_design": (_design_rotor(wecode.hawt.naca4415_wf1_airfoil(), n=12), True),
            "phase_vi": (wecode.hawt.nrel_phase_vi(), False)}
     for seed in range(5):
         out[f"random_{seed}"] = (_random_rotor(seed), seed % 2 == 0)
+    assert {k: v[1] for k, v in out.items()} == ROTORS
     return out
 
 
@@ -83,12 +93,23 @@ def options(linear):
     return out
 
 
+def keys():
+    """The key of every case, "rotor/option" (without building a rotor: for collection)."""
+    return [f"{name}/{label}" for name, linear in ROTORS.items() for label in options(linear)]
+
+
+def case(key):
+    """(rotor, tsr, pitch, kwargs) of the case ``key``."""
+    name, label = key.split("/")
+    rotor, linear = rotors()[name]
+    tsr, pitch = operating_points()
+    return rotor, tsr, pitch, options(linear)[label]
+
+
 def cases():
     """Yield (key, rotor, tsr, pitch, kwargs) for every case."""
-    tsr, pitch = operating_points()
-    for name, (rotor, linear) in rotors().items():
-        for label, kw in options(linear).items():
-            yield f"{name}/{label}", rotor, tsr, pitch, kw
+    for key in keys():
+        yield (key, *case(key))
 
 
 def solve(rotor, tsr, pitch, kw):

@@ -48,7 +48,7 @@ CHROME_MISSING = ("the browser test needs Chromium or Chrome and the matching Ch
 
 
 #: Flags for a headless Chrome that reads the built book offline from file:// (the browser
-#: tests and book/make_pdf.py add a fresh profile and their window size).
+#: tests and tools/make_pdf.py add a fresh profile and their window size).
 CHROME_FLAGS = ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic",
                 "--no-first-run", "--disable-background-networking", "--disable-component-update",
                 "--disable-sync", "--disable-dev-shm-usage", "--allow-file-access-from-files")

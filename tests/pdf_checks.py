@@ -1,8 +1,7 @@
-"""Checks of a PDF printed from the built book by ``book/make_pdf.py``.
+"""Checks of a PDF printed from the built book by ``tools/make_pdf.py``.
 
-Used by ``tests/test_book_browser.py``, which prints the pages it loads for its own checks and
-joins them into two PDFs (the chapters, the reference part), and by ``tests/test_pdf.py`` on the
-two editions of ``make pdf`` (the student's and the instructor's).  Each check takes a :class:`Printed`: the file, the printed
+Used by ``tests/test_pdf.py``, on the two editions of ``make pdf`` (the student's and the
+instructor's) and on the sample of pages it prints itself in ``make test``.  Each check takes a :class:`Printed`: the file, the printed
 HTML pages (``make_pdf.Page``) and what printing reported (``None`` when the PDF was printed
 elsewhere, by ``make pdf``).
 
@@ -20,9 +19,7 @@ import unicodedata
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
 
-#: Pages that ``make test`` does not print (``make pdf`` prints them): long listings whose print
-#: is the same code path as the pages kept (book/api/index, loads and package are kept).  They
-#: are about 380 of the whole book's 530 printed pages.
+#: Long listings of the HTML book (not printed).
 LISTINGS = {f"book/api/{topic}" for topic in ("hawt", "vawt", "mechanics", "vibrations", "beams",
                                               "hinge_spring", "figures", "derivations")} | {
     "book/equation_index", "book/reference/test_sources"}
@@ -190,21 +187,29 @@ def _outline_titles(items, depth=0):
             yield depth, str(item.title), siblings
 
 
+def title_problem(title: str, siblings: list[str] = ()) -> str | None:
+    """What is wrong with an outline title, or None: empty, doubled ("AB" with A == B), a run
+    of it said twice in a row ("stress andFlapwise ... stress andshear", "(Chapter 4)(Chapter
+    4)"), twice among its siblings, or with its math left out (a gap where an equation was)."""
+    t = title.strip()
+    half = len(t) // 2
+    if not t:
+        return "empty"
+    if len(t) % 2 == 0 and t[:half] == t[half:]:
+        return "doubled"
+    if re.search(r"(\S.{4,}?)\1", t):
+        return "a run repeated"
+    if list(siblings).count(title) > 1:
+        return "repeated"
+    if "  " in title or re.search(r"(\s(and|for|of|the|to|with)|[(:–-])$", t):
+        return "math left out"
+    return None
+
+
 def outline_titles_once(pdf: Printed) -> None:
-    """Every outline title says its heading once: not doubled ("AB" with A == B), not twice
-    among its siblings, not empty, and with its math (no gap where an equation was)."""
-    bad = []
-    for depth, title, siblings in _outline_titles(pdf.reader.outline):
-        t = title.strip()
-        half = len(t) // 2
-        if not t:
-            bad.append(("empty", depth, title))
-        elif len(t) % 2 == 0 and t[:half] == t[half:]:
-            bad.append(("doubled", depth, title))
-        elif siblings.count(title) > 1:
-            bad.append(("repeated", depth, title))
-        elif "  " in title or re.search(r"(\s(and|for|of|the|to|with)|[(:–-])$", t):
-            bad.append(("math left out", depth, title))
+    """Every outline title says its heading once (:func:`title_problem`)."""
+    bad = [(why, depth, title) for depth, title, siblings in _outline_titles(pdf.reader.outline)
+           if (why := title_problem(title, siblings))]
     assert not bad, bad[:10]
 
 
@@ -284,7 +289,8 @@ def _pieces(pdf: Printed, html: pathlib.Path, selector: str):
             yield p.docname, el.get("id") or el.get("class"), [x for x in pieces if x]
 
 
-def solutions(pdf: Printed, present: bool, full_html: pathlib.Path = HTML) -> int:
+def solutions(pdf: Printed, present: bool, full_html: pathlib.Path = HTML,
+              minimum: int = 30) -> int:
     """The worked solutions of the full book (``full_html``) are all printed (``present``),
     their code and prose, or none of them is (the student edition).  Returns their number."""
     body = _squash("".join(pdf.texts))
@@ -298,13 +304,13 @@ def solutions(pdf: Printed, present: bool, full_html: pathlib.Path = HTML) -> in
             wrong.append((docname, label, [x for x, f in zip(pieces, found) if not f][:2]))
         if not present and sum(found) > len(found) // 2:
             wrong.append((docname, label, [x for x, f in zip(pieces, found) if f][:2]))
-    assert n >= 30, n
+    assert n >= minimum, n
     assert not wrong, (f"solutions {'missing' if present else 'printed'}", wrong[:5])
     assert ("Solution to" in "".join(pdf.texts)) == present
     return n
 
 
-def exercises(pdf: Printed) -> int:
+def exercises(pdf: Printed, minimum: int = 30) -> int:
     """Every exercise of the printed pages is printed."""
     body = _squash("".join(pdf.texts))
     n, missing = 0, []
@@ -312,12 +318,12 @@ def exercises(pdf: Printed) -> int:
         n += 1
         if not pieces or not all(x in body for x in pieces):
             missing.append((docname, label))
-    assert n >= 30, n
+    assert n >= minimum, n
     assert not missing, missing[:5]
     return n
 
 
-def folds_printed_open(pdf: Printed) -> int:
+def folds_printed_open(pdf: Printed, minimum: int = 10) -> int:
     """Every fold of the printed pages other than a solution (the solver explanations, the
     hidden checks) prints open: its content is in the PDF.  Returns their number."""
     body = _squash("".join(pdf.texts))
@@ -326,6 +332,6 @@ def folds_printed_open(pdf: Printed) -> int:
         n += 1
         if not pieces or not all(x in body for x in pieces):
             closed.append((docname, label, pieces[:2]))
-    assert n >= 10, n
+    assert n >= minimum, n
     assert not closed, closed[:5]
     return n

@@ -152,9 +152,7 @@ def test_every_name_has_an_entry_in_the_html(catalogue, built_entries):
     modules = set()
     for path in (HTML / "book" / "api").glob("*.html"):
         modules |= set(re.findall(r'id="module-([\w.]+)"', path.read_text("utf-8")))
-    # wecode.validation's page is the book's Validation and limits page (its cases and limits)
-    if (HTML / "book" / "reference" / "validation.html").is_file():
-        modules.add("wecode.validation")
+    assert "wecode.validation" in modules        # its own API page (book/api/validation)
     missing = sorted(catalogue.names - set(built_entries) - modules)
     assert not missing, missing
 

@@ -9,10 +9,8 @@ page or anchor, if the page logs an error to the console, if a display equation 
 its number misplaced at 1280 px or 390 px, if code is wider than its column, if the page is
 wider than a 390 px phone, if a figure cannot be opened full size or its text is smaller than
 8 CSS px on the phone, if axe-core (WCAG 2.1 A and AA rules) finds a serious or critical
-violation, or if a worked solution is not hidden until opened.  The same page loads also print the book (with
-``book/make_pdf.py``, as ``make pdf`` does) in two PDFs, the chapters and the reference part,
-which are checked with ``tests/pdf_checks.py``; only the long reference listings
-(``pdf_checks.LISTINGS``) are left out of the print.  The book must be built first
+violation, or if a worked solution is not hidden until opened: one load of each page serves
+every check.  The printed pages are checked by ``tests/test_pdf.py``.  The book must be built first
 (``make book``; ``make test`` does it).  Outside ``make test`` the test is skipped when there
 is no build, unless WECODE_REQUIRE_BOOK=1.
 """
@@ -22,13 +20,10 @@ import functools
 import html.parser
 import os
 import pathlib
-import sys
 import urllib.parse
 
 import pytest
 
-import pdf_checks
-from helpers import load_script
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 #: The built book (``WECODE_BOOK_HTML`` checks another build, e.g. a copy, without the PDF checks).
@@ -458,39 +453,7 @@ SOLUTION_PAGES = [p for p in CONTENT_PAGES if 'class="solution' in p.read_text("
 
 # --- One load per page serves every check above --------------------------------------------
 
-_REMEMBER_HIDDEN = """
-window.__wecodeHidden = {
-  details: Array.from(document.querySelectorAll('details')).filter(d => !d.open),
-  toggled: Array.from(document.querySelectorAll('.toggle-hidden'))};
-"""
-
-# Back to the page as loaded (solutions and dropdowns closed), so that it prints as in `make pdf`.
-_RESTORE_HIDDEN = """
-const h = window.__wecodeHidden;
-h.details.forEach(d => { d.open = false; });
-h.toggled.forEach(e => e.classList.add('toggle-hidden'));
-"""
-
 _REPORTS: dict[pathlib.Path, dict] = {}
-
-
-def _make_pdf():
-    return sys.modules.get("make_pdf") or load_script("book/make_pdf.py")
-
-
-def _docname(page: pathlib.Path) -> str:
-    return page.relative_to(HTML).with_suffix("").as_posix()
-
-
-def _to_print(pages: list[pathlib.Path]) -> list:
-    """The ``make_pdf.Page`` of each of ``pages`` that is printed here, in the book's order."""
-    names = {_docname(p) for p in pages} & _printed_names()
-    return [p for p in _make_pdf().toc_pages(ROOT) if p.docname in names]
-
-
-@functools.lru_cache(maxsize=None)
-def _printed_names() -> frozenset[str]:
-    return frozenset(p.docname for p in _make_pdf().toc_pages(ROOT)) - pdf_checks.LISTINGS
 
 
 def _blank(browser) -> None:
@@ -538,8 +501,7 @@ def _report(browser, page: pathlib.Path) -> dict:
     In this order: the fonts and the images finish; what was rendered (math, renderer errors,
     text, images, the console log); axe-core's WCAG 2.1 A/AA violations; the solutions are clicked open one by one (hidden before, shown after);
     every other hidden block is opened; the layout at 1280 px and, with Chrome's
-    device-metrics emulation, at 390 px (equations, page width, figures); then, unless it is one of the listings, the page is
-    closed again as it was loaded and printed (``make_pdf.print_loaded``).  The browser then
+    device-metrics emulation, at 390 px (equations, page width, figures).  The browser then
     goes to a blank page before the emulation is cleared, so that no page is laid out twice
     for nothing.
     """
@@ -555,7 +517,6 @@ def _report(browser, page: pathlib.Path) -> dict:
     got.update(browser.execute_script(_INSPECT, ERROR_SELECTORS))
     got["console"] = browser.get_log("browser")
     got["axe"] = _axe(browser)
-    browser.execute_script(_REMEMBER_HIDDEN)
     got["solutions"] = browser.execute_script(_SOLUTIONS)
     browser.execute_script(_OPEN_HIDDEN)
     got["wide_code"] = browser.execute_script(_WIDE_CODE)
@@ -568,12 +529,6 @@ def _report(browser, page: pathlib.Path) -> dict:
         got["clipped_390"] = browser.execute_script(_CLIPPED_MATH)
         got["wide_390"] = browser.execute_script(_TOO_WIDE)
         got["figures_390"] = browser.execute_script(_FIGURES)
-        if _docname(page) in _printed_names():
-            browser.execute_script(_RESTORE_HIDDEN)
-            pdf, info = _make_pdf().print_loaded(browser)
-            # book/make_pdf.py's own count of unrendered math looks for MathJax's elements;
-            # the math here is KaTeX's, typeset at build time, and was counted above.
-            got["print"] = (pdf, dict(info, mathjax="none", raw_tex=len(got["unrendered"])))
     finally:
         _blank(browser)
     _REPORTS[page] = got
@@ -595,29 +550,9 @@ REFERENCE_PAGES = [p for p in CONTENT_PAGES
 CHAPTER_PAGES = [p for p in CONTENT_PAGES if p not in REFERENCE_PAGES]
 
 
-def _page_checks(pages, numbers=(), parts=(), nested=1, images=0):
-    """A class of checks of ``pages``, and of them printed as one PDF, which must show the
-    equation ``numbers``, the outline ``parts`` (and ``nested`` entries with sections below
-    them) and at least ``images`` figures."""
+def _page_checks(pages):
+    """A class of checks of ``pages``."""
     class PageChecks:
-        @pytest.fixture(scope="class")
-        @classmethod
-        def printed(cls, browser, tmp_path_factory):
-            """The pages of this class that are printed, joined into one PDF as ``make pdf``
-            does (the prints of the page loads above; the contents page printed here)."""
-            make_pdf = _make_pdf()
-            to_print = _to_print(pages)
-            problems: list[str] = []
-            for p in to_print:
-                pdf, info = _report(browser, HTML / f"{p.docname}.html")["print"]
-                make_pdf.record_page(p, pdf, info, problems)
-            out = tmp_path_factory.mktemp("pdf") / "part.pdf"
-            try:
-                summary = make_pdf.assemble(make_pdf.Printer(browser), to_print, out, HTML)
-            finally:
-                _blank(browser)
-            return pdf_checks.Printed(out, to_print, dict(summary, problems=problems))
-
         @pytest.mark.parametrize("page", pages, ids=_ids(pages))
         def test_page_renders_offline(self, browser, page):
             import re
@@ -666,32 +601,10 @@ def _page_checks(pages, numbers=(), parts=(), nested=1, images=0):
             assert not bad, "; ".join(f"{v['id']} ({v['impact']}, {v['count']}x: {v['help']}), "
                                       f"e.g. {v['targets']}: {v['why']}" for v in bad)
 
-        # The pages printed (book/make_pdf.py), checked by tests/pdf_checks.py.
-        def test_printing_reported_no_problem(self, printed):
-            pdf_checks.printing_reported_no_problem(printed)
-
-        def test_print_has_contents_and_every_page(self, printed):
-            pdf_checks.page_count_and_contents(printed)
-            pdf_checks.every_page_is_in_the_text(printed)
-
-        def test_print_shows_equation_numbers_and_no_raw_tex(self, printed):
-            pdf_checks.equation_numbers_and_no_raw_tex(printed, numbers)
-
-        def test_print_has_the_figures(self, printed):
-            pdf_checks.figures_are_present(printed, images)
-
-        def test_print_has_an_outline_and_page_numbers(self, printed):
-            pdf_checks.outline_and_page_numbers(printed, parts, nested)
-
-        def test_print_wraps_code(self, printed):
-            pdf_checks.code_is_wrapped_not_clipped(printed)
-
     return PageChecks
 
 
-class TestChapterPages(_page_checks(CHAPTER_PAGES,
-                                    numbers=("3.110", "3.145", "3.178", "4.1", "4.33a", "4.76"),
-                                    parts=("Chapter 3", "Chapter 4"), nested=3, images=10)):
+class TestChapterPages(_page_checks(CHAPTER_PAGES)):
     """The chapters (they hold the exercises)."""
 
     @pytest.mark.parametrize("page", SOLUTION_PAGES, ids=_ids(SOLUTION_PAGES))
@@ -754,7 +667,7 @@ def _figure_text_points(image: pathlib.Path) -> tuple[float, float]:
     return min(sizes), 96 / 72        # the SVG's width is in pt: 96/72 CSS px per pt
 
 
-class TestReferencePages(_page_checks(REFERENCE_PAGES, parts=("Reference",))):
+class TestReferencePages(_page_checks(REFERENCE_PAGES)):
     """The index and reference pages: API, nomenclature, validation, equation index, errata."""
 
 

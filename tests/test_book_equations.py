@@ -24,7 +24,7 @@ from wecode._registry import equation_sort_key
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 BOOK = ROOT / "book"
 HTML = pathlib.Path(os.environ.get("WECODE_BOOK_HTML", ROOT / "_build" / "html"))
-#: The pages that book/generate_pages.py writes at build time (not typed; the Errata page shows
+#: The pages that tools/pages.py makes at build time (not typed; the Errata page shows
 #: the errata's own printed and correct forms).
 GENERATED = {"equation_index.md", "errata.md", "test_sources.md"}
 PAGES = sorted(p for p in BOOK.rglob("*.md") if p.name not in GENERATED)
@@ -145,7 +145,8 @@ def _numbered(text: str) -> dict[str, tuple[str, str]]:
     found = {}
     for m in re.finditer(r'<div class="math notranslate nohighlight" id="(eq-[^"]+)">', text):
         tex = _ANNOTATION.search(text, m.end())
-        found[m.group(1)] = (html.unescape(tex.group(1)), text[tex.end():tex.end() + 3000])
+        end = text.find('<div class="math', tex.end())
+        found[m.group(1)] = (html.unescape(tex.group(1)), text[tex.end():end if end > 0 else None])
     return found
 
 
@@ -169,7 +170,9 @@ def test_the_built_page_shows_the_registry_text(source):
         if tex != f"{e.latex} \\tag{{{number}}}":
             problems.append((number, tex))
         line = re.search(r'<p class="wecode-eq-source">(.*?)</p>', after, re.S)
-        if not line or f'../api/' not in line.group(1) or f'#{_public(e)}"' not in line.group(1):
+        anchor = re.search(r'href="\.\./api/[\w]+\.html#(wecode[\w.]+)"', line.group(1)) \
+            if line else None
+        if not anchor or _resolve(anchor.group(1)) is not e.function:
             problems.append((number, "no link to the API entry"))
         elif e.number in _tests() and "test_sources.html#test-" not in line.group(1):
             problems.append((number, "no link to its tests"))
@@ -178,9 +181,17 @@ def test_the_built_page_shows_the_registry_text(source):
 
 @functools.lru_cache(maxsize=1)
 def _pages_module():
-    from helpers import load_script
+    from tools import pages
 
-    return load_script("book/generate_pages.py")
+    return pages
+
+
+def _resolve(name: str):
+    """The object at a dotted name below ``wecode`` (an API entry's anchor)."""
+    import importlib
+
+    module, _, attr = name.rpartition(".")
+    return getattr(importlib.import_module(module), attr, None)
 
 
 def _public(e) -> str:

@@ -4,7 +4,7 @@
   notebook first), 3-5 learning objectives and its prerequisites (with links), and ends, before
   its exercises, with key takeaways.
 * The Glossary and the Instructor's guide are in the Reference part of the table of contents.
-* ``book/editions.py`` makes the student copy (no solution cells) and the instructor's (labelled).
+* ``tools/editions.py`` makes the student copy (no solution cells) and the instructor's (labelled).
 * No classroom notebook promises an answer "below" outside the solution cells.
 * In the built book (skipped without a build, unless WECODE_REQUIRE_BOOK=1), the first
   notebook link of every chapter page leads to a notebook without solution cells, and the
@@ -26,7 +26,6 @@ import urllib.parse
 
 import pytest
 
-from helpers import load_script
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
@@ -120,7 +119,7 @@ def test_glossary_terms_used_on_the_pages_exist():
 
 # --- the editions ---------------------------------------------------------------------------
 
-editions = load_script("book/editions.py")
+from tools import editions  # noqa: E402
 
 
 def _solution_cells(nb: dict) -> list:

@@ -19,7 +19,6 @@ import pytest
 import bem_snapshot_cases as cases
 
 SNAP = np.load(cases.SNAPSHOT)
-CASES = list(cases.cases())
 
 
 def _explained(key, rotor, tsr, pitch, kw, old, new, lost):
@@ -43,8 +42,9 @@ def _explained(key, rotor, tsr, pitch, kw, old, new, lost):
     return bool(np.all(bad[lost]))
 
 
-@pytest.mark.parametrize("key, rotor, tsr, pitch, kw", CASES, ids=[c[0] for c in CASES])
-def test_solution_equals_the_snapshot(key, rotor, tsr, pitch, kw):
+@pytest.mark.parametrize("key", cases.keys())
+def test_solution_equals_the_snapshot(key):
+    rotor, tsr, pitch, kw = cases.case(key)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         new = cases.solve(rotor, tsr, pitch, kw)
@@ -72,7 +72,7 @@ def test_solution_equals_the_snapshot(key, rotor, tsr, pitch, kw):
 
 def test_snapshot_is_broad():
     keys = {k.rsplit("/", 1)[0] for k in SNAP.files}
-    assert keys == {c[0] for c in CASES}
+    assert keys == set(cases.keys())
     conv = np.concatenate([SNAP[k].ravel() for k in SNAP.files if k.endswith("/converged")])
     assert conv.size > 30000 and 0.8 < conv.mean() < 1.0
     assert cases.SNAPSHOT.stat().st_size < 1_000_000

@@ -283,26 +283,29 @@ def test_book_without_local_katex_stops_and_says_how_to_install_it(tmp_path):
     assert config.katex_css_path == "katex/katex.min.css" and config.katex_prerender
 
 
-def test_the_generated_pages_come_from_the_builder_hook(monkeypatch):
+def test_the_generated_pages_are_directives_not_files():
+    """The Equation index, Test sources and Errata pages hold a ``{wecode-page}`` directive that
+    the extension renders from tools/pages.py; nothing is written into the sources."""
     ext = _book_extension()
-    events = {}
+    events, directives = {}, {}
     app = types.SimpleNamespace(connect=lambda event, f, **kw: events.setdefault(event, f),
                                 add_node=lambda *a, **kw: None,
-                                add_directive=lambda *a, **kw: None)
+                                add_directive=lambda name, cls, **kw: directives.update({name: cls}))
     ext.setup(app)
-    assert events["builder-inited"] is ext._generate_pages
+    assert directives["wecode-page"] is ext.GeneratedPage
+    assert "builder-inited" not in events
     assert events["config-inited"] is ext._static_path
-    pages = load_script("book/generate_pages.py")
-    # main() writes only what changed, and says what it wrote.
-    written = []
-    monkeypatch.setattr(pathlib.Path, "write_text",
-                        lambda self, text, **kw: written.append((self.name, text)))
-    monkeypatch.setattr(pathlib.Path, "is_file", lambda self: False)
-    names = [p.name for p in pages.main()]
-    assert {"equation_index.md", "errata.md"} <= set(names)
-    texts = dict(written)
-    assert "\n# Equation index" in "\n" + texts["equation_index.md"]
-    assert "\n# Errata" in "\n" + texts["errata.md"]
+    from tools import pages
+
+    for path, name, heading in (("book/equation_index.md", "equation-index", "# Equation index"),
+                                ("book/reference/test_sources.md", "test-sources", "# Test sources"),
+                                ("book/errata.md", "errata", "# Errata")):
+        text = (ROOT / path).read_text("utf-8")
+        assert heading in text and f"```{{wecode-page}} {name}\n```" in text, path
+        assert len(text.splitlines()) <= 5, path           # the page's text is made when read
+    assert "equations implemented" in pages.PAGES["equation-index"]()
+    assert "{literalinclude}" in pages.PAGES["test-sources"]()
+    assert "Printed:" in pages.PAGES["errata"]()
 
 
 def test_download_button_is_off_for_the_theme():

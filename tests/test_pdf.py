@@ -1,4 +1,4 @@
-"""The two printed editions of the book (``make pdf``, ``book/make_pdf.py``).
+"""The two printed editions of the book (``make pdf``, ``tools/make_pdf.py``).
 
 ``make pdf`` writes ``_build/pdf/wecode-student.pdf`` (from the student edition,
 ``_build/student-html``) and ``_build/pdf/wecode-instructor.pdf`` (from the full book,
@@ -9,8 +9,8 @@ appear once, no link to the build machine (the notebooks shipped beside the PDF 
 folds printed open, the solutions present in the instructor's edition and absent from the
 student's.  A PDF is skipped when it is missing or older than the HTML build it prints.
 
-``make test`` does not print the editions (it prints the chapters and reference pages in
-tests/test_book_browser.py, with the same code, and checks them there).
+``make test`` does not print the editions: it prints a sample of pages (:data:`SAMPLE`) with the
+same code and checks it the same way.
 """
 from __future__ import annotations
 
@@ -21,7 +21,6 @@ import pathlib
 import pytest
 
 import pdf_checks
-from helpers import load_script
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
@@ -39,7 +38,34 @@ def _no_book():
 
 @pytest.fixture(scope="module")
 def make_pdf():
-    return load_script("book/make_pdf.py")
+    from tools import make_pdf
+
+    return make_pdf
+
+
+# Titles of Chromium's outline of a printed page, as it wrote them for two headings that wrap
+# onto a second line (a line of the heading said twice), and the page's headings as read from
+# the page (make_pdf.INSPECT).
+WRAPPED = [
+    ("Flapwise bending moment, stress andFlapwise bending moment, stress andshear",
+     "Flapwise bending moment, stress and shear"),
+    ("Mechanics, vibrations, beams and loads(Chapter 4)(Chapter 4)",
+     "Mechanics, vibrations, beams and loads (Chapter 4)"),
+]
+
+
+@pytest.mark.parametrize("chromium, heading", WRAPPED)
+def test_an_outline_title_is_its_heading_once(make_pdf, chromium, heading):
+    """The outline takes the page's heading for a title that Chromium wrote with a line twice;
+    and the check of the PDF's outline would catch the title as Chromium wrote it."""
+    headings = ["Induced velocity", heading, "References"]
+    assert make_pdf._heading_title(chromium, headings) == heading
+    assert headings == ["Induced velocity", "References"]         # used once
+    assert pdf_checks.title_problem(chromium) == "a run repeated"
+    assert pdf_checks.title_problem(heading) is None
+    # a title that is no heading of the page (nor one with a run doubled) stays as it is
+    assert make_pdf._heading_title("Induced velocity and thrust", ["Induced velocity"]) == \
+        "Induced velocity and thrust"
 
 
 def test_the_editions_print_every_page_but_the_html_only_ones(make_pdf):
@@ -125,3 +151,53 @@ def test_folds_print_open_and_the_solutions_as_the_edition_says(edition):
     assert pdf_checks.folds_printed_open(pdf) >= 10
     assert pdf_checks.exercises(pdf) >= 30
     pdf_checks.solutions(pdf, present=e.name == "instructor", full_html=HTML)
+
+
+# --- A sample printed by `make test` --------------------------------------------------------
+# `make pdf` prints both editions (about 500 pages, checked above); `make test` prints these
+# pages of the full book with the same code, into one PDF, and checks it the same way: a section
+# with exercises, solutions, figures and numbered equations whose heading wraps in print, the
+# Nomenclature (another wrapped heading) and the Errata.
+SAMPLE = ("book/hawt/3_12_drag_and_blade_number", "book/loads/4_4_1_ideal_rotor_loads",
+          "book/reference/nomenclature", "book/errata")
+
+
+@pytest.fixture(scope="module")
+def sample(make_pdf, tmp_path_factory):
+    if not (HTML / "index.html").exists():
+        _no_book()
+    pages = [p for p in make_pdf.edition_pages(ROOT, "instructor") if p.docname in SAMPLE]
+    assert [p.docname for p in pages] == list(SAMPLE)
+    out = tmp_path_factory.mktemp("pdf") / "sample.pdf"
+    summary = make_pdf.build(HTML, out, pages=pages, quiet=True, edition="instructor")
+    return pdf_checks.Printed(out, pages, summary, HTML)
+
+
+def test_sample_prints_without_a_problem(sample):
+    pdf_checks.printing_reported_no_problem(sample)
+    pdf_checks.page_count_and_contents(sample)
+    pdf_checks.every_page_is_in_the_text(sample)
+
+
+def test_sample_shows_every_equation_number_of_its_pages(sample):
+    import re
+
+    numbers = sorted({m.replace("-", ".", 1).replace("-", "") for p in SAMPLE for m in
+                      re.findall(r'id="eq-(\d+-\d+[a-z]?)"', (HTML / f"{p}.html").read_text("utf-8"))})
+    assert len(numbers) >= 10, numbers
+    pdf_checks.equation_numbers_and_no_raw_tex(sample, numbers)
+    pdf_checks.no_renderer_errors(sample)
+
+
+def test_sample_figures_code_and_outline(sample):
+    pdf_checks.figures_are_present(sample, 2)
+    pdf_checks.code_is_wrapped_not_clipped(sample)
+    pdf_checks.outline_and_page_numbers(sample, ("Chapter 3", "Chapter 4", "Reference"), 2)
+    pdf_checks.outline_titles_once(sample)
+    pdf_checks.no_link_to_the_build_machine(sample, notebooks=1)
+
+
+def test_sample_folds_print_open_with_the_solutions(sample):
+    assert pdf_checks.folds_printed_open(sample, minimum=2) >= 2
+    assert pdf_checks.exercises(sample, minimum=2) >= 2
+    pdf_checks.solutions(sample, present=True, full_html=HTML, minimum=2)

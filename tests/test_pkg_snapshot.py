@@ -10,14 +10,20 @@ import pytest
 import pkg_snapshot_cases as cases
 
 SNAP = np.load(cases.SNAPSHOT)
-NOW = cases.results()
 
 
-def test_snapshot_has_the_same_quantities():
-    assert set(SNAP.files) == set(NOW)
-    assert len(NOW) > 80
+@pytest.fixture(scope="module")
+def now():
+    """The results of today's code, computed once, when the first test asks (not at import,
+    which every test process does when it collects)."""
+    return cases.results()
+
+
+def test_snapshot_has_the_same_quantities(now):
+    assert set(SNAP.files) == set(now)
+    assert len(now) > 80
 
 
 @pytest.mark.parametrize("key", sorted(SNAP.files))
-def test_result_equals_the_snapshot(key):
-    np.testing.assert_allclose(NOW[key], SNAP[key], rtol=1e-12, atol=0, err_msg=key)
+def test_result_equals_the_snapshot(now, key):
+    np.testing.assert_allclose(now[key], SNAP[key], rtol=1e-12, atol=0, err_msg=key)

@@ -3,11 +3,12 @@ import pytest
 
 import wecode
 from wecode._registry import CATALOGUE, RegistryError, implements
-from helpers import load_script
 
 
 def _generate_pages():
-    return load_script("book/generate_pages.py")
+    from tools import pages
+
+    return pages
 
 
 def test_catalogue_is_every_numbered_equation_of_the_seed():

@@ -1,13 +1,14 @@
-"""The student edition of the HTML book (``make student-book``, ``book/student_book.py``).
+"""The student edition of the HTML book (``make student-book``, ``tools/book.py``).
 
 Compared with the full book (``make book``, ``_build/html``): the same pages, every exercise
 with the same text, no solution (no solution block, none of a solution's code or prose), and
 the same figures outside the solutions (the student edition takes the executed pages of
-``make book`` from a jupyter-cache, glued figures included, instead of executing them again).
+``make book`` from the shared execution cache, glued figures included, instead of executing
+them again).
 
-Without a full build the tests are skipped.  ``make test`` (WECODE_REQUIRE_BOOK=1) builds the
-student edition here when there is none newer than the full build (about 50 s of CPU, since
-nothing is executed); otherwise the one in ``_build/student-html`` is checked.
+``make test`` builds the student edition (``tools/test.py``, beside the browser test) and
+checks it here (WECODE_REQUIRE_BOOK=1: a missing or stale one fails); otherwise the tests are
+skipped without a student edition newer than the full build.
 """
 from __future__ import annotations
 
@@ -18,7 +19,6 @@ import re
 
 import pytest
 
-from helpers import load_script
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 FULL = ROOT / "_build" / "html"
@@ -39,10 +39,10 @@ def student():
             pytest.fail("no built book in _build/html: run `make book`")
         pytest.skip("no built book in _build/html (run `make book`)")
     if not _fresh(STUDENT):
-        if os.environ.get("WECODE_REQUIRE_BOOK") != "1":
-            pytest.skip("no _build/student-html newer than _build/html (run `make student-book`)")
-        summary = load_script("book/student_book.py").build(STUDENT, quiet=True)
-        assert summary["executed"] == [], "pages executed again instead of taken from make book"
+        why = "no _build/student-html newer than _build/html (run `make student-book`)"
+        if os.environ.get("WECODE_REQUIRE_BOOK") == "1":
+            pytest.fail(why)
+        pytest.skip(why)
     return STUDENT
 
 

@@ -1,6 +1,6 @@
 """`make student-notebooks`: classroom notebooks without their solutions, and they still run.
 
-The target removes every cell tagged ``solution`` (book/editions.py), from the classroom
+The target removes every cell tagged ``solution`` (tools/editions.py), from the classroom
 notebooks and from the build-it-yourself track (``notebooks/build``). This test runs the target
 into a temporary directory, checks that the solutions are gone and nothing else is, that every
 exercise has an answer cell (tagged ``answer``) and a self-check (tagged ``check``, a call of

@@ -274,9 +274,8 @@ def t():
 def test_every_equation_mark_is_an_independent_check_and_bad_input_is_apart():
     import ast
     from conftest import body_has_independent_check
-    from helpers import load_script
+    from tools import pages
 
-    pages = load_script("book/generate_pages.py")
     marked = pages.marked_tests()
     assert {t.kind for t in marked} == {"equation", "bad_input"}
     for t in marked:
@@ -294,5 +293,5 @@ def test_every_equation_mark_is_an_independent_check_and_bad_input_is_apart():
     assert "more" not in index.replace("more ways", "")
     for t in marked:
         assert f"<{t.label}>`" in index, t.node_id
-    sources = pages.test_sources_page()
+    sources = pages.sources_page()
     assert sources.count("{literalinclude}") == len({t.node_id for t in marked})

@@ -53,12 +53,14 @@ TOPICS = [
      "book/hinge_spring/index"),
     ("figures", "Figures", "wecode.figures", None),
     ("derivations", "Derivations (sympy)", "wecode.derivations", None),
+    ("validation", "Validation cases and limits of validity", "wecode.validation",
+     "book/reference/validation"),
     ("package", "Equations, constants, errors and errata", "wecode", None),
 ]
 
-#: Modules of wecode's namespace documented on their own pages (the topic modules, the figures
-#: and derivations; the validation cases on the book's validation page).
-_OWN_PAGES = {package for _, _, package, _ in TOPICS if package != "wecode"} | {"wecode.validation"}
+#: Modules of wecode's namespace documented on their own pages (the topic modules, the figures,
+#: the derivations, the validation cases).
+_OWN_PAGES = {package for _, _, package, _ in TOPICS if package != "wecode"}
 
 # Type names of other libraries (no inventory offline) and of the standard library's typing
 # helpers that autodoc writes into signatures and attribute types.

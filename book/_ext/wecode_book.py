@@ -1,8 +1,8 @@
 """Sphinx extension for the wecode book: what the build needs beyond Jupyter Book itself.
 
-* **Generated pages.** The Equation index and the Errata (``book/equation_index.md``,
-  ``book/errata.md``) are written by ``book/generate_pages.py`` when the builder starts
-  (``builder-inited``), so ``jupyter-book build .`` works without ``make``.
+* **Generated pages.** ``{wecode-page} equation-index`` (also ``test-sources``, ``errata``)
+  renders the text of that page, made by ``tools/pages.py`` from the registry, the tests and
+  the errata when the page is read (every build reads them again).
 * **Math** is typeset at build time by ``wecode_math`` (KaTeX from npm, no script in the pages).
 * **Figures open full size.** Every image of a figure is a link to the image file, so that a
   tap on a phone opens it at full size (Sphinx links only images with a size option).
@@ -20,33 +20,23 @@
   'THEBE_JS_URL' has already been declared").  The book does not use live code (Thebe needs a
   network and a Binder server; classrooms are often offline), so its scripts and style sheet
   are dropped.
-* **Parallel reading.** ``jupyter-book build`` always asks Sphinx for one process, so the
-  chapters would execute one after the other.  Every extension the book loads declares itself
-  safe for parallel reading, so the build reads (and executes) the pages in as many processes
-  as the machine has cores, at most four; ``WECODE_BOOK_JOBS=1`` turns this off.  A
-  ``sphinx-build -j N`` of the book keeps its own N.  (sphinx-multitoc-numbering, which Jupyter
-  Book loads, does not declare it; it only replaces how section numbers are assigned after
-  reading, in the main process.  Nor does sphinx-jupyterbook-latex, whose transforms change
-  only the page they run on.  Both are marked safe here.)  Sphinx hands each process runs of
-  neighbouring pages; the executed chapters are spread over more, interleaved runs instead,
-  so that no process is left with most of them.
 * **The two editions of a classroom notebook.** ``{course-notebook} STEM`` (a directive, at the
   top of a chapter page) links first the student notebook (``notebooks/STEM.ipynb`` without its
   solution cells) and then the instructor's notebook (with the solutions, labelled so); the
   instructor's link is left out of a build with ``hide_solutions`` (the student edition of the
-  book).  When the build ends, ``book/editions.py`` writes both editions of every classroom
+  book).  When the build ends, ``tools/editions.py`` writes both editions of every classroom
   notebook (and of the build-it-yourself notebooks, ``notebooks/build/``) into
   ``notebooks/student/`` and ``notebooks/instructor/`` of the HTML output.
 """
 from __future__ import annotations
 
 import html as _html
-import importlib.util
-import os
 import pathlib
 import re
+import sys
 
 from docutils import nodes
+from docutils.statemachine import StringList
 from sphinx.util import logging
 from sphinx.util.docutils import SphinxDirective
 from sphinx.util.osutil import relative_uri
@@ -150,21 +140,35 @@ def _summary_names_from_text(app, pagename, templatename, context, doctree):
                                        "<summary>")
 
 
-def _generate_pages(app):
-    script = pathlib.Path(app.srcdir) / "book" / "generate_pages.py"
-    spec = importlib.util.spec_from_file_location("wecode_generate_pages", script)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    for path in module.main():
-        logger.info("wecode: generated %s", path.relative_to(app.srcdir))
+def _tools(app):
+    """The ``tools`` package of the source tree (the book's helpers, not part of wecode)."""
+    if str(app.srcdir) not in sys.path:
+        sys.path.insert(0, str(app.srcdir))
+    import tools.editions
+    import tools.pages
+
+    return tools
 
 
-def _load_book_script(app, name: str):
-    script = pathlib.Path(app.srcdir) / "book" / f"{name}.py"
-    spec = importlib.util.spec_from_file_location(f"wecode_{name}", script)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+class GeneratedPage(SphinxDirective):
+    """``{wecode-page} NAME``: the text of a generated page (``tools.pages.PAGES[NAME]``)."""
+
+    required_arguments = 1
+
+    def run(self):
+        make = _tools(self.env.app).pages.PAGES.get(self.arguments[0])
+        if make is None:
+            raise self.error(f"wecode-page: no generated page {self.arguments[0]!r}")
+        holder = nodes.section()
+        self.state.nested_parse(StringList(make().splitlines(), self.env.docname),
+                                self.content_offset, holder, match_titles=True)
+        return holder.children
+
+
+def _generated_pages_outdated(app, env, added, changed, removed):
+    """The generated pages are read at every build (their text comes from outside book/)."""
+    return [d for d in env.found_docs
+            if "{wecode-page}" in pathlib.Path(env.doc2path(d)).read_text("utf-8")]
 
 
 #: Where the editions of the classroom notebooks are published, in the HTML output.
@@ -231,7 +235,7 @@ def _publish_notebooks(app, exception):
     """Write the editions of every classroom notebook into the HTML output."""
     if exception is not None or app.builder.format != "html":
         return
-    editions = _load_book_script(app, "editions")
+    editions = _tools(app).editions
     root = pathlib.Path(app.srcdir) / "notebooks"
     # the classroom notebooks and the build-it-yourself track (notebooks/build/)
     sources = sorted(root.glob("*.ipynb")) + sorted(root.glob("build/*.ipynb"))
@@ -245,57 +249,10 @@ def _publish_notebooks(app, exception):
                 ", ".join(NOTEBOOK_EDITIONS.values()))
 
 
-def _jobs() -> int:
-    """Processes for reading the book: ``$WECODE_BOOK_JOBS``, else the cores (at most 4)."""
-    value = os.environ.get("WECODE_BOOK_JOBS", "")
-    if value:
-        try:
-            jobs = int(value)
-        except ValueError:
-            jobs = 0
-        if jobs < 1:
-            raise ValueError(f"WECODE_BOOK_JOBS must be a whole number >= 1, got {value!r}")
-        return jobs
-    return max(1, min(4, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity")
-                      else os.cpu_count() or 1))
-
-
-#: Extensions that Jupyter Book loads, that keep no state while pages are read and that do not
-#: declare so themselves.
-_READ_SAFE = ("sphinx_multitoc_numbering", "sphinx_jupyterbook_latex")
-
-
-def _declare_read_safe(app):
-    for name in _READ_SAFE:
-        ext = app.extensions.get(name)
-        if ext is not None and ext.parallel_read_safe is None:
-            ext.parallel_read_safe = True
-
-
-def _interleaved_chunks(make_chunks):
-    """Sphinx's ``make_chunks``, but at least four runs per process, each taking every n-th page
-    (neighbouring pages, e.g. the chapters of one part, go to different runs)."""
-    def chunks(arguments, nproc, maxbatch=10):
-        n = max(len(make_chunks(arguments, nproc, maxbatch)), min(len(arguments), 4 * nproc))
-        return [list(arguments[i::n]) for i in range(n)]
-    chunks.wrapped = make_chunks
-    return chunks
-
-
-def _parallel_reading(app):
-    if getattr(app, "parallel", 1) <= 1:
-        app.parallel = _jobs()
-    import sphinx.builders
-
-    if app.parallel > 1 and not hasattr(sphinx.builders.make_chunks, "wrapped"):
-        sphinx.builders.make_chunks = _interleaved_chunks(sphinx.builders.make_chunks)
-
-
 def setup(app):
-    _parallel_reading(app)
     app.connect("config-inited", _static_path)
-    app.connect("builder-inited", _generate_pages)
-    app.connect("builder-inited", _declare_read_safe)
+    app.add_directive("wecode-page", GeneratedPage)
+    app.connect("env-get-outdated", _generated_pages_outdated)
     app.connect("html-page-context", _drop_thebe, priority=900)
     app.connect("doctree-resolved", _link_figure_images)
     app.connect("doctree-resolved", _unique_exercise_ids)

@@ -1,7 +1,7 @@
 """Sphinx extension for the student edition of the book (``make student-book``).
 
 The student edition is the book built with sphinx-exercise's ``hide_solutions = True``
-(``book/student_book.py`` adds this extension and that option to a copy of ``_config.yml``).
+(``tools/book.py`` sets it).
 sphinx-exercise 1.2.1 then drops every ``{solution}`` directive, but of a *gated* solution
 (``{solution-start}`` ... ``{solution-end}``, the form every solution of this book takes,
 because it holds code cells) it drops only the start: the cells and text up to

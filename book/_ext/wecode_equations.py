@@ -12,8 +12,8 @@
 from __future__ import annotations
 
 import functools
-import importlib.util
 import pathlib
+import sys
 
 from docutils import nodes
 from sphinx import addnodes
@@ -40,12 +40,13 @@ def display_tex(number: str) -> str:
 
 @functools.lru_cache(maxsize=1)
 def _pages():
-    """``book/generate_pages.py`` (the marked tests and the public names), loaded by path."""
-    path = pathlib.Path(__file__).resolve().parents[1] / "generate_pages.py"
-    spec = importlib.util.spec_from_file_location("wecode_generate_pages", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    """``tools/pages.py`` of the source tree (the marked tests and the public names)."""
+    root = str(pathlib.Path(__file__).resolve().parents[2])
+    if root not in sys.path:
+        sys.path.insert(0, root)
+    from tools import pages
+
+    return pages
 
 
 @functools.lru_cache(maxsize=1)

@@ -38,8 +38,8 @@ class ValidationCase:
     quantity: str           #: the quantity compared
     value: float            #: the measured disagreement
     tolerance: float        #: the largest disagreement the test accepts
-    agreement: str          #: ``value`` for a reader, e.g. "max |Δa| = 4.6 × 10⁻⁵"
-    tolerance_text: str     #: ``tolerance`` for a reader, e.g. "|Δa| ≤ 10⁻⁴"
+    agreement: str          #: ``value`` for a reader, e.g. ``"max |Δa| = 4.6 × 10⁻⁵"``
+    tolerance_text: str     #: ``tolerance`` for a reader, e.g. ``"|Δa| ≤ 10⁻⁴"``
     conditions: str         #: operating point, discretisation, options
     section: str            #: textbook section of the chapter page that discusses it, e.g. "3.10"
     _: dataclasses.KW_ONLY

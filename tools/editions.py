@@ -7,7 +7,7 @@
 * **Instructor's edition**: the classroom notebook as it is, with its worked solutions, and a
   first cell saying so.
 
-``make student-notebooks`` writes the student copies (``python book/editions.py student DIR
+``make student-notebooks`` writes the student copies (``python -m tools.editions student DIR
 NOTEBOOK...``); the book's build publishes both editions next to the HTML pages
 (``book/_ext/wecode_book.py``: ``notebooks/student/`` and ``notebooks/instructor/`` of the build,
 the instructor's only when the build shows solutions).  Needs only the standard library.
@@ -78,7 +78,7 @@ def write_edition(source: pathlib.Path, target: pathlib.Path, edition: str) -> p
 
 def main(argv: list[str]) -> int:
     if len(argv) < 3 or argv[0] not in ("student", "instructor"):
-        print("usage: python book/editions.py student|instructor OUTDIR NOTEBOOK...",
+        print("usage: python -m tools.editions student|instructor OUTDIR NOTEBOOK...",
               file=sys.stderr)
         return 2
     edition, outdir, sources = argv[0], pathlib.Path(argv[1]), argv[2:]

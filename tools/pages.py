@@ -1,26 +1,27 @@
-"""Write the generated pages of the book: the Equation index and the Errata.
+"""The generated reference pages of the book: the Equation index, the Test sources, the Errata.
 
-Run when the book's builder starts (``book/_ext/wecode_book.py``), or by hand with
-``python book/generate_pages.py``; the pages are not committed.
+The pages ``book/equation_index.md``, ``book/reference/test_sources.md`` and ``book/errata.md``
+hold their title and a directive, ``{wecode-page} equation-index`` (``book/_ext/wecode_book.py``),
+which renders the text made here when the book is read: nothing is written into the sources.
 
-* ``book/equation_index.md``: every numbered equation of the seed with its title, the function
-  that implements it, its section and the tests that check it (found from the
-  ``@pytest.mark.equation(...)`` marks in ``tests/``), or "not implemented yet".
-* ``book/reference/test_sources.md``: the source of each of those tests under its own label,
-  so that the Equation index links every test name to its code (works offline, from file://).
-* ``book/errata.md``: the printed equations that fail a check, from :func:`wecode.errata.all_errata`.
+* the Equation index: every numbered equation of the seed with its title, the function that
+  implements it, its section and the tests that check it (found from the
+  ``@pytest.mark.equation(...)`` marks in ``tests/``), or "not implemented yet";
+* the Test sources: the source of each of those tests under its own label, so that the Equation
+  index links every test name to its code (works offline, from file://);
+* the Errata: the printed equations that fail a check, from :func:`wecode.errata.all_errata`.
 """
 
 import ast
 import dataclasses
+import functools
 import pathlib
-import sys
+import re
+
+import wecode
+from wecode.errata import all_errata
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
-import wecode  # noqa: E402
-from wecode.errata import all_errata  # noqa: E402
 
 
 @dataclasses.dataclass(frozen=True)
@@ -54,6 +55,7 @@ def _marks(node, kind):
                     yield arg.value
 
 
+@functools.lru_cache(maxsize=None)
 def marked_tests(tests_dir: pathlib.Path = ROOT / "tests") -> list[MarkedTest]:
     """Every test function with an ``equation`` or ``bad_input`` mark, in file order."""
     found = []
@@ -96,8 +98,6 @@ def equation_tests(tests_dir: pathlib.Path = ROOT / "tests",
 
 def equation_labels(book_dir: pathlib.Path = ROOT / "book") -> set[str]:
     """Equation numbers that a chapter labels with ``(eq-3-145)=`` or shows with ``{equation}``."""
-    import re
-
     found = set()
     for path in book_dir.rglob("*.md"):
         for m in re.finditer(r"^[ \t>]*(?:\(eq-|`{3,}\{equation\}[ \t]+)(\d+)[-.](\d+[ab]?)\)?=?[ \t]*$",
@@ -152,8 +152,6 @@ def equation_index() -> str:
     n_checks = sum(t.kind == "equation" for t in marked)
     n_inputs = sum(t.kind == "bad_input" for t in marked)
     lines = [
-        "(sec-equation-index)=",
-        "# Equation index", "",
         "Every numbered equation of the pages wecode covers, with the function that implements",
         "it and the tests that check it. This page is generated from the package's registry and",
         "the test suite at every build, so it shows how far the project has come.", "",
@@ -188,12 +186,10 @@ def equation_index() -> str:
     return "\n".join(lines) + "\n"
 
 
-def test_sources_page() -> str:
+def sources_page() -> str:
     """The source of every marked test, each under its own label, with its file's line numbers."""
     marked = marked_tests()
     lines = [
-        "(sec-test-sources)=",
-        "# Test sources", "",
         "The source of every test on the {ref}`Equation index <sec-equation-index>`, as it is in",
         "the repository's `tests/` folder, with the file's line numbers. Run one with",
         "`python -m pytest \"tests/test_hawt_bem.py::test_name\"`; `tests/conftest.py` fails a",
@@ -229,7 +225,6 @@ def test_sources_page() -> str:
 def errata_page() -> str:
     entries = all_errata()
     lines = [
-        "# Errata", "",
         "Printed equations of the pages of *Wind Energy Explained* that wecode covers (Sections",
         "3.10-3.14 and Chapter 4 to Eq. (4.76)), and printed table entries that wecode checks,",
         "that fail an independent check: a derivation, a substitution, a limit or a second",
@@ -249,18 +244,5 @@ def errata_page() -> str:
     return "\n".join(lines) + "\n"
 
 
-def main() -> list[pathlib.Path]:
-    """Write the generated pages where their text changed; return the paths written."""
-    (ROOT / "book" / "reference").mkdir(exist_ok=True)
-    written = []
-    for path, text in ((ROOT / "book" / "equation_index.md", equation_index()),
-                       (ROOT / "book" / "reference" / "test_sources.md", test_sources_page()),
-                       (ROOT / "book" / "errata.md", errata_page())):
-        if not path.is_file() or path.read_text(encoding="utf-8") != text:
-            path.write_text(text, encoding="utf-8")
-            written.append(path)
-    return written
-
-
-if __name__ == "__main__":
-    main()
+#: The pages, by the argument of their directive.
+PAGES = {"equation-index": equation_index, "test-sources": sources_page, "errata": errata_page}

@@ -26,7 +26,7 @@ PDF, links a classroom notebook to its copy shipped beside the PDF (``_build/pdf
 the student edition's copies without the cells tagged ``solution``), drops every other link
 into the build (a page left out, a figure's image file), and compresses the content streams.
 
-Run ``python book/make_pdf.py [--edition student|instructor ...] [--out-dir _build/pdf]``.
+Run ``python -m tools.make_pdf [--edition student|instructor ...] [--out-dir _build/pdf]``.
 """
 from __future__ import annotations
 
@@ -40,6 +40,7 @@ import io
 import json
 import os
 import pathlib
+import re
 import shutil
 import sys
 import tempfile
@@ -427,10 +428,12 @@ def _squash(text: str) -> str:
 def _heading_title(title: str, headings: list[str]) -> str:
     """The title of a heading of Chromium's outline, once and with its math.
 
-    Chromium's outline leaves the math out of a title and doubles some titles ("DragDrag");
-    the title is the first of the page's ``headings`` (:data:`INSPECT`, in page order, each
-    used once) that reads the same, or that holds the title's characters in order (the math
-    left out).
+    Chromium's outline leaves the math out of a title, doubles some titles ("DragDrag") and
+    repeats a line of a heading that wraps ("Flapwise bending moment, stress andFlapwise
+    bending moment, stress andshear"); the title is the first of the page's ``headings``
+    (:data:`INSPECT`, in page order, each used once) that reads the same, or that holds the
+    title's characters in order (the math left out), or that reads the same once the
+    repeated run is dropped.
     """
     t = title.strip()
     half = len(t) // 2
@@ -447,6 +450,10 @@ def _heading_title(title: str, headings: list[str]) -> str:
             if i < len(plain) and ch == plain[i]:
                 i += 1
         if plain and i == len(plain) and rest[:1] == plain[:1]:
+            return headings.pop(k)
+    once = re.sub(r"(.{3,}?)\1", r"\1", plain)
+    for k, full in enumerate(headings):
+        if _squash(full) == once:
             return headings.pop(k)
     return t
 
