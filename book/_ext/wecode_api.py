@@ -379,7 +379,8 @@ def page_text(page: str, title: str, package: str, chapter: str | None,
         out += [f".. automodule:: {package}", "   :no-members:", "",
                 ".. py:currentmodule:: None", ""]
     if chapter:
-        out += [f"The chapter: :doc:`/{chapter}`.  Every name here is importable from "
+        out += [f"{'The chapter' if '/reference/' not in chapter else 'In the book'}: "
+                f":doc:`/{chapter}`.  Every name here is importable from "
                 f"``{package}`` (``{package}.NAME``).", ""]
     if page in _INTRO:
         out += [_INTRO[page], ""]
