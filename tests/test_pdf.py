@@ -192,7 +192,8 @@ def test_sample_shows_every_equation_number_of_its_pages(sample):
 def test_sample_figures_code_and_outline(sample):
     pdf_checks.figures_are_present(sample, 2)
     pdf_checks.code_is_wrapped_not_clipped(sample)
-    pdf_checks.outline_and_page_numbers(sample, ("Chapter 3", "Chapter 4", "Reference"), 2)
+    # sections print under their chapter, not under the part (the sample has no chapter page)
+    pdf_checks.outline_and_page_numbers(sample, ("Reference",), 2)
     pdf_checks.outline_titles_once(sample)
     pdf_checks.no_link_to_the_build_machine(sample, notebooks=1)
 
