@@ -176,3 +176,140 @@ def test_wilson_row_says_the_fit_includes_wake_rotation(limits_text):
         warnings.simplefilter("ignore", UserWarning)
         many = wecode.hawt.wilson_max_power_coefficient(lam, 1e6, np.inf)
     assert np.all(many > ideal)          # the fit's B -> infinity limit is Betz, not Glauert
+
+
+def test_myklestad_converges_monotonically_up_to_max_masses_and_refuses_more(limits_text):
+    row = _row(limits_text, "Myklestad", "Largest station count")
+    conv, exact = L.myklestad_convergence()
+    n_max = wecode.beams.MAX_MASSES
+    assert max(conv) == n_max and len(conv) == 3
+    # the exact value by an independent method: collocation converged in its own resolution,
+    # below the Rayleigh-Ritz upper bound of the hinge-spring module
+    assert exact == pytest.approx(L.rotating_cantilever_chebyshev(50.0, n=40)[0], rel=1e-7)
+    ritz = wecode.hinge_spring.rotating_cantilever_flap_frequencies(1.0, 1.0, 1.0, 50.0,
+                                                                    n_terms=12)[0]
+    assert exact <= ritz < exact * (1 + 1e-4)
+    ns = sorted(conv)
+    errors = [conv[n] - exact for n in ns]
+    assert all(e > 0 for e in errors)                       # from above, every count
+    assert errors[0] > errors[1] > errors[2]                # monotone up to MAX_MASSES
+    # first order in the spacing: halving it halves the error (to 1 %)
+    for e_coarse, e_fine in zip(errors, errors[1:]):
+        assert e_coarse / e_fine == pytest.approx(2.0, rel=0.01)
+    assert errors[-1] / exact < 5e-5                        # "within 4e-5" of the message
+    for n, v in conv.items():
+        assert f"{n} masses {v:.6f}" in row.limit
+    assert f"{exact:.6f}" in row.limit and row.action == "raises"
+    # beyond it: a ValueError naming the count, raised by the input checks before any array
+    # is formed (before: 12,000 stations ran ~7 min into MyklestadConvergenceError)
+    with pytest.raises(ValueError, match=rf"n_masses must be a whole number in \[1, {n_max}\]"):
+        wecode.beams.uniform_beam_stations(1.0, 1.0, 1.0, n_max + 1)
+    with pytest.raises(ValueError, match=f"at most {n_max}"):
+        wecode.beams.myklestad_frequencies(np.ones(n_max + 1), 1.0, 1.0 / (n_max + 1), 50.0)
+    wecode.beams.uniform_beam_stations(1.0, 1.0, 1.0, n_max)          # just inside
+
+
+def test_myklestad_solves_at_high_tension_where_the_plain_passes_cancelled():
+    # Omega-bar = 100: the plain passes grow like e^55, beyond double precision; the old search
+    # raised MyklestadConvergenceError at every station count.  Now the three modes converge
+    # to the collocation values, first order in the spacing.
+    st = [wecode.beams.uniform_beam_stations(1.0, 1.0, 1.0, n) for n in (200, 400)]
+    w200, w400 = (wecode.beams.myklestad_frequencies(*s, 100.0, 3) for s in st)
+    exact = L.rotating_cantilever_chebyshev(100.0, 3)
+    assert np.all(w200 > w400) and np.all(w400 > exact)
+    np.testing.assert_allclose((w200 - exact) / (w400 - exact), 2.0, rtol=0.05)
+    np.testing.assert_allclose(w400, exact, rtol=2.5e-3)          # mode 3: 2.0e-3
+    modes = wecode.beams.myklestad_modes(*st[1], 100.0, 3)
+    nodes = np.sum(np.diff(np.sign(modes.deflection[:, :-1]), axis=-1) != 0, axis=-1)
+    np.testing.assert_array_equal(nodes, [0, 1, 2])
+
+
+# ------------------------------------------------------------------ BEM: Buhl's branch
+def test_buhl_branch_gives_an_element_more_power_than_the_momentum_optimum(limits_text):
+    row = _row(limits_text, "BEM", "fit to measured thrust")
+    assert row.action == "flags"
+    best = L.buhl_power_above_momentum()
+    cm, am, cb, ab = best[0.99]
+    assert am < 0.4 < ab and cb / cm - 1 > 0.2           # the tip: turbulent-wake state pays
+    assert best[0.95][2] == best[0.95][0]                 # inboard: no gain
+    # the solver itself: a one-element rotor built for the Buhl optimum at r/R = 0.99
+    # (C_l = 1 at α = 10°, chord from C_T = σ'(W/U)²C_l cos φ) lands on it, and its blade
+    # element torque gives the annulus power of the momentum-side formula
+    _, F, ap, phi = (float(v[0]) for v in L.annulus_power(np.array([ab]), 7.0, 0.99))
+    ct = 8 / 9 + (4 * F - 40 / 9) * ab + (50 / 9 - 4 * F) * ab**2
+    sigma = ct * np.sin(phi) ** 2 / ((1 - ab) ** 2 * np.cos(phi))
+    rotor = wecode.hawt.Rotor(1.0, 3, [0.99], [sigma * 2 * np.pi * 0.99 / 3],
+                              [np.degrees(phi) - 10.0], wecode.hawt.LinearAirfoil(0.0, 0.1, 0.0),
+                              dr=[0.01])
+    sol = rotor.solve(7.0, 0.0)
+    assert sol.converged[0] and sol.high_induction[0]
+    assert sol.a[0] == pytest.approx(ab, abs=1e-8) and sol.F[0] == pytest.approx(F, rel=1e-8)
+    be_power = sol.solidity[0] * sol.w[0] ** 2 * sol.c_tangential[0] * sol.local_tsr[0]
+    assert be_power == pytest.approx(cb, rel=1e-8)
+    assert be_power > 1.2 * cm
+    for x, (cm_, am_, cb_, ab_) in best.items():
+        if cb_ > cm_ * (1 + 1e-6):
+            assert f"C_P = {cb_:.3f} at a = {ab_:.2f}" in row.limit
+            assert f"optimum {cm_:.3f} (a = {am_:.2f}), +{pct(cb_ / cm_ - 1)}" in row.limit
+
+
+def test_annulus_momentum_optimum_is_glauerts_where_there_is_no_tip_loss():
+    # many blades (F = 1 to rounding): the optimum annulus is the ideal rotor with wake
+    # rotation, a from lambda_r^2 = (1-a)(4a-1)^2/(1-3a) and a' = (1-3a)/(4a-1)
+    best = L.buhl_power_above_momentum(7.0, 300, (0.4,))[0.4]
+    a = wecode.hawt.ideal_rotor_induction(2.8)
+    ap = (1 - 3 * a) / (4 * a - 1)
+    assert best[1] == pytest.approx(a, abs=2e-6)
+    assert best[0] == pytest.approx(4 * ap * (1 - a) * 2.8**2, rel=1e-9)
+    assert best[2] == best[0]
+
+
+# ------------------------------------------------------------------ the Wilson row (issue 27)
+def test_wilson_row_is_a_comparison_of_two_models_with_a_computed_tolerance():
+    import wecode.validation as validation
+    from wecode.validation import hawt as vh
+    case = validation.run_case("wilson-optimum-bem")
+    assert case.kind == "self-consistency" and "not a reference" in case.reference
+    assert "not known" in case.reference
+    t = vh.wilson_fit_against_prandtl_optima()
+    gap = np.max(np.abs(t["fit"] / t["optimum_3_122"] - 1))
+    assert 0.045 < gap <= case.tolerance < gap + 0.005      # the gap, rounded up to 0.5 %
+    assert case.passed and case.value < case.tolerance
+    assert validation.run_case("prandtl-optimum-bound").passed
+
+
+def test_the_prandtl_optimum_is_glauerts_ideal_rotor_when_f_is_one():
+    # F = 1: the per-annulus optimum is the ideal rotor with wake rotation, which wecode.hawt
+    # integrates by its own quadrature of a closed form; many blades approach it
+    for lam in (2.0, 7.0):
+        ideal = wecode.hawt.ideal_max_power_coefficient(lam)
+        assert L.optimum_rotor_power(lam, 3, "none") == pytest.approx(ideal, rel=1e-6)
+        assert L.optimum_rotor_power(lam, 3) < L.optimum_rotor_power(lam, 300) < ideal
+
+
+def test_no_prandtl_optimum_reproduces_the_fit_to_half_a_percent_below_lambda_15():
+    from wecode.validation import hawt as vh
+    t = vh.wilson_fit_against_prandtl_optima()
+    lam = t["tsr"]
+    for key in ("optimum_3_122", "optimum_no_r"):
+        dev = np.abs(t["fit"] / t[key] - 1)
+        assert np.all(dev[lam < 15] > 0.005), (key, dev)
+    # the audit's figure: the per-annulus optimum with F is 4.9 % below the fit at λ = 4
+    assert t["fit"][0] / t["optimum_3_122"][0] - 1 == pytest.approx(0.049, abs=5e-4)
+    # and at λ = 15 the (3.122) optimum does come within 0.5 %: "below 15" is the edge
+    assert abs(t["fit"][lam == 15] / t["optimum_3_122"][lam == 15] - 1) < 0.005
+    closest, at = vh.wilson_closest_prandtl_optimum()
+    assert 0.005 < closest < 0.011 and at == 10.0
+    # the older form of F (no r/R) is the book's F at r = R ... and smaller inboard
+    _, f_no, _, phi = L.annulus_power(np.array([0.3]), 7.0, 0.5, 3, "momentum", "no r/R")
+    assert f_no[0] == pytest.approx(2 / np.pi * np.arccos(np.exp(-1.5 * 0.5 / np.sin(phi[0]))))
+
+
+def test_the_3_112_blade_touches_the_optimum_mid_span_and_beats_it_only_on_buhls_branch():
+    from wecode.validation import hawt as vh
+    per = vh.blade_3_112_against_annulus_optimum()
+    for lam, (momentum, buhl, n_buhl) in per.items():
+        assert -1e-12 < momentum < 1e-8          # at the optimum where F = 1, never above
+        assert n_buhl >= 1 and buhl > 0.1         # the overloaded tip: above it
+    t = vh.wilson_fit_against_prandtl_optima()
+    assert np.all(t["blade_3_112"] > t["optimum_3_122"])

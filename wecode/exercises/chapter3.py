@@ -105,6 +105,39 @@ def _wilson(tsr, blades, ld):
     return hawt.wilson_max_power_coefficient(tsr, blades, ld)
 
 
+def _wilson_dropped(tsr, blades, ld):
+    """(3.145) with the 1/(2B) of its drag term dropped: the slip a student may make."""
+    tsr = np.asarray(tsr, float)
+    return _wilson(tsr, blades, ld) + 0.57 * tsr**2 / (ld * (tsr + 1 / (2 * blades))) \
+        - 0.57 * tsr / ld
+
+
+DROPPED_HALF_B = ("you dropped the 1/(2B) of the drag term of (3.145): it is 0.57 lambda^2 / "
+                  "((C_l/C_d)(lambda + 1/(2B)))")
+
+
+def _dropped_3_12_1(p, right):
+    cp2 = float(_wilson_dropped(p["tsr_two"], 2, p["lift_to_drag"]))
+    cp3 = float(_wilson_dropped(p["tsr_three"], 3, p["lift_to_drag"]))
+    lo, hi = sorted((cp2, cp3))
+    return dict(cp_two=cp2, cp_three=cp3, percent=100 * (hi - lo) / lo)
+
+
+def _dropped_3_12_2(p, right):
+    tsr = np.linspace(4.0, 20.0, 1601)
+    cps = [_wilson_dropped(tsr, p["blades"], ld) for ld in (p["lift_to_drag"],
+                                                           p["lift_to_drag"] / 2)]
+    return dict(best_tsr=np.array([tsr[c.argmax()] for c in cps]),
+                cp_max=np.array([c.max() for c in cps]))
+
+
+def _dropped_3_12_3(p, right):
+    from scipy.optimize import brentq
+    cp3 = _wilson_dropped(p["tsr_three"], 3, p["lift_to_drag"])
+    return dict(lift_to_drag=float(brentq(lambda ld: _wilson_dropped(p["tsr_two"], 2, ld) - cp3,
+                                          25.0, 1e7)))
+
+
 def _solve_3_12_1(p):
     cp2 = float(_wilson(p["tsr_two"], 2, p["lift_to_drag"]))
     cp3 = float(_wilson(p["tsr_three"], 3, p["lift_to_drag"]))
@@ -221,11 +254,11 @@ YES_NO = dict(y="yes", true="yes", n="no", false="no")
 EXERCISES = [
     Exercise(
         "ex-3-10-1", "3.10", "design", "A lower design tip speed ratio",
-        r"**Change a design parameter.** Design the same rotor (three blades, $R = 5$ m, S809, 20 "
-        r"elements, hub 0.5 m) for $\lambda = {tsr}$ instead of 7. Compute its power coefficient "
-        r"at its design point, with and without tip loss, and compare with the $\lambda = 7$ "
-        r"design. Is the lower design tip speed ratio worse (by more than 0.005 in $C_P$), as the "
-        r"ideal rotor with wake rotation would suggest?",
+        r"**Change a design parameter.** Design the rotor of Section 3.10 (three blades, $R = 5$ "
+        r"m, S809, 20 elements, hub 0.5 m) for $\lambda = {tsr}$ instead of 7. Compute its power "
+        r"coefficient at its design point, with and without tip loss, and compare with the "
+        r"$\lambda = 7$ design. Is the new design worse, by more than 0.005 in $C_P$? (The ideal "
+        r"rotor with wake rotation would suggest that a lower $\lambda$ is.)",
         (Part("cp", "C_P at the design point, with tip loss [-]", atol=0.002, rtol=0),
          Part("cp_no_tip_loss", "C_P at the design point, without tip loss [-]", atol=0.002,
               rtol=0),
@@ -258,10 +291,10 @@ EXERCISES = [
                "solidity enters, so C_P is the same; F depends on B."),
     Exercise(
         "ex-3-10-3", "3.10", "design", "Where to fit the linear blade",
-        r"**Change a design parameter.** Step 7 fitted the straight blade over $r = 2.5$ to 4.5 "
-        r"m. Fit it over $r = {r_start}$ to 4.5 m instead. Find the maximum power coefficient of "
-        r"the new blade over $2 \le \lambda \le 14$ (241 points), the tip speed ratio where it "
-        r"occurs, and the chord slope $a_1$ of the fit. Why does it change?",
+        r"**Change a design parameter.** Step 7 of Section 3.10 fitted the straight blade over $r "
+        r"= 2.5$ to 4.5 m. Fit it over $r = {r_start}$ to 4.5 m instead. Find the maximum power "
+        r"coefficient of the new blade over $2 \le \lambda \le 14$ (241 points), the tip speed "
+        r"ratio where it occurs, and the chord slope $a_1$ of the fit. Why does it change?",
         (Part("cp_max", "largest C_P over 2 <= lambda <= 14 [-]", atol=0.002, rtol=0),
          Part("tsr_at_max", "lambda of the largest C_P [-]", atol=0.11, rtol=0),
          Part("chord_slope", "chord slope a1 of (3.115) [-]", atol=0.002, rtol=0)),
@@ -274,7 +307,7 @@ EXERCISES = [
         r"**Compute.** Solve the WF-1 element of Figure 3.32 (section pitch {pitch_deg}°) by the "
         r"simplified method *without* tip loss ($F = 1$, no iteration at all). Give $\alpha$, "
         r"$C_l$ and the axial induction factor $a$, and compare with the values with tip loss "
-        r"($\alpha = 6.70°$, $a = 0.38$).",
+        r"at 0° ($\alpha = 6.70°$, $a = 0.38$).",
         (Part("alpha_deg", "angle of attack [deg]", atol=0.02, rtol=0),
          Part("cl", "lift coefficient [-]", atol=0.003, rtol=0),
          Part("a", "axial induction factor [-]", atol=0.002, rtol=0)),
@@ -287,7 +320,7 @@ EXERCISES = [
         rubric="F = 1 needs slightly more lift for the same momentum balance: alpha up, a down."),
     Exercise(
         "ex-3-11-2", "3.11", "analyse", "More section pitch",
-        r"**Predict, then check.** Pitch the same element further towards feather (leading edge "
+        r"**Predict, then check.** Pitch the WF-1 element further towards feather (leading edge "
         r"into the wind): set the section pitch to $\theta_p = {pitch_deg}°$ (tip loss included). "
         r"Before computing: does the angle of attack fall by {pitch_deg}°, by more, or by less? "
         r"Then compute $\alpha$, $\varphi$ and $a$.",
@@ -305,11 +338,11 @@ EXERCISES = [
                "back part of the pitch."),
     Exercise(
         "ex-3-11-3", "3.11", "analyse", "Where the simplified method drifts",
-        r"**Explain a trend.** For the ten-element WF-1 rotor above, compute the largest "
-        r"difference in $\alpha$ between the simplified method and Method 1 (on the elements that "
-        r"Method 1 solves) at $\lambda = {tsr:and}$, together with the largest angle of attack of "
-        r"Method 1. Why does the difference grow as $\lambda$ falls, and at which $\lambda$ does "
-        r"the comparison stop meaning anything for the real rotor?",
+        r"**Explain a trend.** For the ten-element WF-1 rotor of Section 3.11, compute the "
+        r"largest difference in $\alpha$ between the simplified method and Method 1 (on the "
+        r"elements that Method 1 solves) at $\lambda$ = {tsr:and}, together with the largest "
+        r"angle of attack of Method 1. Why does the difference grow as $\lambda$ falls, and at "
+        r"which $\lambda$ does the comparison stop meaning anything for the real rotor?",
         (Part("largest_difference_deg", "three differences [deg]", V, atol=0.01, rtol=0),
          Part("largest_alpha_deg", "three largest angles of attack [deg]", V, atol=0.05,
               rtol=0)),
@@ -328,7 +361,8 @@ EXERCISES = [
          Part("percent", "difference relative to the lower one [%]", atol=0.1, rtol=0)),
         dict(tsr_two=10.0, tsr_three=7.0, lift_to_drag=85), _solve_3_12_1, vary=_vary_3_12_1,
         slips=(Slip("per cent of which? take the difference relative to the lower C_P",
-                    _slips_3_12_1),),
+                    _slips_3_12_1),
+               Slip(DROPPED_HALF_B, _dropped_3_12_1)),
         rubric="The higher tip speed ratio recovers the extra tip loss of two blades but pays "
                "in drag, which grows with lambda."),
     Exercise(
@@ -341,6 +375,7 @@ EXERCISES = [
          Part("best_tsr", "best lambda, both [-]", V, atol=0.02, rtol=0),
          Part("cp_max", "C_P,max, both [-]", V, atol=0.001, rtol=0)),
         dict(blades=3, lift_to_drag=100), _solve_3_12_2,
+        slips=(Slip(DROPPED_HALF_B, _dropped_3_12_2),),
         vary=lambda rng: dict(blades=int(rng.choice([2, 3])),
                               lift_to_drag=int(rng.choice([60, 80, 100, 120, 150]))),
         rubric="The drag term of (3.145) grows about as lambda, the tip-loss term approaches one "
@@ -353,6 +388,7 @@ EXERCISES = [
         (Part("lift_to_drag", "C_l/C_d needed [-]", rtol=0.01),),
         dict(tsr_two=10.0, tsr_three=7.0, lift_to_drag=85), _solve_3_12_3,
         vary=_vary_3_12_1, params_from="ex-3-12-1",
+        slips=(Slip(DROPPED_HALF_B, _dropped_3_12_3),),
         rubric="A third better airfoil closes the gap: the choice of B is made on loads, noise, "
                "appearance."),
     Exercise(
@@ -394,7 +430,7 @@ EXERCISES = [
     Exercise(
         "ex-3-14-1", "3.14", "apply", "The swing of the angle of attack",
         r"**Compute.** For $a = {a}$, find the largest angle of attack over a revolution at "
-        r"$\lambda = {tsr:and}$, in degrees, from the exact relation (3.149), and compare it with "
+        r"$\lambda$ = {tsr:and}, in degrees, from the exact relation (3.149), and compare it with "
         r"the high-$\lambda$ estimate $(1-a)/\lambda$ of (3.150). Which airfoils would stall?",
         (Part("alpha_exact_deg", "largest alpha by (3.149), both lambda [deg]", V, atol=0.05,
               rtol=0),
