@@ -24,7 +24,7 @@ from wecode._registry import equation_sort_key
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 BOOK = ROOT / "book"
 HTML = pathlib.Path(os.environ.get("WECODE_BOOK_HTML", ROOT / "_build" / "html"))
-#: The pages that book/generate_pages.py writes at build time (not typed; the Errata page shows
+#: The pages that tools/pages.py makes at build time (not typed; the Errata page shows
 #: the errata's own printed and correct forms).
 GENERATED = {"equation_index.md", "errata.md", "test_sources.md"}
 PAGES = sorted(p for p in BOOK.rglob("*.md") if p.name not in GENERATED)
@@ -172,8 +172,9 @@ def test_the_built_page_shows_the_registry_text(source):
         if tex != f"{e.latex} \\tag{{{number}}}":
             problems.append((number, tex))
         line = re.search(r'<p class="wecode-eq-source">(.*?)</p>', after, re.S)
-        if not line or not re.search(rf'href="\.\./api/\w+\.html#wecode\.[\w.]*\b'
-                                     rf'{e.function.__name__}"', line.group(1)):
+        anchor = re.search(r'href="\.\./api/[\w]+\.html#(wecode[\w.]+)"', line.group(1)) \
+            if line else None
+        if not anchor or _resolve(anchor.group(1)) is not e.function:
             problems.append((number, "no link to the API entry"))
         elif e.number in _tests() and "test_sources.html#test-" not in line.group(1):
             problems.append((number, "no link to its tests"))
@@ -181,11 +182,26 @@ def test_the_built_page_shows_the_registry_text(source):
 
 
 @functools.lru_cache(maxsize=1)
-def _tests() -> dict:
-    """Equation number -> its marked tests (book/generate_pages.py, as the pages link them)."""
-    from helpers import load_script
+def _pages_module():
+    from tools import pages
 
-    return load_script("book/generate_pages.py").equation_tests()
+    return pages
+
+
+def _resolve(name: str):
+    """The object at a dotted name below ``wecode`` (an API entry's anchor)."""
+    import importlib
+
+    module, _, attr = name.rpartition(".")
+    return getattr(importlib.import_module(module), attr, None)
+
+
+def _public(e) -> str:
+    return _pages_module().public_name(e)
+
+
+def _tests() -> dict:
+    return _pages_module().equation_tests()
 
 
 def test_the_api_reference_shows_the_registry_text():

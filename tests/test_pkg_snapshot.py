@@ -10,16 +10,22 @@ import pytest
 import pkg_snapshot_cases as cases
 
 SNAP = np.load(cases.SNAPSHOT)
-NOW = cases.results()
 
 
-def test_snapshot_has_the_same_quantities():
-    assert set(SNAP.files) == set(NOW)
-    assert len(NOW) > 80
+@pytest.fixture(scope="module")
+def now():
+    """The results of today's code, computed once, when the first test asks (not at import,
+    which every test process does when it collects)."""
+    return cases.results()
+
+
+def test_snapshot_has_the_same_quantities(now):
+    assert set(SNAP.files) == set(now)
+    assert len(now) > 80
 
 
 @pytest.mark.parametrize("key", sorted(SNAP.files))
-def test_result_equals_the_snapshot(key):
+def test_result_equals_the_snapshot(now, key):
     rtol, atol = 1e-12, 0.0
     if key.startswith("beams/myklestad"):
         # Issue 27: the Myklestad search orthonormalises its two passes (no cancellation at
@@ -27,4 +33,4 @@ def test_result_equals_the_snapshot(key):
         # searches agree to about twice that; mode shapes are normalised to 1 at the tip and
         # differ by rounding (< 1e-12) only near the clamp, where they vanish.
         rtol, atol = 3e-12, (1e-12 if key.endswith("deflection") else 0.0)
-    np.testing.assert_allclose(NOW[key], SNAP[key], rtol=rtol, atol=atol, err_msg=key)
+    np.testing.assert_allclose(now[key], SNAP[key], rtol=rtol, atol=atol, err_msg=key)

@@ -53,12 +53,14 @@ TOPICS = [
      "book/hinge_spring/index"),
     ("figures", "Figures", "wecode.figures", None),
     ("derivations", "Derivations (sympy)", "wecode.derivations", None),
+    ("validation", "Validation cases and limits of validity", "wecode.validation",
+     "book/reference/validation"),
     ("package", "Equations, constants, errors and errata", "wecode", None),
 ]
 
-#: Modules of wecode's namespace documented on their own pages (the topic modules, the figures
-#: and derivations; the validation cases on the book's validation page).
-_OWN_PAGES = {package for _, _, package, _ in TOPICS if package != "wecode"} | {"wecode.validation"}
+#: Modules of wecode's namespace documented on their own pages (the topic modules, the figures,
+#: the derivations, the validation cases).
+_OWN_PAGES = {package for _, _, package, _ in TOPICS if package != "wecode"}
 
 # Type names of other libraries (no inventory offline) and of the standard library's typing
 # helpers that autodoc writes into signatures and attribute types.
@@ -377,7 +379,8 @@ def page_text(page: str, title: str, package: str, chapter: str | None,
         out += [f".. automodule:: {package}", "   :no-members:", "",
                 ".. py:currentmodule:: None", ""]
     if chapter:
-        out += [f"The chapter: :doc:`/{chapter}`.  Every name here is importable from "
+        out += [f"{'The chapter' if '/reference/' not in chapter else 'In the book'}: "
+                f":doc:`/{chapter}`.  Every name here is importable from "
                 f"``{package}`` (``{package}.NAME``).", ""]
     if page in _INTRO:
         out += [_INTRO[page], ""]
