@@ -106,8 +106,8 @@ def batch(tmp_path_factory):
     # The build-it-yourself track: the model answer, the student copy's stub, and a slip
     # (degrees returned for radians).
     import sys
-    sys.path.insert(0, str(ROOT / "book"))
-    import editions
+    sys.path.insert(0, str(ROOT))
+    from tools import editions
     built = json.loads((ROOT / "notebooks" / "build" / "3_11_build_simplified_method.ipynb")
                        .read_text("utf-8"))
     write("build-model", built)

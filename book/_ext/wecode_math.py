@@ -13,7 +13,7 @@ and its TeX (an ``<annotation encoding="application/x-tex">``) for screen reader
   page and line of the equation, which is written as a ``katex-error`` element carrying both
   and KaTeX's message.  When the build finishes, the pages (written by several processes) are
   searched for such elements, and the build fails naming each, also without ``-W``.
-* **Equation numbers** are the textbook's, ``\\tag{3.131}`` (KaTeX prints them at the right);
+* **Equation numbers** are the textbook's, given by ``\\tag`` (KaTeX prints them at the right);
   the label before the equation, ``(eq-3-131)=``, is the ``id`` of its ``div.math``.
 """
 from __future__ import annotations
