@@ -9,6 +9,7 @@ parts:
     chapters:
       - file: book/hawt/index
         sections:
+          - file: book/hawt/3_1_momentum_theory_revision
           - file: book/hawt/3_10_rotor_design
           - file: book/hawt/3_11_simplified_method
           - file: book/hawt/3_12_drag_and_blade_number

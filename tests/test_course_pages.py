@@ -46,7 +46,7 @@ def _ids(paths):
 
 
 def test_the_chapter_pages_are_found():
-    assert len(CHAPTER_PAGES) == 10
+    assert len(CHAPTER_PAGES) == 11
 
 
 def _admonition(text: str, cls: str) -> tuple[int, str] | None:

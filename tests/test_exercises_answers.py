@@ -461,6 +461,233 @@ def _extra_4_4_2_b():
     return dict(yaw_rate_deg=(np.degrees(target / (2 * 2.4 * ib)), 1e-9))
 
 
+# ------------------------------------------------- the exercises added for issue 25, item 6
+def _prandtl(blades, x, phi):
+    """(3.122) typed from the textbook."""
+    return 2 / np.pi * np.arccos(np.exp(-(blades / 2) * (1 - x) / (x * np.sin(phi))))
+
+
+def _optimum_station(tsr=7.0, r=3.75, radius=5.0, blades=3, cl=1.0):
+    lr = tsr * r / radius                                           # (3.110)
+    phi = 2 / 3 * np.arctan(1 / lr)                                 # (3.111)
+    chord = 8 * np.pi * r / (blades * cl) * (1 - np.cos(phi))       # (3.112)
+    return lr, phi, chord
+
+
+def _ex_3_10_4():
+    lr, phi, chord = _optimum_station()
+    return dict(local_tsr=(lr, 1e-12), phi_deg=(np.degrees(phi), 1e-9), chord=(chord, 1e-9))
+
+
+def _ex_3_10_5():
+    x = np.array([0.75, 0.9, 0.95, 0.99])
+    f = _prandtl(3, x, np.radians(6.0))
+    assert np.all(np.diff(f) < 0)                     # falls towards the tip
+    return dict(F=(f, 1e-9))
+
+
+def _ex_3_10_6():
+    # the chord (3.112) makes the momentum curve meet the lift line at C_l,design (a limit the
+    # design must satisfy), and a lies between 1/4 and 1/3
+    lr, phi, chord = _optimum_station()
+    sigma = 3 * chord / (2 * np.pi * 3.75)
+    a = 1 / (1 + 4 * np.sin(phi) ** 2 / (sigma * 1.0 * np.cos(phi)))
+    assert 0.25 < a < 1 / 3
+    return dict(solidity=(sigma, 1e-12), cl_required=(1.0, 1e-9), a=(a, 1e-9))
+
+
+def _ex_3_11_4():
+    phi, sigma, cl, f = np.radians(7.5), 0.04, 0.9, 0.95
+    a = 1 / (1 + 4 * f * np.sin(phi) ** 2 / (sigma * cl * np.cos(phi)))      # (3.131)
+    a_prime = 1 / (4 * f * np.cos(phi) / (sigma * cl) - 1)                  # (3.133)
+    return dict(a=(a, 1e-9), a_prime=(a_prime, 1e-9))
+
+
+def _ex_3_11_5():
+    phi, lr, sigma = np.radians(7.0), 5.25, 0.06
+    cl = [4 * f * np.sin(phi) * (np.cos(phi) - lr * np.sin(phi))
+          / (sigma * (np.sin(phi) + lr * np.cos(phi))) for f in (1.0, 0.9)]  # (3.117)
+    return dict(cl=(np.array(cl), 1e-9))
+
+
+def _ex_3_11_6():
+    phi = np.degrees(np.arctan((1 - 0.33) / ((1 + 0.012) * 5.25)))          # (3.127)
+    return dict(phi_deg=(phi, 1e-9), alpha_deg=(phi - 1.0, 1e-9))
+
+
+def _ex_3_12_4():
+    cp = _wilson(8.0, np.array([1, 2, 3]))
+    assert np.all(np.diff(np.diff(cp)) < 0)           # each blade gains less
+    return dict(cp=(cp, 1e-9))
+
+
+def _ideal_cp(tsr):
+    """(3.91)-(3.92): C_P,max of the ideal rotor with wake rotation, by quadrature over a."""
+    from scipy.integrate import quad
+    a2 = brentq(lambda a: (1 - a) * (4 * a - 1) ** 2 / (1 - 3 * a) - tsr**2, 0.25, 1 / 3 - 1e-12)
+    f = lambda a: ((1 - a) * (1 - 2 * a) * (1 - 4 * a) / (1 - 3 * a)) ** 2  # noqa: E731
+    return 24 / tsr**2 * quad(f, 0.25, a2, epsabs=1e-12)[0]
+
+
+def _ex_3_12_5():
+    ideal = _ideal_cp(7.0)
+    assert abs(_ideal_cp(40.0) - 16 / 27) < 2e-3       # the Betz limit at large lambda
+    finite = _wilson(7.0, 3, 100)
+    return dict(cp_ideal=(ideal, 2e-4), cp=(finite, 1e-9),
+                percent=(100 * (1 - finite / ideal), 0.05))
+
+
+def _ex_3_12_6():
+    # (3.145) is linear in 1/(C_l/C_d): solved in closed form
+    first = _wilson(7.0, 3)
+    return dict(lift_to_drag=(0.57 * 49 / ((first - 0.47) * (7.0 + 1 / 6)), 1e-6))
+
+
+def _ex_3_13_4():
+    # Viterna and Corrigan (1982): C_d,max = 1.11 + 0.018 AR
+    return dict(cd_max=(1.11 + 0.018 * np.array([5.0, 11.0, 20.0]), 1e-9))
+
+
+def _ex_3_13_5():
+    omega = 71.9 * RPM
+    return dict(chord_time=(0.457 / (omega * 3.8), 1e-12), inflow_time=(2 * 5.029 / 7.0, 1e-12))
+
+
+def _ex_3_13_6():
+    # the torque from the other C_P formula: Q = C_P (1/2) rho pi R^2 U^3 / Omega
+    rotor = wecode.hawt.nrel_phase_vi()
+    omega = 71.9 * RPM
+    q = []
+    for u in (7.0, 10.0):
+        cp = rotor.solve(omega * rotor.radius / u).cp
+        q.append(cp * 0.5 * 1.246 * np.pi * rotor.radius**2 * u**3 / omega)
+    return dict(torque=(q[1], 0.003 * q[1]), ratio=(q[1] / q[0], 0.004),
+                square_law=((10 / 7) ** 2, 1e-12))
+
+
+def _ex_3_14_4():
+    theta = np.radians([0.0, 90.0, 180.0, 270.0])
+    lam, a = 4.0, 0.2
+    # the blade's speed lambda U and the wind (1 - a) U: across the path at 0 and 180 deg,
+    # along it (with and against the blade) at 90 and 270 deg
+    w = np.sqrt((lam + (1 - a) * np.sin(theta)) ** 2 + ((1 - a) * np.cos(theta)) ** 2)
+    return dict(w_over_u=(w, 1e-9))
+
+
+def _ex_3_14_5():
+    # no drag: a = 1/3, C_P = 16/27 (3.174), lambda = 16 a / (sigma C_l,alpha) (3.170)
+    return dict(tsr_opt=(16 / 3 / (0.2 * 2 * np.pi), 1e-6), a=(1 / 3, 1e-9),
+                cp_max=(16 / 27, 1e-9))
+
+
+def _ex_3_14_6():
+    lam = np.array([2.0, 4.0, 6.0])
+    return dict(alpha_deg=(np.degrees(np.arctan((1 - 0.2) / lam)), 1e-9))
+
+
+def _ex_4_3_1_5():
+    n2 = 30.0 * 120 / 20
+    return dict(output_rpm=(n2, 1e-9), output_torque=(200e3 * 30.0 / n2, 1e-6))
+
+
+def _ex_4_3_1_6():
+    omega = 20.0 * RPM
+    return dict(energy=(0.5 * 2.0e6 * omega**2, 1e-6),
+                moment=(2.0e6 * omega * np.radians(0.5), 1e-6))
+
+
+def _ex_4_3_2_1_5():
+    wn = math.sqrt(2.0e5 / 500.0)
+    xi = 2000.0 / (2 * math.sqrt(2.0e5 * 500.0))
+    return dict(omega_n=(wn, 1e-12), xi=(xi, 1e-12), omega_d=(wn * math.sqrt(1 - xi**2), 1e-9))
+
+
+def _ex_4_3_2_1_6():
+    wn = math.sqrt(1.2e8 / 3.0e6)
+    return dict(omega_n=(wn, 1e-12), f_n=(wn / (2 * math.pi), 1e-12))
+
+
+def _ex_4_3_2_2_5():
+    w = np.array(BETA_L_SQUARED) * math.sqrt(2.0e11 / (4000.0 * 80.0**4))
+    return dict(f=(w / (2 * np.pi), 5e-4 * w / (2 * np.pi)))
+
+
+def _ex_4_3_2_2_6():
+    return dict(ratio_longer=(1 / 1.2**2, 1e-9), ratio_stiffer=(1.0, 1e-9))
+
+
+def _ex_4_4_1_4():
+    power = 16 / 27 * 0.5 * 1.225 * np.pi * 40.0**2 * 11.0**3
+    q = power / (20.0 * RPM)
+    return dict(torque=(q, 1e-6 * q), edgewise_moment=(q / 3, 1e-6 * q))
+
+
+def _ex_4_4_1_5():
+    m = _ideal_thrust(np.array([8.0, 11.0, 14.0]), 40.0) / 3 * 2 * 40.0 / 3
+    assert np.allclose(m / m[0], (np.array([8.0, 11.0, 14.0]) / 8.0) ** 2)
+    return dict(flap_moment=(m, 1e-6 * m))
+
+
+def _ex_4_4_1_6():
+    m = _ideal_thrust(11.0, 40.0) / 3 * 2 * 40.0 / 3
+    # sigma = M (d/2) / (pi d^3 t / 8) = 4 M / (pi d^2 t)
+    return dict(wall=(4 * m / (np.pi * 2.2**2 * 30e6), 1e-9))
+
+
+def _ex_4_4_2_5():
+    ib = 1500.0 * 20.0**2 / 3
+    return dict(I_b=(ib, 1e-6), K_beta=(16.0 * ib, 1e-6), omega_r=(5.0, 1e-12))   # 3-4-5
+
+
+def _ex_4_4_2_6():
+    z, e, eps, _ = _hinge(1.0, 1.0, 7.0, 6.0, 3.0)
+    return dict(e=(e, 1e-9))
+
+
+# ----------------------------------------------- week 1 revision (3.1-3.9), by other routes
+def _ex_3_1_1():
+    a, area = 0.25, np.pi * 40.0**2
+    # momentum: T = rho A U(1-a) * 2aU; energy: P = T U (1 - a)
+    thrust = 1.225 * area * 10.0 * (1 - a) * 2 * a * 10.0
+    power = thrust * 10.0 * (1 - a)
+    q = 0.5 * 1.225 * area * 10.0**2
+    return dict(cp=(power / (q * 10.0), 1e-12), ct=(thrust / q, 1e-12),
+                power_kw=(power / 1e3, 1e-9), thrust_kn=(thrust / 1e3, 1e-9))
+
+
+def _ex_3_1_2():
+    import sympy as sp
+    a = sp.symbols("a")
+    cp = 4 * a * (1 - a) ** 2
+    root = [r for r in sp.solve(sp.diff(cp, a), a) if 0 < r < sp.Rational(1, 2)][0]
+    assert root == sp.Rational(1, 3) and cp.subs(a, root) == sp.Rational(16, 27)
+    power = 16 / 27 * 0.5 * 1.225 * np.pi * 40.0**2 * 10.0**3 / 1e3
+    return dict(a=(1 / 3, 1e-6), cp=(16 / 27, 1e-12), power_kw=(power, 1e-9))
+
+
+def _ex_3_1_3():
+    # continuity: A_disc U (1 - a) = A_wake U (1 - 2a); at a = 1/3 the wake is at U/3, twice wide
+    return dict(wake_speed_ratio=(1 / 3, 1e-12), area_ratio=(2.0, 1e-12))
+
+
+def _ex_3_1_4():
+    # bisection of the cubic lambda_r^2 = (1 - a)(4a - 1)^2 / (1 - 3a) on [1/4, 1/3)
+    lr = np.array([0.5, 1.0, 2.0, 5.0])
+    a = np.array([brentq(lambda x: (1 - x) * (4 * x - 1) ** 2 / (1 - 3 * x) - l**2,
+                         0.25, 1 / 3 - 1e-12, xtol=1e-14) for l in lr])
+    return dict(a=(a, 1e-9), a_prime=((1 - 3 * a) / (4 * a - 1), 1e-6))
+
+
+def _ex_3_1_5():
+    cp = np.array([_ideal_cp(t) for t in (1.0, 3.0, 7.0)])
+    return dict(cp=(cp, 2e-4), percent_of_betz=(100 * cp * 27 / 16, 0.05))
+
+
+def _ex_3_1_6():
+    tsr = brentq(lambda t: _ideal_cp(t) - 0.95 * 16 / 27, 1.0, 20.0, xtol=1e-8)
+    return dict(tsr=(tsr, 2e-3 * tsr))
+
+
 #: label -> route: _ex_4_3_2_1_1 is ex-4-3-2-1-1, _extra_3_10_a is extra-3-10-a
 ROUTES = {name[1:].replace("_", "-"): fn for name, fn in dict(globals()).items()
           if name.startswith(("_ex_", "_extra_")) and callable(fn)}

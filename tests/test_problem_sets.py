@@ -96,7 +96,8 @@ def test_the_notebooks_execute(two_seeds):
     NotebookClient(nb, timeout=300, kernel_name="python3").execute()
     outs = ["".join(c.outputs[0]["data"]["text/plain"]) for c in nb.cells
             if "check" in c.metadata.get("tags", [])]
-    assert len(outs) == 5 and all(": right" in o for o in outs), outs
+    assert len(outs) == len(exercises.labels("4.3.2.1", designs=True)) >= 5
+    assert all(": right" in o for o in outs), outs
     namespace = {}
     for cell in _cells(two_seeds / "problem-set-4.3.2.1-seed2.ipynb"):
         if cell["cell_type"] == "code":
@@ -221,3 +222,41 @@ def test_check_by_params_validates_them():
         exercises.check(label, right, params={"x": 1.0})
     with pytest.raises(ValueError, match="^give seed or params, not both"):
         exercises.check(label, right, seed=9, params=shown)
+
+
+def test_every_section_has_two_distinct_templates_and_no_two_weeks_share_one(tmp_path):
+    """Issue 25, item 6: templates A and B of every section are disjoint, together the
+    section's exercises; the syllabus sets a different (section, template) every week; the
+    written set holds exactly its template's exercises and says so in its metadata."""
+    from wecode.exercises.problem_sets import template_labels, write_problem_set
+    sections = sorted({exercises.exercise(lb).section for lb in exercises.labels()})
+    for sec in sections:
+        a, b = template_labels(sec, "A"), template_labels(sec, "B")
+        assert a and b and not set(a) & set(b), sec
+        assert sorted(a + b) == sorted(exercises.labels(sec)), sec
+    with pytest.raises(ValueError, match="template"):
+        template_labels("3.10", "C")
+    guide = (pathlib.Path(__file__).parents[1] / "book" / "reference" /
+             "instructors_guide.md").read_text(encoding="utf-8")
+    weeks = re.findall(r"^\| \d+ \|.*\| `([\d.-]+)` ([AB])\b", guide, re.M)
+    assert len(weeks) == 13 and len(set(weeks)) == 13, weeks
+    path, _ = write_problem_set("3.10", 5, tmp_path, template="B", secret="")
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    shown = re.findall(r"`(ex-[\d-]+)`", "".join("".join(c["source"]) for c in nb["cells"]))
+    assert shown == template_labels("3.10", "B")
+    assert nb["metadata"]["wecode"]["problem_set"]["template"] == "B"
+
+
+def test_each_design_project_has_a_full_rubric_shown_in_the_guide():
+    """Criteria, points (100 in all) and what a top answer shows; the guide's tables are the
+    catalogue's rubric, row by row, and exercises.rubric prints every criterion."""
+    from wecode.exercises.design import RUBRICS
+    guide = (ROOT / "book" / "reference" / "instructors_guide.md").read_text(encoding="utf-8")
+    assert set(RUBRICS) == set(exercises.labels(designs=True)) - set(exercises.labels())
+    for label, rows in RUBRICS.items():
+        assert len(rows) >= 4 and sum(r[1] for r in rows) == 100, label
+        text = exercises.rubric(label)
+        for name, points, top in rows:
+            assert len(top) > 40, (label, name)
+            assert f"| {name} | {points} | {top} |" in guide, (label, name)
+            assert f"{name} [{points} points]" in text

@@ -212,7 +212,8 @@ def _problem_set(args) -> int:
     for seed in args.seed:
         try:
             written.append(problem_set(args.section, seed, args.output, args.key_dir,
-                                       secret=secret, self_checks=not args.no_self_checks))
+                                       secret=secret, self_checks=not args.no_self_checks,
+                                       template=args.template))
         except (ValueError, OSError) as exc:
             raise UserError(f"problem-set: {exc}") from None
     for path, key in written:
@@ -302,6 +303,8 @@ def _parser(prog: str) -> argparse.ArgumentParser:
                                      "not inside --output (without it no key is written)")
     p.add_argument("--no-self-checks", action="store_true",
                    help="no check cells (a graded problem set: a self-check is a key)")
+    p.add_argument("--template", choices=("A", "B"),
+                   help="one of the section's two problem sets (default: all its exercises)")
     p.set_defaults(run=_problem_set)
     p = sub.add_parser("grade", help="grade submitted notebooks into a CSV grade sheet",
                        description="Run each submitted notebook in a process of its own (an "

@@ -40,11 +40,12 @@ __all__ = ["labels", "check", "answer", "rubric", "level", "exercise", "statemen
            "Result", "Exercise", "Part", "Slip", "LEVELS"]
 
 def problem_set(section: str, seed: int, directory, key_dir=None, *, secret=None,
-                self_checks: bool = True):
+                self_checks: bool = True, template: str | None = None):
     """Write a seeded problem-set notebook into ``directory`` and its answer key into
     ``key_dir`` (a folder of its own; none without it); return their paths.  ``secret`` (None:
     the environment variable ``WECODE_SECRET``) salts the seed; ``self_checks=False`` leaves
-    the check cells out (a graded set).  See ``wecode.exercises.problem_sets``."""
+    the check cells out (a graded set); ``template`` "A" or "B" writes one of the section's
+    two problem sets (None: all its exercises).  See ``wecode.exercises.problem_sets``."""
     from .problem_sets import write_problem_set
     return write_problem_set(section, seed, directory, key_dir, secret=secret,
-                             self_checks=self_checks)
+                             self_checks=self_checks, template=template)

@@ -486,3 +486,428 @@ def _left_root(pitch_deg):
     cl = float(foil.cl(alpha))
     a = float(hawt.axial_induction(np.radians(alpha) + tp, sigma, cl))
     return dict(alpha_deg=alpha, cl=cl, a=a)
+
+
+# ------------------------------------------------------ more exercises (issue 25, item 6)
+def _solve_3_10_4(p):
+    from .. import hawt
+    lr = float(hawt.local_speed_ratio(p["tsr"], p["r"], 5.0))
+    phi = float(hawt.optimum_relative_wind_angle(lr))
+    chord = float(hawt.optimum_chord(p["r"], phi, 3, p["cl_design"]))
+    return dict(local_tsr=lr, phi_deg=float(np.degrees(phi)), chord=chord)
+
+
+def _solve_3_10_5(p):
+    from .. import hawt
+    f = [float(hawt.tip_loss_factor(p["blades"], x, np.radians(p["phi_deg"])))
+         for x in p["r_over_R"]]
+    return dict(F=np.array(f))
+
+
+def _solve_3_10_6(p):
+    from .. import hawt
+    opt = _solve_3_10_4(p)
+    phi = np.radians(opt["phi_deg"])
+    sigma = float(hawt.local_solidity(3, opt["chord"], p["r"]))
+    cl = float(hawt.required_lift_coefficient(phi, opt["local_tsr"], sigma))
+    a = float(hawt.axial_induction(phi, sigma, p["cl_design"]))
+    return dict(solidity=sigma, cl_required=cl, a=a)
+
+
+def _vary_3_10_4(rng):
+    return dict(tsr=float(rng.choice([6.0, 7.0, 8.0])), r=float(rng.choice([2.5, 3.0, 3.5, 4.0])),
+                cl_design=round(float(rng.uniform(0.8, 1.2)), 2))
+
+
+def _solve_3_11_4(p):
+    from .. import hawt
+    phi = np.radians(p["phi_deg"])
+    kw = dict(tip_loss_factor=p["F"])
+    return dict(a=float(hawt.axial_induction(phi, p["solidity"], p["cl"], **kw)),
+                a_prime=float(hawt.angular_induction(phi, p["solidity"], p["cl"], **kw)))
+
+
+def _solve_3_11_5(p):
+    from .. import hawt
+    phi = np.radians(p["phi_deg"])
+    return dict(cl=np.array([float(hawt.required_lift_coefficient(phi, p["local_tsr"],
+                                                                  p["solidity"], f))
+                             for f in (1.0, p["F"])]))
+
+
+def _solve_3_11_6(p):
+    from .. import hawt
+    phi = float(np.degrees(hawt.relative_wind_angle_from_induction(p["a"], p["a_prime"],
+                                                                   p["local_tsr"])))
+    return dict(phi_deg=phi, alpha_deg=float(hawt.angle_of_attack_deg(phi, p["twist_deg"])))
+
+
+def _vary_3_11_4(rng):
+    return dict(phi_deg=round(float(rng.uniform(6.0, 10.0)), 1),
+                solidity=round(float(rng.uniform(0.03, 0.05)), 3),
+                cl=round(float(rng.uniform(0.8, 1.1)), 2), F=round(float(rng.uniform(0.85, 1.0)), 2))
+
+
+def _solve_3_12_4(p):
+    return dict(cp=np.array([float(_wilson(p["tsr"], b, np.inf)) for b in (1, 2, 3)]))
+
+
+def _solve_3_12_5(p):
+    from .. import hawt
+    ideal = float(hawt.ideal_max_power_coefficient(p["tsr"]))
+    finite = float(_wilson(p["tsr"], p["blades"], p["lift_to_drag"]))
+    return dict(cp_ideal=ideal, cp=finite, percent=100 * (1 - finite / ideal))
+
+
+def _solve_3_12_6(p):
+    from scipy.optimize import brentq
+    needed = brentq(lambda ld: float(_wilson(p["tsr"], 3, ld)) - p["target"], 25.0, 1e7)
+    return dict(lift_to_drag=float(needed))
+
+
+def _solve_3_13_4(p):
+    from .. import hawt
+    return dict(cd_max=np.array([float(hawt.viterna_cd_max(ar)) for ar in p["aspect_ratio"]]))
+
+
+def _solve_3_13_5(p):
+    from .. import hawt
+    t = hawt.unsteady_time_scales(p["r"], p["chord"], p["rpm"], radius=p["radius"],
+                                  wind_speed=p["wind_speed"])
+    return dict(chord_time=float(np.asarray(t[0])), inflow_time=float(np.asarray(t[1])))
+
+
+def _solve_3_13_6(p):
+    rotor = _phase_vi()
+    q = [float(rotor.torque(u, 71.9, air_density=p["air_density"])) for u in (7.0, p["wind_speed"])]
+    return dict(torque=q[1], ratio=q[1] / q[0], square_law=(p["wind_speed"] / 7.0) ** 2)
+
+
+def _solve_3_14_4(p):
+    from .. import vawt
+    theta = np.radians(np.array(p["azimuth_deg"], float))
+    return dict(w_over_u=np.asarray(vawt.relative_velocity_ratio(theta, p["tsr"], p["a"]), float))
+
+
+def _solve_3_14_5(p):
+    from .. import vawt
+    opt = vawt.closed_form_optimum(p["solidity"], 2 * np.pi, 0.0)
+    return dict(tsr_opt=float(opt.tsr), a=float(opt.a), cp_max=float(opt.cp))
+
+
+def _solve_3_14_6(p):
+    from .. import vawt
+    alpha = [float(np.degrees(vawt.angle_of_attack(0.0, lam, p["a"]))) for lam in p["tsr"]]
+    return dict(alpha_deg=np.array(alpha))
+
+
+EXERCISES += [
+    Exercise(
+        "ex-3-10-4", "3.10", "apply", "One station of the optimum blade",
+        r"**Compute.** For the optimum blade of Section 3.10 (three blades, $R = 5$ m) designed "
+        r"for $\lambda = {tsr}$ with a design lift coefficient $C_{l,design} = {cl_design}$, find "
+        r"at $r = {r}$ m the local speed ratio $\lambda_r$ (3.110), the angle of the relative "
+        r"wind $\varphi$ (3.111) and the chord $c$ (3.112).",
+        (Part("local_tsr", "local speed ratio [-]", rtol=0.002),
+         Part("phi_deg", "angle of the relative wind [deg]", atol=0.02, rtol=0),
+         Part("chord", "chord [m]", rtol=0.005)),
+        dict(tsr=7.0, r=3.75, cl_design=1.0), _solve_3_10_4, vary=_vary_3_10_4,
+        slips=(Slip("(3.111) takes two thirds of arctan(1/lambda_r): you left out the 2/3",
+                    lambda p, r: dict(phi_deg=1.5 * r["phi_deg"])),)),
+    Exercise(
+        "ex-3-10-5", "3.10", "apply", "How the tip loss factor falls",
+        r"**Compute.** Evaluate Prandtl's tip loss factor $F$ (3.122) of a {blades}-bladed rotor "
+        r"at $\varphi = {phi_deg}°$ for $r/R$ = {r_over_R:and}. Where along the blade does tip "
+        r"loss start to matter?",
+        (Part("F", "F at each r/R [-]", V, atol=0.002, rtol=0),),
+        dict(blades=3, phi_deg=6.0, r_over_R=(0.75, 0.9, 0.95, 0.99)), _solve_3_10_5,
+        vary=lambda rng: dict(blades=int(rng.choice([2, 3])),
+                              phi_deg=round(float(rng.uniform(4.0, 9.0)), 1),
+                              r_over_R=(0.75, 0.9, 0.95, 0.99)),
+        slips=(Slip("the angle goes in radians into sin(phi)",
+                    lambda p, r: dict(F=[float(__import__("wecode").hawt.tip_loss_factor(
+                        p["blades"], x, p["phi_deg"])) for x in p["r_over_R"]])),),
+        rubric="F stays near 1 over most of the blade and falls steeply over the last few per "
+               "cent of the radius: more steeply with more blades and a smaller phi."),
+    Exercise(
+        "ex-3-10-6", "3.10", "analyse", "The optimum blade satisfies both theories",
+        r"**Explain a result.** At the station of Exercise 3.10-4, compute the local solidity "
+        r"$\sigma'$ (3.118), the lift coefficient that blade element and momentum theory require "
+        r"there (3.117, $F = 1$) and the axial induction factor (3.131, with $C_l = {cl_design}$). "
+        r"Why is the required lift coefficient the design one, and why is $a$ not 1/3?",
+        (Part("solidity", "local solidity [-]", rtol=0.005),
+         Part("cl_required", "required C_l [-]", atol=0.003, rtol=0),
+         Part("a", "axial induction factor [-]", atol=0.002, rtol=0)),
+        dict(tsr=7.0, r=3.75, cl_design=1.0), _solve_3_10_6, vary=_vary_3_10_4,
+        params_from="ex-3-10-4",
+        rubric="The chord (3.112) was chosen so that the lift line meets the momentum curve at "
+               "the design C_l; with wake rotation the optimum a lies between 1/4 and 1/3, "
+               "nearer 1/3 at a large lambda_r."),
+    Exercise(
+        "ex-3-11-4", "3.11", "apply", "Both induction factors of an element",
+        r"**Compute.** An element works at $\varphi = {phi_deg}°$ with local solidity $\sigma' = "
+        r"{solidity}$, lift coefficient $C_l = {cl}$ and tip loss factor $F = {F}$. Compute its "
+        r"axial induction factor $a$ (3.131) and its angular induction factor $a'$ (3.133).",
+        (Part("a", "axial induction factor [-]", atol=0.002, rtol=0),
+         Part("a_prime", "angular induction factor [-]", rtol=0.01)),
+        dict(phi_deg=7.5, solidity=0.04, cl=0.9, F=0.95), _solve_3_11_4, vary=_vary_3_11_4,
+        slips=(Slip("this is the value without tip loss: F multiplies the momentum side",
+                    lambda p, r: _solve_3_11_4(dict(p, F=1.0))),)),
+    Exercise(
+        "ex-3-11-5", "3.11", "apply", "The lift the momentum balance asks for",
+        r"**Compute.** For an element with $\lambda_r = {local_tsr}$ and $\sigma' = {solidity}$ at "
+        r"$\varphi = {phi_deg}°$, compute the lift coefficient that satisfies both momentum and "
+        r"blade element theory (3.117), first without tip loss and then with $F = {F}$.",
+        (Part("cl", "required C_l without and with tip loss [-]", V, atol=0.003, rtol=0),),
+        dict(local_tsr=5.25, solidity=0.06, phi_deg=7.0, F=0.9), _solve_3_11_5,
+        vary=lambda rng: dict(local_tsr=round(float(rng.uniform(4.0, 6.5)), 2),
+                              solidity=round(float(rng.uniform(0.04, 0.08)), 3),
+                              phi_deg=round(float(rng.uniform(5.5, 8.0)), 1),
+                              F=round(float(rng.uniform(0.8, 0.95)), 2)),
+        rubric="The momentum side is multiplied by F: less lift is needed where tip loss acts."),
+    Exercise(
+        "ex-3-11-6", "3.11", "apply", "The velocity triangle",
+        r"**Compute.** An element at $\lambda_r = {local_tsr}$ has $a = {a}$ and $a' = {a_prime}$. "
+        r"Find the angle of the relative wind $\varphi$ (3.127) and, with a total section pitch "
+        r"$\theta_p = {twist_deg}°$, the angle of attack (3.129).",
+        (Part("phi_deg", "angle of the relative wind [deg]", atol=0.02, rtol=0),
+         Part("alpha_deg", "angle of attack [deg]", atol=0.02, rtol=0)),
+        dict(local_tsr=5.25, a=0.33, a_prime=0.012, twist_deg=1.0), _solve_3_11_6,
+        vary=lambda rng: dict(local_tsr=round(float(rng.uniform(3.0, 7.0)), 2),
+                              a=round(float(rng.uniform(0.25, 0.36)), 3),
+                              a_prime=round(float(rng.uniform(0.005, 0.03)), 3),
+                              twist_deg=round(float(rng.uniform(-1.0, 3.0)), 1)),
+        slips=(Slip("(1 + a') divides: you multiplied, or left a' out",
+                    lambda p, r: dict(phi_deg=float(np.degrees(np.arctan(
+                        (1 - p["a"]) / p["local_tsr"]))))),)),
+    Exercise(
+        "ex-3-12-4", "3.12", "apply", "Tip loss alone",
+        r"**Compute.** With no drag ($C_l/C_d \to \infty$), evaluate (3.145) at $\lambda = {tsr}$ "
+        r"for one, two and three blades. How much does each added blade gain?",
+        (Part("cp", "C_P,max for B = 1, 2, 3 [-]", V, atol=0.001, rtol=0),),
+        dict(tsr=8.0), _solve_3_12_4,
+        vary=lambda rng: dict(tsr=float(rng.choice([4.0, 6.0, 8.0, 10.0, 12.0]))),
+        rubric="Each blade gains less than the one before: the tip loss term falls as B^(-2/3)."),
+    Exercise(
+        "ex-3-12-5", "3.12", "analyse", "Against the ideal rotor",
+        r"**Compare.** At $\lambda = {tsr}$, compare the maximum power coefficient of the ideal "
+        r"rotor with wake rotation (infinitely many blades, no drag; Section 3.7) with that of "
+        r"(3.145) for {blades} blades and $C_l/C_d = {lift_to_drag}$. What share of the ideal "
+        r"rotor's power, in per cent, do tip loss and drag take together?",
+        (Part("cp_ideal", "ideal C_P,max [-]", atol=0.001, rtol=0),
+         Part("cp", "C_P,max of (3.145) [-]", atol=0.001, rtol=0),
+         Part("percent", "share lost [%]", atol=0.2, rtol=0)),
+        dict(tsr=7.0, blades=3, lift_to_drag=100), _solve_3_12_5,
+        vary=lambda rng: dict(tsr=float(rng.choice([5.0, 6.0, 7.0, 8.0, 9.0])),
+                              blades=int(rng.choice([2, 3])),
+                              lift_to_drag=int(rng.choice([50, 75, 100, 150]))),
+        rubric="Tip loss and drag together cost several per cent of the ideal rotor's power."),
+    Exercise(
+        "ex-3-12-6", "3.12", "design", "An airfoil for a target",
+        r"**Change a design parameter.** A three-bladed rotor at $\lambda = {tsr}$ must reach "
+        r"$C_{P,\max} = {target}$ by (3.145). What lift-to-drag ratio must its airfoil have?",
+        (Part("lift_to_drag", "C_l/C_d needed [-]", rtol=0.01),),
+        dict(tsr=7.0, target=0.47), _solve_3_12_6,
+        vary=lambda rng: dict(tsr=float(rng.choice([6.0, 7.0, 8.0])),
+                              target=round(float(rng.uniform(0.45, 0.48)), 3)),
+        slips=(Slip(DROPPED_HALF_B, lambda p, r: dict(lift_to_drag=0.57 * p["tsr"] / (
+            float(_wilson(p["tsr"], 3, np.inf)) - p["target"]))),),
+        rubric="The drag term of (3.145) is linear in C_d/C_l: the airfoil is found in closed "
+               "form."),
+    Exercise(
+        "ex-3-13-4", "3.13", "apply", "Viterna's flat plate",
+        r"**Compute.** The Viterna–Corrigan extension of a polar beyond stall needs the drag "
+        r"coefficient at 90°, $C_{d,\max}$, which depends on the blade's aspect ratio. Compute it "
+        r"for aspect ratios {aspect_ratio:and}.",
+        (Part("cd_max", "C_d,max for each aspect ratio [-]", V, atol=0.002, rtol=0),),
+        dict(aspect_ratio=(5.0, 11.0, 20.0)), _solve_3_13_4,
+        vary=lambda rng: dict(aspect_ratio=tuple(float(x) for x in sorted(
+            rng.choice(np.arange(4.0, 31.0), 3, replace=False)))),
+        rubric="C_d,max grows slowly with aspect ratio towards the 2D flat plate's 2."),
+    Exercise(
+        "ex-3-13-5", "3.13", "apply", "Two time scales",
+        r"**Compute.** For an element at $r = {r}$ m of chord {chord} m on a rotor of radius "
+        r"{radius} m turning at {rpm} rpm in a wind of {wind_speed} m/s, compute the two time "
+        r"scales of Section 3.13.3: the chord transit time $c/(\Omega r)$ and the inflow time "
+        r"$D/U$. How many chord transits fit into one inflow time?",
+        (Part("chord_time", "chord transit time [s]", rtol=0.005),
+         Part("inflow_time", "inflow time [s]", rtol=0.005)),
+        dict(r=3.8, chord=0.457, rpm=71.9, radius=5.029, wind_speed=7.0), _solve_3_13_5,
+        vary=lambda rng: dict(r=round(float(rng.uniform(2.0, 4.8)), 2), chord=0.457,
+                              rpm=71.9, radius=5.029,
+                              wind_speed=float(rng.choice([5.0, 7.0, 10.0, 15.0]))),
+        slips=(Slip("Omega is in rad/s: 1 rpm is 2 pi / 60 rad/s",
+                    lambda p, r: dict(chord_time=p["chord"] / (p["rpm"] * p["r"]))),),
+        rubric="Dynamic stall acts on the chord's time scale, dynamic inflow on the rotor's: "
+               "two orders of magnitude apart."),
+    Exercise(
+        "ex-3-13-6", "3.13", "analyse", "Does the torque follow U squared?",
+        r"**Predict, then check.** With the standard model at 71.9 rpm and $\rho = {air_density}$ "
+        r"kg/m³, compute the torque at {wind_speed} m/s and its ratio to the torque at 7 m/s, "
+        r"together with the square-law ratio $(U/7)^2$. Why does the rotor fall short of it?",
+        (Part("torque", "torque [N m]", rtol=0.005),
+         Part("ratio", "torque ratio to 7 m/s [-]", rtol=0.005),
+         Part("square_law", "(U/7)^2 [-]", rtol=0.002)),
+        dict(air_density=1.246, wind_speed=10.0), _solve_3_13_6,
+        vary=lambda rng: dict(air_density=1.246, wind_speed=float(rng.choice([9.0, 10.0, 11.0]))),
+        rubric="At constant speed the angles of attack grow with U: the blade stalls inboard "
+               "and the torque grows less than U^2."),
+    Exercise(
+        "ex-3-14-4", "3.14", "apply", "The relative wind around the circle",
+        r"**Compute.** For a Darrieus rotor at $\lambda = {tsr}$ with induction factor $a = {a}$, "
+        r"compute $W/U$ (3.147) at the azimuths {azimuth_deg:and}°. Where is the relative wind "
+        r"largest?",
+        (Part("w_over_u", "W/U at each azimuth [-]", V, atol=0.002, rtol=0),),
+        dict(tsr=4.0, a=0.2, azimuth_deg=(0.0, 90.0, 180.0, 270.0)), _solve_3_14_4,
+        vary=lambda rng: dict(tsr=float(rng.choice([3.0, 4.0, 5.0, 6.0])),
+                              a=round(float(rng.uniform(0.1, 0.3)), 2),
+                              azimuth_deg=(0.0, 90.0, 180.0, 270.0)),
+        rubric="The blade's own speed dominates; the wind adds or subtracts (1 - a)U."),
+    Exercise(
+        "ex-3-14-5", "3.14", "apply", "The optimum without drag",
+        r"**Compute a limit.** Without drag, the closed-form optimum of Section 3.14 (3.170, "
+        r"3.174) of a rotor of solidity $\sigma = {solidity}$ with $C_{l,\alpha} = 2\pi$: give "
+        r"its optimum tip speed ratio, its induction factor and its $C_{P,\max}$.",
+        (Part("tsr_opt", "optimum lambda [-]", atol=0.01, rtol=0),
+         Part("a", "induction factor [-]", atol=0.002, rtol=0),
+         Part("cp_max", "C_P,max [-]", atol=0.002, rtol=0)),
+        dict(solidity=0.2), _solve_3_14_5,
+        vary=lambda rng: dict(solidity=round(float(rng.uniform(0.1, 0.4)), 2)),
+        rubric="Without drag the single stream tube gives the Betz limit at a = 1/3: lambda "
+               "only sets where it is reached, inversely to the solidity."),
+    Exercise(
+        "ex-3-14-6", "3.14", "analyse", "Angle of attack across the path",
+        r"**Explain a trend.** At the azimuth $\theta = 0$ (the wind across the blade's path), "
+        r"compute the angle of attack (3.149) with $a = {a}$ at $\lambda$ = {tsr:and}. Why must a "
+        r"Darrieus rotor run at a high tip speed ratio?",
+        (Part("alpha_deg", "angle of attack at theta = 0 [deg]", V, atol=0.05, rtol=0),),
+        dict(a=0.2, tsr=(2.0, 4.0, 6.0)), _solve_3_14_6,
+        vary=lambda rng: dict(a=round(float(rng.uniform(0.1, 0.3)), 2), tsr=(2.0, 4.0, 6.0)),
+        rubric="At a low lambda the angle of attack exceeds stall over much of the circle."),
+]
+
+
+# ------------------------------------------- week 1: revision of Sections 3.1-3.9 (no registry)
+def _disc(a):
+    """The actuator disc of Section 3.2 in closed form: C_P = 4a(1-a)^2, C_T = 4a(1-a)."""
+    return 4 * a * (1 - a) ** 2, 4 * a * (1 - a)
+
+
+def _solve_3_1_1(p):
+    from .. import loads
+    cp, ct = _disc(p["a"])
+    power = cp * 0.5 * AIR_DENSITY * np.pi * p["radius"] ** 2 * p["wind_speed"] ** 3
+    thrust = float(loads.rotor_thrust(p["wind_speed"], p["radius"], ct))
+    return dict(cp=cp, ct=ct, power_kw=power / 1e3, thrust_kn=thrust / 1e3)
+
+
+def _solve_3_1_2(p):
+    from scipy.optimize import minimize_scalar
+    opt = minimize_scalar(lambda a: -_disc(a)[0], bounds=(0.0, 0.5), method="bounded",
+                          options=dict(xatol=1e-10))
+    cp = _disc(opt.x)[0]
+    power = cp * 0.5 * AIR_DENSITY * np.pi * p["radius"] ** 2 * p["wind_speed"] ** 3
+    return dict(a=float(opt.x), cp=float(cp), power_kw=float(power / 1e3))
+
+
+def _solve_3_1_3(p):
+    a = p["a"]
+    return dict(wake_speed_ratio=1 - 2 * a, area_ratio=(1 - a) / (1 - 2 * a))
+
+
+def _solve_3_1_4(p):
+    from .. import hawt
+    a = np.asarray(hawt.ideal_rotor_induction(np.array(p["local_tsr"], float)), float)
+    return dict(a=a, a_prime=(1 - 3 * a) / (4 * a - 1))
+
+
+def _solve_3_1_5(p):
+    from .. import hawt
+    cp = np.asarray(hawt.ideal_max_power_coefficient(np.array(p["tsr"], float)), float)
+    return dict(cp=cp, percent_of_betz=100 * cp / hawt.BETZ_LIMIT)
+
+
+def _solve_3_1_6(p):
+    from scipy.optimize import brentq
+
+    from .. import hawt
+    target = p["percent"] / 100 * hawt.BETZ_LIMIT
+    tsr = brentq(lambda lam: float(hawt.ideal_max_power_coefficient(lam)) - target, 0.1, 50.0,
+                 xtol=1e-10)
+    return dict(tsr=float(tsr))
+
+
+EXERCISES += [
+    Exercise(
+        "ex-3-1-1", "3.1-3.9", "apply", "An actuator disc",
+        r"**Compute.** An actuator disc of radius {radius} m slows the wind with an axial "
+        r"induction factor $a = {a}$ in a wind of {wind_speed} m/s ($\rho = 1.225$ kg/m³). Give "
+        r"its power coefficient $C_P = 4a(1-a)^2$, its thrust coefficient $C_T = 4a(1-a)$, its "
+        r"power in kW and its thrust in kN.",
+        (Part("cp", "power coefficient [-]", atol=0.002, rtol=0),
+         Part("ct", "thrust coefficient [-]", atol=0.002, rtol=0),
+         Part("power_kw", "power [kW]", rtol=0.005),
+         Part("thrust_kn", "thrust [kN]", rtol=0.005)),
+        dict(a=0.25, radius=40.0, wind_speed=10.0), _solve_3_1_1,
+        vary=lambda rng: dict(a=round(float(rng.uniform(0.1, 0.45)), 2),
+                              radius=float(rng.choice([20.0, 30.0, 40.0, 50.0])),
+                              wind_speed=float(rng.choice([8.0, 10.0, 12.0]))),
+        slips=(Slip("the power goes with the cube of the wind speed and the disc area pi R^2",
+                    lambda p, r: dict(power_kw=r["power_kw"] / p["wind_speed"])),)),
+    Exercise(
+        "ex-3-1-2", "3.1-3.9", "apply", "The Betz limit",
+        r"**Find an optimum.** Maximise $C_P = 4a(1-a)^2$ over $a$: give the optimum induction "
+        r"factor, the largest power coefficient and the power of an ideal disc of radius "
+        r"{radius} m at {wind_speed} m/s ($\rho = 1.225$ kg/m³), in kW.",
+        (Part("a", "optimum induction factor [-]", atol=0.002, rtol=0),
+         Part("cp", "largest power coefficient [-]", atol=0.001, rtol=0),
+         Part("power_kw", "power [kW]", rtol=0.005)),
+        dict(radius=40.0, wind_speed=10.0), _solve_3_1_2,
+        vary=lambda rng: dict(radius=float(rng.choice([20.0, 30.0, 40.0, 50.0])),
+                              wind_speed=float(rng.choice([8.0, 10.0, 12.0]))),
+        rubric="dC_P/da = 4(1-a)(1-3a) = 0 at a = 1/3; C_P = 16/27."),
+    Exercise(
+        "ex-3-1-3", "3.1-3.9", "analyse", "The wake behind the disc",
+        r"**Explain a limit.** Behind a disc with $a = {a}$, how fast is the far wake, as a "
+        r"fraction of the free stream ($1-2a$), and how much larger is the wake's cross-section "
+        r"than the disc's (continuity)? What happens to both as $a \to 1/2$?",
+        (Part("wake_speed_ratio", "U_wake / U [-]", atol=0.002, rtol=0),
+         Part("area_ratio", "A_wake / A_disc [-]", rtol=0.005)),
+        dict(a=1 / 3), _solve_3_1_3,
+        vary=lambda rng: dict(a=round(float(rng.uniform(0.1, 0.4)), 2)),
+        slips=(Slip("the disc sees (1 - a) U; the far wake (1 - 2a) U",
+                    lambda p, r: dict(wake_speed_ratio=1 - p["a"])),),
+        rubric="At a = 1/2 the far wake stops and its area grows without bound: the momentum "
+               "theory breaks down before."),
+    Exercise(
+        "ex-3-1-4", "3.1-3.9", "apply", "Induction of the ideal rotor with wake rotation",
+        r"**Compute.** For the ideal rotor with wake rotation, find the optimum axial induction "
+        r"factor $a$ at the local speed ratios $\lambda_r$ = {local_tsr:and}, and the angular "
+        r"induction factor $a' = (1-3a)/(4a-1)$ there.",
+        (Part("a", "a at each lambda_r [-]", V, atol=0.001, rtol=0),
+         Part("a_prime", "a' at each lambda_r [-]", V, rtol=0.01)),
+        dict(local_tsr=(0.5, 1.0, 2.0, 5.0)), _solve_3_1_4,
+        vary=lambda rng: dict(local_tsr=tuple(float(x) for x in sorted(
+            rng.choice([0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 5.0, 8.0], 4, replace=False)))),
+        rubric="a runs from 1/4 near the hub to 1/3 at the tip; a' is large only inboard."),
+    Exercise(
+        "ex-3-1-5", "3.1-3.9", "analyse", "What wake rotation costs",
+        r"**Explain a trend.** Compute the maximum power coefficient of the ideal rotor with "
+        r"wake rotation at the tip speed ratios $\lambda$ = {tsr:and}, and each as a per cent "
+        r"of the Betz limit. Why does a slow rotor lose more?",
+        (Part("cp", "C_P,max at each lambda [-]", V, atol=0.001, rtol=0),
+         Part("percent_of_betz", "per cent of 16/27 [%]", V, atol=0.2, rtol=0)),
+        dict(tsr=(1.0, 3.0, 7.0)), _solve_3_1_5,
+        vary=lambda rng: dict(tsr=tuple(float(x) for x in sorted(
+            rng.choice([0.5, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0], 3, replace=False)))),
+        rubric="A slow rotor must deliver its power with a large torque; the reaction is a "
+               "strongly rotating wake, whose kinetic energy is lost."),
+    Exercise(
+        "ex-3-1-6", "3.1-3.9", "design", "A tip speed ratio for a share of Betz",
+        r"**Choose a design parameter.** What is the smallest tip speed ratio at which the ideal "
+        r"rotor with wake rotation reaches {percent} % of the Betz limit?",
+        (Part("tsr", "tip speed ratio [-]", rtol=0.005),),
+        dict(percent=95.0), _solve_3_1_6,
+        vary=lambda rng: dict(percent=float(rng.choice([85.0, 90.0, 95.0, 97.0]))),
+        rubric="Wake rotation alone argues for a fast rotor; drag (Section 3.12) argues against."),
+]

@@ -514,3 +514,231 @@ EXERCISES = [
         slips=(Slip("K_beta = omega_NR^2 I_b: square the frequency ratio",
                     lambda p, r: dict(k_factor=np.sqrt(r["k_factor"]))),)),
 ]
+
+
+# ------------------------------------------------------ more exercises (issue 25, item 6)
+RPM = 2 * np.pi / 60
+
+
+def _solve_4_3_1_5(p):
+    from .. import mechanics
+    n2 = float(mechanics.gear_output_speed(p["rotor_rpm"], p["teeth_1"], p["teeth_2"]))
+    q2 = float(mechanics.gear_output_torque(p["torque"], p["rotor_rpm"], n2))
+    return dict(output_rpm=n2, output_torque=q2)
+
+
+def _solve_4_3_1_6(p):
+    from .. import mechanics
+    omega = p["rotor_rpm"] * RPM
+    energy = float(mechanics.rotational_kinetic_energy(p["inertia"], omega))
+    moment = float(mechanics.gyroscopic_moment(p["inertia"], omega, np.radians(p["yaw_deg_s"])))
+    return dict(energy=energy, moment=moment)
+
+
+def _solve_4_3_2_1_5(p):
+    from .. import vibrations
+    wn = float(vibrations.undamped_natural_frequency(p["mass"], p["stiffness"]))
+    xi = float(vibrations.damping_ratio(p["mass"], p["stiffness"], p["damping"]))
+    return dict(omega_n=wn, xi=xi, omega_d=float(vibrations.damped_natural_frequency(wn, xi)))
+
+
+def _solve_4_3_2_1_6(p):
+    from .. import vibrations
+    wn = float(vibrations.torsional_natural_frequency(p["inertia"], p["stiffness"]))
+    return dict(omega_n=wn, f_n=wn / (2 * np.pi))
+
+
+def _solve_4_3_2_2_5(p):
+    from .. import beams
+    w = beams.cantilever_frequencies(p["EI"], p["mass_per_length"], p["length"], 3)
+    return dict(f=np.asarray(w, float) / (2 * np.pi))
+
+
+def _solve_4_3_2_2_6(p):
+    from .. import beams
+    args = (p["EI"], p["mass_per_length"])
+    w0 = float(beams.cantilever_frequencies(*args, p["length"], 1)[0])
+    w1 = float(beams.cantilever_frequencies(*args, p["length"] * p["factor"], 1)[0])
+    w_ei = float(beams.cantilever_frequencies(p["EI"] * p["factor"] ** 4, p["mass_per_length"],
+                                              p["length"] * p["factor"], 1)[0])
+    return dict(ratio_longer=w1 / w0, ratio_stiffer=w_ei / w0)
+
+
+def _solve_4_4_1_4(p):
+    from .. import loads
+    q = float(loads.ideal_rotor_torque(p["wind_speed"], p["radius"], p["rotor_rpm"] * RPM))
+    return dict(torque=q, edgewise_moment=float(loads.root_edgewise_moment(q, p["blades"])))
+
+
+def _solve_4_4_1_5(p):
+    from .. import loads
+    out = []
+    for u in p["wind_speeds"]:
+        t = loads.rotor_thrust(u, p["radius"])
+        out.append(float(loads.root_flap_moment(t, p["radius"], p["blades"])))
+    return dict(flap_moment=np.array(out))
+
+
+def _solve_4_4_1_6(p):
+    from .. import loads
+    t = loads.rotor_thrust(p["wind_speed"], p["radius"])
+    m = float(loads.root_flap_moment(t, p["radius"], 3))
+    d, t0 = p["diameter"], 0.01
+    s0 = float(loads.root_flap_stress(m, d / 2, np.pi * d**3 * t0 / 8))
+    return dict(wall=t0 * s0 / (p["allowed_mpa"] * 1e6))       # sigma proportional to 1/wall
+
+
+def _solve_4_4_2_5(p):
+    from .. import hinge_spring
+    ib = p["mass"] * p["radius"] ** 2 / 3
+    k = float(hinge_spring.flap_spring_constant(p["omega_nr"], ib))
+    wr = float(hinge_spring.rotating_flap_frequency(p["omega_nr"], p["rotor_speed"]))
+    return dict(I_b=ib, K_beta=k, omega_r=wr)
+
+
+def _solve_4_4_2_6(p):
+    from .. import hinge_spring
+    return dict(e=float(hinge_spring.hinge_offset(p["omega_r"], p["omega_nr"], p["rotor_speed"])))
+
+
+def _vary_4_4_2_6(rng):
+    wn, speed = float(rng.choice([5.0, 6.0, 7.0])), float(rng.choice([2.0, 3.0, 4.0]))
+    stiffening = float(rng.choice([1.1, 1.2, 1.3, 1.4]))       # (omega_R^2 - omega_NR^2)/Omega^2
+    return dict(omega_nr=wn, omega_r=round(float(np.sqrt(wn**2 + stiffening * speed**2)), 3),
+                rotor_speed=speed)
+
+
+EXERCISES += [
+    Exercise(
+        "ex-4-3-1-5", "4.3.1", "apply", "Through the gearbox",
+        r"**Compute.** A rotor turning at {rotor_rpm} rpm with a torque of {torque/1000} kN m "
+        r"drives a gear of {teeth_1} teeth meshing with one of {teeth_2} teeth. Find the speed "
+        r"of the second gear (4.11) and, for an ideal gear pair, the torque on its shaft (4.10).",
+        (Part("output_rpm", "speed of gear 2 [rpm]", rtol=0.002),
+         Part("output_torque", "torque on shaft 2 [N m]", rtol=0.005)),
+        dict(rotor_rpm=30.0, torque=200e3, teeth_1=120, teeth_2=20), _solve_4_3_1_5,
+        vary=lambda rng: dict(rotor_rpm=float(rng.choice([20.0, 25.0, 30.0, 40.0])),
+                              torque=float(rng.choice([100e3, 150e3, 200e3, 300e3])),
+                              teeth_1=int(rng.choice([96, 120, 144])),
+                              teeth_2=int(rng.choice([16, 20, 24]))),
+        slips=(Slip("the speeds go inversely to the numbers of teeth",
+                    lambda p, r: dict(output_rpm=p["rotor_rpm"] * p["teeth_2"] / p["teeth_1"])),)),
+    Exercise(
+        "ex-4-3-1-6", "4.3.1", "apply", "Energy and gyroscopic moment of a rotor",
+        r"**Compute.** A rotor of polar moment of inertia $J = {inertia:tex}$ kg m² turns at "
+        r"{rotor_rpm} rpm. Compute its kinetic energy (4.8) and the gyroscopic moment (4.12) "
+        r"when the nacelle yaws at {yaw_deg_s}°/s.",
+        (Part("energy", "kinetic energy [J]", rtol=0.005),
+         Part("moment", "gyroscopic moment [N m]", rtol=0.005)),
+        dict(inertia=2.0e6, rotor_rpm=20.0, yaw_deg_s=0.5), _solve_4_3_1_6,
+        vary=lambda rng: dict(inertia=float(rng.choice([1.0e6, 2.0e6, 5.0e6])),
+                              rotor_rpm=float(rng.choice([15.0, 20.0, 25.0])),
+                              yaw_deg_s=float(rng.choice([0.3, 0.5, 1.0]))),
+        slips=(Slip("Omega and the yaw rate go in rad/s",
+                    lambda p, r: dict(energy=0.5 * p["inertia"] * p["rotor_rpm"] ** 2,
+                                      moment=p["inertia"] * p["rotor_rpm"] * p["yaw_deg_s"])),)),
+    Exercise(
+        "ex-4-3-2-1-5", "4.3.2.1", "apply", "A damped spring-mass system",
+        r"**Compute.** A mass of {mass} kg on a spring of {stiffness/1000} kN/m has a damper of "
+        r"{damping} N s/m. Find its undamped natural frequency, its damping ratio and the "
+        r"frequency of its damped oscillation.",
+        (Part("omega_n", "omega_n [rad/s]", rtol=0.002),
+         Part("xi", "damping ratio [-]", rtol=0.005),
+         Part("omega_d", "omega_d [rad/s]", rtol=0.002)),
+        dict(mass=500.0, stiffness=2.0e5, damping=2000.0), _solve_4_3_2_1_5,
+        vary=lambda rng: dict(mass=float(rng.choice([200.0, 500.0, 1000.0])),
+                              stiffness=float(rng.choice([1e5, 2e5, 5e5])),
+                              damping=float(rng.choice([1000.0, 2000.0, 4000.0]))),
+        rubric="A light damping ratio barely lowers the frequency: omega_d = omega_n sqrt(1 - "
+               "xi^2)."),
+    Exercise(
+        "ex-4-3-2-1-6", "4.3.2.1", "apply", "Torsional vibration of a drive train",
+        r"**Compute.** A rotor of polar inertia $J = {inertia:tex}$ kg m² on a shaft of torsional "
+        r"stiffness $k_\theta = {stiffness:tex}$ N m/rad (the generator held fixed). Find the "
+        r"natural frequency in rad/s and in Hz.",
+        (Part("omega_n", "omega_n [rad/s]", rtol=0.002),
+         Part("f_n", "f_n [Hz]", rtol=0.002)),
+        dict(inertia=3.0e6, stiffness=1.2e8), _solve_4_3_2_1_6,
+        vary=lambda rng: dict(inertia=float(rng.choice([1e6, 2e6, 3e6, 5e6])),
+                              stiffness=float(rng.choice([5e7, 1e8, 2e8]))),
+        slips=(Slip("f = omega / (2 pi)", lambda p, r: dict(f_n=r["omega_n"] / np.pi)),)),
+    Exercise(
+        "ex-4-3-2-2-5", "4.3.2.2", "apply", "A uniform tower",
+        r"**Compute.** A tower of height {length} m modelled as a uniform cantilever with $EI = "
+        r"{EI:tex}$ N m² and {mass_per_length} kg/m: find its first three natural frequencies "
+        r"(4.31) in Hz.",
+        (Part("f", "first three frequencies [Hz]", V, rtol=0.003),),
+        dict(EI=2.0e11, mass_per_length=4000.0, length=80.0), _solve_4_3_2_2_5,
+        vary=lambda rng: dict(EI=float(rng.choice([1e11, 2e11, 4e11])),
+                              mass_per_length=float(rng.choice([3000.0, 4000.0, 5000.0])),
+                              length=float(rng.choice([60.0, 80.0, 100.0])))),
+    Exercise(
+        "ex-4-3-2-2-6", "4.3.2.2", "analyse", "A longer blade",
+        r"**Explain a scaling.** Make the uniform cantilever of Exercise 4.3.2.2-5 {factor} times "
+        r"longer. By what factor does its first frequency change with the same $EI$ and mass "
+        r"per length? And if $EI$ also grows as the fourth power of the length factor?",
+        (Part("ratio_longer", "omega_1 ratio, same EI [-]", rtol=0.002),
+         Part("ratio_stiffer", "omega_1 ratio, EI times factor^4 [-]", rtol=0.002)),
+        dict(EI=2.0e11, mass_per_length=4000.0, length=80.0, factor=1.2), _solve_4_3_2_2_6,
+        vary=lambda rng: dict(EI=2.0e11, mass_per_length=4000.0, length=80.0,
+                              factor=float(rng.choice([1.1, 1.2, 1.5, 2.0]))),
+        rubric="omega_1 = (beta L)^2 sqrt(EI/(m L^4)): 1/factor^2, and 1 when EI grows as L^4."),
+    Exercise(
+        "ex-4-4-1-4", "4.4.1", "apply", "Torque of an ideal rotor",
+        r"**Compute.** An ideal rotor of radius {radius} m with {blades} blades runs at "
+        r"{rotor_rpm} rpm in a {wind_speed} m/s wind. Compute its torque (4.44) and the root "
+        r"edgewise moment of one blade (4.46).",
+        (Part("torque", "rotor torque [N m]", rtol=0.005),
+         Part("edgewise_moment", "root edgewise moment [N m]", rtol=0.005)),
+        dict(radius=40.0, blades=3, rotor_rpm=20.0, wind_speed=11.0), _solve_4_4_1_4,
+        vary=lambda rng: dict(radius=float(rng.choice([30.0, 40.0, 50.0])), blades=3,
+                              rotor_rpm=float(rng.choice([15.0, 18.0, 20.0])),
+                              wind_speed=float(rng.choice([9.0, 10.0, 11.0, 12.0]))),
+        slips=(Slip("Omega goes in rad/s", lambda p, r: dict(
+            torque=r["torque"] * RPM, edgewise_moment=r["edgewise_moment"] * RPM)),)),
+    Exercise(
+        "ex-4-4-1-5", "4.4.1", "analyse", "The flap moment and the wind",
+        r"**Explain a trend.** For the ideal rotor of radius {radius} m with {blades} blades, "
+        r"compute the root flap moment (4.41) at {wind_speeds:and} m/s. How does it scale?",
+        (Part("flap_moment", "root flap moment at each wind speed [N m]", V, rtol=0.005),),
+        dict(radius=40.0, blades=3, wind_speeds=(8.0, 11.0, 14.0)), _solve_4_4_1_5,
+        vary=lambda rng: dict(radius=float(rng.choice([30.0, 40.0, 50.0])),
+                              blades=int(rng.choice([2, 3])), wind_speeds=(8.0, 11.0, 14.0)),
+        rubric="M = (T/B)(2R/3) with T proportional to U^2: the moment grows as U^2."),
+    Exercise(
+        "ex-4-4-1-6", "4.4.1", "design", "A wall for a stress limit",
+        r"**Size a part.** The blade root of the ideal rotor of radius {radius} m (three blades, "
+        r"{wind_speed} m/s) is a thin tube of diameter {diameter} m, $I = \pi d^3 t/8$. What wall "
+        r"thickness $t$ keeps the flapwise stress (4.42) at {allowed_mpa} MPa?",
+        (Part("wall", "wall thickness [m]", rtol=0.005),),
+        dict(radius=40.0, wind_speed=11.0, diameter=2.2, allowed_mpa=30.0), _solve_4_4_1_6,
+        vary=lambda rng: dict(radius=float(rng.choice([30.0, 40.0, 50.0])),
+                              wind_speed=float(rng.choice([10.0, 11.0, 12.0])),
+                              diameter=float(rng.choice([1.8, 2.2, 2.6])),
+                              allowed_mpa=float(rng.choice([20.0, 30.0, 40.0]))),
+        slips=(Slip("c is half the diameter", lambda p, r: dict(wall=2 * r["wall"])),)),
+    Exercise(
+        "ex-4-4-2-5", "4.4.2", "apply", "A blade hinged on the axis",
+        r"**Compute.** A uniform blade of {mass} kg and length {radius} m is hinged on the axis "
+        r"($e = 0$, $I_b = m_B R^2/3$) with a spring that gives $\omega_{NR} = {omega_nr}$ rad/s. "
+        r"Find $I_b$, the spring constant $K_\beta$ (4.60) and the rotating flap frequency (4.54) "
+        r"at $\Omega = {rotor_speed}$ rad/s.",
+        (Part("I_b", "flap inertia [kg m^2]", rtol=0.005),
+         Part("K_beta", "hinge spring [N m/rad]", rtol=0.005),
+         Part("omega_r", "rotating flap frequency [rad/s]", rtol=0.002)),
+        dict(mass=1500.0, radius=20.0, omega_nr=4.0, rotor_speed=3.0), _solve_4_4_2_5,
+        vary=lambda rng: dict(mass=float(rng.choice([1000.0, 1500.0, 3000.0])),
+                              radius=float(rng.choice([15.0, 20.0, 30.0])),
+                              omega_nr=float(rng.choice([3.0, 4.0, 5.0])),
+                              rotor_speed=float(rng.choice([2.0, 3.0, 4.0]))),
+        slips=(Slip("omega_R^2 = omega_NR^2 + Omega^2: add the squares",
+                    lambda p, r: dict(omega_r=p["omega_nr"] + p["rotor_speed"])),)),
+    Exercise(
+        "ex-4-4-2-6", "4.4.2", "analyse", "The offset from two frequencies",
+        r"**Infer a parameter.** A blade's flap frequency is {omega_nr} rad/s at rest and "
+        r"{omega_r} rad/s at $\Omega = {rotor_speed}$ rad/s. What hinge offset $e$ (4.58) does "
+        r"the matching hinge–spring model need?",
+        (Part("e", "hinge offset e [-]", rtol=0.01),),
+        dict(omega_nr=6.0, omega_r=7.0, rotor_speed=3.0), _solve_4_4_2_6,
+        vary=_vary_4_4_2_6),
+]

@@ -141,6 +141,51 @@ def _vary_tower(rng):
                 rpm_min=rpm_min, rpm_max=float(rpm_min + rng.integers(5, 9)), max_diameter=4.3)
 
 
+#: The full rubric of each design project: (criterion, points, what a top answer shows); 100
+#: points in all.  ``rubric(label)`` prints it; the Instructor's guide shows it as a table.
+RUBRICS = {
+    "design-3-10": (
+        ("The design meets every constraint", 30,
+         "exercises.check says right: C_P,max at or above the target, every chord between "
+         "0.1 m and the limit, a converged solution over the whole lambda grid"),
+        ("Start from the optimum", 15,
+         "the optimum blade of Section 3.10 (3.111-3.112) for the design lambda, its chord "
+         "and twist shown, and where it breaks the chord limit"),
+        ("A reasoned change of shape", 20,
+         "the chord clipped or refitted inboard where the limit bites, the twist kept (or "
+         "re-optimised) there, and the loss in C_P explained by the element's power share"),
+        ("Performance evidence", 20,
+         "the C_P-lambda curve of the final blade against the optimum blade, the best lambda "
+         "and C_P,max, and the effect of the blade pitch"),
+        ("Engineering judgement", 15,
+         "the trade of chord (material, mould, loads) against power stated with numbers, and "
+         "one limit of the BEM model named (tip loss, stall, 3-D effects)")),
+    "design-4-3-2-1": (
+        ("The design meets every constraint", 30,
+         "exercises.check says right: f_n at least 10 % above 1P and 10 % below 3P over the "
+         "whole speed range, d at most the limit, d/t <= 300"),
+        ("The model set up", 15,
+         "k = 3EI/L^3 with I of the thin tube, the top mass, omega_n = sqrt(k/m), and the 1P "
+         "and 3P bands over the operating speeds computed"),
+        ("A reasoned choice", 20,
+         "why soft-stiff (lighter than stiff-stiff), and the lightest wall or the diameter "
+         "chosen deliberately, with the mass of steel per metre"),
+        ("Dynamic evidence", 20,
+         "the amplification factor (4.27) at 1P and 3P for a realistic damping ratio "
+         "(1-2 %), and a Campbell-style plot of f_n against 1P and 3P"),
+        ("Engineering judgement", 15,
+         "what the model leaves out (tower mass, foundation stiffness, the rotor's inertia), "
+         "its direction of error, and the margin that covers it")),
+}
+
+
+def rubric_text(label: str) -> str:
+    """The rubric of a design project as text (criteria, points, what a top answer shows)."""
+    rows = RUBRICS[label]
+    return " ".join(f"({i}) {name} [{pts} points]: {top}." for i, (name, pts, top)
+                    in enumerate(rows, 1)) + f" Total {sum(r[1] for r in rows)} points."
+
+
 DESIGNS = [
     Exercise(
         "design-3-10", "3.10", "design", "A blade under a chord limit",
@@ -153,8 +198,7 @@ DESIGNS = [
          Part("pitch_deg", "blade pitch [deg]")),
         dict(chord_limit=0.6, cp_target=0.45), _blade_answer, vary=_vary_blade,
         design=_check_blade,
-        rubric="Good designs keep the optimum shape where the limit allows and explain the "
-               "trade of chord (material, mould) against power."),
+        rubric=rubric_text("design-3-10")),
     Exercise(
         "design-4-3-2-1", "4.3.2.1", "design", "A soft-stiff tower",
         "A three-bladed rotor runs from {rpm_min} to {rpm_max} rpm on a steel tube tower "
@@ -165,6 +209,5 @@ DESIGNS = [
         (Part("diameter", "outer diameter [m]"), Part("wall", "wall thickness [m]")),
         dict(top_mass=110e3, height=80.0, rpm_min=10.0, rpm_max=18.0, max_diameter=4.3),
         _tower_answer, vary=_vary_tower, design=_check_tower,
-        rubric="Good designs say why soft-stiff (lighter than stiff-stiff) and check the "
-               "amplification at 1P and 3P with a realistic damping."),
+        rubric=rubric_text("design-4-3-2-1")),
 ]

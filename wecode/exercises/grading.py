@@ -146,7 +146,7 @@ def task_for(nb: dict, section: str | None = None, secret: str | None = None) ->
     """What to grade in ``nb``: a problem set's exercises (from its metadata, the numbers
     drawn from its seed and ``secret``), those of ``section``, or the check cells found."""
     from ._api import exercise, labels
-    from .problem_sets import SECRET_ENV, salted_seed, variable
+    from .problem_sets import SECRET_ENV, salted_seed, template_labels, variable
 
     meta = nb.get("metadata", {}).get("wecode", {}).get("problem_set")
     calls = {label: (var, parts) for label, var, parts in _check_calls(nb)}
@@ -158,7 +158,8 @@ def task_for(nb: dict, section: str | None = None, secret: str | None = None) ->
         if meta.get("salted") and not secret:
             raise ValueError(f"this problem set was written with a lecturer's secret: set "
                              f"{SECRET_ENV} to grade it")
-        names = labels(section, designs=True)
+        names = labels(section, designs=True) and template_labels(section,
+                                                                  meta.get("template"))
         if not names:
             raise ValueError(f"the problem set's section {section!r} has no exercises")
         return Task(names, {lb: variable(lb) for lb in names}, {lb: None for lb in names},

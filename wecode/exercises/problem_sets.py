@@ -43,6 +43,35 @@ def salted_seed(seed: int, secret: str | None) -> int:
     return int.from_bytes(digest[:8], "big")
 
 
+#: The problem-set templates of a section: "A" and "B", two distinct sets of its exercises.
+TEMPLATES = ("A", "B")
+
+
+def template_labels(section: str, template: str | None = None) -> list[str]:
+    """The exercises of a problem set of ``section``: all of them with the design problems
+    (``template`` None), or template "A" (the section's first three exercises, with those that
+    share their numbers) or "B" (the others), so that two weeks on one section set two
+    different problem sets.  ``ValueError`` for another template or a section with fewer than
+    two templates' worth of exercises."""
+    from ._api import exercise, labels
+    if template is None:
+        return labels(section, designs=True)
+    if template not in TEMPLATES:
+        raise ValueError(f"template must be one of {', '.join(TEMPLATES)} or None, got "
+                         f"{template!r}")
+    names = labels(section)
+
+    def late(label):
+        ex = exercise(label)
+        base = ex.params_from or label
+        return int(label.rsplit("-", 1)[1]) > 3 and int(base.rsplit("-", 1)[1]) > 3
+
+    chosen = [lb for lb in names if late(lb) == (template == "B")]
+    if not chosen:
+        raise ValueError(f"section {section!r} has no exercises for template {template!r}")
+    return chosen
+
+
 def _cell(kind, source, **meta):
     cell = {"cell_type": kind, "metadata": dict(meta), "source": source}
     if kind == "code":
@@ -77,9 +106,9 @@ def _params_cell(names, drawn) -> str:
 
 
 def _notebook(section, seed, key: bool, *, salted: bool, drawn_seed: int,
-              self_checks: bool = True) -> dict:
+              self_checks: bool = True, template: str | None = None) -> dict:
     from ._api import answer, exercise, labels, params, rubric, statement, template_for
-    names = labels(section, designs=True)
+    names = labels(section, designs=True) and template_labels(section, template)
     if not names:
         raise ValueError(f"section must be one with exercises (e.g. 3.12, 4.3.2.1, 4), got "
                          f"{section!r}")
@@ -90,7 +119,8 @@ def _notebook(section, seed, key: bool, *, salted: bool, drawn_seed: int,
            "and hand the notebook in: it is graded after the deadline (there are no check "
            "cells), so keep the variable names.")
     cells = [
-        _cell("markdown", f"# {kind}: Section {section}, seed {seed}\n\n"
+        _cell("markdown", f"# {kind}: Section {section}"
+              + (f", problem set {template}" if template else "") + f", seed {seed}\n\n"
               + ("The instructor's answers, computed by wecode for this seed, and the rubrics of "
                  "the written parts. Every check cell below must say *right*. Keep this "
                  "notebook away from the students' folders.\n"
@@ -117,6 +147,8 @@ def _notebook(section, seed, key: bool, *, salted: bool, drawn_seed: int,
                                        f'{how_seeded})', tags=["check"]))
     meta = {"section": str(section), "seed": int(seed), "salted": bool(salted),
             "self_checks": bool(checks), "answer_key": bool(key)}
+    if template is not None:
+        meta["template"] = template
     return {"cells": cells, "metadata": {"kernelspec": {"display_name": "Python 3",
                                                         "language": "python", "name": "python3"},
                                          "language_info": {"name": "python"},
@@ -141,14 +173,16 @@ def _write(nb: dict, path: pathlib.Path, mode: int) -> None:
 
 
 def write_problem_set(section: str, seed: int, directory, key_dir=None, *,
-                      secret: str | None = None, self_checks: bool = True
+                      secret: str | None = None, self_checks: bool = True,
+                      template: str | None = None
                       ) -> tuple[pathlib.Path, pathlib.Path | None]:
     """Write ``problem-set-<section>-seed<seed>.ipynb`` into ``directory`` and, when
     ``key_dir`` is given, ``answer-key-...ipynb`` into ``key_dir`` (readable by its owner
     only, mode 0600).
 
     ``secret`` salts the seed (None: :data:`SECRET_ENV`; "" for none); ``self_checks=False``
-    writes the problem set without its check cells (for a graded set).  Returns the two paths
+    writes the problem set without its check cells (for a graded set); ``template`` "A" or
+    "B" writes that template's exercises (:func:`template_labels`; None: all).  Returns the two paths
     (the key's None without ``key_dir``).  ``ValueError`` for a section without exercises, a
     bad seed, or a ``key_dir`` inside ``directory``.
     """
@@ -160,15 +194,16 @@ def write_problem_set(section: str, seed: int, directory, key_dir=None, *,
     if keys is not None and _inside(keys, out):
         raise ValueError(f"key_dir must be a folder of its own, outside the problem set's "
                          f"folder {str(out)!r}, got {str(keys)!r}")
-    kw = dict(salted=bool(secret), drawn_seed=drawn)
+    kw = dict(salted=bool(secret), drawn_seed=drawn, template=template)
     student = _notebook(str(section), seed, False, self_checks=self_checks, **kw)
     answer_key = _notebook(str(section), seed, True, **kw) if keys is not None else None
     out.mkdir(parents=True, exist_ok=True)
-    path = out / f"problem-set-{section}-seed{seed}.ipynb"
+    name = f"{section}-{template}" if template else f"{section}"
+    path = out / f"problem-set-{name}-seed{seed}.ipynb"
     _write(student, path, 0o644)
     key_path = None
     if answer_key is not None:
         keys.mkdir(parents=True, exist_ok=True, mode=0o700)
-        key_path = keys / f"answer-key-{section}-seed{seed}.ipynb"
+        key_path = keys / f"answer-key-{name}-seed{seed}.ipynb"
         _write(answer_key, key_path, 0o600)
     return path, key_path
