@@ -4,8 +4,8 @@ from __future__ import annotations
 import dataclasses
 import functools
 
-from ._core import (LEVELS, Exercise, Part, Result, Slip, _blank, as_plain, compare,  # noqa: F401
-                    printed_errata_policy, seed_rng, set_printed_errata, template)
+from ._core import (Exercise, Result, _blank, as_plain, compare, printed_errata_policy,
+                    seed_rng, template)
 from .chapter3 import EXERCISES as _CHAPTER3
 from .chapter4 import EXERCISES as _CHAPTER4
 from .design import DESIGNS as _DESIGN_PROBLEMS
@@ -120,9 +120,9 @@ def check(label: str, answer, seed: int | None = None, parts=None, params=None,
     misprint, such as (4.59) with (1 - e)^3.
     """
     ex = _only(exercise(label), parts)
+    policy = printed_errata_policy(printed_errata)
     if params is not None and seed is not None:
         raise ValueError(f"give seed or params, not both (got seed={seed!r})")
-    policy = printed_errata_policy(printed_errata)
     p = _seeded(label, seed) if params is None else _given_params(exercise(label), params)
     right = {} if ex.design is not None or _blank(answer) else _solve(label, _key(p))
     return compare(ex, answer, p, right, policy)

@@ -10,9 +10,10 @@ import functools
 
 import numpy as np
 
+from ._annulus import annulus_power, best_annulus_power, optimum_rotor_power  # noqa: F401
 from ._format import pct
 
-__all__ = ["Limit", "LIMITS", "limits_of_validity"]
+__all__ = ["Limit", "LIMITS", "limits_of_validity", "BadInput", "bad_inputs"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -113,6 +114,66 @@ def myklestad_station_error(stations=(20, 200)):
     return out
 
 
+def rotating_cantilever_chebyshev(rotor_speed, n_modes=1, n=48):
+    """Flap frequencies of the uniform rotating cantilever (EI = ρ̃ = L = 1, no hub) by
+    Chebyshev collocation, a method independent of Myklestad's lumped masses.
+
+    (EI y″)″ − (F y′)′ = ρ̃ω² y with F = ρ̃Ω²(L² − x²)/2, clamped at x = 0 (y = y′ = 0) and
+    free at x = L (y″ = y‴ = 0), on ``n`` + 1 Chebyshev points; spectrally accurate (about
+    1e-8 relative at n = 48 for Ω up to 100: beyond, rounding in the fourth derivative grows).
+    """
+    import scipy.linalg
+    k = np.arange(n + 1)
+    t = np.cos(np.pi * k / n)
+    c = np.r_[2.0, np.ones(n - 1), 2.0] * (-1.0) ** k
+    d = np.outer(c, 1 / c) / (t[:, None] - t[None, :] + np.eye(n + 1))
+    d -= np.diag(d.sum(axis=1))
+    x, d = (t + 1) / 2, 2 * d                  # x in [0, 1]: index 0 the tip, n the root
+    d2 = d @ d
+    d3, d4 = d2 @ d, d2 @ d2
+    om2 = float(rotor_speed) ** 2
+    a = d4 - (np.diag(om2 * (1 - x**2) / 2) @ d2 + np.diag(-om2 * x) @ d)
+    b = np.eye(n + 1)
+    for i, row in ((n, np.eye(n + 1)[n]), (n - 1, d[n]), (0, d2[0]), (1, d3[0])):
+        a[i], b[i] = row, 0.0
+    lam = scipy.linalg.eigvals(a, b)
+    lam = np.sort(np.real(lam[np.isfinite(lam) & (np.real(lam) > 0)]))
+    return np.sqrt(lam[:n_modes])
+
+
+@functools.lru_cache(maxsize=None)
+def myklestad_convergence(rotor_speed=50.0, stations=None):
+    """Mode 1 of the uniform rotating cantilever by Myklestad's method at station counts up
+    to :data:`wecode.beams.MAX_MASSES` (default MAX/4, MAX/2, MAX), and the exact value by
+    :func:`rotating_cantilever_chebyshev`: ({n: ω₁}, exact)."""
+    import wecode.beams as b
+    stations = stations or tuple(b.MAX_MASSES // k for k in (4, 2, 1))
+    out = {n: float(b.myklestad_frequencies(*b.uniform_beam_stations(1.0, 1.0, 1.0, n),
+                                            rotor_speed, 1)[0]) for n in stations}
+    return out, float(rotating_cantilever_chebyshev(rotor_speed)[0])
+
+
+@functools.lru_cache(maxsize=None)
+def buhl_power_above_momentum(tsr=7.0, blades=3, r_over_R=(0.95, 0.97, 0.99)):
+    """The best annulus on Buhl's branch against the momentum optimum, at each r/R.
+
+    Returns {r/R: (C_P momentum optimum, its a, C_P Buhl optimum, its a)}: the largest of
+    :func:`annulus_power` over a in (0, 0.95], on a grid of 1e-3 refined by a grid of 1e-6
+    around its best point.
+    """
+    a = np.arange(1, 951) * 1e-3
+    out = {}
+    for x in r_over_R:
+        best = []
+        for branch in ("momentum", "buhl"):
+            i = int(np.argmax(annulus_power(a, tsr, x, blades, branch)[0]))
+            fine = np.linspace(a[max(i - 1, 0)], a[min(i + 1, a.size - 1)], 2001)
+            cp = annulus_power(fine, tsr, x, blades, branch)[0]
+            best += [float(cp.max()), float(fine[np.argmax(cp)])]
+        out[x] = tuple(best)
+    return out
+
+
 def hinge_offset_conditioning(omega_nonrotating=50.0, rotor_speed=1.0, offset=0.112,
                               change=1e-4):
     """How far e moves when ω_R changes by ``change`` (relative), at Z giving ``offset``.
@@ -200,12 +261,19 @@ def limits_of_validity() -> list[Limit]:
     simp_err, simp_alpha = _simplified_low_tsr_error()
     shift = flap_frequency_shift()
     myk = myklestad_station_error()
+    buhl = buhl_power_above_momentum()
+    conv, conv_exact = myklestad_convergence()
+    from ..beams.myklestad import MAX_MASSES
     w_r, e0, e_up, _ = hinge_offset_conditioning()
     roots = vawt_tube_roots(3.5)
     stall_tsr, alpha_s = vawt_dynamic_stall_tsr()
     ct_opt, arm_opt, ct_over = ideal_rotor_against_optimum_bem()
-    from .hawt import wilson_fit_against_optimum_bem
+    from .hawt import (wilson_closest_prandtl_optimum, wilson_fit_against_optimum_bem,
+                       wilson_fit_against_prandtl_optima)
     w_tsr, w_bem, w_fit = wilson_fit_against_optimum_bem()
+    w_opt = wilson_fit_against_prandtl_optima()
+    w_gap = w_opt["fit"] / w_opt["optimum_3_122"] - 1
+    w_close, w_close_at = wilson_closest_prandtl_optimum()
     w_dev = np.abs(w_fit / w_bem - 1)
     n_single = int((~sandia_comparison_converged("single")).sum())
     n_multi = int((~sandia_comparison_converged("multiple")).sum())
@@ -222,6 +290,19 @@ def limits_of_validity() -> list[Limit]:
               "printed; each such element is flagged in `high_induction`, an element that only "
               "a propeller-brake state solves in `propeller_brake`", "flags"),
         Limit(bem_model, "3.10",
+              "Buhl's high-thrust relation is a fit to measured thrust, not a momentum "
+              "balance: with it an element can give more power than momentum theory allows. "
+              "Best annulus, λ = 7, B = 3, no drag: "
+              + "; ".join((f"r/R = {x:g}: C_P = {cb:.3f} at a = {ab:.2f} against the "
+                           f"momentum optimum {cm:.3f} (a = {am:.2f}), +{pct(cb / cm - 1)}")
+                          if cb > cm * (1 + 1e-6) else
+                          f"r/R = {x:g}: no gain (the optimum has a = {am:.2f} ≤ 0.4)"
+                          for x, (cm, am, cb, ab) in buhl.items())
+              + ". A blade optimiser that maximises this BEM's power drives its tip elements "
+              "into the turbulent-wake state (a > 0.4) for power that is not there",
+              "returns the element's power and flags it in `high_induction`; a design should "
+              "keep `high_induction` False at its design point", "flags"),
+        Limit(bem_model, "3.10",
               "Several roots of the residual in φ (stall, heavy loading), one of them the "
               "spurious momentum root near a ≈ 1",
               "returns the root of largest φ (least induction); an element without a bracketed "
@@ -235,8 +316,10 @@ def limits_of_validity() -> list[Limit]:
               "user's (`nrel_phase_vi(polars=...)`)", "returns"),
         Limit(bem_model, "3.10",
               "Inputs outside their physical range (radius, blades, chord, twist, element "
-              "positions, λ, pitch)", "raises `ValueError` naming the parameter and the range",
-              "raises"),
+              "positions, λ, pitch), booleans or strings where a count, a number or a switch "
+              "is expected, empty sweeps",
+              "raises `ValueError` naming the parameter and the range, before any solving "
+              "(one call of each kind in the bad-input table below)", "raises"),
         Limit("simplified method", "3.11",
               f"Small angles: at λ = 4 (α up to {simp_alpha:.0f}°) the angle of attack departs "
               f"from Method 1 by up to {simp_err:.1f}°; linear lift only",
@@ -245,9 +328,12 @@ def limits_of_validity() -> list[Limit]:
         Limit("Wilson et al. fit (3.145)", "3.12",
               f"Fitted for {lo:g} ≤ λ ≤ {hi:g}, C_l/C_d ≥ {WILSON_VALIDITY['lift_to_drag'][0]:g}, "
               f"B = {bmin:g}-{bmax:g}. It is a fit to optimum rotors with wake rotation (a′) and "
-              "tip loss; against wecode's optimum-rotor BEM with Prandtl's tip loss it differs "
-              f"by {pct(w_dev.max())} at λ = {w_tsr[np.argmax(w_dev)]:g} and by "
-              f"{pct(w_dev[w_tsr >= 10].max())} or less for λ ≥ 10 (a different tip-loss model)",
+              "tip loss, whose tip-loss model is not known: against the true optimum with "
+              f"Prandtl's (3.122) it is {pct(w_gap[0], 2)} high at λ = {w_opt['tsr'][0]:g}, and "
+              "no Prandtl optimum computed here reproduces it to 0.5 % below λ = 15 (closest "
+              f"{pct(w_close)} at λ = {w_close_at:g}); against wecode's BEM of the (3.112) "
+              f"blade it differs by {pct(w_dev.max())} at λ = {w_tsr[np.argmax(w_dev)]:g} and "
+              f"by {pct(w_dev[w_tsr >= 10].max())} or less for λ ≥ 10",
               "warns (`UserWarning`) outside the fitted range and still returns the value",
               "warns"),
         Limit("VAWT stream tube models", "3.14",
@@ -312,6 +398,17 @@ def limits_of_validity() -> list[Limit]:
               + "; at rest " + " and ".join(pct(v[2]) for v in myk.values()),
               "returns the lumped model's frequencies; the user chooses the station count "
               "(`n_masses`)", "returns"),
+        Limit("Myklestad's method", "4.3.2.2",
+              f"Largest station count: {MAX_MASSES} masses. Up to it the frequencies "
+              "converge monotonically, first order in the spacing (uniform cantilever at "
+              "Ω√(ρ̃L⁴/EI) = 50, mode 1 against Chebyshev collocation, "
+              f"{conv_exact:.6f}: "
+              + ", ".join(f"{n} masses {v:.6f}" for n, v in conv.items())
+              + "); the two passes are orthonormalised every few stations, so a high "
+              "centrifugal tension (passes growing like e^28 at Ω√(ρ̃L⁴/EI) = 50) does not "
+              "cancel in the frequency determinant",
+              f"raises `ValueError` for more than {MAX_MASSES} masses (`n_masses` of "
+              "`uniform_beam_stations`, or the length of `masses`), at once", "raises"),
         Limit("hinge–spring flap model", "4.4.2",
               "Z = (ω_R² − ω_NR²)/Ω² is ill-conditioned when ω_NR ≫ Ω: at ω_NR = 50 rad/s and "
               f"Ω = 1 rad/s a change of 0.01 % in ω_R ({w_r:.4f} rad/s) moves e from "
@@ -333,3 +430,149 @@ def limits_of_validity() -> list[Limit]:
 LIMITS = ("BEM", "simplified method", "Wilson et al. fit", "VAWT stream tube models",
           "VAWT closed forms", "Myklestad's method", "hinge–spring flap model",
           "ideal-rotor loads")
+
+
+# ------------------------------------------------------------------ the bad-input table
+@dataclasses.dataclass(frozen=True)
+class BadInput:
+    """One row of the bad-input table: a call with one bad argument, and the same call with a
+    value just inside the allowed range.  ``call(bad)`` must raise ``ValueError`` naming
+    ``argument``; ``call(good)`` must not raise."""
+
+    function: str       #: the function or method, as a reader would call it
+    argument: str       #: the argument that is bad (and that the message names)
+    bad: object         #: the bad value
+    good: object        #: a value just inside the allowed range
+    allowed: str        #: the allowed range, in words
+    base: dict = dataclasses.field(repr=False, compare=False)  #: the other arguments
+    target: object = dataclasses.field(repr=False, compare=False)  #: the callable
+
+    def call(self, value):
+        """Call the function with ``argument=value`` and the other arguments of ``base``."""
+        return self.target(**{**self.base, self.argument: value})
+
+    def call_text(self) -> str:
+        """The bad call as a reader would type it, after ``import wecode``:
+        ``hawt.Rotor(blades=True)``, ``Rotor.solve(tsr=[])``."""
+        return f"{self.function.removeprefix('wecode.')}({self.argument}={_shown(self.bad)})"
+
+    def message(self) -> str:
+        """The ``ValueError`` message of the bad call ("" if it does not raise one)."""
+        try:
+            self.call(self.bad)
+        except ValueError as exc:
+            return str(exc)
+        return ""
+
+
+def _shown(value) -> str:
+    """A value as it would be typed: a list for a short array, its size for a long one."""
+    if isinstance(value, np.ndarray):
+        return repr(value.tolist()) if value.size <= 4 else f"<{value.size} values>"
+    return repr(value)
+
+
+def bad_inputs() -> list[BadInput]:
+    """The bad-input table: each row a bad argument of a public function and what it raises.
+
+    Booleans and strings where a count, a number or a flag is expected, empty sweeps, counts
+    that are not whole numbers and values outside their physical range.  The book's validation
+    page prints each row with the message of the exception, computed when it is built;
+    ``tests/test_validation_bad_input.py`` calls every row, bad and just inside.
+    """
+    import wecode
+    import wecode.beams as beams
+    import wecode.hawt as hawt
+    import wecode.hinge_spring as hs
+    import wecode.vawt as vawt
+    from ..beams.myklestad import MAX_MASSES
+
+    foil = wecode.LinearAirfoil(0.368, 0.0942, 0.00994, 0.000259, 0.0001055)
+    r = np.linspace(0.75, 4.75, 9)
+    rotor_args = dict(radius=5.0, blades=3, r=r, chord=0.3, twist_deg=10 * (1 - r / 5),
+                      airfoil=foil)
+    rotor = hawt.Rotor(**rotor_args)
+    lin = dict(cl0=0.368, cl_alpha_per_deg=0.0942, cd0=0.01)
+    blade = dict(tsr=7.0, blades=3, radius=5.0, r=r, cl_design=1.0, alpha_design_deg=7.0)
+    design = dict(tsr=7.0, blades=3, radius=5.0, airfoil=hawt.s809_airfoil(), n_elements=5)
+    stations = dict(zip(("masses", "EI", "lengths"), beams.uniform_beam_stations(1.0, 1.0, 1.0,
+                                                                                   20)))
+    flap = dict(beta0=0.1, rotor_speed=2.5, spring_term=9.0, revolutions=1.0,
+                points_per_revolution=8)
+    mts = hawt.MAX_TSR
+
+    def row(function, target, base, argument, bad, good, allowed):
+        return BadInput(function, argument, bad, good, allowed, base, target)
+
+    empty = np.array([])
+    return [
+        row("wecode.LinearAirfoil", wecode.LinearAirfoil, lin, "cd0", -0.05, 0.0, "≥ 0"),
+        row("wecode.LinearAirfoil", wecode.LinearAirfoil, {**lin, "cd_alpha2": 1e-4},
+            "cd_alpha1", 0.0021, 0.0019, "|C_d,α1| ≤ 2√(C_d,0 C_d,α2): C_d ≥ 0 at every α"),
+        row("wecode.LinearAirfoil", wecode.LinearAirfoil, lin, "cd_alpha1", 0.001, 0.0,
+            "0 when C_d,α2 = 0 (a sloping line turns negative)"),
+        row("wecode.LinearAirfoil", wecode.LinearAirfoil, lin, "cd_alpha2", -1e-4, 0.0, "≥ 0"),
+        row("wecode.Airfoil", wecode.Airfoil, dict(alpha_deg=[0.0, 10.0], cl=[0.0, 1.0]),
+            "cd", [0.01, -0.001], [0.01, 0.0], "≥ 0 at every angle"),
+        row("wecode.hawt.Rotor", hawt.Rotor, rotor_args, "blades", True, 1,
+            "a whole number ≥ 1 (not a bool)"),
+        row("wecode.hawt.Rotor", hawt.Rotor, rotor_args, "blades", 2.5, 3.0,
+            "a whole number ≥ 1"),
+        row("wecode.hawt.Rotor", hawt.Rotor, rotor_args, "blades", "3", 3,
+            "a number (not a string)"),
+        row("Rotor.solve", rotor.solve, {}, "tsr", empty, [7.0], "at least one value"),
+        row("Rotor.solve", rotor.solve, dict(tsr=7.0), "pitch_deg", empty, [0.0],
+            "at least one value"),
+        row("Rotor.solve", rotor.solve, {}, "tsr", mts * 1.001, mts, f"(0, {mts:g}]"),
+        row("Rotor.solve", rotor.solve, dict(tsr=7.0), "pitch_deg", 180.5, 180.0,
+            "[−180, 180] (not wrapped)"),
+        row("Rotor.solve", rotor.solve, dict(tsr=7.0), "tip_loss", "no", False,
+            "True or False (\"no\" is truthy)"),
+        row("Rotor.solve", rotor.solve, dict(tsr=7.0), "tip_loss", 0, False, "True or False"),
+        row("Rotor.solve", rotor.solve, dict(tsr=7.0), "induction_drag", "yes", True,
+            "True or False"),
+        row("Rotor.cp", rotor.cp, {}, "tsr", [], [7.0], "at least one value"),
+        row("Rotor.cp", rotor.cp, dict(tsr=7.0), "tip_loss", "no", False, "True or False"),
+        row("Rotor.operating_point", rotor.operating_point, dict(rotor_speed_rpm=100.0),
+            "wind_speed", empty, [8.0], "at least one value"),
+        row("Rotor.operating_point", rotor.operating_point,
+            dict(wind_speed=8.0, rotor_speed_rpm=100.0), "tip_loss", "off", True,
+            "True or False"),
+        row("wecode.hawt.optimum_blade", hawt.optimum_blade, blade, "blades", 2.5, 2,
+            "a whole number ≥ 1"),
+        row("wecode.hawt.optimum_blade", hawt.optimum_blade, blade, "blades", True, 1,
+            "a whole number ≥ 1 (not a bool)"),
+        row("wecode.hawt.optimum_chord", hawt.optimum_chord,
+            dict(r=r, phi=0.1, cl_design=1.0), "blades", 2.5, 2, "whole numbers ≥ 1"),
+        row("wecode.hawt.design_rotor", hawt.design_rotor, design, "blades", 2.5, 2,
+            "a whole number ≥ 1"),
+        row("wecode.hawt.design_rotor", hawt.design_rotor, design, "n_elements", True, 1,
+            "a whole number ≥ 1"),
+        row("wecode.hawt.design_rotor", hawt.design_rotor, design, "linearize", "no", False,
+            "True or False"),
+        row("wecode.hawt.element_midpoints", hawt.element_midpoints, dict(radius=5.0),
+            "n_elements", 2.5, 2, "a whole number ≥ 1"),
+        row("wecode.hawt.wilson_max_power_coefficient", hawt.wilson_max_power_coefficient,
+            dict(tsr=7.0), "blades", 2.5, 2, "whole numbers ≥ 1"),
+        row("wecode.beams.uniform_beam_stations", beams.uniform_beam_stations,
+            dict(EI=1.0, mass_per_length=1.0, length=1.0), "n_masses", MAX_MASSES + 1,
+            MAX_MASSES, f"a whole number in [1, {MAX_MASSES}]"),
+        row("wecode.beams.myklestad_frequencies", beams.myklestad_frequencies, stations,
+            "n_modes", True, 1, "a whole number ≥ 1 (and ≤ the masses)"),
+        row("wecode.beams.myklestad_frequencies", beams.myklestad_frequencies,
+            dict(EI=1.0, lengths=0.05), "masses", np.ones(MAX_MASSES + 1), np.ones(20),
+            f"at most {MAX_MASSES} masses"),
+        row("wecode.beams.fem_beam_frequencies", beams.fem_beam_frequencies,
+            dict(EI=1.0, mass_per_length=1.0, length=1.0), "n_elements", True, 2,
+            "a whole number ≥ 1"),
+        row("wecode.hinge_spring.simulate_flapping", hs.simulate_flapping, flap, "nonlinear",
+            "yes", True, "True or False"),
+        row("wecode.hinge_spring.simulate_flapping", hs.simulate_flapping, flap,
+            "points_per_revolution", 7.5, 8, "a whole number ≥ 1"),
+        row("wecode.hinge_spring.rotating_cantilever_flap_frequencies",
+            hs.rotating_cantilever_flap_frequencies,
+            dict(EI=1.0, mass_per_length=1.0, length=1.0, rotor_speed=1.0), "n_terms", 13, 12,
+            "a whole number in [2, 12]"),
+        row("wecode.vawt.tube_azimuths", vawt.tube_azimuths, {}, "n_tubes", "36", 36,
+            "a whole number ≥ 2"),
+    ]

@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._registry import implements
-from .._validation import as_float_array, check_positive, check_range
+from .._validation import as_float_array, check_whole_numbers, check_positive, check_range
 from . import _common, _kernels as _k
 from .airfoils import check_airfoil
 from ..constants import AIR_DENSITY
@@ -131,7 +131,7 @@ def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, c
     u = check_positive("wind_speed", wind_speed)
     lam = check_positive("tsr", tsr)
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
-    b = float(check_positive("blades", blades))
+    b = float(check_whole_numbers("blades", blades, 1.0))
     c = float(check_positive("chord", chord))
     rho = float(_common.air_density(air_density))
     check_airfoil(airfoil)
@@ -218,7 +218,8 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
     The tubes are centred at φ_i in (−π/2, π/2) with equal azimuth width Δφ = π/n_tubes.  In each
     tube a_i is the first root in [0, 1/2] of
 
-    .. math:: r(a) = a(1-a) - \tfrac12\left[T(\varphi_i, a) + T(\pi - \varphi_i, a)\right],
+    .. math:: r(a) = {} &a(1-a) \\
+              &- \tfrac12\left[T(\varphi_i, a) + T(\pi - \varphi_i, a)\right],
 
     where T is the right side of (3.178) at each of the two crossings (equal for a symmetric
     airfoil), found by a scan and bisection on all tubes and λ at once (where stall gives more
@@ -226,9 +227,10 @@ def multiple_streamtube(tsr, solidity, airfoil, *, n_tubes=DEFAULT_N_TUBES, erro
     azimuths, so the power coefficient on 2RH is (3.164) on those nodes, each crossing at its
     tube's induction factor:
 
-    .. math:: C_P = \frac{\lambda}{4\pi}\frac{Bc}{R}\sum_i \Delta\varphi
-              \left[g(\varphi_i, a_i) + g(\pi - \varphi_i, a_i)\right],\qquad
-              g = \left(\frac{U_{rel}}{U}\right)^2 (C_l\sin\alpha - C_d\cos\alpha).
+    .. math:: C_P &= \frac{\lambda}{4\pi}\frac{Bc}{R}\sum_i \Delta\varphi \\
+              &\quad \times \left[g(\varphi_i, a_i) + g(\pi - \varphi_i, a_i)\right], \\
+              g &= \left(\frac{U_{rel}}{U}\right)^2 \\
+              &\quad \times (C_l\sin\alpha - C_d\cos\alpha).
 
     The thrust coefficient on 2RH is the momentum force (3.175) summed over the tubes, over
     ½ρ(2RH)U².

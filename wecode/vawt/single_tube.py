@@ -23,7 +23,7 @@ import numpy as np
 
 from .._registry import implements
 from ..constants import AIR_DENSITY
-from .._validation import as_float_array, check_nonnegative, check_positive, check_range
+from .._validation import as_float_array, check_whole_numbers, check_nonnegative, check_positive, check_range
 from . import _common, _kernels as _k
 from ._common import NoMomentumSolutionError, StreamtubeResult
 from .airfoils import check_airfoil
@@ -85,7 +85,10 @@ def relative_velocity(azimuth, blade_speed, wind_speed, a):
 
 
 @implements("3.147", "Relative velocity ratio U_rel/U around the circle",
-            r"\frac{U_{rel}}{U} = \sqrt{\{\lambda + (1-a)\sin\varphi\}^2 + \{(1-a)\cos\varphi\}^2}",
+            r"\begin{aligned} "
+            r"\left(\frac{U_{rel}}{U}\right)^2 = {} & \{\lambda + (1-a)\sin\varphi\}^2 \\ "
+            r"& + \{(1-a)\cos\varphi\}^2 "
+            r"\end{aligned}",
             kernel=_k.relative_velocity_ratio)
 def relative_velocity_ratio(azimuth, tsr, a):
     r"""Relative velocity over wind speed, Eq. (3.147).
@@ -293,7 +296,7 @@ def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
         :math:`\tilde F_D` [N/m], broadcast over ``wind_speed``, ``tsr``, ``a``.
     """
     u = check_positive("wind_speed", wind_speed)
-    b = check_positive("blades", blades)
+    b = check_whole_numbers("blades", blades, 1.0)
     c = check_positive("chord", chord)
     rho = _common.air_density(air_density)
     lam, a, phi = _prepare(tsr, a, airfoil, n_azimuth)
@@ -336,8 +339,8 @@ def blade_element_induction_term(tsr, a, solidity, airfoil, n_azimuth=DEFAULT_N_
             r"\begin{aligned} "
             r"\frac{1}{1-a} = {} & 1 + \frac{1}{8}\frac{Bc}{R}\frac{1}{2\pi} \\ "
             r"& \times \int_0^{2\pi} \left\{(y+\sin\varphi)^2+\cos^2\varphi\right\} \\ "
-            r"& \times C_l\cos\left\{\varphi+\tan^{-1}\left[\frac{\cos\varphi}{y+\sin\varphi} "
-            r"\right]\right\} \mathrm{d}\varphi "
+            r"& \times C_l\cos(\varphi+\alpha)\,\mathrm{d}\varphi, \\ "
+            r"\alpha = {} & \tan^{-1}\left[\frac{\cos\varphi}{y+\sin\varphi}\right] "
             r"\end{aligned}",
             kernel=_k.induction_from_y)
 def induction_from_y(y, solidity, airfoil, n_azimuth=DEFAULT_N_AZIMUTH):
@@ -479,7 +482,7 @@ def torque_from_tangential_force(tangential_force, radius, height, blades):
     ft = as_float_array("tangential_force", tangential_force)
     r = check_positive("radius", radius)
     h = check_positive("height", height)
-    b = check_positive("blades", blades)
+    b = check_whole_numbers("blades", blades, 1.0)
     return _ret(_k.torque_from_tangential_force(ft, r, h, b))
 
 
@@ -519,7 +522,7 @@ def straight_blade_power(rotor_speed, radius, height, blades, chord, wind_speed,
     omega = check_positive("rotor_speed", rotor_speed)
     r = check_positive("radius", radius)
     h = check_positive("height", height)
-    b = check_positive("blades", blades)
+    b = check_whole_numbers("blades", blades, 1.0)
     c = check_positive("chord", chord)
     u = check_positive("wind_speed", wind_speed)
     rho = _common.air_density(air_density)
