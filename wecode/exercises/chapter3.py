@@ -633,7 +633,8 @@ EXERCISES += [
         "ex-3-10-6", "3.10", "analyse", "The optimum blade satisfies both theories",
         r"**Explain a result.** At the station of Exercise 3.10-4, compute the local solidity "
         r"$\sigma'$ (3.118), the lift coefficient that blade element and momentum theory require "
-        r"there (3.117, $F = 1$) and the axial induction factor (3.131, with $C_l = {cl_design}$). "
+        r"there by (3.117) with $F = 1$, and the axial induction factor by (3.131) with $C_l = "
+        r"{cl_design}$. "
         r"Why is the required lift coefficient the design one, and why is $a$ not 1/3?",
         (Part("solidity", "local solidity [-]", rtol=0.005),
          Part("cl_required", "required C_l [-]", atol=0.003, rtol=0),
@@ -765,8 +766,8 @@ EXERCISES += [
         rubric="The blade's own speed dominates; the wind adds or subtracts (1 - a)U."),
     Exercise(
         "ex-3-14-5", "3.14", "apply", "The optimum without drag",
-        r"**Compute a limit.** Without drag, the closed-form optimum of Section 3.14 (3.170, "
-        r"3.174) of a rotor of solidity $\sigma = {solidity}$ with $C_{l,\alpha} = 2\pi$: give "
+        r"**Compute a limit.** Without drag, the closed-form optimum of Section 3.14, (3.170) "
+        r"and (3.174), of a rotor of solidity $\sigma = {solidity}$ with $C_{l,\alpha} = 2\pi$: give "
         r"its optimum tip speed ratio, its induction factor and its $C_{P,\max}$.",
         (Part("tsr_opt", "optimum lambda [-]", atol=0.01, rtol=0),
          Part("a", "induction factor [-]", atol=0.002, rtol=0),
