@@ -135,5 +135,8 @@ def test_the_sdist_is_the_whole_source():
         names = {n.split("/", 1)[1] for n in sdist.getnames() if "/" in n}
     missing = [p for p in _tracked() if not p.startswith(NOT_IN_SDIST) and p not in names]
     assert not missing, f"tracked files missing from {SDIST.name}: {missing}"
-    generated = {"book/equation_index.md", "book/errata.md"} & names
-    assert not generated, f"generated pages in the sdist: {generated}"
+    # what the build writes into the source tree is not source (the Equation index and Errata
+    # pages are tracked directive pages now; the API pages and KaTeX's files are generated)
+    generated = {n for n in names if (n.startswith("book/api/") and n.endswith(".rst"))
+                 or n.startswith("book/_static/katex/")}
+    assert not generated, f"generated files in the sdist: {sorted(generated)[:5]}"
