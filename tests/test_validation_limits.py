@@ -235,7 +235,7 @@ def test_myklestad_converges_monotonically_up_to_max_masses_and_refuses_more(lim
     # below the Rayleigh-Ritz upper bound of the hinge-spring module
     assert exact == pytest.approx(L.rotating_cantilever_chebyshev(50.0, n=40)[0], rel=1e-7)
     ritz = wecode.hinge_spring.rotating_cantilever_flap_frequencies(1.0, 1.0, 1.0, 50.0,
-                                                                    n_terms=12)[0]
+                                                                    n_terms=10)[0]
     assert exact <= ritz < exact * (1 + 1e-4)
     ns = sorted(conv)
     errors = [conv[n] - exact for n in ns]

@@ -44,7 +44,8 @@ def rotating_cantilever_flap_frequencies(EI, mass_per_length, length, rotor_spee
     n_modes : int, default 1
         Number of frequencies returned (lowest first), ≤ ``n_terms``.
     n_terms : int, default 8
-        Number of polynomial admissible functions, 2-12.
+        Number of polynomial admissible functions, 2-10 (the monomial basis's mass matrix is
+        too ill-conditioned for a Cholesky factor beyond 10 with numpy 1.26).
 
     Returns
     -------
@@ -56,7 +57,7 @@ def rotating_cantilever_flap_frequencies(EI, mass_per_length, length, rotor_spee
     big_l = float(check_positive("length", length))
     r0 = float(check_nonnegative("hub_radius", hub_radius))
     omega = check_nonnegative("rotor_speed", rotor_speed)
-    n = check_count("n_terms", n_terms, 2, 12)
+    n = check_count("n_terms", n_terms, 2, 10)
     n_modes = check_count("n_modes", n_modes, 1, n)
     xg, wg = np.polynomial.legendre.leggauss(n + 4)
     x = 0.5 * big_l * (xg + 1.0)

@@ -634,8 +634,8 @@ def bad_inputs() -> list[BadInput]:
             "points_per_revolution", 7.5, 8, "a whole number ≥ 1"),
         row("wecode.hinge_spring.rotating_cantilever_flap_frequencies",
             hs.rotating_cantilever_flap_frequencies,
-            dict(EI=1.0, mass_per_length=1.0, length=1.0, rotor_speed=1.0), "n_terms", 13, 12,
-            "a whole number in [2, 12]"),
+            dict(EI=1.0, mass_per_length=1.0, length=1.0, rotor_speed=1.0), "n_terms", 11, 10,
+            "a whole number in [2, 10]"),
         row("wecode.vawt.tube_azimuths", vawt.tube_azimuths, {}, "n_tubes", "36", 36,
             "a whole number ≥ 2"),
     ]
