@@ -181,8 +181,3 @@ def report_unconverged(result, errors, what):
             "result.converged marking these.",
             bad, result)
     return result
-
-
-def air_density(air_density):
-    """ρ [kg/m³], checked (> 0)."""
-    return check_positive("air_density", air_density)

@@ -41,15 +41,10 @@ __all__ = ["small_angle_induction_integral", "expanded_induction_integral",
 _ret = _common.scalar_or_array
 
 
-def _lift_slope(cl_alpha_per_rad):
-    """C_l,α [1/rad], checked (> 0)."""
-    return check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
-
-
 def _inputs(y, solidity, cl_alpha_per_rad, n_azimuth):
     y = check_positive("y", y)
     sigma = check_positive("solidity", solidity)
-    cla = _lift_slope(cl_alpha_per_rad)
+    cla = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
     phi = _common.periodic_azimuth(_common.check_count("n_azimuth", n_azimuth, 8))
     y, sigma, cla = np.broadcast_arrays(y, sigma, cla)
     return y, sigma, cla, phi
@@ -216,7 +211,7 @@ def induction_closed_form(y, solidity, cl_alpha_per_rad, high_tsr=False):
     """
     y = check_positive("y", y)
     sigma = check_positive("solidity", solidity)
-    cla = _lift_slope(cl_alpha_per_rad)
+    cla = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
     return _ret(_induction_closed_form(y, sigma, cla, bool(high_tsr)))
 
 
@@ -257,7 +252,7 @@ def high_tsr_induction(tsr, solidity, cl_alpha_per_rad):
     """
     lam = check_positive("tsr", tsr)
     sigma = check_positive("solidity", solidity)
-    cla = _lift_slope(cl_alpha_per_rad)
+    cla = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
     a = _high_tsr_induction(lam, sigma, cla)
     _warn_if_heavily_loaded(a, "high_tsr_induction")
     return _ret(a)
@@ -299,7 +294,7 @@ def small_angle_power_coefficient(tsr, a, solidity, cl_alpha_per_rad, cd0):
     lam = check_positive("tsr", tsr)
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     sigma = check_positive("solidity", solidity)
-    cla = _lift_slope(cl_alpha_per_rad)
+    cla = check_positive("cl_alpha_per_rad", cl_alpha_per_rad)
     cd0 = check_nonnegative("cd0", cd0)
     return _ret(_small_angle_power_coefficient(lam, a, sigma, cla, cd0))
 
@@ -377,7 +372,7 @@ def closed_form_optimum(solidity, cl_alpha_per_rad, cd0=0.0):
     ClosedFormOptimum
     """
     sigma = float(check_positive("solidity", solidity))
-    cla = float(_lift_slope(cl_alpha_per_rad))
+    cla = float(check_positive("cl_alpha_per_rad", cl_alpha_per_rad))
     cd0 = float(check_nonnegative("cd0", cd0))
     lam, a, cp = _closed_form_optimum(sigma, cla, cd0)
     return ClosedFormOptimum(float(lam), float(a), float(cp))

@@ -81,7 +81,7 @@ def streamtube_momentum_force(azimuth, delta_azimuth, radius, wind_speed, a,
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = _common.air_density(air_density)
+    rho = check_positive("air_density", air_density)
     return _ret(_k.streamtube_momentum_force(phi, dphi, r, u, a, rho))
 
 
@@ -133,7 +133,7 @@ def streamtube_blade_force(azimuth, delta_azimuth, wind_speed, tsr, a, blades, c
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     b = float(check_whole_numbers("blades", blades, 1.0))
     c = float(check_positive("chord", chord))
-    rho = float(_common.air_density(air_density))
+    rho = float(check_positive("air_density", air_density))
     check_airfoil(airfoil)
     n = _common.check_count("n_gauss", n_gauss, 1)
     return _ret(_k.streamtube_blade_force(phi, dphi, u, lam, a, b, c, airfoil, rho, n))
@@ -163,7 +163,7 @@ def blade_pass_force_estimate(azimuth, delta_azimuth, wind_speed, tsr, a, chord,
     lam = check_positive("tsr", tsr)
     a = check_range("a", a, -np.inf, 1.0, high_inclusive=False)
     c = check_positive("chord", chord)
-    rho = _common.air_density(air_density)
+    rho = check_positive("air_density", air_density)
     check_airfoil(airfoil)
     return _ret(_k.blade_pass_force_estimate(phi, dphi, u, lam, a, c, airfoil, rho))
 

@@ -233,7 +233,7 @@ def mass_flow_per_height(radius, wind_speed, a, air_density=AIR_DENSITY):
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = _common.air_density(air_density)
+    rho = check_positive("air_density", air_density)
     return _ret(_k.mass_flow_per_height(r, u, a, rho))
 
 
@@ -248,7 +248,7 @@ def momentum_streamwise_force(radius, wind_speed, a, air_density=AIR_DENSITY):
     r = check_positive("radius", radius)
     u = check_positive("wind_speed", wind_speed)
     a = check_range("a", a, -np.inf, 1.0)
-    rho = _common.air_density(air_density)
+    rho = check_positive("air_density", air_density)
     return _ret(_k.momentum_streamwise_force(r, u, a, rho))
 
 
@@ -298,7 +298,7 @@ def blade_element_streamwise_force(wind_speed, tsr, a, blades, chord, airfoil,
     u = check_positive("wind_speed", wind_speed)
     b = check_whole_numbers("blades", blades, 1.0)
     c = check_positive("chord", chord)
-    rho = _common.air_density(air_density)
+    rho = check_positive("air_density", air_density)
     lam, a, phi = _prepare(tsr, a, airfoil, n_azimuth)
     return _ret(_k.blade_element_streamwise_force(u, lam, a, b, c, airfoil, rho, phi))
 
@@ -448,7 +448,7 @@ def tangential_force_per_length(relative_speed, chord, alpha, cl, cd, air_densit
     al = as_float_array("alpha", alpha)
     cl = as_float_array("cl", cl)
     cd = as_float_array("cd", cd)
-    rho = _common.air_density(air_density)
+    rho = check_positive("air_density", air_density)
     return _ret(_k.tangential_force_per_length(w, c, al, cl, cd, rho))
 
 
@@ -525,7 +525,7 @@ def straight_blade_power(rotor_speed, radius, height, blades, chord, wind_speed,
     b = check_whole_numbers("blades", blades, 1.0)
     c = check_positive("chord", chord)
     u = check_positive("wind_speed", wind_speed)
-    rho = _common.air_density(air_density)
+    rho = check_positive("air_density", air_density)
     _, a, phi = _prepare(omega * r / u, a, airfoil, n_azimuth)
     return _ret(_k.straight_blade_power(omega, r, h, b, c, u, a[..., 0], airfoil, rho, phi))
 
@@ -555,7 +555,7 @@ def power_coefficient_from_power(power, radius, height, wind_speed, air_density=
     r = check_positive("radius", radius)
     h = check_positive("height", height)
     u = check_positive("wind_speed", wind_speed)
-    rho = _common.air_density(air_density)
+    rho = check_positive("air_density", air_density)
     return _ret(_k.power_coefficient_from_power(p, r, h, u, rho))
 
 
